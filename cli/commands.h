@@ -1,0 +1,30 @@
+// One setup function per subcommand: each binds its options into a struct and registers the
+// action that runs it.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <ostream>
+
+#include "io/format.h"
+
+namespace fcd::cli {
+
+struct Context {
+  std::ostream& out;
+  std::ostream& err;
+  const FormatRegistry& formats;
+  bool quiet = false;
+  std::function<int()> action;  // set by the subcommand that was chosen
+};
+
+void setupDeform(CLI::App& app, Context& ctx);
+void setupValidate(CLI::App& app, Context& ctx);
+void setupInfo(CLI::App& app, Context& ctx);
+void setupSchema(CLI::App& app, Context& ctx);
+void setupFormats(CLI::App& app, Context& ctx);
+
+// Prints a warning line unless --quiet.
+void printWarning(const Context& ctx, const std::string& message);
+
+}  // namespace fcd::cli

@@ -1,0 +1,69 @@
+// The animation description: keyframed factor curves, checked and ready to evaluate.
+// Its JSON form is specified by schemas/animation.schema.json and documented in docs/format.md.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "anim/target.h"
+#include "core/vec.h"
+#include "nurbs/factor_curve.h"
+
+namespace fcd {
+
+struct FrameRange {
+  int start = 1;
+  int end = 1;
+  int step = 1;
+  friend bool operator==(const FrameRange&, const FrameRange&) = default;
+};
+
+enum class Interpolation { Linear, Step };
+
+struct Key {
+  double frame = 0;
+  FactorCurve curve;
+};
+
+struct Channel {
+  Target target;
+  std::string name;
+  Interpolation interpolation = Interpolation::Linear;
+  double amplitude = 1.0;                 // Watt's θ0
+  std::optional<FactorCurve> time_curve;  // Watt's f(t); absent = 1
+  std::vector<Key> keys;                  // frames strictly increasing, at least one
+};
+
+struct Domain {
+  Vec3 min, max;
+};
+
+struct Animation {
+  std::string name;
+  FrameRange frames;
+  double fps = 24.0;
+  std::optional<Domain> domain;  // absent: the rest mesh's bounding box
+  Vec3 pivot{0.5, 0.5, 0.5};     // normalised coordinates
+  bool radians = false;
+  std::array<int, 3> rotation_order{0, 1, 2};  // axes in the order the rotations apply
+  std::vector<Channel> channels;
+};
+
+// Limits that keep absurd but valid JSON from being attempted.
+inline constexpr size_t kMaxControlPoints = 4096;
+inline constexpr size_t kMaxKeysPerChannel = 100000;
+inline constexpr long long kMaxFramesPerRun = 1000000;
+
+// Parses and checks a description: JSON syntax (errors "file:line:col: ..."), the JSON Schema,
+// then the semantics (errors "file: /json/pointer: ..."). |file| labels the messages.
+// Throws fcd::Error (DataInvalid).
+Animation parseAnimation(std::string_view text, const std::string& file);
+
+// Reads |path| and parses it; "-" is not accepted here. Throws fcd::Error (InputMissing when the
+// file cannot be read, DataInvalid when it is not a valid description).
+Animation loadAnimation(const std::string& path);
+
+}  // namespace fcd

@@ -1,0 +1,18 @@
+// Reading input files: only regular files, checked before they are opened, so that a FIFO or
+// a device named like a mesh never blocks the run.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace fcd {
+
+// Throws fcd::Error (InputMissing) when |path| is missing, not a regular file or unreadable,
+// and (DataInvalid) when it is larger than |max_bytes|.
+void requireRegularFile(const std::string& path);
+std::string readFile(const std::string& path, std::uint64_t max_bytes = 1ull << 34);
+
+// The FNV-1a 64-bit hash of |data|, as 16 hex digits: a fast content checksum for manifests.
+std::string checksumHex(const std::string& data);
+
+}  // namespace fcd

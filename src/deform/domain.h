@@ -1,0 +1,38 @@
+// The normalised domain: a rest vertex p maps to q = (p - min) / (max - min) per axis
+// (Jin, Bao & Peng 1996, §2). An axis of zero extent maps to 0 and has no derivative.
+#pragma once
+
+#include <span>
+
+#include "anim/animation.h"
+#include "core/diagnostics.h"
+#include "core/vec.h"
+
+namespace fcd {
+
+struct Box {
+  Vec3 min, max;
+};
+
+// The axis-aligned bounding box of |points| (all zero when empty).
+Box boundingBox(std::span<const Vec3> points);
+
+struct DomainMap {
+  Vec3 origin;       // domain min
+  Vec3 extent;       // max - min
+  Vec3 inv_extent;   // 1 / extent, 0 on a flat axis
+  Vec3 pivot;        // world position of the pivot
+  double angle_scale = 1.0;  // description angle unit to radians
+  std::array<int, 3> rotation_order{0, 1, 2};
+
+  Vec3 normalise(Vec3 p) const {
+    return {(p.x - origin.x) * inv_extent.x, (p.y - origin.y) * inv_extent.y,
+            (p.z - origin.z) * inv_extent.z};
+  }
+};
+
+// The description's domain, or |rest_box| where it gives none. Warns through |diag| about each
+// axis of zero extent.
+DomainMap makeDomainMap(const Animation& anim, const Box& rest_box, Diagnostics& diag);
+
+}  // namespace fcd

@@ -1,0 +1,36 @@
+#include "io/format.h"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
+namespace fcd {
+
+void FormatRegistry::add(FormatDescriptor format) { formats_.push_back(std::move(format)); }
+
+const FormatDescriptor* FormatRegistry::byName(const std::string& name) const {
+  for (const FormatDescriptor& f : formats_)
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+const FormatDescriptor* FormatRegistry::byExtension(const std::string& extension) const {
+  for (const FormatDescriptor& f : formats_)
+    if (std::find(f.extensions.begin(), f.extensions.end(), extension) != f.extensions.end())
+      return &f;
+  return nullptr;
+}
+
+const FormatDescriptor* FormatRegistry::forPath(const std::string& path) const {
+  return byExtension(extensionOf(path));
+}
+
+std::string extensionOf(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  if (!ext.empty() && ext[0] == '.') ext.erase(0, 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+}  // namespace fcd

@@ -1,0 +1,111 @@
+// Mesh formats as descriptors in one explicit registry (see builtin_formats.cpp).
+//
+// Readers take the file's bytes, so stdin, tests and fuzzers need no disk. Writers come in two
+// kinds behind one interface: per-frame formats encode one frame into a buffer, which the job
+// writes to its own file; whole-sequence formats (point caches, glTF) receive every frame of
+// the sequence and write one file. Whole frames cross the interface, never single vertices.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/diagnostics.h"
+#include "core/vec.h"
+#include "mesh/mesh.h"
+
+namespace fcd {
+
+struct WriteOptions {
+  int precision = 6;  // digits after the decimal point, for text formats
+  bool ascii = false;
+  int draco_bits = 14;
+  int draco_speed = 5;
+};
+
+// One deformed frame: positions per vertex and normals per normal slot of the rest mesh.
+struct FrameView {
+  int frame = 0;
+  double seconds = 0;  // frame / fps
+  std::span<const Vec3> positions;
+  std::span<const Vec3> normals;
+};
+
+// The whole sequence a run belongs to, fixed by the full frame range (so that chunks of one
+// job agree on it), and the frames of it this run writes.
+struct SequenceInfo {
+  int start = 1, end = 1, step = 1;
+  double fps = 24;
+  std::size_t frameCount() const { return static_cast<std::size_t>((end - start) / step + 1); }
+  std::size_t indexOf(int frame) const { return static_cast<std::size_t>((frame - start) / step); }
+};
+
+class FrameEncoder {
+ public:
+  virtual ~FrameEncoder() = default;
+  // Appends the encoded file for |frame| of |rest| to |out|.
+  virtual void encode(const Mesh& rest, const FrameView& frame, std::string& out) = 0;
+};
+
+class SequenceWriter {
+ public:
+  virtual ~SequenceWriter() = default;
+  // Opens |path| (written under a temporary name until finish()).
+  virtual void begin(const Mesh& rest, const SequenceInfo& info, const std::string& path) = 0;
+  // Frames arrive in increasing order.
+  virtual void writeFrame(const FrameView& frame) = 0;
+  virtual void finish() = 0;
+  // Removes whatever begin() created; safe to call at any point.
+  virtual void abort() = 0;
+};
+
+// What a format can carry of a mesh; used to warn once when something is lost.
+struct FormatCarries {
+  bool faces = true;
+  bool texcoords = false;
+  bool corner_normals = false;  // per face-corner normals (hard edges)
+  bool vertex_normals = false;
+  bool shared_vertices = true;
+  bool groups = false;          // OBJ groups, objects, materials
+  bool colors = false;
+};
+
+struct FormatDescriptor {
+  std::string name;                     // "obj", "ply", ...
+  std::vector<std::string> extensions;  // lower case, without the dot
+  std::string summary;
+  std::vector<std::string> options;     // command-line options that affect it, for `formats`
+  FormatCarries carries;
+  // Reader: |label| names the source in errors. Null when the format cannot be read.
+  std::function<Mesh(const std::string& bytes, const std::string& label, Diagnostics&)> read;
+  // Exactly one of these is set for a writable format.
+  std::function<std::unique_ptr<FrameEncoder>(const WriteOptions&)> frame_encoder;
+  std::function<std::unique_ptr<SequenceWriter>(const WriteOptions&)> sequence_writer;
+
+  bool canRead() const { return static_cast<bool>(read); }
+  bool canWrite() const { return frame_encoder || sequence_writer; }
+  bool isSequence() const { return static_cast<bool>(sequence_writer); }
+};
+
+class FormatRegistry {
+ public:
+  void add(FormatDescriptor format);
+  const FormatDescriptor* byName(const std::string& name) const;
+  const FormatDescriptor* byExtension(const std::string& extension) const;
+  // The format for |path|'s extension, or null.
+  const FormatDescriptor* forPath(const std::string& path) const;
+  const std::vector<FormatDescriptor>& all() const { return formats_; }
+
+ private:
+  std::vector<FormatDescriptor> formats_;
+};
+
+// Every format fcdeform knows, in the order `fcdeform formats` lists them.
+FormatRegistry builtinFormats();
+
+// The lower-case extension of |path| without the dot ("" when none).
+std::string extensionOf(const std::string& path);
+
+}  // namespace fcd

@@ -1,0 +1,64 @@
+#include "job/output_names.h"
+
+#include "core/error.h"
+
+namespace fcd {
+
+namespace {
+
+[[noreturn]] void badPattern(const std::string& pattern, const std::string& why) {
+  fail(ErrorKind::Usage, "--name " + pattern, why);
+}
+
+std::string expand(const std::string& pattern, const std::string& stem, int frame,
+                   const std::string& ext) {
+  std::string out;
+  for (size_t i = 0; i < pattern.size(); ++i) {
+    const char c = pattern[i];
+    if (c == '\0') badPattern("(NUL)", "the name contains a NUL byte");
+    if (c != '{') {
+      if (c == '}') badPattern(pattern, "unmatched '}'");
+      out += c;
+      continue;
+    }
+    const size_t close = pattern.find('}', i);
+    if (close == std::string::npos) badPattern(pattern, "unmatched '{'");
+    const std::string field = pattern.substr(i + 1, close - i - 1);
+    i = close;
+    if (field == "stem") {
+      out += stem;
+    } else if (field == "ext") {
+      out += ext;
+    } else if (field == "frame") {
+      out += std::to_string(frame);
+    } else if (field.size() == 8 && field.compare(0, 7, "frame:0") == 0 && field[7] >= '1' &&
+               field[7] <= '9') {
+      const int width = field[7] - '0';
+      std::string digits = std::to_string(frame < 0 ? -static_cast<long long>(frame) : frame);
+      if (static_cast<int>(digits.size()) < width)
+        digits.insert(0, static_cast<size_t>(width) - digits.size(), '0');
+      out += (frame < 0 ? "-" : "") + digits;
+    } else {
+      badPattern(pattern, "unknown field {" + field + "} (use {stem}, {frame}, {frame:04}, {ext})");
+    }
+  }
+  if (out.empty() || out == "." || out == ".." || out.find('/') != std::string::npos ||
+      out.find('\\') != std::string::npos)
+    badPattern(pattern, "the name must be a plain file name inside the output folder");
+  return out;
+}
+
+}  // namespace
+
+void checkNamePattern(const std::string& pattern) { (void)expand(pattern, "stem", 1, "obj"); }
+
+std::string expandNamePattern(const std::string& pattern, const std::string& stem, int frame,
+                              const std::string& ext) {
+  return expand(pattern, stem, frame, ext);
+}
+
+std::string defaultNamePattern(bool sequence) {
+  return sequence ? "{stem}.{ext}" : "{stem}.{frame:04}.{ext}";
+}
+
+}  // namespace fcd

@@ -1,0 +1,18 @@
+// Output file names from a pattern: {stem}, {frame}, {frame:0N} and {ext}. The pattern is
+// expanded here, never passed to printf, and the result must be a plain file name inside the
+// output folder (no '/', no "..", no NUL).
+#pragma once
+
+#include <string>
+
+namespace fcd {
+
+// Throws fcd::Error (Usage) for an unknown field or a name that would leave the folder.
+void checkNamePattern(const std::string& pattern);
+std::string expandNamePattern(const std::string& pattern, const std::string& stem, int frame,
+                              const std::string& ext);
+
+// The default pattern: "{stem}.{frame:04}.{ext}" per frame, "{stem}.{ext}" for a sequence file.
+std::string defaultNamePattern(bool sequence);
+
+}  // namespace fcd

@@ -1,0 +1,94 @@
+#include "mesh/mesh.h"
+
+#include <cmath>
+#include <unordered_map>
+
+#include "core/error.h"
+
+namespace fcd {
+
+void tieNormalsToVertices(Mesh& mesh) {
+  if (mesh.normals.empty()) return;
+  std::unordered_map<std::uint64_t, std::int32_t> slot_of;
+  std::vector<Vec3> slots;
+  std::vector<std::int32_t> slot_vertex;
+  for (Corner& c : mesh.corners) {
+    if (c.vn < 0) continue;
+    const std::uint64_t key =
+        (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.v)) << 32) |
+        static_cast<std::uint32_t>(c.vn);
+    auto [it, fresh] = slot_of.try_emplace(key, static_cast<std::int32_t>(slots.size()));
+    if (fresh) {
+      slots.push_back(mesh.normals[c.vn]);
+      slot_vertex.push_back(c.v);
+    }
+    c.vn = it->second;
+  }
+  mesh.normals = std::move(slots);
+  mesh.normal_vertex = std::move(slot_vertex);
+}
+
+Mesh withVertexNormalSlots(const Mesh& mesh) {
+  Mesh m = mesh;
+  m.normals.assign(mesh.positions.size(), Vec3{});
+  m.normal_vertex.resize(mesh.positions.size());
+  for (size_t i = 0; i < m.normal_vertex.size(); ++i)
+    m.normal_vertex[i] = static_cast<std::int32_t>(i);
+  for (Corner& c : m.corners) c.vn = c.v;
+  return m;
+}
+
+Mesh withoutNormals(const Mesh& mesh) {
+  Mesh m = mesh;
+  m.normals.clear();
+  m.normal_vertex.clear();
+  for (Corner& c : m.corners) c.vn = -1;
+  return m;
+}
+
+namespace {
+
+bool finite(Vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+}  // namespace
+
+void checkMesh(const Mesh& mesh, const std::string& file) {
+  auto bad = [&](const std::string& message) { fail(ErrorKind::DataInvalid, file, message); };
+  if (mesh.positions.empty()) bad("the mesh has no vertices");
+  if (mesh.faceCount() == 0) bad("the mesh has no faces");
+  for (size_t i = 0; i < mesh.positions.size(); ++i)
+    if (!finite(mesh.positions[i]))
+      bad("vertex " + std::to_string(i + 1) + " has a coordinate that is not a finite number");
+  for (size_t i = 0; i < mesh.normals.size(); ++i)
+    if (!finite(mesh.normals[i]))
+      bad("normal " + std::to_string(i + 1) + " is not made of finite numbers");
+  for (size_t i = 0; i < mesh.texcoords.size(); ++i)
+    if (!std::isfinite(mesh.texcoords[i].x) || !std::isfinite(mesh.texcoords[i].y))
+      bad("texture coordinate " + std::to_string(i + 1) + " is not made of finite numbers");
+  if (!mesh.colors.empty() && mesh.colors.size() != mesh.positions.size())
+    bad("vertex colours do not match the vertices");
+  if (mesh.normal_vertex.size() != mesh.normals.size()) bad("normal slots are inconsistent");
+  const auto nv = static_cast<std::int64_t>(mesh.positions.size());
+  for (std::int32_t v : mesh.normal_vertex)
+    if (v < 0 || v >= nv) bad("a normal belongs to no vertex");
+  if (mesh.face_offsets.front() != 0 || mesh.face_offsets.back() != mesh.corners.size())
+    bad("face table is inconsistent");
+  for (size_t f = 0; f < mesh.faceCount(); ++f) {
+    const std::uint32_t b = mesh.face_offsets[f], e = mesh.face_offsets[f + 1];
+    if (e < b + 3)
+      bad("face " + std::to_string(f + 1) + " has fewer than 3 corners");
+    for (std::uint32_t k = b; k < e; ++k) {
+      const Corner& c = mesh.corners[k];
+      const std::string at = "face " + std::to_string(f + 1) + ": ";
+      if (c.v < 0 || c.v >= nv)
+        bad(at + "vertex index " + std::to_string(c.v + 1) + " is out of range (the mesh has " +
+            std::to_string(nv) + " vertices)");
+      if (c.vt >= static_cast<std::int64_t>(mesh.texcoords.size()) || c.vt < -1)
+        bad(at + "texture coordinate index " + std::to_string(c.vt + 1) + " is out of range");
+      if (c.vn >= static_cast<std::int64_t>(mesh.normals.size()) || c.vn < -1)
+        bad(at + "normal index " + std::to_string(c.vn + 1) + " is out of range");
+    }
+  }
+}
+
+}  // namespace fcd

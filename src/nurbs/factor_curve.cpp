@@ -1,0 +1,164 @@
+#include "nurbs/factor_curve.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error.h"
+#include "nurbs/basis.h"
+#include "nurbs/knots.h"
+
+namespace fcd {
+
+namespace {
+
+std::string index(const std::string& where, const char* key, size_t i) {
+  return where + "/" + key + "/" + std::to_string(i);
+}
+
+}  // namespace
+
+FactorCurve FactorCurve::build(const CurveSpec& spec, const std::string& where) {
+  FactorCurve c;
+  const int p = spec.degree;
+  if (p < 1 || p > kMaxDegree)
+    fail(ErrorKind::DataInvalid, where + "/degree",
+         "degree must be 1 to " + std::to_string(kMaxDegree) + ", got " + std::to_string(p));
+  const bool points = !spec.abscissas.empty();
+  const char* key = points ? "points" : "values";
+  const size_t count = spec.values.size();
+  if (points && spec.abscissas.size() != count)
+    fail(ErrorKind::DataInvalid, where + "/points", "every point needs an abscissa and a value");
+  if (count < static_cast<size_t>(p + 1))
+    fail(ErrorKind::DataInvalid, where + "/" + key,
+         std::to_string(count) + " control points are too few for degree " + std::to_string(p) +
+             " (need at least " + std::to_string(p + 1) + "; set \"degree\" lower)");
+  for (size_t i = 0; i < count; ++i) {
+    if (!std::isfinite(spec.values[i]) || (points && !std::isfinite(spec.abscissas[i])))
+      fail(ErrorKind::DataInvalid, index(where, key, i), "not a finite number");
+    if (points && i > 0 && !(spec.abscissas[i] > spec.abscissas[i - 1]))
+      fail(ErrorKind::DataInvalid, index(where, key, i),
+           "abscissas must increase strictly (the curve must be single-valued): " +
+               std::to_string(spec.abscissas[i]) + " follows " +
+               std::to_string(spec.abscissas[i - 1]));
+  }
+  c.degree_ = p;
+  c.values_ = spec.values;
+  c.abscissas_ = spec.abscissas;
+  if (spec.weights.empty()) {
+    c.weights_.assign(count, 1.0);
+  } else {
+    if (spec.weights.size() != count)
+      fail(ErrorKind::DataInvalid, where + "/weights",
+           "expected " + std::to_string(count) + " weights (one per control point), got " +
+               std::to_string(spec.weights.size()));
+    for (size_t i = 0; i < count; ++i)
+      if (!std::isfinite(spec.weights[i]) || !(spec.weights[i] > 0))
+        fail(ErrorKind::DataInvalid, index(where, "weights", i),
+             "weights must be positive finite numbers");
+    c.weights_ = spec.weights;
+  }
+  const int n = static_cast<int>(count);
+  if (spec.knots.empty()) {
+    c.knots_ = uniformClampedKnots(n, p, 0.0, 1.0);
+  } else {
+    c.knots_ = clampedKnots(spec.knots, n, p, where + "/knots");
+    if (!points && (c.knots_.front() != 0.0 || c.knots_.back() != 1.0))
+      fail(ErrorKind::DataInvalid, where + "/knots",
+           "the knots of a \"values\" curve must run from 0 to 1 (its parameter is the "
+           "coordinate)");
+  }
+  // Greville abscissas: parameter values that sit under each control point.
+  c.greville_.resize(count);
+  for (size_t i = 0; i < count; ++i) {
+    double sum = 0;
+    for (int j = 1; j <= p; ++j) sum += c.knots_[i + j];
+    c.greville_[i] = sum / p;
+  }
+  return c;
+}
+
+FactorCurve::ParamSample FactorCurve::atParameter(double t) const {
+  const int p = degree_;
+  const int n = static_cast<int>(values_.size()) - 1;
+  const int span = findSpan(n, p, t, knots_);
+  double nv[kMaxDegree + 1], nd[kMaxDegree + 1];
+  basisFunctions(span, t, p, knots_, std::span<double>(nv, p + 1), std::span<double>(nd, p + 1));
+  double w = 0, dw = 0, wf = 0, dwf = 0, ws = 0, dws = 0;
+  const bool points = isPointsForm();
+  for (int j = 0; j <= p; ++j) {
+    const int i = span - p + j;
+    const double wi = weights_[i];
+    w += wi * nv[j];
+    dw += wi * nd[j];
+    wf += wi * values_[i] * nv[j];
+    dwf += wi * values_[i] * nd[j];
+    if (points) {
+      ws += wi * abscissas_[i] * nv[j];
+      dws += wi * abscissas_[i] * nd[j];
+    }
+  }
+  ParamSample r;
+  r.f = wf / w;
+  r.df = (dwf - r.f * dw) / w;
+  if (points) {
+    r.s = ws / w;
+    r.ds = (dws - r.s * dw) / w;
+  } else {
+    r.s = t;
+    r.ds = 1.0;
+  }
+  return r;
+}
+
+double FactorCurve::solveParameter(double s) const {
+  double lo = knots_.front(), hi = knots_.back();
+  const double s0 = abscissas_.front(), sn = abscissas_.back();
+  if (s <= s0) return lo;
+  if (s >= sn) return hi;
+  // Start from the Greville abscissa interpolated between the control points around s.
+  const size_t k = static_cast<size_t>(
+      std::upper_bound(abscissas_.begin(), abscissas_.end(), s) - abscissas_.begin());
+  const double a = abscissas_[k - 1], b = abscissas_[k];
+  double t = greville_[k - 1] + (greville_[k] - greville_[k - 1]) * ((s - a) / (b - a));
+  const double tol = 1e-13 * std::max(1.0, std::fabs(s));
+  double best_t = t, best_err = std::numeric_limits<double>::infinity();
+  double last_width = hi - lo;
+  for (int iter = 0; iter < 400; ++iter) {
+    const ParamSample ps = atParameter(t);
+    const double err = ps.s - s;
+    if (std::fabs(err) < best_err) {
+      best_err = std::fabs(err);
+      best_t = t;
+    }
+    if (std::fabs(err) <= tol) return t;
+    if (err < 0)
+      lo = t;
+    else
+      hi = t;
+    const double width = hi - lo;
+    if (width <= 2 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::fabs(t)))
+      return best_t;
+    // Newton inside the bracket; bisect when Newton leaves it or stalls.
+    double next = ps.ds > 0 ? t - err / ps.ds : lo - 1;
+    const bool stalled = iter % 4 == 3 && width > 0.5 * last_width;
+    if (iter % 4 == 3) last_width = width;
+    if (!(next > lo && next < hi) || stalled) next = 0.5 * (lo + hi);
+    t = next;
+  }
+  return best_t;  // unreachable in practice: bisection halves the bracket at least every 4 steps
+}
+
+CurveSample FactorCurve::evaluate(double s) const {
+  if (!isPointsForm()) {
+    const double lo = knots_.front(), hi = knots_.back();
+    const bool outside = s < lo || s > hi;
+    const ParamSample ps = atParameter(std::clamp(s, lo, hi));
+    return {ps.f, outside ? 0.0 : ps.df};
+  }
+  const bool outside = s < abscissas_.front() || s > abscissas_.back();
+  const ParamSample ps = atParameter(solveParameter(s));
+  return {ps.f, outside ? 0.0 : ps.df / ps.ds};
+}
+
+}  // namespace fcd

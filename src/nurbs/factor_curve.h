@@ -1,0 +1,72 @@
+// A factor curve: a clamped NURBS that maps a coordinate s to a factor f(s).
+//
+// Two forms (Jin, Bao & Peng 1996, §2):
+//  - values form: f(s) = Σ w_i f_i N_i,p(s) / Σ w_i N_i,p(s), the curve's parameter is the
+//    coordinate itself, knots over [0, 1];
+//  - points form: a planar NURBS (s(t), f(t)) with strictly increasing abscissas s_i; the factor
+//    at s is f(t*) where s(t*) = s, t* found by a safeguarded Newton iteration. Strictly
+//    increasing abscissas and positive weights make s(t) strictly increasing (the variation
+//    diminishing property), so t* exists and is unique.
+// Outside the curve's range the end value holds (slope 0).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace fcd {
+
+// The curve as written in a description, before checking. Empty |knots|/|weights| mean
+// "default" (uniform clamped, all 1). Empty |abscissas| means the values form.
+struct CurveSpec {
+  int degree = 3;
+  std::vector<double> abscissas;
+  std::vector<double> values;
+  std::vector<double> weights;
+  std::vector<double> knots;
+};
+
+struct CurveSample {
+  double value = 0;  // f(s)
+  double slope = 0;  // df/ds
+};
+
+class FactorCurve {
+ public:
+  // Checks |spec| and builds the curve. Throws fcd::Error (DataInvalid) naming |where| (and the
+  // offending sub-path: /knots/3, /points/2, ...) when it is not a valid curve.
+  static FactorCurve build(const CurveSpec& spec, const std::string& where);
+
+  // The factor and its slope at coordinate |s|. Inside the range the slope is the curve's
+  // derivative (one-sided at the ends); outside it, 0.
+  CurveSample evaluate(double s) const;
+
+  // For the points form: the curve parameter t with s(t) = |s|, |s| within [s0, sn].
+  // Converges to |s(t) - s| <= 1e-13 * max(1, |s|) or to adjacent doubles.
+  double solveParameter(double s) const;
+
+  int degree() const { return degree_; }
+  bool isPointsForm() const { return !abscissas_.empty(); }
+  const std::vector<double>& knots() const { return knots_; }
+  const std::vector<double>& weights() const { return weights_; }
+  const std::vector<double>& abscissas() const { return abscissas_; }
+  const std::vector<double>& values() const { return values_; }
+  // The range of coordinates the curve covers: [0, 1] for the values form, [s0, sn] otherwise.
+  double rangeMin() const { return isPointsForm() ? abscissas_.front() : knots_.front(); }
+  double rangeMax() const { return isPointsForm() ? abscissas_.back() : knots_.back(); }
+
+  // Point and first derivative with respect to the curve parameter t (within the knot range).
+  struct ParamSample {
+    double s, f, ds, df;
+  };
+  ParamSample atParameter(double t) const;
+
+ private:
+  int degree_ = 3;
+  std::vector<double> knots_;
+  std::vector<double> weights_;
+  std::vector<double> abscissas_;
+  std::vector<double> values_;
+  std::vector<double> greville_;  // start guesses for the parameter solve
+};
+
+}  // namespace fcd
