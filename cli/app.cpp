@@ -1,6 +1,6 @@
 #include "app.h"
 
-#include <algorithm>
+#include <unistd.h>
 
 #include "commands.h"
 #include "core/error.h"
@@ -12,32 +12,40 @@ namespace {
 
 const char* kExitCodes =
     "Exit codes:\n"
-    "  0   success\n"
-    "  2   bad command line\n"
-    "  65  invalid description or mesh data\n"
-    "  66  input missing or unreadable\n"
-    "  73  output cannot be created (or exists; see --overwrite)\n"
-    "  74  I/O error while writing\n";
+    "  0    success (compare: within tolerance)\n"
+    "  1    compare: a difference over the tolerance\n"
+    "  2    bad command line\n"
+    "  65   invalid description or mesh data, or a limit exceeded\n"
+    "  66   input missing or unreadable\n"
+    "  73   output cannot be created, or exists (see --overwrite, --resume)\n"
+    "  74   I/O error while writing (disk full, file-size limit)\n"
+    "  130  interrupted (SIGINT); 143 terminated (SIGTERM); temporaries removed\n";
 
 }  // namespace
 
 void printWarning(const Context& ctx, const std::string& message) {
-  if (!ctx.quiet) ctx.err << "fcdeform: warning: " << message << "\n";
+  if (ctx.log) ctx.log->warning(message);
 }
 
-int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
+        std::istream& in) {
   const FormatRegistry formats = builtinFormats();
-  Context ctx{out, err, formats, false, {}};
+  Context ctx{out, err, in, formats, false, false, false, nullptr, {}};
   CLI::App app{"fcdeform: batch mesh deformation by keyframed factor curves", "fcdeform"};
   app.set_version_flag("--version", std::string("fcdeform ") + kVersion);
   app.require_subcommand(1);
   app.footer(kExitCodes);
-  app.add_flag("-q,--quiet", ctx.quiet, "Print no warnings");
+  app.add_flag("-q,--quiet", ctx.quiet, "Print no warnings or progress");
+  app.add_flag("-v,--verbose", ctx.verbose, "Print a line per frame");
+  app.add_flag("--log-json", ctx.log_json,
+               "Print one JSON object per event on stderr (frames, warnings, errors)");
   setupDeform(app, ctx);
+  setupCompare(app, ctx);
   setupValidate(app, ctx);
   setupInfo(app, ctx);
   setupSchema(app, ctx);
   setupFormats(app, ctx);
+  for (CLI::App* sub : app.get_subcommands({})) sub->footer(kExitCodes);
 
   std::vector<std::string> reversed(args.rbegin(), args.rend());
   try {
@@ -47,16 +55,23 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     const int code = app.exit(e, out, err);
     return code == 0 ? 0 : 2;
   }
+  const LogMode mode = ctx.log_json ? LogMode::Json
+                       : ctx.quiet  ? LogMode::Quiet
+                       : ctx.verbose ? LogMode::Verbose
+                                     : LogMode::Normal;
+  const bool tty = &err == &std::cerr && ::isatty(STDERR_FILENO);
+  ctx.log = std::make_unique<Log>(err, mode, tty);
   try {
     return ctx.action ? ctx.action() : 2;
   } catch (const Error& e) {
-    err << "fcdeform: error: " << e.what() << "\n";
-    return exitCode(e.kind());
+    int code = exitCode(e.kind());
+    ctx.log->error(e.what(), code);
+    return code;
   } catch (const std::bad_alloc&) {
-    err << "fcdeform: error: out of memory\n";
+    ctx.log->error("out of memory", 65);
     return exitCode(ErrorKind::DataInvalid);
   } catch (const std::exception& e) {
-    err << "fcdeform: error: internal: " << e.what() << "\n";
+    ctx.log->error(std::string("internal: ") + e.what(), 74);
     return exitCode(ErrorKind::IoError);
   }
 }

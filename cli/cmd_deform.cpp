@@ -1,10 +1,15 @@
 // fcdeform deform ANIM.json MESH -o OUT_DIR
+#include <chrono>
 #include <filesystem>
+#include <iterator>
+#include <sstream>
 
 #include "commands.h"
 #include "core/diagnostics.h"
+#include "core/error.h"
 #include "job/deform_job.h"
 #include "job/frame_spec.h"
+#include "signals.h"
 
 namespace fcd::cli {
 
@@ -12,9 +17,19 @@ namespace {
 
 struct DeformArgs {
   DeformOptions options;
-  std::string frames;
+  std::string frames, chunk;
   std::string normals = "analytic";
+  bool no_manifest = false;
 };
+
+Chunk parseChunk(const std::string& s) {
+  Chunk c;
+  char slash = 0;
+  std::istringstream in(s);
+  if (!(in >> c.index >> slash >> c.count) || slash != '/' || !in.eof())
+    fail(ErrorKind::Usage, "--chunk " + s, "expected I/N, e.g. 2/4");
+  return c;
+}
 
 }  // namespace
 
@@ -23,9 +38,14 @@ void setupDeform(CLI::App& app, Context& ctx) {
   DeformOptions& o = args->options;
   CLI::App* cmd = app.add_subcommand("deform", "Write the deformed mesh at every frame");
   cmd->add_option("animation", o.animation_path, "Animation description (JSON)")->required();
-  cmd->add_option("mesh", o.mesh_path, "Rest mesh (see `fcdeform formats`)")->required();
-  cmd->add_option("-o,--output", o.out_dir, "Output folder (must exist)")->required();
+  cmd->add_option("mesh", o.mesh_path, "Rest mesh (see `fcdeform formats`); - reads stdin")
+      ->required();
+  cmd->add_option("-o,--output", o.out_dir,
+                  "Output folder (must exist); - writes the one frame of --frames N to stdout")
+      ->required();
   cmd->add_option("--frames", args->frames, "Frames to write: N, A-B or A-BxK (every K-th)");
+  cmd->add_option("--chunk", args->chunk,
+                  "Write only the I-th of N contiguous, nearly equal pieces of the range (I/N)");
   cmd->add_option("--normals", args->normals,
                   "analytic: transform the input's normals by the deformation (default); "
                   "recompute: from the deformed faces; none: write no normals")
@@ -37,20 +57,51 @@ void setupDeform(CLI::App& app, Context& ctx) {
                   "Output file name pattern: {stem}, {frame}, {frame:04}, {ext} "
                   "(default {stem}.{frame:04}.{ext})");
   cmd->add_option("--format", o.format, "Output format (default: the --name extension, else obj)");
-  cmd->add_option("--input-format", o.input_format, "Mesh format (default: from its extension)");
+  cmd->add_option("--input-format", o.input_format,
+                  "Mesh format (default: from its extension; needed for stdin)");
   cmd->add_flag("--overwrite", o.overwrite, "Replace existing output files");
+  cmd->add_flag("--resume", o.resume,
+                "Skip frames the manifest shows complete (checksums verified); write the rest");
+  cmd->add_flag("--no-manifest", args->no_manifest, "Do not write OUT_DIR/<stem>.manifest.json");
+  cmd->add_option("--threads", o.threads, "Frames computed at once (default: one per core)")
+      ->check(CLI::Range(0, 1024));
   cmd->callback([&ctx, args] {
     ctx.action = [&ctx, args] {
       DeformOptions opts = args->options;
       if (!args->frames.empty()) opts.frames = parseFrameSpec(args->frames);
+      if (!args->chunk.empty()) opts.chunk = parseChunk(args->chunk);
+      opts.manifest = !args->no_manifest;
       opts.normals = args->normals == "recompute" ? NormalsMode::Recompute
                      : args->normals == "none"    ? NormalsMode::None
                                                   : NormalsMode::Analytic;
+      if (opts.mesh_path == "-") {
+        if (opts.input_format.empty())
+          fail(ErrorKind::Usage, "-", "reading a mesh from stdin needs --input-format");
+        opts.mesh_bytes = std::string(std::istreambuf_iterator<char>(ctx.in), {});
+      }
+      if (opts.out_dir == "-") opts.stdout_sink = &ctx.out;
+      opts.cancel = installStopHandlers();
       Diagnostics diag([&ctx](const std::string& m) { printWarning(ctx, m); });
-      const DeformResult r = runDeform(opts, ctx.formats, diag);
-      if (!ctx.quiet) {
-        ctx.out << "wrote " << r.frames << " frame" << (r.frames == 1 ? "" : "s") << " of "
-                << r.vertices << " vertices to " << opts.out_dir;
+      size_t done = 0;
+      const auto t0 = std::chrono::steady_clock::now();
+      DeformResult r;
+      try {
+        r = runDeform(opts, ctx.formats, diag, [&](const FrameWritten& f) {
+          ++done;
+          ctx.log->frame(f.frame, f.path, f.bytes, f.seconds, f.skipped, done, f.total);
+        });
+      } catch (const Error& e) {
+        if (e.kind() != ErrorKind::Interrupted) throw;
+        const int sig = opts.cancel->load();
+        ctx.log->error(e.what(), 128 + sig);
+        return 128 + sig;
+      }
+      ctx.log->finished(r.frames, r.skipped,
+                        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      if (ctx.log->mode() == LogMode::Normal && opts.out_dir != "-") {
+        ctx.out << "wrote " << (r.frames - r.skipped) << " frame" << (r.frames - r.skipped == 1 ? "" : "s");
+        if (r.skipped) ctx.out << " (" << r.skipped << " complete already)";
+        ctx.out << " of " << r.vertices << " vertices to " << opts.out_dir;
         if (!r.files.empty()) {
           ctx.out << ": " << std::filesystem::path(r.files.front()).filename().string();
           if (r.files.size() > 1)

@@ -12,6 +12,8 @@ add_library(fcdeform_lib STATIC
   anim/animation.cpp
   anim/key_blend.cpp
   anim/schema.cpp
+  compare/compare.cpp
+  compare/point_cache_reader.cpp
   core/file_read.cpp
   deform/combine.cpp
   deform/deformer.cpp
@@ -25,15 +27,19 @@ add_library(fcdeform_lib STATIC
   io/obj_writer.cpp
   job/deform_job.cpp
   job/frame_spec.cpp
+  job/manifest.cpp
   job/output_names.cpp
   mesh/mesh.cpp
   nurbs/basis.cpp
   nurbs/factor_curve.cpp
   nurbs/knots.cpp
 )
+# xxHash is used header-only (XXH_INLINE_ALL); pkg-config finds Debian's libxxhash-dev.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 target_include_directories(fcdeform_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(fcdeform_lib
   PUBLIC fcd_flags
-  PRIVATE nlohmann_json::nlohmann_json valijson tinyobjloader::tinyobjloader_double
+  PRIVATE nlohmann_json::nlohmann_json valijson tinyobjloader::tinyobjloader_double PkgConfig::XXHASH
           Threads::Threads)

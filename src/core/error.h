@@ -14,6 +14,7 @@ enum class ErrorKind {
   InputMissing = 66,  // input missing or unreadable (EX_NOINPUT)
   CannotCreate = 73,  // output cannot be created (EX_CANTCREAT)
   IoError = 74,       // I/O error while writing (EX_IOERR)
+  Interrupted = 130,  // stopped by a signal (the CLI exits 128 + the signal number)
 };
 
 inline int exitCode(ErrorKind kind) { return static_cast<int>(kind); }

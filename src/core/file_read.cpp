@@ -9,6 +9,9 @@
 
 #include "core/error.h"
 
+#define XXH_INLINE_ALL
+#include <xxhash.h>
+
 namespace fcd {
 
 void requireRegularFile(const std::string& path) {
@@ -38,14 +41,10 @@ std::string readFile(const std::string& path, std::uint64_t max_bytes) {
   return data;
 }
 
-std::string checksumHex(const std::string& data) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : data) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
+std::string checksumHex(std::string_view data) {
+  const unsigned long long h = XXH64(data.data(), data.size(), 0);
   char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  std::snprintf(buf, sizeof buf, "%016llx", h);
   return buf;
 }
 

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 namespace fcd {
 
@@ -12,7 +13,8 @@ namespace fcd {
 void requireRegularFile(const std::string& path);
 std::string readFile(const std::string& path, std::uint64_t max_bytes = 1ull << 34);
 
-// The FNV-1a 64-bit hash of |data|, as 16 hex digits: a fast content checksum for manifests.
-std::string checksumHex(const std::string& data);
+// The XXH64 hash (seed 0) of |data| as 16 hex digits, as `xxhsum -H1` prints it: a fast
+// content checksum for manifests.
+std::string checksumHex(std::string_view data);
 
 }  // namespace fcd

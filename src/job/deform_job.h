@@ -1,8 +1,10 @@
 // `fcdeform deform` as a library call: read and check everything, then write every frame.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -13,32 +15,52 @@
 
 namespace fcd {
 
+struct Chunk {
+  int index = 1;  // 1-based
+  int count = 1;
+};
+
 struct DeformOptions {
   std::string animation_path;
-  std::string mesh_path;
-  std::string out_dir;
+  std::string mesh_path;                  // "-" with mesh_bytes for standard input
+  std::optional<std::string> mesh_bytes;  // the mesh's bytes when they do not come from a file
+  std::string out_dir;                    // "-" writes the single frame to |stdout_sink|
+  std::ostream* stdout_sink = nullptr;
   std::optional<FrameRange> frames;  // overrides the description's range
+  std::optional<Chunk> chunk;        // the part of the range this run writes
   NormalsMode normals = NormalsMode::Analytic;
   WriteOptions write;
   std::string name_pattern;  // empty: defaultNamePattern()
   std::string format;        // writer; empty: the name pattern's extension, else "obj"
   std::string input_format;  // reader; empty: the mesh's extension
   bool overwrite = false;    // replace existing outputs instead of refusing
+  bool resume = false;       // skip frames the manifest shows complete
+  bool manifest = true;      // write OUT_DIR/<stem>.manifest.json
+  int threads = 0;           // 0: one per core
+  // Set (by a signal handler) to stop between frames; the run then throws ErrorKind::Interrupted.
+  const std::atomic<int>* cancel = nullptr;
 };
 
 struct FrameWritten {
   int frame = 0;
   std::string path;
   std::size_t bytes = 0;
-  double seconds = 0;
+  double seconds = 0;  // compute, encode and write
+  bool skipped = false;  // --resume found it complete
+  std::size_t total = 0;  // frames in this run
 };
 
 struct DeformResult {
   std::vector<std::string> files;
-  std::size_t vertices = 0, faces = 0, frames = 0;
+  std::size_t vertices = 0, faces = 0, frames = 0, skipped = 0;
+  std::string manifest;  // its path, or empty
 };
 
 using FrameCallback = std::function<void(const FrameWritten&)>;
+
+// The frames of |range| that chunk |chunk| covers: the I-th of N contiguous, nearly equal
+// pieces. Throws fcd::Error (Usage) for a chunk outside 1..N.
+std::vector<int> chunkFrames(const std::vector<int>& frames, const Chunk& chunk);
 
 // Throws fcd::Error. Everything is checked before the first frame is written; a failure
 // leaves no partial file behind.
