@@ -55,8 +55,8 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     const int code = app.exit(e, out, err);
     return code == 0 ? 0 : 2;
   }
-  const LogMode mode = ctx.log_json ? LogMode::Json
-                       : ctx.quiet  ? LogMode::Quiet
+  const LogMode mode = ctx.log_json  ? LogMode::Json
+                       : ctx.quiet   ? LogMode::Quiet
                        : ctx.verbose ? LogMode::Verbose
                                      : LogMode::Normal;
   const bool tty = &err == &std::cerr && ::isatty(STDERR_FILENO);

@@ -23,7 +23,8 @@ std::string number(double v) {
 
 void printText(std::ostream& out, const CompareReport& r) {
   for (const FrameComparison& f : r.frames) {
-    out << f.label << ": max deviation " << number(f.max_deviation) << " at vertex " << f.worst_vertex;
+    out << f.label << ": max deviation " << number(f.max_deviation) << " at vertex "
+        << f.worst_vertex;
     if (f.over) out << "; " << f.over << " vertices over " << number(f.tolerance);
     for (const std::string& t : f.topology) out << "; topology: " << t;
     out << "\n";
@@ -41,18 +42,21 @@ void printJson(std::ostream& out, const CompareReport& r) {
   for (size_t i = 0; i < r.frames.size(); ++i) {
     const FrameComparison& f = r.frames[i];
     out << (i ? "," : "") << "{\"label\":" << jsonQuote(f.label) << ",\"vertices\":" << f.vertices
-        << ",\"max_deviation\":" << number(f.max_deviation) << ",\"worst_vertex\":" << f.worst_vertex
-        << ",\"tolerance\":" << number(f.tolerance) << ",\"over\":" << f.over;
+        << ",\"max_deviation\":" << number(f.max_deviation)
+        << ",\"worst_vertex\":" << f.worst_vertex << ",\"tolerance\":" << number(f.tolerance)
+        << ",\"over\":" << f.over;
     if (f.over) out << ",\"first_over\":" << f.first_over;
     out << ",\"topology\":[";
-    for (size_t k = 0; k < f.topology.size(); ++k) out << (k ? "," : "") << jsonQuote(f.topology[k]);
+    for (size_t k = 0; k < f.topology.size(); ++k)
+      out << (k ? "," : "") << jsonQuote(f.topology[k]);
     out << "]}";
   }
   out << "],\"missing\":[";
   for (size_t k = 0; k < r.missing.size(); ++k) out << (k ? "," : "") << jsonQuote(r.missing[k]);
   out << "]";
   if (const FrameComparison* f = r.firstOver())
-    out << ",\"first_over\":{\"label\":" << jsonQuote(f->label) << ",\"vertex\":" << f->first_over << "}";
+    out << ",\"first_over\":{\"label\":" << jsonQuote(f->label) << ",\"vertex\":" << f->first_over
+        << "}";
   out << "}\n";
 }
 
@@ -60,8 +64,9 @@ void printJson(std::ostream& out, const CompareReport& r) {
 
 void setupCompare(CLI::App& app, Context& ctx) {
   auto args = std::make_shared<CompareArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "compare", "Compare two meshes, folders of frames, manifests or point caches (exit 0 same, 1 different)");
+  CLI::App* cmd = app.add_subcommand("compare",
+                                     "Compare two meshes, folders of frames, manifests or point "
+                                     "caches (exit 0 same, 1 different)");
   cmd->add_option("a", args->a, "Reference (e.g. the golden copy)")->required();
   cmd->add_option("b", args->b, "Candidate")->required();
   cmd->add_option("--tolerance", args->options.tolerance,

@@ -50,7 +50,8 @@ void setupDeform(CLI::App& app, Context& ctx) {
                   "analytic: transform the input's normals by the deformation (default); "
                   "recompute: from the deformed faces; none: write no normals")
       ->check(CLI::IsMember({"analytic", "recompute", "none"}));
-  cmd->add_option("--precision", o.write.precision, "Digits after the decimal point in text formats")
+  cmd->add_option("--precision", o.write.precision,
+                  "Digits after the decimal point in text formats")
       ->default_val(6)
       ->check(CLI::Range(0, 17));
   cmd->add_option("--name", o.name_pattern,
@@ -96,10 +97,12 @@ void setupDeform(CLI::App& app, Context& ctx) {
         ctx.log->error(e.what(), 128 + sig);
         return 128 + sig;
       }
-      ctx.log->finished(r.frames, r.skipped,
-                        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      ctx.log->finished(
+          r.frames, r.skipped,
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       if (ctx.log->mode() == LogMode::Normal && opts.out_dir != "-") {
-        ctx.out << "wrote " << (r.frames - r.skipped) << " frame" << (r.frames - r.skipped == 1 ? "" : "s");
+        ctx.out << "wrote " << (r.frames - r.skipped) << " frame"
+                << (r.frames - r.skipped == 1 ? "" : "s");
         if (r.skipped) ctx.out << " (" << r.skipped << " complete already)";
         ctx.out << " of " << r.vertices << " vertices to " << opts.out_dir;
         if (!r.files.empty()) {

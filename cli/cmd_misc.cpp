@@ -19,8 +19,8 @@ void setupValidate(CLI::App& app, Context& ctx) {
       const Animation a = loadAnimation(*path);
       size_t keys = 0;
       for (const Channel& c : a.channels) keys += c.keys.size();
-      ctx.out << *path << ": ok: " << a.channels.size() << " channels, " << keys
-              << " keys, frames " << a.frames.start << "-" << a.frames.end;
+      ctx.out << *path << ": ok: " << a.channels.size() << " channels, " << keys << " keys, frames "
+              << a.frames.start << "-" << a.frames.end;
       if (a.frames.step != 1) ctx.out << "x" << a.frames.step;
       ctx.out << " at " << a.fps << " fps\n";
       return 0;
@@ -54,8 +54,7 @@ void setupInfo(CLI::App& app, Context& ctx) {
 }
 
 void setupSchema(CLI::App& app, Context& ctx) {
-  CLI::App* cmd =
-      app.add_subcommand("schema", "Print the description's JSON Schema (draft-07)");
+  CLI::App* cmd = app.add_subcommand("schema", "Print the description's JSON Schema (draft-07)");
   cmd->callback([&ctx] {
     ctx.action = [&ctx] {
       ctx.out << animationSchemaText();
@@ -74,8 +73,10 @@ void setupFormats(CLI::App& app, Context& ctx) {
         for (const std::string& o : f.options) opts += (opts.empty() ? "" : ", ") + o;
         ctx.out << std::left << std::setw(8) << f.name << std::setw(6)
                 << (f.canRead() ? "yes" : "-") << std::setw(13)
-                << (f.isSequence() ? "sequence" : f.canWrite() ? "per frame" : "-") << opts
-                << "\n        " << f.summary << "\n";
+                << (f.isSequence() ? "sequence"
+                    : f.canWrite() ? "per frame"
+                                   : "-")
+                << opts << "\n        " << f.summary << "\n";
       }
       return 0;
     };

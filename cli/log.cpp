@@ -46,14 +46,14 @@ void Log::error(const std::string& message, int exit_code) {
     err_ << "fcdeform: error: " << message << "\n";
 }
 
-void Log::frame(int frame, const std::string& path, std::size_t bytes, double seconds,
-                bool skipped, std::size_t done, std::size_t total) {
+void Log::frame(int frame, const std::string& path, std::size_t bytes, double seconds, bool skipped,
+                std::size_t done, std::size_t total) {
   if (mode_ == LogMode::Json) {
     char secs[32];
     std::snprintf(secs, sizeof secs, "%.6f", seconds);
-    err_ << "{\"event\":\"" << (skipped ? "frame_skipped" : "frame_written") << "\",\"frame\":" << frame
-         << ",\"file\":" << jsonQuote(path) << ",\"bytes\":" << bytes << ",\"seconds\":" << secs
-         << "}\n";
+    err_ << "{\"event\":\"" << (skipped ? "frame_skipped" : "frame_written")
+         << "\",\"frame\":" << frame << ",\"file\":" << jsonQuote(path) << ",\"bytes\":" << bytes
+         << ",\"seconds\":" << secs << "}\n";
   } else if (mode_ == LogMode::Verbose) {
     err_ << "fcdeform: frame " << frame << (skipped ? " complete already: " : " written: ") << path
          << " (" << bytes << " bytes, " << seconds << " s)\n";

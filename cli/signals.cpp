@@ -9,7 +9,9 @@ namespace {
 std::atomic<int> g_stop_signal{0};
 static_assert(std::atomic<int>::is_always_lock_free, "the flag must be safe in a signal handler");
 
-extern "C" void onStopSignal(int sig) { g_stop_signal.store(sig); }
+extern "C" void onStopSignal(int sig) {
+  g_stop_signal.store(sig);
+}
 
 }  // namespace
 

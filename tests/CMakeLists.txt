@@ -12,3 +12,17 @@ target_compile_definitions(fcdeform_tests PRIVATE
   FCD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(fcdeform_tests PRIVATE fcdeform_cli GTest::gtest tinyobjloader::tinyobjloader_double)
 gtest_discover_tests(fcdeform_tests DISCOVERY_TIMEOUT 60)
+
+# Farm features: chunks, resume, manifests, compare, signals (unit tests)
+target_sources(fcdeform_tests PRIVATE
+  compare/compare_test.cpp
+  job/deform_job_test.cpp
+)
+# ... and the real program under GNU parallel, signals, disk limits and a one-node Slurm.
+foreach(script chunks_parallel signals slurm_array)
+  add_test(NAME farm.${script}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/farm/${script}.sh $<TARGET_FILE:fcdeform>
+                   ${PROJECT_SOURCE_DIR}/testdata)
+  set_tests_properties(farm.${script} PROPERTIES SKIP_RETURN_CODE 77 LABELS farm TIMEOUT 300)
+endforeach()
+set_tests_properties(farm.slurm_array PROPERTIES LABELS "farm;slurm")

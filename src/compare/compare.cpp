@@ -111,7 +111,8 @@ Side readSide(const std::string& path, const CompareOptions& o, const FormatRegi
 }
 
 // Frame files of a folder: readable mesh files, by name (hidden files and manifests aside).
-std::map<std::string, std::string> folderFrames(const std::string& dir, const FormatRegistry& registry) {
+std::map<std::string, std::string> folderFrames(const std::string& dir,
+                                                const FormatRegistry& registry) {
   std::map<std::string, std::string> files;
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string name = e.path().filename().string();
@@ -156,8 +157,10 @@ void comparePointCaches(const PointCache& a, const PointCache& b, const CompareO
     sb.positions = b.frames[i];
     report.frames.push_back(compareFrames("sample " + std::to_string(i), sa, sb, o));
   }
-  for (size_t i = n; i < a.frames.size(); ++i) report.missing.push_back("sample " + std::to_string(i) + " is only in A");
-  for (size_t i = n; i < b.frames.size(); ++i) report.missing.push_back("sample " + std::to_string(i) + " is only in B");
+  for (size_t i = n; i < a.frames.size(); ++i)
+    report.missing.push_back("sample " + std::to_string(i) + " is only in A");
+  for (size_t i = n; i < b.frames.size(); ++i)
+    report.missing.push_back("sample " + std::to_string(i) + " is only in B");
 }
 
 }  // namespace
@@ -178,7 +181,8 @@ CompareReport compareInputs(const std::string& a, const std::string& b, const Co
       break;
     case Kind::Folder:
       report.kind = "folder";
-      compareFileSets(folderFrames(a, registry), folderFrames(b, registry), o, registry, diag, report);
+      compareFileSets(folderFrames(a, registry), folderFrames(b, registry), o, registry, diag,
+                      report);
       break;
     case Kind::Manifest:
       report.kind = "manifest";

@@ -23,7 +23,8 @@ T load(const std::string& b, std::size_t at, bool big_endian) {
 void requireSize(const std::string& b, std::uint64_t need, const std::string& label) {
   if (b.size() != need)
     fail(ErrorKind::DataInvalid, label,
-         "point cache is " + std::to_string(b.size()) + " bytes, its header says " + std::to_string(need));
+         "point cache is " + std::to_string(b.size()) + " bytes, its header says " +
+             std::to_string(need));
 }
 
 void readFrames(PointCache& pc, const std::string& b, std::size_t at, bool big_endian) {
@@ -46,11 +47,15 @@ PointCache readPc2(const std::string& b, const std::string& label) {
   const auto points = load<std::int32_t>(b, 16, false);
   const float start = load<float>(b, 20, false), rate = load<float>(b, 24, false);
   const auto samples = load<std::int32_t>(b, 28, false);
-  if (points < 0 || samples < 0) fail(ErrorKind::DataInvalid, label, "negative counts in PC2 header");
-  requireSize(b, 32 + 12ull * static_cast<std::uint64_t>(points) * static_cast<std::uint64_t>(samples), label);
+  if (points < 0 || samples < 0)
+    fail(ErrorKind::DataInvalid, label, "negative counts in PC2 header");
+  requireSize(b,
+              32 + 12ull * static_cast<std::uint64_t>(points) * static_cast<std::uint64_t>(samples),
+              label);
   PointCache pc;
   pc.points = static_cast<std::size_t>(points);
-  for (std::int32_t i = 0; i < samples; ++i) pc.times.push_back(start + i * static_cast<double>(rate));
+  for (std::int32_t i = 0; i < samples; ++i)
+    pc.times.push_back(start + i * static_cast<double>(rate));
   readFrames(pc, b, 32, false);
   return pc;
 }
@@ -58,8 +63,10 @@ PointCache readPc2(const std::string& b, const std::string& label) {
 PointCache readMdd(const std::string& b, const std::string& label) {
   if (b.size() < 8) fail(ErrorKind::DataInvalid, label, "not an MDD point cache (too short)");
   const auto frames = load<std::int32_t>(b, 0, true), points = load<std::int32_t>(b, 4, true);
-  if (frames < 0 || points < 0) fail(ErrorKind::DataInvalid, label, "negative counts in MDD header");
-  const std::uint64_t f = static_cast<std::uint64_t>(frames), p = static_cast<std::uint64_t>(points);
+  if (frames < 0 || points < 0)
+    fail(ErrorKind::DataInvalid, label, "negative counts in MDD header");
+  const std::uint64_t f = static_cast<std::uint64_t>(frames),
+                      p = static_cast<std::uint64_t>(points);
   requireSize(b, 8 + 4 * f + 12 * f * p, label);
   PointCache pc;
   pc.points = static_cast<std::size_t>(points);

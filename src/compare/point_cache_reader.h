@@ -10,7 +10,7 @@ namespace fcd {
 
 struct PointCache {
   std::size_t points = 0;
-  std::vector<double> times;                // per frame: PC2 start + i / rate, MDD seconds
+  std::vector<double> times;  // per frame: PC2 start + i / rate, MDD seconds
   std::vector<std::vector<Vec3>> frames;
 };
 

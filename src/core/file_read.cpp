@@ -16,8 +16,7 @@ namespace fcd {
 
 void requireRegularFile(const std::string& path) {
   struct stat st {};
-  if (::stat(path.c_str(), &st) != 0)
-    fail(ErrorKind::InputMissing, path, std::strerror(errno));
+  if (::stat(path.c_str(), &st) != 0) fail(ErrorKind::InputMissing, path, std::strerror(errno));
   if (S_ISDIR(st.st_mode)) fail(ErrorKind::InputMissing, path, "is a directory, not a file");
   if (!S_ISREG(st.st_mode))
     fail(ErrorKind::InputMissing, path, "is not a regular file (a FIFO, socket or device)");
@@ -36,8 +35,7 @@ std::string readFile(const std::string& path, std::uint64_t max_bytes) {
              std::to_string(max_bytes) + ")");
   std::string data(static_cast<size_t>(st.st_size), '\0');
   const size_t got = data.empty() ? 0 : std::fread(data.data(), 1, data.size(), f.get());
-  if (got != data.size() || std::ferror(f.get()))
-    fail(ErrorKind::InputMissing, path, "read error");
+  if (got != data.size() || std::ferror(f.get())) fail(ErrorKind::InputMissing, path, "read error");
   return data;
 }
 

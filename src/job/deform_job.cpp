@@ -39,7 +39,8 @@ const FormatDescriptor& outputFormat(const DeformOptions& o, const FormatRegistr
   const FormatDescriptor* f = nullptr;
   if (!o.format.empty()) {
     f = registry.byName(o.format);
-    if (!f) fail(ErrorKind::Usage, "--format " + o.format, "unknown format (see `fcdeform formats`)");
+    if (!f)
+      fail(ErrorKind::Usage, "--format " + o.format, "unknown format (see `fcdeform formats`)");
   } else if (!o.name_pattern.empty() && !extensionOf(o.name_pattern).empty()) {
     f = registry.byExtension(extensionOf(o.name_pattern));
     if (!f)
@@ -48,7 +49,8 @@ const FormatDescriptor& outputFormat(const DeformOptions& o, const FormatRegistr
   } else {
     f = registry.byName("obj");
   }
-  if (!f->canWrite()) fail(ErrorKind::Usage, f->name, "fcdeform cannot write " + f->name + " files");
+  if (!f->canWrite())
+    fail(ErrorKind::Usage, f->name, "fcdeform cannot write " + f->name + " files");
   return *f;
 }
 
@@ -118,7 +120,9 @@ void checkCancel(const DeformOptions& o) {
 }
 
 std::string normalsName(NormalsMode m) {
-  return m == NormalsMode::Analytic ? "analytic" : m == NormalsMode::Recompute ? "recompute" : "none";
+  return m == NormalsMode::Analytic    ? "analytic"
+         : m == NormalsMode::Recompute ? "recompute"
+                                       : "none";
 }
 
 // One worker's buffers, reused from frame to frame.
@@ -135,7 +139,8 @@ struct FrameSlot {
 
 std::vector<int> chunkFrames(const std::vector<int>& frames, const Chunk& chunk) {
   if (chunk.count < 1 || chunk.index < 1 || chunk.index > chunk.count)
-    fail(ErrorKind::Usage, "--chunk " + std::to_string(chunk.index) + "/" + std::to_string(chunk.count),
+    fail(ErrorKind::Usage,
+         "--chunk " + std::to_string(chunk.index) + "/" + std::to_string(chunk.count),
          "expected I/N with 1 <= I <= N");
   const size_t n = frames.size(), k = static_cast<size_t>(chunk.count);
   const size_t begin = n * static_cast<size_t>(chunk.index - 1) / k;
@@ -172,9 +177,10 @@ DeformResult runDeform(const DeformOptions& o, const FormatRegistry& registry, D
   if (to_stdout && frames.size() != 1)
     fail(ErrorKind::Usage, "-o -", "standard output takes exactly one frame (use --frames N)");
   if (out_format.isSequence() && o.chunk && o.chunk->count > 1)
-    fail(ErrorKind::Usage, "--chunk", out_format.name +
-                                          " writes one file for the whole sequence; chunk a "
-                                          "per-frame format instead");
+    fail(ErrorKind::Usage, "--chunk",
+         out_format.name +
+             " writes one file for the whole sequence; chunk a "
+             "per-frame format instead");
   const std::string stem = stemOf(o.mesh_path);
   const std::string ext = out_format.extensions.front();
 
@@ -211,7 +217,8 @@ DeformResult runDeform(const DeformOptions& o, const FormatRegistry& registry, D
   std::vector<std::string> paths;
   if (!to_stdout) {
     if (out_format.isSequence())
-      paths.push_back((fs::path(o.out_dir) / expandNamePattern(pattern, stem, range.start, ext)).string());
+      paths.push_back(
+          (fs::path(o.out_dir) / expandNamePattern(pattern, stem, range.start, ext)).string());
     else
       for (int f : frames)
         paths.push_back((fs::path(o.out_dir) / expandNamePattern(pattern, stem, f, ext)).string());
@@ -221,12 +228,14 @@ DeformResult runDeform(const DeformOptions& o, const FormatRegistry& registry, D
     if (samePath(paths[i], mesh_label) || samePath(paths[i], o.animation_path))
       fail(ErrorKind::CannotCreate, paths[i], "output would overwrite an input file");
     if (i > 0 && paths[i] == paths[i - 1])
-      fail(ErrorKind::Usage, "--name " + pattern, "the pattern gives every frame the same name (add {frame})");
+      fail(ErrorKind::Usage, "--name " + pattern,
+           "the pattern gives every frame the same name (add {frame})");
     std::error_code ec;
     const bool exists = fs::exists(fs::symlink_status(paths[i], ec));
     if (previous) {
       const ManifestEntry* e = previous->find(out_format.isSequence() ? range.start : frames[i]);
-      skip[i] = e && e->file == fs::path(paths[i]).filename().string() && completeOnDisk(paths[i], *e);
+      skip[i] =
+          e && e->file == fs::path(paths[i]).filename().string() && completeOnDisk(paths[i], *e);
     }
     if (exists && !skip[i] && !o.overwrite && !o.resume)
       fail(ErrorKind::CannotCreate, paths[i], "output exists (use --overwrite or --resume)");
@@ -316,7 +325,9 @@ DeformResult runDeform(const DeformOptions& o, const FormatRegistry& registry, D
       for (size_t k = 0; k < n; ++k) {
         FrameSlot& s = slots[k];
         const size_t i = todo[base + k];
-        FrameWritten fw{s.frame, to_stdout ? "-" : paths[sequence ? 0 : i], s.bytes.size(), s.seconds, false, frames.size()};
+        FrameWritten fw{s.frame,        to_stdout ? "-" : paths[sequence ? 0 : i],
+                        s.bytes.size(), s.seconds,
+                        false,          frames.size()};
         if (sequence) {
           sequence->writeFrame({s.frame, s.frame / anim.fps, s.positions, s.normals});
         } else if (to_stdout) {

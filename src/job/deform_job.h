@@ -45,8 +45,8 @@ struct FrameWritten {
   int frame = 0;
   std::string path;
   std::size_t bytes = 0;
-  double seconds = 0;  // compute, encode and write
-  bool skipped = false;  // --resume found it complete
+  double seconds = 0;     // compute, encode and write
+  bool skipped = false;   // --resume found it complete
   std::size_t total = 0;  // frames in this run
 };
 

@@ -47,7 +47,8 @@ FrameRange parseFrameSpec(const std::string& spec) {
 
 std::vector<int> framesOf(const FrameRange& range) {
   std::vector<int> out;
-  for (long long f = range.start; f <= range.end; f += range.step) out.push_back(static_cast<int>(f));
+  for (long long f = range.start; f <= range.end; f += range.step)
+    out.push_back(static_cast<int>(f));
   return out;
 }
 

@@ -45,7 +45,8 @@ std::string manifestToJson(const Manifest& m) {
   j["options"] = m.options;
   json frames = json::array();
   for (const ManifestEntry& e : m.frames)
-    frames.push_back({{"frame", e.frame}, {"file", e.file}, {"bytes", e.bytes}, {"checksum", e.checksum}});
+    frames.push_back(
+        {{"frame", e.frame}, {"file", e.file}, {"bytes", e.bytes}, {"checksum", e.checksum}});
   j["frames"] = std::move(frames);
   return j.dump(2) + "\n";
 }
@@ -80,7 +81,8 @@ namespace {
 // An exclusive flock on the folder itself: no lock file is left behind.
 class FolderLock {
  public:
-  explicit FolderLock(const std::string& dir) : fd_(::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)) {
+  explicit FolderLock(const std::string& dir)
+      : fd_(::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)) {
     if (fd_ < 0) fail(ErrorKind::CannotCreate, dir, std::strerror(errno));
     while (::flock(fd_, LOCK_EX) != 0) {
       if (errno != EINTR) {

@@ -15,7 +15,7 @@ namespace fcd {
 
 struct ManifestEntry {
   int frame = 0;
-  std::string file;      // name inside the folder
+  std::string file;  // name inside the folder
   std::uint64_t bytes = 0;
   std::string checksum;  // XXH64 of the file's bytes, 16 hex digits (xxhsum -H1)
 };

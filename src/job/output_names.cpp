@@ -50,7 +50,9 @@ std::string expand(const std::string& pattern, const std::string& stem, int fram
 
 }  // namespace
 
-void checkNamePattern(const std::string& pattern) { (void)expand(pattern, "stem", 1, "obj"); }
+void checkNamePattern(const std::string& pattern) {
+  (void)expand(pattern, "stem", 1, "obj");
+}
 
 std::string expandNamePattern(const std::string& pattern, const std::string& stem, int frame,
                               const std::string& ext) {

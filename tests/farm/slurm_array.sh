@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# A Slurm job array of 4 tasks on a one-node Slurm started here on localhost: each task runs
+# its own --chunk, and the folder must equal one whole run. Skipped (77) where Slurm can't start.
+source "$(dirname "$0")/lib.sh"
+for c in slurmctld slurmd sbatch munged; do
+  command -v $c >/dev/null || [ -x /usr/sbin/$c ] || skip "$c is not installed (Debian: slurm-wlm munge)"
+done
+[ "$(id -u)" -eq 0 ] || skip "starting slurmd needs root"
+export PATH="/usr/sbin:$PATH"
+S="$T/slurm"; mkdir -p "$S/spool/ctld" "$S/spool/d" "$S/log"
+host=$(hostname -s)
+cpus=$(nproc)
+mem=$(( $(awk '/MemTotal/{print $2}' /proc/meminfo) / 1024 / 2 ))
+cat > "$S/slurm.conf" <<CONF
+ClusterName=fcdtest
+SlurmctldHost=$host
+SlurmctldPort=16817
+SlurmdPort=16818
+AuthType=auth/munge
+ProctrackType=proctrack/linuxproc
+TaskPlugin=task/none
+SchedulerType=sched/builtin
+SelectType=select/cons_tres
+SelectTypeParameters=CR_Core
+ReturnToService=2
+SlurmUser=root
+SlurmdUser=root
+StateSaveLocation=$S/spool/ctld
+SlurmdSpoolDir=$S/spool/d
+SlurmctldPidFile=$S/slurmctld.pid
+SlurmdPidFile=$S/slurmd.pid
+SlurmctldLogFile=$S/log/slurmctld.log
+SlurmdLogFile=$S/log/slurmd.log
+MpiDefault=none
+JobAcctGatherType=jobacct_gather/none
+AccountingStorageType=accounting_storage/none
+NodeName=$host CPUs=$cpus RealMemory=$mem State=UNKNOWN
+PartitionName=fcd Nodes=$host Default=YES MaxTime=INFINITE State=UP
+CONF
+export SLURM_CONF="$S/slurm.conf"
+# munge: reuse a running daemon, else start one with a key of this test's own.
+if ! munge -n >/dev/null 2>&1; then
+  mkdir -p "$S/munge" && chmod 700 "$S/munge"
+  dd if=/dev/urandom of="$S/munge/key" bs=1024 count=1 status=none && chmod 400 "$S/munge/key"
+  munged --force --key-file="$S/munge/key" --socket="$S/munge/sock" --pid-file="$S/munge/pid" \
+    --log-file="$S/munge/log" --seed-file="$S/munge/seed" 2>/dev/null || skip "munged does not start"
+  export MUNGE_SOCKET="$S/munge/sock"
+  echo "AuthInfo=socket=$S/munge/sock" >> "$S/slurm.conf"
+fi
+cleanup() {
+  [ -f "$S/slurmd.pid" ] && kill "$(cat "$S/slurmd.pid")" 2>/dev/null || true
+  [ -f "$S/slurmctld.pid" ] && kill "$(cat "$S/slurmctld.pid")" 2>/dev/null || true
+  [ -f "$S/munge/pid" ] && kill "$(cat "$S/munge/pid")" 2>/dev/null || true
+  sleep 0.5; rm -rf "$T"
+}
+trap cleanup EXIT
+slurmctld -f "$S/slurm.conf" 2>/dev/null || skip "slurmctld does not start"
+slurmd -f "$S/slurm.conf" 2>/dev/null || skip "slurmd does not start"
+for _ in $(seq 60); do
+  sinfo -h -o %T 2>/dev/null | grep -qE '^(idle|mixed)' && break
+  sleep 0.5
+done
+sinfo -h -o %T 2>/dev/null | grep -qE '^(idle|mixed)' || skip "the Slurm node did not come up: $(tail -3 "$S/log/slurmd.log" 2>/dev/null)"
+
+RANGE=1-48
+mkdir "$T/whole" "$T/array"
+"$FCD" -q deform "$ANIM" "$MESH" -o "$T/whole" --frames $RANGE
+cat > "$S/job.sh" <<JOB
+#!/bin/bash
+#SBATCH --array=1-4
+#SBATCH --output=$S/log/task-%a.out
+exec "$FCD" -q deform "$ANIM" "$MESH" -o "$T/array" --frames $RANGE --chunk \${SLURM_ARRAY_TASK_ID}/\${SLURM_ARRAY_TASK_COUNT} --threads 1
+JOB
+timeout 120 sbatch --wait "$S/job.sh" >/dev/null || fail "the job array failed: $(cat "$S"/log/task-*.out 2>/dev/null)"
+diff -r "$T/whole" "$T/array" || fail "4 Slurm array tasks differ from one whole run"
+echo "Slurm job array of 4 chunks: identical to one whole run"
