@@ -3,6 +3,16 @@ include(GoogleTest)
 
 # Unit and in-process CLI tests, mirroring src/. Test data is found through FCD_TESTDATA.
 add_executable(fcdeform_tests
+  anim/animation_test.cpp
+  anim/key_blend_test.cpp
+  cli/cli_test.cpp
+  deform/combine_test.cpp
+  deform/deformer_test.cpp
+  io/obj_test.cpp
+  job/golden_test.cpp
+  nurbs/basis_test.cpp
+  nurbs/factor_curve_test.cpp
+  nurbs/knots_test.cpp
   support/golden.cpp
   support/test_main.cpp
 )
@@ -10,5 +20,6 @@ target_include_directories(fcdeform_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(fcdeform_tests PRIVATE
   FCD_TESTDATA="${PROJECT_SOURCE_DIR}/testdata"
   FCD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(fcdeform_tests PRIVATE fcdeform_cli GTest::gtest tinyobjloader::tinyobjloader_double)
+target_link_libraries(fcdeform_tests PRIVATE fcdeform_cli GTest::gtest
+                      tinyobjloader::tinyobjloader_double nlohmann_json::nlohmann_json)
 gtest_discover_tests(fcdeform_tests DISCOVERY_TIMEOUT 60)

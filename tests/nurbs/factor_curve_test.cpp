@@ -1,0 +1,275 @@
+// Factor curves in both forms against the direct rational formula (Cox-de Boor written out in
+// the test), closed forms (a rational quadratic, a circular arc), and finite differences.
+#include "nurbs/factor_curve.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "core/error.h"
+#include "support/reference.h"
+
+namespace fcd {
+namespace {
+
+using test::refRational;
+
+FactorCurve valuesCurve(std::vector<double> f, int p, std::vector<double> w = {},
+                        std::vector<double> k = {}) {
+  CurveSpec s;
+  s.degree = p;
+  s.values = std::move(f);
+  s.weights = std::move(w);
+  s.knots = std::move(k);
+  return FactorCurve::build(s, "t.json: /c");
+}
+
+FactorCurve pointsCurve(std::vector<double> x, std::vector<double> f, int p,
+                        std::vector<double> w = {}, std::vector<double> k = {}) {
+  CurveSpec s;
+  s.degree = p;
+  s.abscissas = std::move(x);
+  s.values = std::move(f);
+  s.weights = std::move(w);
+  s.knots = std::move(k);
+  return FactorCurve::build(s, "t.json: /c");
+}
+
+Error buildError(const CurveSpec& spec) {
+  try {
+    FactorCurve::build(spec, "t.json: /channels/0/keys/1/curve");
+  } catch (const Error& e) {
+    return e;
+  }
+  ADD_FAILURE() << "curve accepted";
+  return Error(ErrorKind::Usage, "", "");
+}
+
+TEST(FactorCurve, ValuesFormIsTheRationalFormula) {
+  const std::vector<double> f{1.0, 1.5, 0.6, 1.2, 1.0, -0.3}, w{1.0, 2.0, 0.5, 2.0, 1.0, 3.0};
+  const std::vector<double> k{0, 0, 0, 0, 0.3, 0.35, 1, 1, 1, 1};
+  const FactorCurve c = valuesCurve(f, 3, w, k);
+  for (int i = 0; i <= 100; ++i) {
+    const double s = i / 100.0;
+    EXPECT_NEAR(c.evaluate(s).value, refRational(f, w, 3, k, s), 1e-13) << "s=" << s;
+  }
+  // Default knots and weights: uniform clamped, all 1.
+  const FactorCurve d = valuesCurve(f, 2);
+  const auto uk = test::refUniformKnots(6, 2);
+  for (int i = 0; i <= 50; ++i)
+    EXPECT_NEAR(d.evaluate(i / 50.0).value,
+                refRational(f, std::vector<double>(6, 1.0), 2, uk, i / 50.0), 1e-13);
+}
+
+TEST(FactorCurve, RationalQuadraticClosedForm) {
+  // N = Bernstein for 3 points: f(s) = 2ws(1-s) / ((1-s)^2 + 2ws(1-s) + s^2).
+  for (double w : {0.2, 1.0, 4.0}) {
+    const FactorCurve c = valuesCurve({0, 1, 0}, 2, {1, w, 1});
+    for (int i = 0; i <= 20; ++i) {
+      const double s = i / 20.0, a = 1 - s;
+      const double den = a * a + 2 * w * s * a + s * s;
+      const double f = 2 * w * s * a / den;
+      const double df =
+          (2 * w * (1 - 2 * s) * den - 2 * w * s * a * (-2 * a + 2 * w * (1 - 2 * s) + 2 * s)) /
+          (den * den);
+      EXPECT_NEAR(c.evaluate(s).value, f, 1e-15) << "w=" << w << " s=" << s;
+      EXPECT_NEAR(c.evaluate(s).slope, df, 1e-12) << "w=" << w << " s=" << s;
+    }
+  }
+}
+
+TEST(FactorCurve, PointsFormCircularArc) {
+  // The rational quadratic with weights 1, cos(45°), 1 is exactly the circle: the arc of the
+  // unit circle from 135° to 45° is f(s) = sqrt(1 - s^2), slope -s / sqrt(1 - s^2).
+  const double r = std::sqrt(0.5);
+  const FactorCurve c = pointsCurve({-r, 0, r}, {r, 2 * r, r}, 2, {1, r, 1});
+  for (int i = 0; i <= 64; ++i) {
+    const double s = -r + 2 * r * i / 64.0;
+    const CurveSample got = c.evaluate(s);
+    // The solve is good to ~1e-13 in s; f follows with the slope (below 1 here).
+    EXPECT_NEAR(got.value, std::sqrt(1 - s * s), 2e-13) << "s=" << s;
+    EXPECT_NEAR(got.slope, -s / std::sqrt(1 - s * s), 1e-11) << "s=" << s;
+  }
+}
+
+TEST(FactorCurve, EndInterpolationBothForms) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> val(-3, 3), wt(0.1, 5);
+  for (int p = 1; p <= 5; ++p)
+    for (int count = p + 1; count <= p + 4; ++count) {
+      std::vector<double> f(count), w(count), x(count);
+      for (int i = 0; i < count; ++i) {
+        f[i] = val(rng);
+        w[i] = wt(rng);
+        x[i] = (i == 0 ? -1.0 : x[i - 1]) + wt(rng);
+      }
+      const FactorCurve v = valuesCurve(f, p, w);
+      EXPECT_NEAR(v.evaluate(0).value, f.front(), 1e-14);
+      EXPECT_NEAR(v.evaluate(1).value, f.back(), 1e-14);
+      const FactorCurve q = pointsCurve(x, f, p, w);
+      EXPECT_NEAR(q.evaluate(x.front()).value, f.front(), 1e-14);
+      EXPECT_NEAR(q.evaluate(x.back()).value, f.back(), 1e-14);
+      EXPECT_EQ(q.rangeMin(), x.front());
+      EXPECT_EQ(q.rangeMax(), x.back());
+    }
+}
+
+// Linear interpolation of the polyline (xs, fs) at x.
+double polyline(const std::vector<double>& xs, const std::vector<double>& fs, double x) {
+  size_t i = 1;
+  while (i + 1 < xs.size() && x > xs[i]) ++i;
+  return fs[i - 1] + (fs[i] - fs[i - 1]) * (x - xs[i - 1]) / (xs[i] - xs[i - 1]);
+}
+
+TEST(FactorCurve, DegreeOneReproducesItsPolyline) {
+  const std::vector<double> f{0, 2, -1, 3};
+  const FactorCurve v = valuesCurve(f, 1);  // control values at 0, 1/3, 2/3, 1
+  const std::vector<double> xs{0, 1.0 / 3, 2.0 / 3, 1};
+  for (int i = 0; i <= 90; ++i)
+    EXPECT_NEAR(v.evaluate(i / 90.0).value, polyline(xs, f, i / 90.0), 1e-14);
+  EXPECT_NEAR(v.evaluate(0.5).slope, -9.0, 1e-12);
+
+  // Points form, uneven abscissas, with and without weights: a rational degree-1 curve runs
+  // along the same segments, only at another speed.
+  const std::vector<double> px{-1, -0.2, 0.1, 2.5, 3}, pf{1, 0, 4, 4, -2};
+  for (const auto& w : {std::vector<double>{}, std::vector<double>{1, 5, 0.2, 2, 1}}) {
+    const FactorCurve q = pointsCurve(px, pf, 1, w);
+    for (int i = 0; i <= 200; ++i) {
+      const double x = -1 + 4.0 * i / 200.0;
+      // Steepest segment: slope 40/3, times the solve's ~1e-13 tolerance in s.
+      EXPECT_NEAR(q.evaluate(x).value, polyline(px, pf, x), 2e-11) << "x=" << x;
+    }
+    EXPECT_NEAR(q.evaluate(-0.6).slope, -1.0 / 0.8, 1e-10);
+  }
+}
+
+TEST(FactorCurve, SlopeMatchesFiniteDifferences) {
+  const FactorCurve v = valuesCurve({1.0, 1.5, 0.6, 1.2, 1.0}, 3, {1.0, 2.0, 0.5, 2.0, 1.0},
+                                    {0, 0, 0, 0, 0.3, 1, 1, 1, 1});
+  const FactorCurve q = pointsCurve({0.0, 0.2, 0.5, 0.8, 1.0}, {0.0, 0.25, -0.1, 0.2, 0.0}, 2,
+                                    {1.0, 3.0, 1.0, 0.25, 1.0}, {0, 0, 0.4, 0.6, 1, 1});
+  const FactorCurve h =
+      pointsCurve({-2, 1, 1.5, 4, 9, 10}, {0, 3, -1, 2, 2, 0}, 4, {1, 0.3, 2, 1, 4, 1});
+  const double eps = 1e-6;
+  for (const FactorCurve* c : {&v, &q, &h}) {
+    const double lo = c->rangeMin(), hi = c->rangeMax();
+    for (int i = 1; i < 50; ++i) {
+      const double s = lo + (hi - lo) * (i + 0.41) / 50.0;
+      if (s + eps >= hi) continue;
+      const double fd = (c->evaluate(s + eps).value - c->evaluate(s - eps).value) / (2 * eps);
+      EXPECT_NEAR(c->evaluate(s).slope, fd, 1e-6 * (1 + std::fabs(fd))) << "s=" << s;
+    }
+  }
+}
+
+TEST(FactorCurve, FullAndShortKnotFormsGiveTheSameCurve) {
+  const std::vector<double> x{0.0, 0.2, 0.5, 0.8, 1.0}, f{0.0, 0.25, -0.1, 0.2, 0.0},
+      w{1.0, 3.0, 1.0, 0.25, 1.0};
+  const FactorCurve full = pointsCurve(x, f, 2, w, {0, 0, 0, 0.4, 0.6, 1, 1, 1});
+  const FactorCurve brief = pointsCurve(x, f, 2, w, {0, 0, 0.4, 0.6, 1, 1});
+  const FactorCurve vfull = valuesCurve(f, 3, {}, {0, 0, 0, 0, 0.3, 1, 1, 1, 1});
+  const FactorCurve vbrief = valuesCurve(f, 3, {}, {0, 0, 0, 0.3, 1, 1, 1});
+  EXPECT_EQ(full.knots(), brief.knots());
+  for (int i = -5; i <= 105; ++i) {
+    const double s = i / 100.0;
+    EXPECT_EQ(full.evaluate(s).value, brief.evaluate(s).value);
+    EXPECT_EQ(full.evaluate(s).slope, brief.evaluate(s).slope);
+    EXPECT_EQ(vfull.evaluate(s).value, vbrief.evaluate(s).value);
+  }
+}
+
+TEST(FactorCurve, ParameterSolveIsAccurateTo1e12) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> gap(0.01, 3), wt(0.001, 1000), val(-1, 1), u(0, 1);
+  for (int trial = 0; trial < 40; ++trial) {
+    const int p = 1 + trial % 5, count = p + 1 + trial % 7;
+    const double origin = trial % 2 ? 1.0 : -500.0;  // frame-number-like abscissas too
+    std::vector<double> x(count), f(count), w(count);
+    for (int i = 0; i < count; ++i) {
+      x[i] = (i == 0 ? origin : x[i - 1]) + gap(rng) * (trial % 3 ? 1 : 100);
+      f[i] = val(rng);
+      w[i] = wt(rng);
+    }
+    const FactorCurve c = pointsCurve(x, f, p, w);
+    for (int i = 0; i < 200; ++i) {
+      double s = x.front() + (x.back() - x.front()) * u(rng);
+      if (i == 0) s = std::nextafter(x.front(), x.back());
+      if (i == 1) s = std::nextafter(x.back(), x.front());
+      const double t = c.solveParameter(s);
+      ASSERT_GE(t, c.knots().front());
+      ASSERT_LE(t, c.knots().back());
+      const double err = std::fabs(c.atParameter(t).s - s);
+      EXPECT_LE(err, 1e-12 * std::max(1.0, std::fabs(s)))
+          << "trial " << trial << " p=" << p << " s=" << s;
+    }
+  }
+}
+
+TEST(FactorCurve, PointsFormMatchesBisectionReference) {
+  const std::vector<double> x{0.0, 0.2, 0.5, 0.8, 1.0}, f{0.0, 0.25, -0.1, 0.2, 0.0},
+      w{1.0, 3.0, 1.0, 0.25, 1.0}, k{0, 0, 0, 0.4, 0.6, 1, 1, 1};
+  const FactorCurve c = pointsCurve(x, f, 2, w, k);
+  for (int i = 0; i <= 100; ++i) {
+    const double s = i / 100.0;
+    EXPECT_NEAR(c.evaluate(s).value, test::refPointsCurve(x, f, w, 2, k, s), 1e-12);
+  }
+}
+
+TEST(FactorCurve, HoldsItsEndValuesOutsideItsRange) {
+  const FactorCurve v = valuesCurve({2, 0, 5, 3}, 3);
+  EXPECT_EQ(v.evaluate(-0.5).value, v.evaluate(0).value);
+  EXPECT_EQ(v.evaluate(7).value, v.evaluate(1).value);
+  EXPECT_DOUBLE_EQ(v.evaluate(1.5).value, 3.0);
+  EXPECT_EQ(v.evaluate(-0.5).slope, 0.0);
+  EXPECT_EQ(v.evaluate(1.5).slope, 0.0);
+  EXPECT_NE(v.evaluate(0).slope, 0.0) << "one-sided slope at the end itself";
+  const FactorCurve q = pointsCurve({-0.3, 0, 0.3}, {0.5, 1, -2}, 2);
+  EXPECT_DOUBLE_EQ(q.evaluate(-10).value, 0.5);
+  EXPECT_DOUBLE_EQ(q.evaluate(10).value, -2);
+  EXPECT_EQ(q.evaluate(-10).slope, 0.0);
+  EXPECT_EQ(q.evaluate(10).slope, 0.0);
+}
+
+TEST(FactorCurve, NonIncreasingAbscissasAreRejectedNamingThePoint) {
+  CurveSpec s;
+  s.degree = 2;
+  s.abscissas = {0, 0.5, 0.5, 1};
+  s.values = {0, 1, 2, 3};
+  Error e = buildError(s);
+  EXPECT_EQ(e.kind(), ErrorKind::DataInvalid);
+  EXPECT_EQ(e.where(), "t.json: /channels/0/keys/1/curve/points/2");
+  EXPECT_NE(std::string(e.what()).find("increase strictly"), std::string::npos);
+  s.abscissas = {0, 0.5, 0.7, 0.6, 1};
+  s.values = {0, 1, 2, 3, 4};
+  EXPECT_EQ(buildError(s).where(), "t.json: /channels/0/keys/1/curve/points/3");
+}
+
+TEST(FactorCurve, InvalidSpecsAreRejectedNamingThePlace) {
+  CurveSpec s;
+  s.degree = 3;
+  s.values = {0, 1, 2};
+  EXPECT_EQ(buildError(s).where(), "t.json: /channels/0/keys/1/curve/values") << "too few";
+  s.degree = 6;
+  s.values = {0, 1, 2, 3, 4, 5, 6};
+  EXPECT_EQ(buildError(s).where(), "t.json: /channels/0/keys/1/curve/degree");
+  s.degree = 2;
+  s.values = {0, 1, NAN};
+  EXPECT_EQ(buildError(s).where(), "t.json: /channels/0/keys/1/curve/values/2");
+  s.values = {0, 1, 2};
+  s.weights = {1, 0, 1};
+  EXPECT_EQ(buildError(s).where(), "t.json: /channels/0/keys/1/curve/weights/1");
+  s.weights = {1, -1, 1};
+  EXPECT_EQ(buildError(s).where(), "t.json: /channels/0/keys/1/curve/weights/1");
+  s.weights = {1, 1};
+  EXPECT_EQ(buildError(s).where(), "t.json: /channels/0/keys/1/curve/weights");
+  s.weights = {};
+  s.knots = {0, 0, 0, 2, 2, 2};
+  EXPECT_EQ(buildError(s).where(), "t.json: /channels/0/keys/1/curve/knots")
+      << "a values curve's knots run from 0 to 1";
+  s.knots = {0, 0, 0, 1, 1, 1, 1};
+  EXPECT_EQ(buildError(s).where(), "t.json: /channels/0/keys/1/curve/knots") << "wrong count";
+}
+
+}  // namespace
+}  // namespace fcd
