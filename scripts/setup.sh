@@ -7,6 +7,7 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libcli11-dev nlohmann-json3-dev libtinyobjloader-dev libvalijson-dev libgtest-dev
   libxxhash-dev xxhash
+  parallel slurm-wlm munge
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
