@@ -107,6 +107,53 @@ TEST(Deformer, BarrTwistClosedForm) {
   }
 }
 
+// testdata/anim/wave.json: a points-form bump in Tx(w) keyed at frames 1, 12, 24, 36, 48.
+TEST(Deformer, WaveExampleIsTheBlendOfItsPointsCurves) {
+  const Mesh mesh = loadTestMesh("spot.obj");
+  const Animation a = loadAnimation(test::testdata("anim/wave.json"));
+  const Frame box = frameOf(mesh.positions);
+  const std::vector<double> f{0, 0, 0.2, 0, 0}, ones(5, 1.0);
+  const auto knots = test::refUniformKnots(5, 3);
+  auto bump = [&](double shift, double w) {  // key k's abscissas are the first key's + shift
+    const std::vector<double> x{-0.30 + shift, -0.15 + shift, shift, 0.15 + shift, 0.30 + shift};
+    return test::refPointsCurve(x, f, ones, 3, knots, w);
+  };
+  for (double t : {24.0, 18.0}) {
+    const std::vector<Vec3> out = deformAll(a, mesh.positions, t);
+    for (size_t i = 0; i < out.size(); ++i) {
+      const Vec3 p = mesh.positions[i];
+      const double w = (p.z - box.min.z) / (box.max.z - box.min.z);
+      const double dx = t == 24 ? bump(0.5, w) : (6 * bump(0.25, w) + 6 * bump(0.5, w)) / 12;
+      ASSERT_NEAR(out[i].x, p.x + dx, 1e-12) << "frame " << t << " vertex " << i;
+      ASSERT_NEAR(out[i].y, p.y, 1e-15);
+    }
+  }
+}
+
+// testdata/anim/hopping_spoon.json: Watt's θ = θ0 f(w) f(t) about y, pivot on the bottom.
+TEST(Deformer, HoppingSpoonExampleIsWattsForm) {
+  const Mesh mesh = loadTestMesh("spot.obj");
+  const Animation a = loadAnimation(test::testdata("anim/hopping_spoon.json"));
+  const Frame box = frameOf(mesh.positions);
+  const Vec3 c{box.centre.x, box.centre.y, box.min.z};
+  const std::vector<double> tx{1, 12, 24, 36, 48}, ty{0, 1, 0, 1, 0}, ones(5, 1.0);
+  const auto tk = test::refUniformKnots(5, 2);
+  for (double t : {6.0, 12.0, 30.0}) {
+    const double ft = test::refPointsCurve(tx, ty, ones, 2, tk, t);
+    const std::vector<Vec3> out = deformAll(a, mesh.positions, t);
+    for (size_t i = 0; i < out.size(); ++i) {
+      const Vec3 p = mesh.positions[i];
+      const double w = (p.z - box.min.z) / (box.max.z - box.min.z);
+      const double th = degrees(30 * test::bernstein({0.0, 0.1, 0.4, 1.0}, w) * ft);
+      const Vec3 e = c + test::refRotY(th) * (p - c);
+      for (int k = 0; k < 3; ++k) ASSERT_NEAR(out[i][k], e[k], 1e-12) << "frame " << t;
+      if (w == 0) {
+        for (int k = 0; k < 3; ++k) ASSERT_NEAR(out[i][k], p[k], 1e-15) << "the bottom stays";
+      }
+    }
+  }
+}
+
 TEST(Deformer, RadiansAndAllSixRotationOrders) {
   const Mesh mesh = loadTestMesh("cube.obj");
   const std::string channels =
