@@ -155,6 +155,10 @@ TEST(Cli, MissingInputsAndUnwritableOutput) {
   expectCleanFailure({{"validate", "/nonexistent/a.json"}, 66, "/nonexistent/a.json"});
   expectCleanFailure({{"info", "/nonexistent/m.obj"}, 66, "/nonexistent/m.obj"});
   expectCleanFailure({{"deform", anim, testdata("anim"), "-o", "OUT"}, 2, "anim"});  // no extension
+  test::ScratchDir dir("cli-dir");
+  std::filesystem::create_directories(dir / "folder.obj");
+  expectCleanFailure({{"deform", anim, dir / "folder.obj", "-o", "OUT"}, 66, "folder.obj"});
+  expectCleanFailure({{"validate", testdata("anim")}, 66, "anim"});
   expectCleanFailure({{"deform", anim, cube, "-o", "/nonexistent/out"}, 73, "/nonexistent/out"});
   expectCleanFailure({{"deform", anim, cube, "-o", cube}, 73, cube});  // a file, not a folder
 }
