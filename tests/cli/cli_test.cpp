@@ -214,6 +214,39 @@ TEST(Cli, CommandLineErrorsAreTwo) {
   expectCleanFailure({{"deform", anim, cube, "-o", "OUT", "--format", "nope"}, 2, "nope"});
 }
 
+TEST(Cli, FlatMeshWarnsOnceAndDeforms) {
+  test::ScratchDir dir("cli-flat");
+  const std::string mesh = dir / "quad.obj";
+  std::ofstream(mesh) << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
+  test::ScratchDir out("cli-flat-out");
+  auto r = runCli(
+      {"deform", testdata("anim/taper_twist.json"), mesh, "-o", out.str(), "--frames", "48"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("fcdeform: warning: ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("zero extent along z"), std::string::npos) << r.err;
+  const auto p = test::objPositions(out / "quad.0048.obj");
+  ASSERT_EQ(p.size(), 4u);
+  // w = 0 for every vertex: the curves' values at 0 (scale 1, no turn) leave the quad as it was.
+  EXPECT_NEAR(p[2].x, 1.0, 1e-6);
+  EXPECT_NEAR(p[2].y, 1.0, 1e-6);
+  r = runCli(
+      {"-q", "deform", testdata("anim/taper_twist.json"), mesh, "-o", out.str(), "--frames", "47"});
+  EXPECT_EQ(r.code, 0);
+  EXPECT_EQ(r.err, "") << "--quiet drops warnings";
+}
+
+TEST(Cli, OutputBytesAreReproducible) {
+  test::ScratchDir a("cli-rep-a"), b("cli-rep-b");
+  for (const auto* dir : {&a, &b})
+    ASSERT_EQ(runCli({"deform", testdata("anim/weighted_knots.json"), testdata("meshes/fuze.obj"),
+                      "-o", dir->str(), "--frames", "1-24x23"})
+                  .code,
+              0);
+  for (const char* name : {"fuze.0001.obj", "fuze.0024.obj"})
+    EXPECT_EQ(test::readText(a / name), test::readText(b / name)) << name;
+}
+
 TEST(Cli, HelpVersionSchemaInfoFormats) {
   auto r = runCli({"--help"});
   EXPECT_EQ(r.code, 0);
