@@ -206,6 +206,31 @@ TEST(FactorCurve, ParameterSolveIsAccurateTo1e12) {
   }
 }
 
+TEST(FactorCurve, ParameterSolveWithRepeatedKnotsAndExtremeWeights) {
+  // Interior knots of multiplicity p make s(t) only C0 there; Newton must not be trusted blindly.
+  const std::vector<double> x{0, 1e-9, 0.5, 0.5 + 1e-9, 0.9, 1}, f{0, 1, 2, 3, 4, 5};
+  const std::vector<double> w{1, 1e4, 1e-4, 1e3, 1e-3, 1};
+  const std::pair<int, std::vector<double>> cases[] = {
+      {2, {0, 0, 0, 0.2, 0.2, 0.7, 1, 1, 1}},
+      {3, {0, 0, 0, 0, 0.5, 0.5, 1, 1, 1, 1}},
+      {5, {0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1}},
+  };
+  for (const auto& [p, k] : cases) {
+    const FactorCurve c = pointsCurve(x, f, p, w, k);
+    for (int i = 0; i <= 2000; ++i) {
+      const double s = i / 2000.0;
+      const double t = c.solveParameter(s);
+      // Where s(t) is steeper than 1e-12 per double step (ds/dt ~ 5e8 here), the best answer
+      // is the double t whose neighbours bracket s.
+      const double lo = c.atParameter(std::nextafter(t, -1.0)).s;
+      const double hi = c.atParameter(std::nextafter(t, 2.0)).s;
+      const bool bracketed = lo <= s && s <= hi;
+      EXPECT_TRUE(std::fabs(c.atParameter(t).s - s) <= 1e-12 || bracketed)
+          << "p=" << p << " s=" << s << " t=" << t;
+    }
+  }
+}
+
 TEST(FactorCurve, PointsFormMatchesBisectionReference) {
   const std::vector<double> x{0.0, 0.2, 0.5, 0.8, 1.0}, f{0.0, 0.25, -0.1, 0.2, 0.0},
       w{1.0, 3.0, 1.0, 0.25, 1.0}, k{0, 0, 0, 0.4, 0.6, 1, 1, 1};
