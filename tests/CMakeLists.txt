@@ -9,7 +9,9 @@ add_executable(fcdeform_tests
   deform/combine_test.cpp
   deform/deformer_test.cpp
   io/obj_test.cpp
+  job/frame_spec_test.cpp
   job/golden_test.cpp
+  job/output_names_test.cpp
   nurbs/basis_test.cpp
   nurbs/factor_curve_test.cpp
   nurbs/knots_test.cpp
