@@ -154,6 +154,14 @@ TEST(Deformer, HoppingSpoonExampleIsWattsForm) {
   }
 }
 
+TEST(Deformer, NoChannelsLeaveTheMeshUnchanged) {
+  const Mesh mesh = loadTestMesh("fuze.obj");
+  const Animation a = anim("[]");
+  const std::vector<Vec3> out = deformAll(a, mesh.positions, 5);
+  for (size_t i = 0; i < out.size(); ++i)
+    for (int k = 0; k < 3; ++k) ASSERT_NEAR(out[i][k], mesh.positions[i][k], 1e-15);
+}
+
 TEST(Deformer, RadiansAndAllSixRotationOrders) {
   const Mesh mesh = loadTestMesh("cube.obj");
   const std::string channels =
