@@ -25,3 +25,20 @@ target_compile_definitions(fcdeform_tests PRIVATE
 target_link_libraries(fcdeform_tests PRIVATE fcdeform_cli GTest::gtest
                       tinyobjloader::tinyobjloader_double nlohmann_json::nlohmann_json)
 gtest_discover_tests(fcdeform_tests DISCOVERY_TIMEOUT 60)
+
+# A few runs of the real program as a separate process: its exit status as a shell sees it.
+function(fcd_exit_test name expected)
+  add_test(NAME ${name}
+           COMMAND sh -c "\"$0\" \"$@\" >/dev/null 2>&1; s=$?; test $s -eq ${expected} || { echo \"exit $s, expected ${expected}\"; exit 1; }"
+                   $<TARGET_FILE:fcdeform> ${ARGN})
+endfunction()
+set(FCD_TD ${PROJECT_SOURCE_DIR}/testdata)
+fcd_exit_test(process.version 0 --version)
+fcd_exit_test(process.help 0 --help)
+fcd_exit_test(process.no_arguments 2)
+fcd_exit_test(process.unknown_option 2 deform --bogus)
+fcd_exit_test(process.bad_description 65 validate ${FCD_TD}/bad/syntax.json)
+fcd_exit_test(process.bad_mesh 65 info ${FCD_TD}/bad/nan.obj)
+fcd_exit_test(process.missing_input 66 validate ${FCD_TD}/anim/does_not_exist.json)
+fcd_exit_test(process.no_output_folder 73 deform ${FCD_TD}/anim/twist.json ${FCD_TD}/meshes/cube.obj
+              -o ${CMAKE_CURRENT_BINARY_DIR}/does_not_exist)
