@@ -188,6 +188,18 @@ TEST(Obj, PrecisionIsDigitsAfterThePoint) {
   EXPECT_NE(none.find("\nv 0 -2 0\n"), std::string::npos) << none;
 }
 
+TEST(Obj, RegisteredByNameAndExtension) {
+  const FormatRegistry r = builtinFormats();
+  ASSERT_NE(r.byName("obj"), nullptr);
+  EXPECT_TRUE(r.byName("obj")->canRead());
+  EXPECT_FALSE(r.byName("obj")->isSequence());
+  EXPECT_EQ(r.forPath("/a/b/Mesh.OBJ"), r.byName("obj"));
+  EXPECT_EQ(r.forPath("mesh.tar.obj"), r.byName("obj"));
+  EXPECT_EQ(r.forPath("mesh"), nullptr);
+  EXPECT_EQ(r.forPath("mesh.xyz"), nullptr);
+  EXPECT_EQ(extensionOf("dir.v2/mesh"), "");
+}
+
 Error readError(const std::string& text) {
   try {
     Diagnostics diag;
