@@ -9,7 +9,9 @@ add_executable(fcdeform_tests
   deform/combine_test.cpp
   deform/deformer_test.cpp
   io/obj_test.cpp
+  job/frame_spec_test.cpp
   job/golden_test.cpp
+  job/output_names_test.cpp
   nurbs/basis_test.cpp
   nurbs/factor_curve_test.cpp
   nurbs/knots_test.cpp
@@ -37,3 +39,20 @@ foreach(script chunks_parallel signals slurm_array)
   set_tests_properties(farm.${script} PROPERTIES SKIP_RETURN_CODE 77 LABELS farm TIMEOUT 300)
 endforeach()
 set_tests_properties(farm.slurm_array PROPERTIES LABELS "farm;slurm")
+
+# A few runs of the real program as a separate process: its exit status as a shell sees it.
+function(fcd_exit_test name expected)
+  add_test(NAME ${name}
+           COMMAND sh -c "\"$0\" \"$@\" >/dev/null 2>&1; s=$?; test $s -eq ${expected} || { echo \"exit $s, expected ${expected}\"; exit 1; }"
+                   $<TARGET_FILE:fcdeform> ${ARGN})
+endfunction()
+set(FCD_TD ${PROJECT_SOURCE_DIR}/testdata)
+fcd_exit_test(process.version 0 --version)
+fcd_exit_test(process.help 0 --help)
+fcd_exit_test(process.no_arguments 2)
+fcd_exit_test(process.unknown_option 2 deform --bogus)
+fcd_exit_test(process.bad_description 65 validate ${FCD_TD}/bad/syntax.json)
+fcd_exit_test(process.bad_mesh 65 info ${FCD_TD}/bad/nan.obj)
+fcd_exit_test(process.missing_input 66 validate ${FCD_TD}/anim/does_not_exist.json)
+fcd_exit_test(process.no_output_folder 73 deform ${FCD_TD}/anim/twist.json ${FCD_TD}/meshes/cube.obj
+              -o ${CMAKE_CURRENT_BINARY_DIR}/does_not_exist)
