@@ -20,6 +20,10 @@ find_package(nlohmann_json REQUIRED)
 find_package(valijson REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tinyobjloader REQUIRED)
+# OpenMesh's config rejects any version argument; its targets are OpenMeshCore/OpenMeshTools.
+find_package(OpenMesh REQUIRED)
+find_package(draco REQUIRED)
+find_package(TinyGLTF REQUIRED)
 find_package(Threads REQUIRED)
 
 # Flags every fcdeform target shares. Determinism: no fast-math, no contraction, no -march.

@@ -19,10 +19,20 @@ add_library(fcdeform_lib STATIC
   deform/normals.cpp
   io/atomic_file.cpp
   io/builtin_formats.cpp
+  io/draco_format.cpp
   io/format.cpp
+  io/glb_writer.cpp
+  io/mdd_writer.cpp
+  io/mesh_encoding.cpp
   io/mesh_input.cpp
   io/obj_reader.cpp
   io/obj_writer.cpp
+  io/off_format.cpp
+  io/openmesh_reader.cpp
+  io/pc2_writer.cpp
+  io/ply_format.cpp
+  io/point_cache_file.cpp
+  io/stl_format.cpp
   job/deform_job.cpp
   job/frame_spec.cpp
   job/output_names.cpp
@@ -36,4 +46,7 @@ target_include_directories(fcdeform_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(fcdeform_lib
   PUBLIC fcd_flags
   PRIVATE nlohmann_json::nlohmann_json valijson tinyobjloader::tinyobjloader_double
-          Threads::Threads)
+          Threads::Threads OpenMeshCore
+          # libdraco.so carries an older tinygltf under the same symbol names: whichever library
+          # comes first serves both, so TinyGLTF must stay before draco (glb_writer_test checks).
+          TinyGLTF::TinyGLTF draco::draco)

@@ -1,0 +1,44 @@
+// Fixed-endian binary numbers for the binary formats (PLY, STL, PC2, MDD), independent of the
+// machine's byte order.
+#pragma once
+
+#include <bit>
+#include <cstdint>
+#include <cstring>
+#include <string>
+
+namespace fcd {
+
+inline void appendU32(std::string& out, std::uint32_t v, bool big_endian = false) {
+  char b[4];
+  for (int i = 0; i < 4; ++i) {
+    const int shift = big_endian ? 8 * (3 - i) : 8 * i;
+    b[i] = static_cast<char>((v >> shift) & 0xffu);
+  }
+  out.append(b, 4);
+}
+inline void appendI32(std::string& out, std::int32_t v, bool big_endian = false) {
+  appendU32(out, static_cast<std::uint32_t>(v), big_endian);
+}
+inline void appendF32(std::string& out, float v, bool big_endian = false) {
+  appendU32(out, std::bit_cast<std::uint32_t>(v), big_endian);
+}
+inline void appendF64(std::string& out, double v) {  // little-endian
+  const auto u = std::bit_cast<std::uint64_t>(v);
+  appendU32(out, static_cast<std::uint32_t>(u & 0xffffffffu));
+  appendU32(out, static_cast<std::uint32_t>(u >> 32));
+}
+
+inline std::uint32_t readU32(const char* p, bool big_endian = false) {
+  std::uint32_t v = 0;
+  for (int i = 0; i < 4; ++i) {
+    const int shift = big_endian ? 8 * (3 - i) : 8 * i;
+    v |= static_cast<std::uint32_t>(static_cast<unsigned char>(p[i])) << shift;
+  }
+  return v;
+}
+inline float readF32(const char* p, bool big_endian = false) {
+  return std::bit_cast<float>(readU32(p, big_endian));
+}
+
+}  // namespace fcd

@@ -1,0 +1,147 @@
+#include "io/draco_format.h"
+
+#include <array>
+#include <cmath>
+#include <mutex>
+
+#include "core/error.h"
+#include "io/mesh_encoding.h"
+
+#include <draco/compression/decode.h>
+#include <draco/compression/encode.h>
+#include <draco/mesh/mesh.h>
+
+namespace fcd {
+
+namespace {
+
+// Reads one attribute per point as |n| doubles, or nothing when |type| is absent.
+std::vector<double> pointValues(const draco::Mesh& m, draco::GeometryAttribute::Type type, int n) {
+  const draco::PointAttribute* att = m.GetNamedAttribute(type);
+  if (!att || att->num_components() < n) return {};
+  std::vector<double> out(static_cast<size_t>(m.num_points()) * static_cast<size_t>(n));
+  std::array<float, 4> v{};
+  const float scale = att->data_type() == draco::DT_UINT8 ? 1.0f / 255 : 1.0f;
+  for (draco::PointIndex p(0); p < m.num_points(); ++p) {
+    att->ConvertValue<float>(att->mapped_index(p), static_cast<int8_t>(n), v.data());
+    for (int k = 0; k < n; ++k)
+      out[p.value() * static_cast<size_t>(n) + static_cast<size_t>(k)] =
+          v[static_cast<size_t>(k)] * scale;
+  }
+  return out;
+}
+
+Mesh readDraco(const std::string& bytes, const std::string& label, Diagnostics&) {
+  draco::DecoderBuffer buffer;
+  buffer.Init(bytes.data(), bytes.size());
+  auto type = draco::Decoder::GetEncodedGeometryType(&buffer);
+  if (!type.ok())
+    fail(ErrorKind::DataInvalid, label, "not a Draco file: " + type.status().error_msg_string());
+  if (type.value() != draco::TRIANGULAR_MESH)
+    fail(ErrorKind::DataInvalid, label, "the Draco file holds a point cloud, not a mesh");
+  draco::Decoder decoder;
+  auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
+  if (!decoded.ok())
+    fail(ErrorKind::DataInvalid, label,
+         "Draco could not decode it: " + decoded.status().error_msg_string());
+  const draco::Mesh& dm = *decoded.value();
+  const std::vector<double> pos = pointValues(dm, draco::GeometryAttribute::POSITION, 3);
+  if (pos.empty())
+    fail(ErrorKind::DataInvalid, label, "the Draco mesh has no 3-component positions");
+  const std::vector<double> nor = pointValues(dm, draco::GeometryAttribute::NORMAL, 3);
+  const std::vector<double> uv = pointValues(dm, draco::GeometryAttribute::TEX_COORD, 2);
+  const std::vector<double> col = pointValues(dm, draco::GeometryAttribute::COLOR, 3);
+  Mesh mesh;
+  const size_t points = dm.num_points();
+  for (size_t p = 0; p < points; ++p) {
+    mesh.positions.push_back({pos[3 * p], pos[3 * p + 1], pos[3 * p + 2]});
+    if (!nor.empty()) {
+      mesh.normals.push_back({nor[3 * p], nor[3 * p + 1], nor[3 * p + 2]});
+      mesh.normal_vertex.push_back(static_cast<int32_t>(p));
+    }
+    if (!uv.empty()) mesh.texcoords.push_back({uv[2 * p], uv[2 * p + 1]});
+    if (!col.empty()) mesh.colors.push_back({col[3 * p], col[3 * p + 1], col[3 * p + 2]});
+  }
+  for (draco::FaceIndex f(0); f < dm.num_faces(); ++f) {
+    for (const draco::PointIndex& p : dm.face(f)) {
+      if (p.value() >= points)
+        fail(ErrorKind::DataInvalid, label, "a Draco face names a point past the end");
+      const auto i = static_cast<int32_t>(p.value());
+      mesh.corners.push_back({i, uv.empty() ? -1 : i, nor.empty() ? -1 : i});
+    }
+    mesh.face_offsets.push_back(static_cast<uint32_t>(mesh.corners.size()));
+  }
+  if (mesh.faceCount() == 0) fail(ErrorKind::DataInvalid, label, "the Draco mesh has no faces");
+  return mesh;
+}
+
+int addAttribute(draco::Mesh& dm, draco::GeometryAttribute::Type type,
+                 std::span<const Vec3> values) {
+  draco::GeometryAttribute ga;
+  ga.Init(type, nullptr, 3, draco::DT_FLOAT32, false, sizeof(float) * 3, 0);
+  const int id = dm.AddAttribute(ga, true, static_cast<uint32_t>(values.size()));
+  draco::PointAttribute* att = dm.attribute(id);
+  for (size_t i = 0; i < values.size(); ++i) {
+    const std::array<float, 3> v{static_cast<float>(values[i].x), static_cast<float>(values[i].y),
+                                 static_cast<float>(values[i].z)};
+    att->SetAttributeValue(draco::AttributeValueIndex(static_cast<uint32_t>(i)), v.data());
+  }
+  return id;
+}
+
+class DracoEncoder final : public FrameEncoder {
+ public:
+  explicit DracoEncoder(const WriteOptions& o) : bits_(o.draco_bits), speed_(o.draco_speed) {}
+
+  void encode(const Mesh& rest, const FrameView& frame, std::string& out) override {
+    std::call_once(once_, [&] { triangles_ = fanTriangles(rest); });
+    draco::Mesh dm;
+    dm.set_num_points(static_cast<uint32_t>(frame.positions.size()));
+    for (size_t t = 0; t < triangles_.size(); t += 3)
+      dm.AddFace({draco::PointIndex(triangles_[t]), draco::PointIndex(triangles_[t + 1]),
+                  draco::PointIndex(triangles_[t + 2])});
+    addAttribute(dm, draco::GeometryAttribute::POSITION, frame.positions);
+    const std::vector<Vec3> normals = normalsPerVertex(rest, frame.normals);
+    if (!normals.empty()) addAttribute(dm, draco::GeometryAttribute::NORMAL, normals);
+
+    draco::Encoder encoder;
+    encoder.SetEncodingMethod(draco::MESH_SEQUENTIAL_ENCODING);  // keeps the vertex order
+    encoder.SetSpeedOptions(speed_, speed_);
+    encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, bits_);
+    encoder.SetAttributeQuantization(draco::GeometryAttribute::NORMAL, 10);
+    draco::EncoderBuffer buffer;
+    const draco::Status status = encoder.EncodeMeshToBuffer(dm, &buffer);
+    if (!status.ok())
+      fail(ErrorKind::DataInvalid, "frame " + std::to_string(frame.frame),
+           "Draco could not encode the mesh: " + status.error_msg_string());
+    out.append(buffer.data(), buffer.size());
+  }
+
+ private:
+  int bits_, speed_;
+  std::once_flag once_;
+  std::vector<std::uint32_t> triangles_;
+};
+
+}  // namespace
+
+FormatDescriptor dracoFormat() {
+  FormatDescriptor f;
+  f.name = "draco";
+  f.extensions = {"drc"};
+  f.summary = "Google Draco, one compressed file per frame, triangles, vertex order kept";
+  f.options = {"--draco-bits N (position quantisation, default 14)",
+               "--draco-speed 0-10 (default 5)"};
+  f.carries = {.faces = true,
+               .texcoords = false,
+               .corner_normals = false,
+               .vertex_normals = true,
+               .shared_vertices = true,
+               .groups = false,
+               .colors = false};
+  f.read = readDraco;
+  f.frame_encoder = [](const WriteOptions& o) { return std::make_unique<DracoEncoder>(o); };
+  return f;
+}
+
+}  // namespace fcd

@@ -1,0 +1,180 @@
+#include "io/glb_writer.h"
+
+#include <algorithm>
+#include <cstring>
+#include <limits>
+#include <sstream>
+
+#include "core/error.h"
+#include "io/atomic_file.h"
+#include "io/mesh_encoding.h"
+
+#include <tiny_gltf.h>
+
+namespace fcd {
+
+namespace {
+
+constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
+
+class GlbBuilder {
+ public:
+  GlbBuilder() {
+    model_.asset.version = "2.0";
+    model_.asset.generator = "fcdeform";
+    model_.buffers.emplace_back();
+  }
+
+  // Adds |count| elements of |components| floats (or uint32 when |indices|) as one accessor
+  // in its own buffer view; min and max per component for the float accessors that need them.
+  int add(const void* data, std::size_t count, int components, bool indices, int target,
+          bool bounds) {
+    std::vector<unsigned char>& bin = model_.buffers[0].data;
+    const std::size_t bytes = count * static_cast<std::size_t>(components) * 4;
+    tinygltf::BufferView view;
+    view.buffer = 0;
+    view.byteOffset = bin.size();
+    view.byteLength = bytes;
+    view.target = target;
+    bin.resize(bin.size() + bytes);
+    std::memcpy(bin.data() + view.byteOffset, data, bytes);
+    model_.bufferViews.push_back(view);
+    tinygltf::Accessor a;
+    a.bufferView = static_cast<int>(model_.bufferViews.size() - 1);
+    a.componentType =
+        indices ? TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT : TINYGLTF_COMPONENT_TYPE_FLOAT;
+    a.type = components == 3 ? TINYGLTF_TYPE_VEC3 : TINYGLTF_TYPE_SCALAR;
+    a.count = count;
+    if (bounds) {
+      const auto* f = static_cast<const float*>(data);
+      a.minValues.assign(static_cast<size_t>(components), std::numeric_limits<double>::infinity());
+      a.maxValues.assign(static_cast<size_t>(components), -std::numeric_limits<double>::infinity());
+      for (std::size_t i = 0; i < count * static_cast<size_t>(components); ++i) {
+        const size_t k = i % static_cast<size_t>(components);
+        a.minValues[k] = std::min(a.minValues[k], static_cast<double>(f[i]));
+        a.maxValues[k] = std::max(a.maxValues[k], static_cast<double>(f[i]));
+      }
+    }
+    model_.accessors.push_back(a);
+    return static_cast<int>(model_.accessors.size() - 1);
+  }
+
+  tinygltf::Model& model() { return model_; }
+
+ private:
+  tinygltf::Model model_;
+};
+
+class GlbWriter final : public SequenceWriter {
+ public:
+  void begin(const Mesh& rest, const SequenceInfo& info, const std::string& path) override {
+    info_ = info;
+    path_ = path;
+    triangles_ = fanTriangles(rest);
+    rest_.clear();
+    for (const Vec3& p : rest.positions)
+      rest_.insert(rest_.end(),
+                   {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)});
+    deltas_.assign(info.frameCount() * rest_.size(), 0.0f);
+  }
+
+  void writeFrame(const FrameView& frame) override {
+    float* d = deltas_.data() + info_.indexOf(frame.frame) * rest_.size();
+    for (std::size_t i = 0; i < frame.positions.size(); ++i) {
+      // The difference of the float32 values, so that rest + delta is the float32 position.
+      d[3 * i] = static_cast<float>(frame.positions[i].x) - rest_[3 * i];
+      d[3 * i + 1] = static_cast<float>(frame.positions[i].y) - rest_[3 * i + 1];
+      d[3 * i + 2] = static_cast<float>(frame.positions[i].z) - rest_[3 * i + 2];
+    }
+  }
+
+  void finish() override {
+    const tinygltf::Model model = build();
+    std::ostringstream out;
+    tinygltf::TinyGLTF gltf;
+    if (!gltf.WriteGltfSceneToStream(&model, out, false, true))
+      fail(ErrorKind::IoError, path_, "tinygltf could not write the glb");
+    writeFileAtomic(path_, out.str());
+  }
+
+  void abort() override { deltas_.clear(); }
+
+ private:
+  tinygltf::Model build() const {
+    GlbBuilder b;
+    const std::size_t points = rest_.size() / 3, frames = info_.frameCount();
+    tinygltf::Primitive prim;
+    prim.mode = TINYGLTF_MODE_TRIANGLES;
+    prim.attributes["POSITION"] = b.add(rest_.data(), points, 3, false, kArrayBuffer, true);
+    prim.indices = b.add(triangles_.data(), triangles_.size(), 1, true, kElementArrayBuffer, false);
+    tinygltf::Mesh mesh;
+    std::vector<tinygltf::Value> names;
+    for (std::size_t k = 0; k < frames; ++k) {
+      const int acc =
+          b.add(deltas_.data() + k * rest_.size(), points, 3, false, kArrayBuffer, true);
+      prim.targets.push_back({{"POSITION", acc}});
+      names.emplace_back("frame " + std::to_string(info_.start + static_cast<int>(k) * info_.step));
+    }
+    mesh.primitives.push_back(prim);
+    mesh.weights.assign(frames, 0.0);
+    mesh.extras = tinygltf::Value(tinygltf::Value::Object{{"targetNames", tinygltf::Value(names)}});
+    // Frame k's time, and weights that are one for target k at that time, zero elsewhere.
+    std::vector<float> times(frames), weights(frames * frames, 0.0f);
+    for (std::size_t k = 0; k < frames; ++k) {
+      times[k] =
+          static_cast<float>((info_.start + static_cast<double>(k) * info_.step) / info_.fps);
+      weights[k * frames + k] = 1.0f;
+    }
+    tinygltf::AnimationSampler sampler;
+    sampler.input = b.add(times.data(), frames, 1, false, 0, true);
+    sampler.output = b.add(weights.data(), weights.size(), 1, false, 0, false);
+    sampler.interpolation = "LINEAR";
+    tinygltf::AnimationChannel channel;
+    channel.sampler = 0;
+    channel.target_node = 0;
+    channel.target_path = "weights";
+    tinygltf::Animation anim;
+    anim.name = "fcdeform";
+    anim.samplers.push_back(sampler);
+    anim.channels.push_back(channel);
+
+    tinygltf::Model& m = b.model();
+    mesh.name = "fcdeform";
+    m.meshes.push_back(mesh);
+    tinygltf::Node node;
+    node.mesh = 0;
+    node.name = "fcdeform";
+    m.nodes.push_back(node);
+    m.animations.push_back(anim);
+    tinygltf::Scene scene;
+    scene.nodes.push_back(0);
+    m.scenes.push_back(scene);
+    m.defaultScene = 0;
+    return m;
+  }
+
+  SequenceInfo info_;
+  std::string path_;
+  std::vector<std::uint32_t> triangles_;
+  std::vector<float> rest_, deltas_;
+};
+
+}  // namespace
+
+FormatDescriptor glbFormat() {
+  FormatDescriptor f;
+  f.name = "glb";
+  f.extensions = {"glb"};
+  f.summary = "glTF 2.0 binary, the whole sequence as morph targets with an animation (tinygltf)";
+  f.carries = {.faces = true,
+               .texcoords = false,
+               .corner_normals = false,
+               .vertex_normals = false,
+               .shared_vertices = true,
+               .groups = false,
+               .colors = false};
+  f.sequence_writer = [](const WriteOptions&) { return std::make_unique<GlbWriter>(); };
+  return f;
+}
+
+}  // namespace fcd

@@ -1,0 +1,100 @@
+#include "io/openmesh_reader.h"
+
+#include <mutex>
+#include <sstream>
+
+#include "core/error.h"
+
+// OpenMesh's headers raise -Wmaybe-uninitialized at -O2; the warning is theirs, not ours.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
+#include <OpenMesh/Core/System/omstream.hh>
+#pragma GCC diagnostic pop
+
+namespace fcd {
+
+namespace {
+
+// Doubles throughout: OpenMesh's default float points would round what a double PLY holds.
+struct DoubleTraits : public OpenMesh::DefaultTraits {
+  using Point = OpenMesh::Vec3d;
+  using Normal = OpenMesh::Vec3d;
+  using TexCoord2D = OpenMesh::Vec2d;
+  using Color = OpenMesh::Vec3f;  // OpenMesh scales 8-bit colours to [0, 1]
+};
+using OmMesh = OpenMesh::PolyMesh_ArrayKernelT<DoubleTraits>;
+
+// OpenMesh reports through global streams on stderr; the library never prints.
+void silenceOpenMesh() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    omerr().disable();
+    omlog().disable();
+    omout().disable();
+  });
+}
+
+Mesh convert(const OmMesh& om, const OpenMesh::IO::Options& read) {
+  Mesh mesh;
+  mesh.positions.reserve(om.n_vertices());
+  for (const auto vh : om.vertices()) {
+    const auto& p = om.point(vh);
+    mesh.positions.push_back({p[0], p[1], p[2]});
+    if (read.vertex_has_normal()) {
+      const auto& n = om.normal(vh);
+      mesh.normals.push_back({n[0], n[1], n[2]});
+      mesh.normal_vertex.push_back(vh.idx());
+    }
+    if (read.vertex_has_color()) {
+      const auto& c = om.color(vh);
+      mesh.colors.push_back({c[0], c[1], c[2]});
+    }
+    if (read.vertex_has_texcoord()) {
+      const auto& t = om.texcoord2D(vh);
+      mesh.texcoords.push_back({t[0], t[1]});
+    }
+  }
+  for (const auto fh : om.faces()) {
+    for (const auto vh : om.fv_range(fh)) {
+      Corner c{vh.idx(), -1, -1};
+      if (read.vertex_has_texcoord()) c.vt = vh.idx();
+      if (read.vertex_has_normal()) c.vn = vh.idx();
+      mesh.corners.push_back(c);
+    }
+    mesh.face_offsets.push_back(static_cast<std::uint32_t>(mesh.corners.size()));
+  }
+  return mesh;
+}
+
+}  // namespace
+
+Mesh readWithOpenMesh(const std::string& bytes, const OpenMeshInput& input,
+                      const std::string& label, Diagnostics& diag) {
+  silenceOpenMesh();
+  OmMesh om;
+  om.request_vertex_normals();
+  om.request_vertex_colors();
+  om.request_vertex_texcoords2D();
+  OpenMesh::IO::Options opt;
+  if (input.attributes)
+    opt = OpenMesh::IO::Options::VertexNormal | OpenMesh::IO::Options::VertexColor |
+          OpenMesh::IO::Options::VertexTexCoord;
+  if (input.binary) opt += OpenMesh::IO::Options::Binary;
+  std::istringstream in(bytes);
+  if (!OpenMesh::IO::read_mesh(om, in, input.extension, opt))
+    fail(ErrorKind::DataInvalid, label,
+         "OpenMesh could not read this " + input.extension.substr(1) + " file");
+  if (om.n_faces() == 0) fail(ErrorKind::DataInvalid, label, "the file has no faces");
+  Mesh mesh = convert(om, opt);
+  if (input.vertices && om.n_vertices() > *input.vertices)
+    diag.warn(label + ": OpenMesh duplicated " + std::to_string(om.n_vertices() - *input.vertices) +
+              " vertices at non-manifold edges; outputs have more vertices than the file");
+  if (input.faces && om.n_faces() < *input.faces)
+    diag.warn(label + ": OpenMesh dropped " + std::to_string(*input.faces - om.n_faces()) +
+              " faces it could not add (degenerate or repeated)");
+  return mesh;
+}
+
+}  // namespace fcd
