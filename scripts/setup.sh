@@ -6,7 +6,11 @@ if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libcli11-dev nlohmann-json3-dev libtinyobjloader-dev libvalijson-dev libgtest-dev
+  libopenmesh-dev libdraco-dev draco libtinygltf-dev
 )
+# Blender is large and only the interop test needs it: `setup.sh --interop` (what
+# scripts/test.sh runs) adds it.
+if [ "${1:-}" = "--interop" ]; then PACKAGES+=(blender); fi
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

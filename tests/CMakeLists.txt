@@ -12,3 +12,9 @@ target_compile_definitions(fcdeform_tests PRIVATE
   FCD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(fcdeform_tests PRIVATE fcdeform_cli GTest::gtest tinyobjloader::tinyobjloader_double)
 gtest_discover_tests(fcdeform_tests DISCOVERY_TIMEOUT 60)
+
+# Blender reads the point caches and the glb back (label interop; skipped without Blender).
+add_test(NAME interop_blender
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/run_blender_check.sh $<TARGET_FILE:fcdeform>
+                 ${PROJECT_SOURCE_DIR}/testdata ${CMAKE_CURRENT_SOURCE_DIR}/interop/blender_check.py)
+set_tests_properties(interop_blender PROPERTIES LABELS interop SKIP_RETURN_CODE 77 TIMEOUT 300)
