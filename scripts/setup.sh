@@ -8,9 +8,10 @@ PACKAGES=(
   libcli11-dev nlohmann-json3-dev libtinyobjloader-dev libvalijson-dev libgtest-dev
   libopenmesh-dev libdraco-dev draco libtinygltf-dev
 )
-# Blender is large and only the interop test needs it: `setup.sh --interop` (what
-# scripts/test.sh runs) adds it.
-if [ "${1:-}" = "--interop" ]; then PACKAGES+=(blender); fi
+# Only the interop tests need these, and Blender is large: `setup.sh --interop` (what
+# scripts/test.sh runs) adds Blender with the NumPy its glTF importer needs, and npm for the
+# Khronos glTF validator.
+if [ "${1:-}" = "--interop" ]; then PACKAGES+=(blender python3-numpy npm); fi
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
