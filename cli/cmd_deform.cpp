@@ -30,15 +30,16 @@ void setupDeform(CLI::App& app, Context& ctx) {
                   "analytic: transform the input's normals by the deformation (default); "
                   "recompute: from the deformed faces; none: write no normals")
       ->check(CLI::IsMember({"analytic", "recompute", "none"}));
-  cmd->add_option("--precision", o.write.precision, "Digits after the decimal point in text formats")
+  cmd->add_option("--precision", o.write.precision,
+                  "Digits after the decimal point in text formats")
       ->default_val(6)
       ->check(CLI::Range(0, 17));
   cmd->add_flag("--ascii", o.write.ascii, "PLY: write ASCII instead of binary little-endian");
-  cmd->add_option("--draco-bits", o.write.draco_bits, "Draco: position quantisation bits, 0 for none (default 14)")
+  cmd->add_option("--draco-bits", o.write.draco_bits,
+                  "Draco: position quantisation bits, 0 for none (default 14)")
       ->default_val(14)
       ->check(CLI::Range(0, 30));
-  cmd->add_option("--draco-speed", o.write.draco_speed,
-                  "Draco: 0 (smallest file) to 10 (fastest)")
+  cmd->add_option("--draco-speed", o.write.draco_speed, "Draco: 0 (smallest file) to 10 (fastest)")
       ->default_val(5)
       ->check(CLI::Range(0, 10));
   cmd->add_option("--name", o.name_pattern,

@@ -3,6 +3,10 @@ include(GoogleTest)
 
 # Unit and in-process CLI tests, mirroring src/. Test data is found through FCD_TESTDATA.
 add_executable(fcdeform_tests
+  io/draco_format_test.cpp
+  io/off_format_test.cpp
+  io/ply_format_test.cpp
+  io/stl_format_test.cpp
   support/golden.cpp
   support/test_main.cpp
 )
@@ -10,7 +14,9 @@ target_include_directories(fcdeform_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(fcdeform_tests PRIVATE
   FCD_TESTDATA="${PROJECT_SOURCE_DIR}/testdata"
   FCD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(fcdeform_tests PRIVATE fcdeform_cli GTest::gtest tinyobjloader::tinyobjloader_double)
+# The tests read fcdeform's output with the real libraries; TinyGLTF before draco (see src/).
+target_link_libraries(fcdeform_tests PRIVATE fcdeform_cli GTest::gtest tinyobjloader::tinyobjloader_double
+                      OpenMeshCore TinyGLTF::TinyGLTF draco::draco ${CMAKE_DL_LIBS})
 gtest_discover_tests(fcdeform_tests DISCOVERY_TIMEOUT 60)
 
 # Blender reads the point caches and the glb back (label interop; skipped without Blender).

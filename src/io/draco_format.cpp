@@ -107,7 +107,7 @@ class DracoEncoder final : public FrameEncoder {
     draco::Encoder encoder;
     encoder.SetEncodingMethod(draco::MESH_SEQUENTIAL_ENCODING);  // keeps the vertex order
     encoder.SetSpeedOptions(speed_, speed_);
-    encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, bits_);
+    if (bits_ > 0) encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, bits_);
     encoder.SetAttributeQuantization(draco::GeometryAttribute::NORMAL, 10);
     draco::EncoderBuffer buffer;
     const draco::Status status = encoder.EncodeMeshToBuffer(dm, &buffer);
@@ -130,7 +130,7 @@ FormatDescriptor dracoFormat() {
   f.name = "draco";
   f.extensions = {"drc"};
   f.summary = "Google Draco, one compressed file per frame, triangles, vertex order kept";
-  f.options = {"--draco-bits N (position quantisation, default 14)",
+  f.options = {"--draco-bits N (position quantisation, 0 for none; default 14)",
                "--draco-speed 0-10 (default 5)"};
   f.carries = {.faces = true,
                .texcoords = false,

@@ -4,7 +4,8 @@
 // at a non-manifold edge or vertex is duplicated (the copy is appended after the file's
 // vertices), and STL's unshared triangle corners are welded by exact position into vertices in
 // order of first appearance. Faces OpenMesh cannot add (degenerate ones) are dropped, with a
-// warning.
+// warning. OpenMesh 9.0's readers parse coordinates as float32 (even a PLY's double properties,
+// even into this reader's double mesh), so a mesh read through them has float32 precision.
 #pragma once
 
 #include <cstddef>
