@@ -30,8 +30,7 @@ void setupDeform(CLI::App& app, Context& ctx) {
                   "analytic: transform the input's normals by the deformation (default); "
                   "recompute: from the deformed faces; none: write no normals")
       ->check(CLI::IsMember({"analytic", "recompute", "none"}));
-  cmd->add_option("--precision", o.write.precision,
-                  "Digits after the decimal point in text formats")
+  cmd->add_option("--precision", o.write.precision, "Digits after the decimal point in text formats")
       ->default_val(6)
       ->check(CLI::Range(0, 17));
   cmd->add_flag("--ascii", o.write.ascii, "PLY: write ASCII instead of binary little-endian");

@@ -6,9 +6,7 @@
 
 namespace fcd {
 
-void FormatRegistry::add(FormatDescriptor format) {
-  formats_.push_back(std::move(format));
-}
+void FormatRegistry::add(FormatDescriptor format) { formats_.push_back(std::move(format)); }
 
 const FormatDescriptor* FormatRegistry::byName(const std::string& name) const {
   for (const FormatDescriptor& f : formats_)

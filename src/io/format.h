@@ -68,7 +68,7 @@ struct FormatCarries {
   bool corner_normals = false;  // per face-corner normals (hard edges)
   bool vertex_normals = false;
   bool shared_vertices = true;
-  bool groups = false;  // OBJ groups, objects, materials
+  bool groups = false;          // OBJ groups, objects, materials
   bool colors = false;
 };
 
@@ -76,7 +76,7 @@ struct FormatDescriptor {
   std::string name;                     // "obj", "ply", ...
   std::vector<std::string> extensions;  // lower case, without the dot
   std::string summary;
-  std::vector<std::string> options;  // command-line options that affect it, for `formats`
+  std::vector<std::string> options;     // command-line options that affect it, for `formats`
   FormatCarries carries;
   // Reader: |label| names the source in errors. Null when the format cannot be read.
   std::function<Mesh(const std::string& bytes, const std::string& label, Diagnostics&)> read;

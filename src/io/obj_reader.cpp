@@ -22,7 +22,7 @@ namespace fcd {
 namespace {
 
 struct ObjScan {
-  std::vector<Corner> corners;  // resolved, 0-based
+  std::vector<Corner> corners;                 // resolved, 0-based
   std::vector<std::uint32_t> face_offsets{0};
   std::vector<MeshStatement> statements;
   std::size_t positions = 0, texcoords = 0, normals = 0;
@@ -52,8 +52,7 @@ class Scanner {
       if (tok_.empty() || tok_[0][0] == '#') continue;
       const std::string_view key = tok_[0];
       if (key == "v") {
-        if (tok_.size() != 4 && tok_.size() != 7)
-          error("a vertex needs 3 coordinates (or 3 and an RGB colour)");
+        if (tok_.size() != 4 && tok_.size() != 7) error("a vertex needs 3 coordinates (or 3 and an RGB colour)");
         numbers(1);
         if (tok_.size() == 7) s.colors = true;
         ++s.positions;
@@ -122,8 +121,7 @@ class Scanner {
     c.v = index(t.substr(0, a), s.positions, "vertex");
     if (a == std::string_view::npos) return c;
     const size_t b = t.find('/', a + 1);
-    const auto vt =
-        t.substr(a + 1, b == std::string_view::npos ? std::string_view::npos : b - a - 1);
+    const auto vt = t.substr(a + 1, b == std::string_view::npos ? std::string_view::npos : b - a - 1);
     if (!vt.empty()) c.vt = index(vt, s.texcoords, "texture coordinate");
     if (b != std::string_view::npos) {
       const auto vn = t.substr(b + 1);
@@ -190,7 +188,8 @@ Mesh readObj(const std::string& bytes, const std::string& label, Diagnostics& di
       for (size_t c = 0; c < n; ++c, ++k) {
         const tinyobj::index_t& ix = m.indices[base + c];
         const Corner& want = scan.corners[k];
-        if (ix.vertex_index != want.v || ix.texcoord_index != want.vt || ix.normal_index != want.vn)
+        if (ix.vertex_index != want.v || ix.texcoord_index != want.vt ||
+            ix.normal_index != want.vn)
           mismatch("the indices of face " + std::to_string(faces + 1));
       }
       base += n;

@@ -1,5 +1,11 @@
 #include "io/openmesh_reader.h"
 
+#include <stdlib.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <mutex>
 #include <sstream>
 
@@ -9,6 +15,7 @@
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/IO/reader/OFFReader.hh>
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 #include <OpenMesh/Core/System/omstream.hh>
 #pragma GCC diagnostic pop
@@ -34,6 +41,22 @@ void silenceOpenMesh() {
     omlog().disable();
     omout().disable();
   });
+}
+
+// OpenMesh's OFF reader learns the variant (NOFF, COFF, BINARY, ...) only when it checks a
+// file by name; reading from a stream it reuses whatever the last check found. So the header
+// line goes through a small temporary file first.
+void primeOffReader(const std::string& bytes, const std::string& label) {
+  const std::string magic = bytes.substr(0, bytes.find('\n')) + "\n";
+  std::string name = (std::filesystem::temp_directory_path() / "fcdeform-off-XXXXXX.off").string();
+  const int fd = ::mkstemps(name.data(), 4);
+  if (fd < 0) fail(ErrorKind::IoError, label, std::string("cannot create a temporary file: ") + std::strerror(errno));
+  const bool written = ::write(fd, magic.data(), magic.size()) == static_cast<ssize_t>(magic.size());
+  ::close(fd);
+  const bool known = written && OpenMesh::IO::OFFReader().can_u_read(name);
+  ::unlink(name.c_str());
+  if (!written) fail(ErrorKind::IoError, label, "cannot write a temporary file");
+  if (!known) fail(ErrorKind::DataInvalid, label + ":1", "OpenMesh does not know this OFF variant");
 }
 
 Mesh convert(const OmMesh& om, const OpenMesh::IO::Options& read) {
@@ -73,6 +96,10 @@ Mesh convert(const OmMesh& om, const OpenMesh::IO::Options& read) {
 Mesh readWithOpenMesh(const std::string& bytes, const OpenMeshInput& input,
                       const std::string& label, Diagnostics& diag) {
   silenceOpenMesh();
+  // OpenMesh's readers are process-wide singletons with state: one read at a time.
+  static std::mutex one_at_a_time;
+  const std::lock_guard<std::mutex> lock(one_at_a_time);
+  if (input.extension == ".off") primeOffReader(bytes, label);
   OmMesh om;
   om.request_vertex_normals();
   om.request_vertex_colors();

@@ -57,6 +57,26 @@ TEST(OffFormat, ReaderKeepsTheFileVertexOrder) {
   EXPECT_EQ(back.faceCount(), mesh.faceCount());
 }
 
+// OpenMesh's stream reader reused the previous file's variant: a NOFF after an OFF read
+// garbage (regression).
+TEST(OffFormat, VariantsReadInAnyOrder) {
+  const Mesh mesh = loadTestMesh("test_sphere.obj");
+  const std::vector<Vec3> moved = movedPositions(mesh), normals = movedNormals(mesh);
+  WriteOptions o;
+  o.precision = 7;
+  const std::string plain = encodeFrame("off", o, mesh, {1, 0, moved, {}});
+  const std::string with_normals = encodeFrame("off", o, mesh, {1, 0, moved, normals});
+  const FormatDescriptor& off = *builtinFormats().byName("off");
+  for (const std::string* bytes : {&plain, &with_normals, &plain, &with_normals}) {
+    Diagnostics diag;
+    const Mesh back = off.read(*bytes, "v.off", diag);
+    ASSERT_EQ(back.positions.size(), moved.size());
+    EXPECT_NEAR(back.positions[5].x, moved[5].x, 1e-6);
+    EXPECT_EQ(back.faceCount(), mesh.faceCount());
+    EXPECT_EQ(back.normals.size(), bytes == &plain ? 0u : mesh.positions.size());
+  }
+}
+
 TEST(OffFormat, HugeCountsAreRejectedBeforeOpenMeshSeesThem) {
   // OpenMesh 9.0 aborts trying to reserve this much.
   for (const std::string bytes : {"OFF\n999999999999 1 0\n0 0 0\n", "OFF 99999999 99999999 0\n"}) {
