@@ -6,6 +6,7 @@ add_executable(fcdeform_tests
   io/draco_format_test.cpp
   io/off_format_test.cpp
   io/ply_format_test.cpp
+  io/point_cache_test.cpp
   io/stl_format_test.cpp
   support/golden.cpp
   support/test_main.cpp
