@@ -4,6 +4,7 @@ include(GoogleTest)
 # Unit and in-process CLI tests, mirroring src/. Test data is found through FCD_TESTDATA.
 add_executable(fcdeform_tests
   io/draco_format_test.cpp
+  io/glb_writer_test.cpp
   io/off_format_test.cpp
   io/ply_format_test.cpp
   io/point_cache_test.cpp
@@ -15,9 +16,13 @@ target_include_directories(fcdeform_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(fcdeform_tests PRIVATE
   FCD_TESTDATA="${PROJECT_SOURCE_DIR}/testdata"
   FCD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# The tests read fcdeform's output with the real libraries; TinyGLTF before draco (see src/).
+# The tests read fcdeform's output with the real libraries. TinyGLTF and draco come only through
+# fcdeform_lib, so that their link order here is src/'s (glb_writer_test checks it).
 target_link_libraries(fcdeform_tests PRIVATE fcdeform_cli GTest::gtest tinyobjloader::tinyobjloader_double
-                      OpenMeshCore TinyGLTF::TinyGLTF draco::draco ${CMAKE_DL_LIBS})
+                      OpenMeshCore ${CMAKE_DL_LIBS})
+target_include_directories(fcdeform_tests PRIVATE
+  $<TARGET_PROPERTY:TinyGLTF::TinyGLTF,INTERFACE_INCLUDE_DIRECTORIES>
+  $<TARGET_PROPERTY:draco::draco,INTERFACE_INCLUDE_DIRECTORIES>)
 gtest_discover_tests(fcdeform_tests DISCOVERY_TIMEOUT 60)
 
 # Blender reads the point caches and the glb back (label interop; skipped without Blender).
