@@ -3,6 +3,7 @@ include(GoogleTest)
 
 # Unit and in-process CLI tests, mirroring src/. Test data is found through FCD_TESTDATA.
 add_executable(fcdeform_tests
+  io/builtin_formats_test.cpp
   io/draco_format_test.cpp
   io/glb_writer_test.cpp
   io/off_format_test.cpp

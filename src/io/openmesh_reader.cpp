@@ -50,8 +50,11 @@ void primeOffReader(const std::string& bytes, const std::string& label) {
   const std::string magic = bytes.substr(0, bytes.find('\n')) + "\n";
   std::string name = (std::filesystem::temp_directory_path() / "fcdeform-off-XXXXXX.off").string();
   const int fd = ::mkstemps(name.data(), 4);
-  if (fd < 0) fail(ErrorKind::IoError, label, std::string("cannot create a temporary file: ") + std::strerror(errno));
-  const bool written = ::write(fd, magic.data(), magic.size()) == static_cast<ssize_t>(magic.size());
+  if (fd < 0)
+    fail(ErrorKind::IoError, label,
+         std::string("cannot create a temporary file: ") + std::strerror(errno));
+  const bool written =
+      ::write(fd, magic.data(), magic.size()) == static_cast<ssize_t>(magic.size());
   ::close(fd);
   const bool known = written && OpenMesh::IO::OFFReader().can_u_read(name);
   ::unlink(name.c_str());

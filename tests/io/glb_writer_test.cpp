@@ -65,8 +65,8 @@ TEST(GlbWriter, MorphTargetsRebuildEveryFrame) {
     const auto delta = accessorData<float>(m, p.targets[k].at("POSITION"), 3);
     for (size_t i = 0; i < mesh.positions.size(); ++i)
       for (int c = 0; c < 3; ++c)
-        ASSERT_NEAR(rest[3 * i + static_cast<size_t>(c)] + delta[3 * i + static_cast<size_t>(c)], run.frames[k][i][c],
-                    std::ldexp(std::fabs(run.frames[k][i][c]), -23) + 1e-7)
+        ASSERT_NEAR(rest[3 * i + static_cast<size_t>(c)] + delta[3 * i + static_cast<size_t>(c)],
+                    run.frames[k][i][c], std::ldexp(std::fabs(run.frames[k][i][c]), -23) + 1e-7)
             << "target " << k << " vertex " << i;
   }
 }

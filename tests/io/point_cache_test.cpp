@@ -15,8 +15,8 @@ namespace {
 
 struct PointCache {
   int points = 0, frames = 0;
-  float start = 0, rate = 0;   // PC2
-  std::vector<float> times;    // MDD
+  float start = 0, rate = 0;  // PC2
+  std::vector<float> times;   // MDD
   std::vector<std::vector<Vec3>> positions;
 };
 
@@ -36,7 +36,8 @@ PointCache readPc2(const std::string& b) {
   c.rate = readF32(&b[24]);
   c.frames = static_cast<int>(readU32(&b[28]));
   EXPECT_EQ(b.size(), 32 + 12ull * c.points * c.frames);
-  for (int f = 0; f < c.frames; ++f) c.positions.push_back(readPoints(b, 32 + 12ull * c.points * f, c.points, false));
+  for (int f = 0; f < c.frames; ++f)
+    c.positions.push_back(readPoints(b, 32 + 12ull * c.points * f, c.points, false));
   return c;
 }
 
@@ -47,7 +48,8 @@ PointCache readMdd(const std::string& b) {
   EXPECT_EQ(b.size(), 8 + 4ull * c.frames + 12ull * c.points * c.frames);
   for (int f = 0; f < c.frames; ++f) c.times.push_back(readF32(&b[8 + 4 * f], true));
   const size_t data = 8 + 4ull * c.frames;
-  for (int f = 0; f < c.frames; ++f) c.positions.push_back(readPoints(b, data + 12ull * c.points * f, c.points, true));
+  for (int f = 0; f < c.frames; ++f)
+    c.positions.push_back(readPoints(b, data + 12ull * c.points * f, c.points, true));
   return c;
 }
 
@@ -63,8 +65,9 @@ void expectFloatOf(const std::vector<Vec3>& cached, const std::vector<Vec3>& exa
 class PointCacheRun : public ::testing::Test {
  protected:
   void run(const std::string& format, const std::string& frames) {
-    const CliResult r = runCli({"deform", testdata("anim/taper_twist.json"), testdata("meshes/test_sphere.obj"),
-                                "-o", dir_.str(), "--format", format, "--frames", frames, "--precision", "9"});
+    const CliResult r =
+        runCli({"deform", testdata("anim/taper_twist.json"), testdata("meshes/test_sphere.obj"),
+                "-o", dir_.str(), "--format", format, "--frames", frames, "--precision", "9"});
     ASSERT_EQ(r.code, 0) << r.err;
   }
   std::vector<Vec3> objFrame(int f) {
@@ -83,9 +86,12 @@ TEST_F(PointCacheRun, Pc2ForFrames1To48AgreesWithTheObjSequenceAtEveryFrame) {
   EXPECT_EQ(c.frames, 48);
   EXPECT_EQ(c.start, 1.0f);
   EXPECT_EQ(c.rate, 1.0f);
-  for (int f = 1; f <= 48; ++f) expectFloatOf(c.positions[static_cast<size_t>(f - 1)], objFrame(f), f);
+  for (int f = 1; f <= 48; ++f)
+    expectFloatOf(c.positions[static_cast<size_t>(f - 1)], objFrame(f), f);
   // The frames really move: frame 48 is not frame 1.
-  EXPECT_GT(std::fabs(c.positions[47][0].x - c.positions[0][0].x) + std::fabs(c.positions[47][0].y - c.positions[0][0].y), 0.1);
+  EXPECT_GT(std::fabs(c.positions[47][0].x - c.positions[0][0].x) +
+                std::fabs(c.positions[47][0].y - c.positions[0][0].y),
+            0.1);
 }
 
 TEST_F(PointCacheRun, MddForFrames1To48AgreesWithTheObjSequenceAtEveryFrame) {
@@ -135,7 +141,9 @@ TEST(PointCacheWriter, FramesLandAtTheirOffsetsInAnyOrder) {
   EXPECT_EQ(listDir(dir.path()), std::vector<std::string>{"c.pc2"});
   const PointCache c = readPc2(readText(path));
   ASSERT_EQ(c.frames, 4);
-  for (int k = 0; k < 4; ++k) expectFloatOf(c.positions[static_cast<size_t>(k)], movedPositions(mesh, 10 + 2 * k), 10 + 2 * k);
+  for (int k = 0; k < 4; ++k)
+    expectFloatOf(c.positions[static_cast<size_t>(k)], movedPositions(mesh, 10 + 2 * k),
+                  10 + 2 * k);
 }
 
 TEST(PointCacheWriter, AbortLeavesNothing) {

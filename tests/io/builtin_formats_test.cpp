@@ -1,0 +1,116 @@
+// The registry as the command line sees it: listing, choosing a writer, keeping vertex order
+// from one format to another, and saying once what a format loses.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "io/byte_order.h"
+#include "io/format_test_util.h"
+
+namespace fcd::test {
+namespace {
+
+size_t count(const std::string& text, const std::string& what) {
+  size_t n = 0;
+  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+TEST(BuiltinFormats, EveryFormatIsListedWithItsOptions) {
+  const CliResult r = runCli({"formats"});
+  ASSERT_EQ(r.code, 0);
+  for (const char* name : {"obj", "ply", "off", "stl", "draco", "pc2", "mdd", "glb"})
+    EXPECT_NE(r.out.find(std::string("\n") + name + " "), std::string::npos) << name;
+  EXPECT_NE(r.out.find("--ascii"), std::string::npos);
+  EXPECT_NE(r.out.find("--draco-bits"), std::string::npos);
+  EXPECT_NE(r.out.find("--draco-speed"), std::string::npos);
+  const FormatRegistry registry = builtinFormats();
+  for (const FormatDescriptor& f : registry.all()) {
+    EXPECT_TRUE(f.canWrite()) << f.name;
+    EXPECT_EQ(registry.forPath("x." + f.extensions.front()), &f);
+  }
+  EXPECT_FALSE(registry.byName("pc2")->canRead());
+  EXPECT_TRUE(registry.byName("draco")->canRead());
+}
+
+TEST(BuiltinFormats, TheNamePatternsExtensionChoosesTheWriter) {
+  ScratchDir dir("ext");
+  const CliResult r = runCli({"deform", testdata("anim/taper.json"), testdata("meshes/cube.obj"),
+                              "-o", dir.str(), "--frames", "1-2", "--name", "{stem}_{frame}.ply"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(listDir(dir.path()), (std::vector<std::string>{"cube_1.ply", "cube_2.ply"}));
+  EXPECT_EQ(readText(dir / "cube_1.ply").rfind("ply\nformat binary_little_endian", 0), 0u);
+  const CliResult ascii =
+      runCli({"deform", testdata("anim/taper.json"), testdata("meshes/cube.obj"), "-o", dir.str(),
+              "--frames", "1", "--format", "ply", "--ascii", "--overwrite"});
+  ASSERT_EQ(ascii.code, 0) << ascii.err;
+  EXPECT_EQ(readText(dir / "cube.0001.ply").rfind("ply\nformat ascii", 0), 0u);
+}
+
+// Done means: a point cache made from a PLY rest mesh lines up with that PLY, vertex by vertex.
+TEST(BuiltinFormats, APointCacheFromAPlyInputLinesUpWithThePly) {
+  ScratchDir dir("order");
+  const Mesh spot = loadTestMesh("spot.obj");
+  ASSERT_EQ(runCli({"deform", testdata("anim/taper.json"), testdata("meshes/spot.obj"), "-o",
+                    dir.str(), "--frames", "1", "--format", "ply", "--name", "rest.ply"})
+                .code,
+            0);
+  const CliResult pc2 = runCli({"deform", testdata("anim/taper_twist.json"), dir / "rest.ply", "-o",
+                                dir.str(), "--format", "pc2", "--frames", "1-48"});
+  ASSERT_EQ(pc2.code, 0) << pc2.err;
+  const CliResult obj =
+      runCli({"deform", testdata("anim/taper_twist.json"), testdata("meshes/spot.obj"), "-o",
+              dir.str(), "--frames", "30", "--precision", "9"});
+  ASSERT_EQ(obj.code, 0) << obj.err;
+  const std::string cache = readText(dir / "rest.pc2");
+  const size_t points = readU32(&cache[16]);
+  ASSERT_EQ(points, spot.positions.size());
+  // Frame 30 from the PLY (float32 rest positions) against frame 30 from the OBJ: same vertex,
+  // same place, up to the rest mesh's float32 rounding carried through the deformation.
+  const std::vector<Vec3> from_obj = objPositions(dir / "spot.0030.obj");
+  const size_t at = 32 + 12 * points * 29;
+  for (size_t i = 0; i < points; ++i)
+    for (int k = 0; k < 3; ++k)
+      ASSERT_NEAR(readF32(&cache[at + 12 * i + 4 * static_cast<size_t>(k)]), from_obj[i][k], 2e-6)
+          << "vertex " << i;
+}
+
+TEST(BuiltinFormats, WhatAFormatCannotCarryIsSaidOnce) {
+  ScratchDir dir("loss");
+  const CliResult r = runCli({"deform", testdata("anim/taper.json"), testdata("meshes/spot.obj"),
+                              "-o", dir.str(), "--frames", "1-3", "--format", "stl"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(count(r.err, "stl output: vertices are not shared"), 1u) << r.err;
+  EXPECT_EQ(count(r.err, "stl output: texture coordinates are not carried"), 1u) << r.err;
+  // A point cache plays on the rest mesh, which keeps its texture coordinates.
+  const CliResult pc2 = runCli({"deform", testdata("anim/taper.json"), testdata("meshes/spot.obj"),
+                                "-o", dir.str(), "--frames", "1-3", "--format", "pc2"});
+  ASSERT_EQ(pc2.code, 0) << pc2.err;
+  EXPECT_EQ(pc2.err.find("texture"), std::string::npos) << pc2.err;
+}
+
+TEST(BuiltinFormats, ABrokenInputMeshIsOneLineAndExit65) {
+  ScratchDir dir("bad");
+  writeBytes(dir / "cut.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n");
+  const CliResult r =
+      runCli({"deform", testdata("anim/taper.json"), dir / "cut.ply", "-o", dir.str()});
+  EXPECT_EQ(r.code, 65);
+  EXPECT_EQ(count(r.err, "\n"), 1u) << r.err;
+  EXPECT_NE(r.err.find("cut.ply:1:"), std::string::npos) << r.err;
+  EXPECT_EQ(listDir(dir.path()), std::vector<std::string>{"cut.ply"});
+}
+
+TEST(BuiltinFormats, DracoOptionsAreChecked) {
+  ScratchDir dir("dopt");
+  const CliResult r = runCli({"deform", testdata("anim/taper.json"), testdata("meshes/cube.obj"),
+                              "-o", dir.str(), "--format", "draco", "--draco-bits", "31"});
+  EXPECT_EQ(r.code, 2);
+  const CliResult ok =
+      runCli({"deform", testdata("anim/taper.json"), testdata("meshes/cube.obj"), "-o", dir.str(),
+              "--format", "draco", "--draco-bits", "11", "--draco-speed", "0", "--frames", "1"});
+  EXPECT_EQ(ok.code, 0) << ok.err;
+  EXPECT_EQ(listDir(dir.path()), std::vector<std::string>{"cube.0001.drc"});
+}
+
+}  // namespace
+}  // namespace fcd::test
