@@ -66,7 +66,8 @@ TEST(OffFormat, VariantsReadInAnyOrder) {
   o.precision = 7;
   const std::string plain = encodeFrame("off", o, mesh, {1, 0, moved, {}});
   const std::string with_normals = encodeFrame("off", o, mesh, {1, 0, moved, normals});
-  const FormatDescriptor& off = *builtinFormats().byName("off");
+  const FormatRegistry registry = builtinFormats();
+  const FormatDescriptor& off = *registry.byName("off");
   for (const std::string* bytes : {&plain, &with_normals, &plain, &with_normals}) {
     Diagnostics diag;
     const Mesh back = off.read(*bytes, "v.off", diag);
