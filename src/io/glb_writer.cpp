@@ -71,6 +71,15 @@ class GlbWriter final : public SequenceWriter {
     info_ = info;
     path_ = path;
     triangles_ = fanTriangles(rest);
+    // glb chunk lengths are uint32: refuse before the first frame rather than at the end.
+    const double frames = static_cast<double>(info.frameCount());
+    const double bytes = 12.0 * rest.positions.size() * (frames + 1) + 4.0 * triangles_.size() +
+                         4.0 * frames * (frames + 1);
+    if (bytes > 4.0e9)
+      fail(ErrorKind::Usage, path,
+           "a glb of " + std::to_string(info.frameCount()) + " frames of " +
+               std::to_string(rest.positions.size()) +
+               " vertices would pass glTF's 4 GB limit (split the frame range)");
     rest_.clear();
     for (const Vec3& p : rest.positions)
       rest_.insert(rest_.end(),

@@ -8,6 +8,7 @@
 
 #include <cstring>
 
+#include "core/error.h"
 #include "io/format_test_util.h"
 #include "io/mesh_encoding.h"
 
@@ -93,6 +94,14 @@ TEST(GlbWriter, TheAnimationSwitchesTargetKOnAtFrameKsTime) {
   }
   EXPECT_EQ(m.accessors.at(static_cast<size_t>(s.input)).minValues.at(0), times.front());
   EXPECT_EQ(m.accessors.at(static_cast<size_t>(s.input)).maxValues.at(0), times.back());
+}
+
+TEST(GlbWriter, ASequencePastGltfsSizeLimitIsRefusedBeforeAnyFrame) {
+  const Mesh mesh = loadTestMesh("cube.obj");
+  ScratchDir dir("glbbig");
+  auto writer = builtinFormats().byName("glb")->sequence_writer({});
+  EXPECT_THROW(writer->begin(mesh, {1, 40000, 1, 24}, dir / "big.glb"), Error);  // 6.4 GB of weights
+  EXPECT_TRUE(listDir(dir.path()).empty());
 }
 
 // libdraco.so carries an older tinygltf exporting the same symbols; whichever library is
