@@ -3,9 +3,12 @@
 #include <stdlib.h>
 #include <unistd.h>
 
+#include <array>
+#include <bit>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <map>
 #include <mutex>
 #include <sstream>
 
@@ -94,6 +97,43 @@ Mesh convert(const OmMesh& om, const OpenMesh::IO::Options& read) {
   return mesh;
 }
 
+// Points a copy OpenMesh appended at a non-manifold edge (index >= |file_vertices|) back at a
+// file vertex with the same position, and drops the copies, so that the vertex order is the
+// file's. Where two file vertices share a position either will do: the deformation is a
+// function of position, so they move alike. Returns how many copies found no original.
+std::size_t joinDuplicates(Mesh& mesh, std::size_t file_vertices) {
+  const auto key = [&](std::size_t i) {
+    const Vec3& p = mesh.positions[i];
+    return std::array<std::uint64_t, 3>{std::bit_cast<std::uint64_t>(p.x),
+                                        std::bit_cast<std::uint64_t>(p.y),
+                                        std::bit_cast<std::uint64_t>(p.z)};
+  };
+  std::map<std::array<std::uint64_t, 3>, std::int32_t> original;
+  for (std::size_t i = 0; i < file_vertices; ++i)
+    original.emplace(key(i), static_cast<std::int32_t>(i));
+  std::vector<std::int32_t> target(mesh.positions.size());
+  for (std::size_t i = 0; i < target.size(); ++i) {
+    const auto it = i < file_vertices ? original.end() : original.find(key(i));
+    target[i] = i < file_vertices      ? static_cast<std::int32_t>(i)
+                : it == original.end() ? -1
+                                       : it->second;
+    if (target[i] < 0) return mesh.positions.size() - file_vertices;  // leave the mesh as it is
+  }
+  for (Corner& c : mesh.corners) {
+    c.v = target[static_cast<std::size_t>(c.v)];
+    if (c.vt >= 0) c.vt = c.v;
+    if (c.vn >= 0) c.vn = c.v;
+  }
+  mesh.positions.resize(file_vertices);
+  if (!mesh.normals.empty()) {
+    mesh.normals.resize(file_vertices);
+    mesh.normal_vertex.resize(file_vertices);
+  }
+  if (!mesh.colors.empty()) mesh.colors.resize(file_vertices);
+  if (!mesh.texcoords.empty()) mesh.texcoords.resize(file_vertices);
+  return 0;
+}
+
 }  // namespace
 
 Mesh readWithOpenMesh(const std::string& bytes, const OpenMeshInput& input,
@@ -118,9 +158,12 @@ Mesh readWithOpenMesh(const std::string& bytes, const OpenMeshInput& input,
          "OpenMesh could not read this " + input.extension.substr(1) + " file");
   if (om.n_faces() == 0) fail(ErrorKind::DataInvalid, label, "the file has no faces");
   Mesh mesh = convert(om, opt);
-  if (input.vertices && om.n_vertices() > *input.vertices)
-    diag.warn(label + ": OpenMesh duplicated " + std::to_string(om.n_vertices() - *input.vertices) +
-              " vertices at non-manifold edges; outputs have more vertices than the file");
+  if (input.vertices && mesh.positions.size() > *input.vertices) {
+    const std::size_t left = joinDuplicates(mesh, *input.vertices);
+    if (left > 0)
+      diag.warn(label + ": OpenMesh duplicated " + std::to_string(left) +
+                " vertices at non-manifold edges; outputs have more vertices than the file");
+  }
   if (input.faces && om.n_faces() < *input.faces)
     diag.warn(label + ": OpenMesh dropped " + std::to_string(*input.faces - om.n_faces()) +
               " faces it could not add (degenerate or repeated)");

@@ -1,10 +1,10 @@
 // Reading PLY, OFF and STL through OpenMesh, shared by the three format units.
 //
-// OpenMesh keeps the file's vertex order, with two exceptions reported through |diag|: a vertex
-// at a non-manifold edge or vertex is duplicated (the copy is appended after the file's
-// vertices), and STL's unshared triangle corners are welded by exact position into vertices in
-// order of first appearance. Faces OpenMesh cannot add (degenerate ones) are dropped, with a
-// warning. OpenMesh 9.0's readers parse coordinates as float32 (even a PLY's double properties,
+// OpenMesh keeps the file's vertex order, except that it duplicates a vertex at a non-manifold
+// edge or vertex (appending the copy): fcdeform points the faces back at the file's vertex of
+// the same position and drops the copies, so the order and count stay the file's. STL's
+// unshared triangle corners are welded by OpenMesh, by exact position, into vertices in order
+// of first appearance. Faces OpenMesh cannot add (degenerate ones) are dropped, with a warning. OpenMesh 9.0's readers parse coordinates as float32 (even a PLY's double properties,
 // even into this reader's double mesh), so a mesh read through them has float32 precision.
 #pragma once
 

@@ -115,6 +115,29 @@ TEST(PlyFormat, ReaderKeepsTheFileVertexOrder) {
   EXPECT_TRUE(diag.warnings().empty());
 }
 
+// Three triangles on one edge: OpenMesh duplicates vertices to add the third, and fcdeform
+// joins them back so that the vertex order and count are the file's.
+TEST(PlyFormat, NonManifoldEdgesKeepTheFileVertices) {
+  Mesh book;
+  book.positions = {{0, 0, 0}, {0, 0, 1}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}};
+  for (int page : {2, 3, 4}) {
+    book.corners.push_back({0, -1, -1});
+    book.corners.push_back({1, -1, -1});
+    book.corners.push_back({page, -1, -1});
+    book.face_offsets.push_back(static_cast<uint32_t>(book.corners.size()));
+  }
+  const std::string bytes = encodeFrame("ply", {}, book, {1, 0, book.positions, {}});
+  ScratchDir dir("nm");
+  writeBytes(dir / "book.ply", bytes);
+  EXPECT_GT(readWithOpenMeshFile(dir / "book.ply").positions.size(), 5u);  // OpenMesh alone
+  Diagnostics diag;
+  const Mesh back = builtinFormats().byName("ply")->read(bytes, "book.ply", diag);
+  EXPECT_EQ(back.positions, book.positions);
+  ASSERT_EQ(back.faceCount(), 3u);
+  for (size_t f = 0; f < 3; ++f) EXPECT_TRUE(sameCycle(faceOf(back, f), faceOf(book, f))) << f;
+  EXPECT_TRUE(diag.warnings().empty());
+}
+
 TEST(PlyFormat, HeaderWithoutEndIsRejectedBeforeOpenMeshSeesIt) {
   // OpenMesh 9.0 loops forever on this one.
   const std::string bytes = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n";
