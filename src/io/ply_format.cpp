@@ -38,11 +38,22 @@ OpenMeshInput checkPlyHeader(const std::string& bytes, const std::string& label)
     fail(ErrorKind::DataInvalid, label + ":" + std::to_string(line), why);
   };
   if (bytes.rfind("ply", 0) != 0) bad(1, "not a PLY file (it does not start with 'ply')");
-  std::size_t end = bytes.find("end_header");
-  if (end == std::string::npos) bad(1, "the PLY header has no end_header (truncated file?)");
-  std::size_t body = bytes.find('\n', end);
-  if (body == std::string::npos) bad(1, "the PLY header has no line end after end_header");
-  ++body;
+  // The header ends at a line that is exactly "end_header" (OpenMesh 9.0 reads on forever
+  // otherwise).
+  std::size_t end = bytes.find("\nend_header");
+  while (end != std::string::npos && bytes.compare(end + 11, 1, "\n") != 0 &&
+         bytes.compare(end + 11, 2, "\r\n") != 0)
+    end = bytes.find("\nend_header", end + 1);
+  if (end == std::string::npos) bad(1, "the PLY header has no end_header line (truncated file?)");
+  ++end;
+  const std::size_t body = bytes.find('\n', end) + 1;
+  int line_number = 1;
+  for (std::size_t k = 0; k < end; ++k) {
+    const auto c = static_cast<unsigned char>(bytes[k]);
+    if (c == '\n') ++line_number;
+    if ((c < 32 && c != '\n' && c != '\r' && c != '\t') || c >= 127)
+      bad(line_number, "the PLY header holds a byte that is not text");
+  }
   std::istringstream header(bytes.substr(0, end));
   std::string line, format;
   std::vector<PlyElement> elements;
