@@ -7,8 +7,13 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libcli11-dev nlohmann-json3-dev libtinyobjloader-dev libvalijson-dev libgtest-dev
   libxxhash-dev xxhash
+  libopenmesh-dev libdraco-dev draco libtinygltf-dev
   parallel slurm-wlm munge
 )
+# Only the interop tests need these, and Blender is large: `setup.sh --interop` (what
+# scripts/test.sh runs) adds Blender with the NumPy its glTF importer needs, and npm for the
+# Khronos glTF validator.
+if [ "${1:-}" = "--interop" ]; then PACKAGES+=(blender python3-numpy npm); fi
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

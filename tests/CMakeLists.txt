@@ -6,9 +6,18 @@ add_executable(fcdeform_tests
   anim/animation_test.cpp
   anim/key_blend_test.cpp
   cli/cli_test.cpp
+  compare/compare_test.cpp
   deform/combine_test.cpp
   deform/deformer_test.cpp
+  io/builtin_formats_test.cpp
+  io/draco_format_test.cpp
+  io/glb_writer_test.cpp
   io/obj_test.cpp
+  io/off_format_test.cpp
+  io/ply_format_test.cpp
+  io/point_cache_test.cpp
+  io/stl_format_test.cpp
+  job/deform_job_test.cpp
   job/frame_spec_test.cpp
   job/golden_test.cpp
   job/output_names_test.cpp
@@ -22,23 +31,15 @@ target_include_directories(fcdeform_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(fcdeform_tests PRIVATE
   FCD_TESTDATA="${PROJECT_SOURCE_DIR}/testdata"
   FCD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The tests read fcdeform's output with the real libraries. TinyGLTF and draco come only through
+# fcdeform_lib, so that their link order here is src/'s (glb_writer_test checks it).
 target_link_libraries(fcdeform_tests PRIVATE fcdeform_cli GTest::gtest
-                      tinyobjloader::tinyobjloader_double nlohmann_json::nlohmann_json)
+                      tinyobjloader::tinyobjloader_double nlohmann_json::nlohmann_json
+                      OpenMeshCore ${CMAKE_DL_LIBS})
+target_include_directories(fcdeform_tests PRIVATE
+  $<TARGET_PROPERTY:TinyGLTF::TinyGLTF,INTERFACE_INCLUDE_DIRECTORIES>
+  $<TARGET_PROPERTY:draco::draco,INTERFACE_INCLUDE_DIRECTORIES>)
 gtest_discover_tests(fcdeform_tests DISCOVERY_TIMEOUT 60)
-
-# Farm features: chunks, resume, manifests, compare, signals (unit tests)
-target_sources(fcdeform_tests PRIVATE
-  compare/compare_test.cpp
-  job/deform_job_test.cpp
-)
-# ... and the real program under GNU parallel, signals, disk limits and a one-node Slurm.
-foreach(script chunks_parallel signals slurm_array)
-  add_test(NAME farm.${script}
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/farm/${script}.sh $<TARGET_FILE:fcdeform>
-                   ${PROJECT_SOURCE_DIR}/testdata)
-  set_tests_properties(farm.${script} PROPERTIES SKIP_RETURN_CODE 77 LABELS farm TIMEOUT 300)
-endforeach()
-set_tests_properties(farm.slurm_array PROPERTIES LABELS "farm;slurm")
 
 # A few runs of the real program as a separate process: its exit status as a shell sees it.
 function(fcd_exit_test name expected)
@@ -56,3 +57,23 @@ fcd_exit_test(process.bad_mesh 65 info ${FCD_TD}/bad/nan.obj)
 fcd_exit_test(process.missing_input 66 validate ${FCD_TD}/anim/does_not_exist.json)
 fcd_exit_test(process.no_output_folder 73 deform ${FCD_TD}/anim/twist.json ${FCD_TD}/meshes/cube.obj
               -o ${CMAKE_CURRENT_BINARY_DIR}/does_not_exist)
+
+# The farm: the real program under GNU parallel, signals, disk limits and a one-node Slurm.
+foreach(script chunks_parallel signals slurm_array)
+  add_test(NAME farm.${script}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/farm/${script}.sh $<TARGET_FILE:fcdeform>
+                   ${PROJECT_SOURCE_DIR}/testdata)
+  set_tests_properties(farm.${script} PROPERTIES SKIP_RETURN_CODE 77 LABELS farm TIMEOUT 300)
+endforeach()
+set_tests_properties(farm.slurm_array PROPERTIES LABELS "farm;slurm")
+
+# Blender reads the point caches and the glb back (label interop; skipped without Blender).
+add_test(NAME interop_blender
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/run_blender_check.sh $<TARGET_FILE:fcdeform>
+                 ${PROJECT_SOURCE_DIR}/testdata ${CMAKE_CURRENT_SOURCE_DIR}/interop/blender_check.py)
+set_tests_properties(interop_blender PROPERTIES LABELS interop SKIP_RETURN_CODE 77 TIMEOUT 300)
+add_test(NAME interop_gltf_validator
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/run_gltf_validator.sh $<TARGET_FILE:fcdeform>
+                 ${PROJECT_SOURCE_DIR}/testdata ${PROJECT_BINARY_DIR}/tools/node_modules/gltf-validator
+                 ${CMAKE_CURRENT_SOURCE_DIR}/interop/validate_glb.js)
+set_tests_properties(interop_gltf_validator PROPERTIES LABELS interop SKIP_RETURN_CODE 77 TIMEOUT 120)
