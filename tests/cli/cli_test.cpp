@@ -36,7 +36,8 @@ TEST(Cli, DeformWritesOneObjPerFrame) {
   EXPECT_EQ(r.err, "");
   EXPECT_NE(r.out.find("wrote 48 frames"), std::string::npos) << r.out;
   const auto names = test::listDir(out.path());
-  ASSERT_EQ(names.size(), 48u);
+  ASSERT_EQ(names.size(), 49u);
+  EXPECT_EQ(names.back(), "cube.manifest.json");
   for (int f = 1; f <= 48; ++f) {
     char want[32];
     std::snprintf(want, sizeof want, "cube.%04d.obj", f);
@@ -57,7 +58,7 @@ TEST(Cli, EveryExampleDeformsEveryMesh) {
       const auto r = runCli({"deform", e.path().string(), testdata(std::string("meshes/") + mesh),
                              "-o", out.str(), "--frames", "1-48x16"});
       EXPECT_EQ(r.code, 0) << e.path() << " " << mesh << ": " << r.err;
-      EXPECT_EQ(test::listDir(out.path()).size(), 3u);
+      EXPECT_EQ(test::listDir(out.path()).size(), 4u);  // and the manifest
       EXPECT_EQ(runCli({"validate", e.path().string()}).code, 0);
     }
 }
@@ -69,7 +70,7 @@ TEST(Cli, FramesNamePrecisionAndNormalsOptions) {
                    "3", "--normals", "none"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(test::listDir(out.path()),
-            (std::vector<std::string>{"shot_3_fuze.obj", "shot_4_fuze.obj", "shot_5_fuze.obj"}));
+            (std::vector<std::string>{"fuze.manifest.json", "shot_3_fuze.obj", "shot_4_fuze.obj", "shot_5_fuze.obj"}));
   const std::string text = test::readText(out / "shot_4_fuze.obj");
   EXPECT_EQ(count(text, "vn "), 0);
   EXPECT_EQ(count(text, "v "), 502);
@@ -176,7 +177,7 @@ TEST(Cli, ExistingOutputIsKeptUnlessOverwrite) {
   EXPECT_EQ(test::readText(out / "cube.0002.obj"), "precious\n");
   r = runCli({"deform", anim, cube, "-o", out.str(), "--frames", "1-3", "--overwrite"});
   EXPECT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(test::listDir(out.path()).size(), 3u);
+  EXPECT_EQ(test::listDir(out.path()).size(), 4u) << "three frames and the manifest";
   EXPECT_NE(test::readText(out / "cube.0002.obj"), "precious\n");
 }
 
