@@ -39,6 +39,7 @@ add_library(fcdeform_lib STATIC
   job/frame_spec.cpp
   job/manifest.cpp
   job/output_names.cpp
+  job/shared_sequence.cpp
   mesh/mesh.cpp
   nurbs/basis.cpp
   nurbs/factor_curve.cpp

@@ -10,6 +10,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/diagnostics.h"
@@ -36,8 +37,16 @@ struct FrameView {
 // The whole sequence a run belongs to, fixed by the full frame range (so that chunks of one
 // job agree on it), and the frames of it this run writes.
 struct SequenceInfo {
+  SequenceInfo() = default;
+  SequenceInfo(int first, int last, int every, double rate)
+      : start(first), end(last), step(every), fps(rate) {}
+
   int start = 1, end = 1, step = 1;
   double fps = 24;
+  // When set, a chunkable writer puts its frames into this file, which the chunks of one job
+  // share: it is opened without truncating (sized and given its header when new), finish()
+  // only flushes it and abort() leaves it; the job renames it when every frame is in.
+  std::string shared_file;
   std::size_t frameCount() const { return static_cast<std::size_t>((end - start) / step + 1); }
   std::size_t indexOf(int frame) const { return static_cast<std::size_t>((frame - start) / step); }
 };
@@ -57,6 +66,9 @@ class SequenceWriter {
   // Frames arrive in increasing order.
   virtual void writeFrame(const FrameView& frame) = 0;
   virtual void finish() = 0;
+  // The bytes the last writeFrame() stored for its frame (for the manifest's checksum), or
+  // empty where a frame has no bytes of its own.
+  virtual std::string_view lastFrameBytes() const { return {}; }
   // Removes whatever begin() created; safe to call at any point.
   virtual void abort() = 0;
 };
@@ -68,7 +80,7 @@ struct FormatCarries {
   bool corner_normals = false;  // per face-corner normals (hard edges)
   bool vertex_normals = false;
   bool shared_vertices = true;
-  bool groups = false;          // OBJ groups, objects, materials
+  bool groups = false;  // OBJ groups, objects, materials
   bool colors = false;
 };
 
@@ -76,13 +88,16 @@ struct FormatDescriptor {
   std::string name;                     // "obj", "ply", ...
   std::vector<std::string> extensions;  // lower case, without the dot
   std::string summary;
-  std::vector<std::string> options;     // command-line options that affect it, for `formats`
+  std::vector<std::string> options;  // command-line options that affect it, for `formats`
   FormatCarries carries;
   // Reader: |label| names the source in errors. Null when the format cannot be read.
   std::function<Mesh(const std::string& bytes, const std::string& label, Diagnostics&)> read;
   // Exactly one of these is set for a writable format.
   std::function<std::unique_ptr<FrameEncoder>(const WriteOptions&)> frame_encoder;
   std::function<std::unique_ptr<SequenceWriter>(const WriteOptions&)> sequence_writer;
+  // A sequence format whose frames sit at fixed offsets (SequenceInfo::shared_file works),
+  // so that chunks of one job can fill one file.
+  bool chunkable = false;
 
   bool canRead() const { return static_cast<bool>(read); }
   bool canWrite() const { return frame_encoder || sequence_writer; }

@@ -21,7 +21,11 @@ class MddWriter final : public SequenceWriter {
                 static_cast<float>((info.start + static_cast<double>(i) * info.step) / info.fps),
                 true);
     header_bytes_ = header.size();
-    file_.create(path, header_bytes_ + frames * points_ * 12);
+    const std::uint64_t size = header_bytes_ + frames * points_ * 12;
+    if (info.shared_file.empty())
+      file_.create(path, size);
+    else
+      file_.openShared(info.shared_file, size);
     file_.writeAt(0, header);
   }
 
@@ -37,6 +41,7 @@ class MddWriter final : public SequenceWriter {
   }
 
   void finish() override { file_.commit(); }
+  std::string_view lastFrameBytes() const override { return buffer_; }
   void abort() override { file_.discard(); }
 
  private:
@@ -62,6 +67,7 @@ FormatDescriptor mddFormat() {
                .shared_vertices = true,
                .groups = true,
                .colors = true};
+  f.chunkable = true;
   f.sequence_writer = [](const WriteOptions&) { return std::make_unique<MddWriter>(); };
   return f;
 }

@@ -20,7 +20,11 @@ class Pc2Writer final : public SequenceWriter {
     appendF32(header, static_cast<float>(info.start));
     appendF32(header, static_cast<float>(info.step));
     appendI32(header, static_cast<std::int32_t>(info.frameCount()));
-    file_.create(path, kPc2HeaderBytes + info.frameCount() * points_ * 12);
+    const std::uint64_t size = kPc2HeaderBytes + info.frameCount() * points_ * 12;
+    if (info.shared_file.empty())
+      file_.create(path, size);
+    else
+      file_.openShared(info.shared_file, size);
     file_.writeAt(0, header);
   }
 
@@ -36,6 +40,7 @@ class Pc2Writer final : public SequenceWriter {
   }
 
   void finish() override { file_.commit(); }
+  std::string_view lastFrameBytes() const override { return buffer_; }
   void abort() override { file_.discard(); }
 
  private:
@@ -61,6 +66,7 @@ FormatDescriptor pc2Format() {
                .shared_vertices = true,
                .groups = true,
                .colors = true};
+  f.chunkable = true;
   f.sequence_writer = [](const WriteOptions&) { return std::make_unique<Pc2Writer>(); };
   return f;
 }

@@ -1,6 +1,7 @@
 #include "io/point_cache_file.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -15,6 +16,7 @@ namespace fcd {
 void PointCacheFile::create(const std::string& final_path, std::uint64_t size) {
   discard();
   final_path_ = final_path;
+  shared_ = false;
   temp_path_ = temporaryPathFor(final_path);
   fd_ = ::open(temp_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) {
@@ -22,6 +24,19 @@ void PointCacheFile::create(const std::string& final_path, std::uint64_t size) {
     fail(ErrorKind::CannotCreate, final_path, std::strerror(errno));
   }
   if (::ftruncate(fd_, static_cast<off_t>(size)) != 0) failIo("cannot size the file", errno);
+}
+
+bool PointCacheFile::openShared(const std::string& shared_path, std::uint64_t size) {
+  discard();
+  final_path_ = shared_path;
+  shared_ = true;
+  fd_ = ::open(shared_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) fail(ErrorKind::CannotCreate, shared_path, std::strerror(errno));
+  struct stat st {};
+  if (::fstat(fd_, &st) != 0) failIo("cannot stat the file", errno);
+  if (static_cast<std::uint64_t>(st.st_size) == size) return false;
+  if (::ftruncate(fd_, static_cast<off_t>(size)) != 0) failIo("cannot size the file", errno);
+  return true;
 }
 
 void PointCacheFile::writeAt(std::uint64_t offset, std::string_view bytes) {
@@ -41,6 +56,7 @@ void PointCacheFile::commit() {
   const int fd = fd_;
   fd_ = -1;
   if (::close(fd) != 0) failIo("write failed", errno);
+  if (shared_) return;  // the job renames a shared file once every chunk is in
   if (std::rename(temp_path_.c_str(), final_path_.c_str()) != 0) failIo("rename failed", errno);
   temp_path_.clear();
 }
@@ -48,7 +64,7 @@ void PointCacheFile::commit() {
 void PointCacheFile::discard() noexcept {
   if (fd_ >= 0) ::close(fd_);
   fd_ = -1;
-  if (!temp_path_.empty()) ::unlink(temp_path_.c_str());
+  if (!temp_path_.empty() && !shared_) ::unlink(temp_path_.c_str());
   temp_path_.clear();
 }
 

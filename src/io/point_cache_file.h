@@ -19,6 +19,10 @@ class PointCacheFile {
   // Creates the temporary for |final_path| with |size| bytes (zeros). Throws fcd::Error
   // (CannotCreate).
   void create(const std::string& final_path, std::uint64_t size);
+  // Opens |shared_path| for writing without truncating it, shared with other processes that
+  // fill other frames; sizes it to |size| when it is new or of another size (and returns true
+  // then). commit() only flushes it and discard() only closes it.
+  bool openShared(const std::string& shared_path, std::uint64_t size);
   // Writes |bytes| at |offset|. Throws fcd::Error (IoError).
   void writeAt(std::uint64_t offset, std::string_view bytes);
   // Closes and renames the temporary over the final name. Throws fcd::Error (IoError).
@@ -31,6 +35,7 @@ class PointCacheFile {
 
   std::string final_path_, temp_path_;
   int fd_ = -1;
+  bool shared_ = false;
 };
 
 }  // namespace fcd

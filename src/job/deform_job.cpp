@@ -18,6 +18,7 @@
 #include "job/frame_spec.h"
 #include "job/manifest.h"
 #include "job/output_names.h"
+#include "job/shared_sequence.h"
 
 namespace fcd {
 
@@ -135,6 +136,141 @@ struct FrameSlot {
   double seconds = 0;
 };
 
+// Everything a run needs, read and checked before the first byte is written.
+struct Job {
+  std::string anim_text, mesh_bytes, mesh_label, stem;
+  Animation anim;
+  const FormatDescriptor* out = nullptr;
+  bool to_stdout = false, sequence = false, analytic = false;
+  std::string pattern;
+  Mesh rest;
+  FrameRange range;
+  std::vector<int> all_frames, frames;  // the whole range; this run's part of it
+  std::vector<std::string> paths;       // one per frame, or the one sequence file
+  Manifest identity;                    // the job as the manifest records it
+  std::string manifest_path;            // empty: no manifest
+};
+
+Job prepareJob(const DeformOptions& o, const FormatRegistry& registry, Diagnostics& diag) {
+  Job j;
+  j.anim_text = readFile(o.animation_path, 64ull << 20);
+  j.anim = parseAnimation(j.anim_text, o.animation_path);
+  j.out = &outputFormat(o, registry);
+  j.sequence = j.out->isSequence();
+  j.to_stdout = o.out_dir == "-";
+  j.pattern = o.name_pattern.empty() ? defaultNamePattern(j.sequence) : o.name_pattern;
+  checkNamePattern(j.pattern);
+  const FormatDescriptor& in_format = inputFormatFor(o.mesh_path, o.input_format, registry);
+  if (j.to_stdout) {
+    if (!o.stdout_sink) fail(ErrorKind::Usage, "-o -", "no standard output to write to");
+    if (j.sequence)
+      fail(ErrorKind::Usage, "-o -", j.out->name + " is a sequence file; write it to a folder");
+  } else {
+    checkOutputFolder(o.out_dir);
+  }
+  j.mesh_label = o.mesh_path == "-" ? "<stdin>" : o.mesh_path;
+  j.mesh_bytes = o.mesh_bytes ? *o.mesh_bytes : readFile(o.mesh_path);
+  const Mesh input = in_format.read(j.mesh_bytes, j.mesh_label, diag);
+  checkMesh(input, j.mesh_label);
+  j.rest = o.normals == NormalsMode::Recompute ? withVertexNormalSlots(input)
+           : o.normals == NormalsMode::None    ? withoutNormals(input)
+                                               : input;
+  j.analytic = o.normals == NormalsMode::Analytic && j.rest.hasNormals();
+
+  j.range = o.frames.value_or(j.anim.frames);
+  j.all_frames = framesOf(j.range);
+  j.frames = o.chunk ? chunkFrames(j.all_frames, *o.chunk) : j.all_frames;
+  if (j.to_stdout && j.frames.size() != 1)
+    fail(ErrorKind::Usage, "-o -", "standard output takes exactly one frame (use --frames N)");
+  if (j.sequence && !j.out->chunkable && o.chunk && o.chunk->count > 1)
+    fail(ErrorKind::Usage, "--chunk",
+         j.out->name +
+             " needs the whole sequence at once; chunk a point cache or a per-frame "
+             "format instead");
+  j.stem = stemOf(o.mesh_path);
+  const std::string ext = j.out->extensions.front();
+  if (!j.to_stdout) {
+    if (j.sequence)
+      j.paths.push_back(
+          (fs::path(o.out_dir) / expandNamePattern(j.pattern, j.stem, j.range.start, ext))
+              .string());
+    else
+      for (int f : j.frames)
+        j.paths.push_back(
+            (fs::path(o.out_dir) / expandNamePattern(j.pattern, j.stem, f, ext)).string());
+  }
+  for (size_t i = 0; i < j.paths.size(); ++i) {
+    if (samePath(j.paths[i], j.mesh_label) || samePath(j.paths[i], o.animation_path))
+      fail(ErrorKind::CannotCreate, j.paths[i], "output would overwrite an input file");
+    if (i > 0 && j.paths[i] == j.paths[i - 1])
+      fail(ErrorKind::Usage, "--name " + j.pattern,
+           "the pattern gives every frame the same name (add {frame})");
+  }
+
+  // The manifest's identity of this job: what changes the bytes, nothing a chunk changes.
+  Manifest& m = j.identity;
+  m.tool_version = kVersion;
+  m.mesh_name = fs::path(o.mesh_path).filename().string();
+  m.mesh_checksum = checksumHex(j.mesh_bytes);
+  m.animation_name = fs::path(o.animation_path).filename().string();
+  m.animation_checksum = checksumHex(j.anim_text);
+  m.options = {{"format", j.out->name},
+               {"name", j.pattern},
+               {"normals", normalsName(o.normals)},
+               {"precision", std::to_string(o.write.precision)},
+               {"ascii", o.write.ascii ? "1" : "0"},
+               {"draco_bits", std::to_string(o.write.draco_bits)},
+               {"draco_speed", std::to_string(o.write.draco_speed)}};
+  // A frame file's bytes do not depend on the range; a sequence file's do.
+  if (j.sequence)
+    m.options["frames"] = std::to_string(j.range.start) + "-" + std::to_string(j.range.end) + "x" +
+                          std::to_string(j.range.step);
+  if (j.sequence && j.out->chunkable && !o.manifest)
+    fail(ErrorKind::Usage, "--no-manifest",
+         j.out->name + " output keeps its progress in the manifest; it cannot be turned off");
+  if (o.manifest && !j.to_stdout) j.manifest_path = manifestPathFor(o.out_dir, j.stem);
+  warnAboutLosses(j.rest, *j.out, o.normals, diag);
+  return j;
+}
+
+// Which frames are complete already (--resume, checked against the manifest), after refusing
+// to clobber existing outputs unless told to.
+std::vector<bool> completeFrames(const Job& j, const DeformOptions& o, Diagnostics& diag) {
+  std::optional<Manifest> previous;
+  if (!j.manifest_path.empty() && o.resume) {
+    previous = readManifest(j.manifest_path);
+    if (previous && !previous->sameJob(j.identity)) {
+      diag.warn(j.manifest_path + ": made by a different job; nothing is resumed");
+      previous.reset();
+    }
+  }
+  std::vector<bool> done(j.frames.size(), false);
+  std::error_code ec;
+  if (j.sequence) {
+    const bool exists = fs::exists(fs::symlink_status(j.paths[0], ec));
+    bool whole = exists && previous;
+    for (int f : j.all_frames) {
+      const ManifestEntry* e = whole ? previous->find(f) : nullptr;
+      whole = e && e->file == fs::path(j.paths[0]).filename().string();
+    }
+    if (exists && !whole && !o.overwrite && !o.resume)
+      fail(ErrorKind::CannotCreate, j.paths[0], "output exists (use --overwrite or --resume)");
+    if (whole) done.assign(done.size(), true);
+    return done;
+  }
+  for (size_t i = 0; i < j.paths.size(); ++i) {
+    const bool exists = fs::exists(fs::symlink_status(j.paths[i], ec));
+    if (previous) {
+      const ManifestEntry* e = previous->find(j.frames[i]);
+      done[i] = e && e->file == fs::path(j.paths[i]).filename().string() &&
+                completeOnDisk(j.paths[i], *e);
+    }
+    if (exists && !done[i] && !o.overwrite && !o.resume)
+      fail(ErrorKind::CannotCreate, j.paths[i], "output exists (use --overwrite or --resume)");
+  }
+  return done;
+}
+
 }  // namespace
 
 std::vector<int> chunkFrames(const std::vector<int>& frames, const Chunk& chunk) {
@@ -151,149 +287,66 @@ std::vector<int> chunkFrames(const std::vector<int>& frames, const Chunk& chunk)
 DeformResult runDeform(const DeformOptions& o, const FormatRegistry& registry, Diagnostics& diag,
                        const FrameCallback& on_frame) {
   // Everything is checked before anything is written.
-  const std::string anim_text = readFile(o.animation_path, 64ull << 20);
-  const Animation anim = parseAnimation(anim_text, o.animation_path);
-  const FormatDescriptor& out_format = outputFormat(o, registry);
-  const bool to_stdout = o.out_dir == "-";
-  const std::string pattern =
-      o.name_pattern.empty() ? defaultNamePattern(out_format.isSequence()) : o.name_pattern;
-  checkNamePattern(pattern);
-  const FormatDescriptor& in_format = inputFormatFor(o.mesh_path, o.input_format, registry);
-  if (to_stdout) {
-    if (!o.stdout_sink) fail(ErrorKind::Usage, "-o -", "no standard output to write to");
-    if (out_format.isSequence())
-      fail(ErrorKind::Usage, "-o -", out_format.name + " is a sequence file; write it to a folder");
-  } else {
-    checkOutputFolder(o.out_dir);
-  }
-  const std::string mesh_label = o.mesh_path == "-" ? "<stdin>" : o.mesh_path;
-  const std::string mesh_bytes = o.mesh_bytes ? *o.mesh_bytes : readFile(o.mesh_path);
-  const Mesh input = in_format.read(mesh_bytes, mesh_label, diag);
-  checkMesh(input, mesh_label);
+  const Job j = prepareJob(o, registry, diag);
+  std::vector<bool> done = completeFrames(j, o, diag);
+  removeStaleTemporaries(j.paths);
+  const Deformer deformer(j.anim, j.rest.positions, {.jacobians = j.analytic}, diag);
 
-  const FrameRange range = o.frames.value_or(anim.frames);
-  std::vector<int> frames = framesOf(range);
-  if (o.chunk) frames = chunkFrames(frames, *o.chunk);
-  if (to_stdout && frames.size() != 1)
-    fail(ErrorKind::Usage, "-o -", "standard output takes exactly one frame (use --frames N)");
-  if (out_format.isSequence() && o.chunk && o.chunk->count > 1)
-    fail(ErrorKind::Usage, "--chunk",
-         out_format.name +
-             " writes one file for the whole sequence; chunk a "
-             "per-frame format instead");
-  const std::string stem = stemOf(o.mesh_path);
-  const std::string ext = out_format.extensions.front();
-
-  // The manifest's identity of this job: what changes the bytes, nothing that a chunk changes.
-  Manifest run;
-  run.tool_version = kVersion;
-  run.mesh_name = fs::path(o.mesh_path).filename().string();
-  run.mesh_checksum = checksumHex(mesh_bytes);
-  run.animation_name = fs::path(o.animation_path).filename().string();
-  run.animation_checksum = checksumHex(anim_text);
-  run.options = {{"format", out_format.name},
-                 {"name", pattern},
-                 {"normals", normalsName(o.normals)},
-                 {"precision", std::to_string(o.write.precision)},
-                 {"ascii", o.write.ascii ? "1" : "0"},
-                 {"draco_bits", std::to_string(o.write.draco_bits)},
-                 {"draco_speed", std::to_string(o.write.draco_speed)}};
-  // A frame file's bytes do not depend on the range; a sequence file's do.
-  if (out_format.isSequence())
-    run.options["frames"] = std::to_string(range.start) + "-" + std::to_string(range.end) + "x" +
-                            std::to_string(range.step);
-  const bool use_manifest = o.manifest && !to_stdout;
-  const std::string manifest_path = use_manifest ? manifestPathFor(o.out_dir, stem) : "";
-  std::optional<Manifest> previous;
-  if (use_manifest && o.resume) {
-    previous = readManifest(manifest_path);
-    if (previous && !previous->sameJob(run)) {
-      diag.warn(manifest_path + ": made by a different job; nothing is resumed");
-      previous.reset();
+  SequenceInfo info(j.range.start, j.range.end, j.range.step, j.anim.fps);
+  std::unique_ptr<SequenceWriter> sequence;
+  std::optional<SharedSequence> shared;
+  if (j.sequence && std::find(done.begin(), done.end(), false) != done.end()) {
+    sequence = j.out->sequence_writer(o.write);
+    if (j.out->chunkable) {
+      shared.emplace(j.manifest_path, j.paths[0], j.identity, j.all_frames);
+      info.shared_file = shared->partialPath();
+      const std::vector<bool> in_file = shared->open(
+          j.frames, o.overwrite && !o.resume, [&] { sequence->begin(j.rest, info, j.paths[0]); });
+      for (size_t i = 0; i < done.size(); ++i) done[i] = o.resume && in_file[i];
+    } else {
+      sequence->begin(j.rest, info, j.paths[0]);
     }
   }
-
-  // Output names; refuse to clobber, unless told to replace or resume.
-  std::vector<std::string> paths;
-  if (!to_stdout) {
-    if (out_format.isSequence())
-      paths.push_back(
-          (fs::path(o.out_dir) / expandNamePattern(pattern, stem, range.start, ext)).string());
-    else
-      for (int f : frames)
-        paths.push_back((fs::path(o.out_dir) / expandNamePattern(pattern, stem, f, ext)).string());
-  }
-  std::vector<bool> skip(paths.size(), false);
-  for (size_t i = 0; i < paths.size(); ++i) {
-    if (samePath(paths[i], mesh_label) || samePath(paths[i], o.animation_path))
-      fail(ErrorKind::CannotCreate, paths[i], "output would overwrite an input file");
-    if (i > 0 && paths[i] == paths[i - 1])
-      fail(ErrorKind::Usage, "--name " + pattern,
-           "the pattern gives every frame the same name (add {frame})");
-    std::error_code ec;
-    const bool exists = fs::exists(fs::symlink_status(paths[i], ec));
-    if (previous) {
-      const ManifestEntry* e = previous->find(out_format.isSequence() ? range.start : frames[i]);
-      skip[i] =
-          e && e->file == fs::path(paths[i]).filename().string() && completeOnDisk(paths[i], *e);
-    }
-    if (exists && !skip[i] && !o.overwrite && !o.resume)
-      fail(ErrorKind::CannotCreate, paths[i], "output exists (use --overwrite or --resume)");
-  }
-  removeStaleTemporaries(paths);
-
-  Mesh rest = o.normals == NormalsMode::Recompute ? withVertexNormalSlots(input)
-              : o.normals == NormalsMode::None    ? withoutNormals(input)
-                                                  : input;
-  warnAboutLosses(rest, out_format, o.normals, diag);
-  const bool analytic = o.normals == NormalsMode::Analytic && rest.hasNormals();
-  const Deformer deformer(anim, rest.positions, {.jacobians = analytic}, diag);
 
   DeformResult result;
-  result.vertices = rest.positions.size();
-  result.faces = rest.faceCount();
-  std::vector<size_t> todo;  // indices into frames
-  for (size_t i = 0; i < frames.size(); ++i) {
-    const bool skipped = out_format.isSequence() ? skip[0] : !to_stdout && skip[i];
-    if (!skipped) {
+  result.vertices = j.rest.positions.size();
+  result.faces = j.rest.faceCount();
+  result.frames = j.frames.size();
+  std::vector<size_t> todo;  // indices into j.frames
+  for (size_t i = 0; i < j.frames.size(); ++i) {
+    if (!done[i]) {
       todo.push_back(i);
-    } else {
-      ++result.skipped;
-      if (on_frame)
-        on_frame({frames[i], paths[out_format.isSequence() ? 0 : i], 0, 0, true, frames.size()});
+      continue;
     }
+    ++result.skipped;
+    if (on_frame) on_frame({j.frames[i], j.paths[j.sequence ? 0 : i], 0, 0, true, j.frames.size()});
   }
-  const SequenceInfo info{range.start, range.end, range.step, anim.fps};
+
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   const size_t workers = std::max<size_t>(
       1, std::min<size_t>(todo.size(), o.threads > 0 ? static_cast<size_t>(o.threads) : hw));
   std::vector<FrameSlot> slots(workers);
   for (FrameSlot& s : slots) {
-    s.positions.resize(rest.positions.size());
-    s.normals.resize(rest.normals.size());
-    s.jacobians.resize(analytic ? rest.positions.size() : 0);
-    if (!out_format.isSequence()) s.encoder = out_format.frame_encoder(o.write);
-  }
-  std::unique_ptr<SequenceWriter> sequence;
-  if (out_format.isSequence() && !todo.empty()) {
-    sequence = out_format.sequence_writer(o.write);
-    sequence->begin(rest, info, paths.front());
+    s.positions.resize(j.rest.positions.size());
+    s.normals.resize(j.rest.normals.size());
+    s.jacobians.resize(j.analytic ? j.rest.positions.size() : 0);
+    if (!j.sequence) s.encoder = j.out->frame_encoder(o.write);
   }
 
-  // Computes (and for per-frame formats encodes and writes) frames[todo[j]] in slot |s|.
-  auto work = [&](FrameSlot& s, size_t j) {
+  // Computes (and for per-frame formats encodes and writes) j.frames[todo[k]] in slot |s|.
+  auto work = [&](FrameSlot& s, size_t k) {
     const auto t0 = std::chrono::steady_clock::now();
-    const size_t i = todo[j];
-    s.frame = frames[i];
+    const size_t i = todo[k];
+    s.frame = j.frames[i];
     deformer.evaluate(s.frame, s.positions, s.jacobians);
-    if (analytic)
-      transformNormals(rest.normals, rest.normal_vertex, s.jacobians, s.normals);
+    if (j.analytic)
+      transformNormals(j.rest.normals, j.rest.normal_vertex, s.jacobians, s.normals);
     else if (o.normals == NormalsMode::Recompute)
-      recomputeNormals(rest, s.positions, s.normals);
-    if (!sequence) {
+      recomputeNormals(j.rest, s.positions, s.normals);
+    if (!j.sequence) {
       s.bytes.clear();
-      s.encoder->encode(rest, {s.frame, s.frame / anim.fps, s.positions, s.normals}, s.bytes);
-      if (!to_stdout) writeFileAtomic(paths[i], s.bytes);
+      s.encoder->encode(j.rest, {s.frame, s.frame / j.anim.fps, s.positions, s.normals}, s.bytes);
+      if (!j.to_stdout) writeFileAtomic(j.paths[i], s.bytes);
     }
     s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
@@ -325,48 +378,58 @@ DeformResult runDeform(const DeformOptions& o, const FormatRegistry& registry, D
       for (size_t k = 0; k < n; ++k) {
         FrameSlot& s = slots[k];
         const size_t i = todo[base + k];
-        FrameWritten fw{s.frame,        to_stdout ? "-" : paths[sequence ? 0 : i],
-                        s.bytes.size(), s.seconds,
-                        false,          frames.size()};
+        const std::string& path = j.to_stdout ? "-" : j.paths[j.sequence ? 0 : i];
         if (sequence) {
-          sequence->writeFrame({s.frame, s.frame / anim.fps, s.positions, s.normals});
-        } else if (to_stdout) {
+          sequence->writeFrame({s.frame, s.frame / j.anim.fps, s.positions, s.normals});
+          const std::string_view bytes = sequence->lastFrameBytes();
+          written.push_back(
+              {s.frame, fs::path(path).filename().string(), bytes.size(), checksumHex(bytes)});
+        } else if (j.to_stdout) {
           o.stdout_sink->write(s.bytes.data(), static_cast<std::streamsize>(s.bytes.size()));
           o.stdout_sink->flush();
           if (!*o.stdout_sink) fail(ErrorKind::IoError, "<stdout>", "write failed");
         } else {
-          written.push_back({s.frame, fs::path(paths[i]).filename().string(), s.bytes.size(),
-                             checksumHex(s.bytes)});
-          result.files.push_back(paths[i]);
+          written.push_back(
+              {s.frame, fs::path(path).filename().string(), s.bytes.size(), checksumHex(s.bytes)});
+          result.files.push_back(path);
         }
-        if (on_frame) on_frame(fw);
+        if (on_frame)
+          on_frame({s.frame, path, sequence ? sequence->lastFrameBytes().size() : s.bytes.size(),
+                    s.seconds, false, j.frames.size()});
       }
     }
-    if (sequence) {
-      sequence->finish();
-      const std::string bytes = readFile(paths.front());
-      written.push_back({range.start, fs::path(paths.front()).filename().string(), bytes.size(),
-                         checksumHex(bytes)});
-      result.files.push_back(paths.front());
-    }
+    if (sequence) sequence->finish();
   } catch (...) {
+    // A whole-run point cache is removed; a shared one keeps what other chunks wrote.
     if (sequence) sequence->abort();
-    // Frames already complete stay recorded, so that --resume can trust them.
-    if (use_manifest && !written.empty()) {
-      run.frames = written;
+    if (shared) written.clear();  // not flushed: nothing of it may be vouched for
+    if (!j.manifest_path.empty() && !written.empty() && !j.sequence) {
+      Manifest partial = j.identity;
+      partial.frames = written;
       try {
-        mergeManifest(manifest_path, run);
+        mergeManifest(j.manifest_path, partial);  // complete frames stay, for --resume
       } catch (const Error&) {
       }
     }
     throw;
   }
-  if (use_manifest) {
-    run.frames = std::move(written);
-    mergeManifest(manifest_path, run);
-    result.manifest = manifest_path;
+  if (shared) {
+    if (shared->close(written)) result.files.push_back(j.paths[0]);
+  } else if (sequence) {
+    result.files.push_back(j.paths[0]);
+    if (!j.manifest_path.empty()) {
+      const std::string bytes = readFile(j.paths[0]);
+      Manifest m = j.identity;
+      m.frames = {{j.range.start, fs::path(j.paths[0]).filename().string(), bytes.size(),
+                   checksumHex(bytes)}};
+      mergeManifest(j.manifest_path, m);
+    }
+  } else if (!j.manifest_path.empty()) {
+    Manifest m = j.identity;
+    m.frames = std::move(written);
+    mergeManifest(j.manifest_path, m);
   }
-  result.frames = frames.size();
+  if (!j.manifest_path.empty()) result.manifest = j.manifest_path;
   return result;
 }
 

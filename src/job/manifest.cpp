@@ -76,52 +76,46 @@ std::optional<Manifest> readManifest(const std::string& path) {
   }
 }
 
-namespace {
-
-// An exclusive flock on the folder itself: no lock file is left behind.
-class FolderLock {
- public:
-  explicit FolderLock(const std::string& dir)
-      : fd_(::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)) {
-    if (fd_ < 0) fail(ErrorKind::CannotCreate, dir, std::strerror(errno));
-    while (::flock(fd_, LOCK_EX) != 0) {
-      if (errno != EINTR) {
-        const int err = errno;
-        ::close(fd_);
-        fail(ErrorKind::IoError, dir, std::string("cannot lock: ") + std::strerror(err));
-      }
+FolderLock::FolderLock(const std::string& dir)
+    : fd_(::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)) {
+  if (fd_ < 0) fail(ErrorKind::CannotCreate, dir, std::strerror(errno));
+  while (::flock(fd_, LOCK_EX) != 0) {
+    if (errno != EINTR) {
+      const int err = errno;
+      ::close(fd_);
+      fail(ErrorKind::IoError, dir, std::string("cannot lock: ") + std::strerror(err));
     }
   }
-  ~FolderLock() { ::close(fd_); }
-  FolderLock(const FolderLock&) = delete;
-  FolderLock& operator=(const FolderLock&) = delete;
+}
 
- private:
-  int fd_;
-};
+FolderLock::~FolderLock() {
+  ::close(fd_);
+}
 
-}  // namespace
+std::optional<Manifest> readManifestOrNone(const std::string& path) {
+  try {
+    return readManifest(path);
+  } catch (const Error&) {
+    return std::nullopt;
+  }
+}
+
+Manifest mergedManifest(const std::optional<Manifest>& old, const Manifest& run) {
+  auto by_frame = [](const ManifestEntry& a, const ManifestEntry& b) { return a.frame < b.frame; };
+  Manifest sorted_run = run;
+  std::sort(sorted_run.frames.begin(), sorted_run.frames.end(), by_frame);
+  Manifest merged = sorted_run;
+  if (old && old->sameJob(run))
+    for (const ManifestEntry& e : old->frames)
+      if (!sorted_run.find(e.frame)) merged.frames.push_back(e);
+  std::sort(merged.frames.begin(), merged.frames.end(), by_frame);
+  return merged;
+}
 
 void mergeManifest(const std::string& path, const Manifest& run) {
   const std::string dir = fs::path(path).parent_path().string();
   FolderLock lock(dir.empty() ? "." : dir);
-  Manifest sorted_run = run;
-  std::sort(sorted_run.frames.begin(), sorted_run.frames.end(),
-            [](const ManifestEntry& a, const ManifestEntry& b) { return a.frame < b.frame; });
-  Manifest merged = sorted_run;
-  std::optional<Manifest> old;
-  try {
-    old = readManifest(path);
-  } catch (const Error&) {
-    old.reset();  // a damaged manifest is replaced
-  }
-  if (old && old->sameJob(run)) {
-    for (const ManifestEntry& e : old->frames)
-      if (!sorted_run.find(e.frame)) merged.frames.push_back(e);
-  }
-  std::sort(merged.frames.begin(), merged.frames.end(),
-            [](const ManifestEntry& a, const ManifestEntry& b) { return a.frame < b.frame; });
-  writeFileAtomic(path, manifestToJson(merged));
+  writeFileAtomic(path, manifestToJson(mergedManifest(readManifestOrNone(path), run)));
 }
 
 }  // namespace fcd

@@ -39,9 +39,28 @@ std::string manifestPathFor(const std::string& out_dir, const std::string& stem)
 std::optional<Manifest> readManifest(const std::string& path);
 std::string manifestToJson(const Manifest& m);
 
-// Merges |run| into the manifest at |path| under an exclusive lock on the folder, so that
-// concurrent chunks each add their frames: entries of the same job are kept, a different
-// job's are dropped. Written atomically. Throws fcd::Error (CannotCreate / IoError).
+// An exclusive flock on a folder (no lock file is left behind): what makes concurrent chunks'
+// read-modify-write of their manifest safe.
+class FolderLock {
+ public:
+  explicit FolderLock(const std::string& dir);
+  ~FolderLock();
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_;
+};
+
+// |run| merged into |old|: entries of the same job are kept (|run|'s win), a different job's
+// are dropped.
+Manifest mergedManifest(const std::optional<Manifest>& old, const Manifest& run);
+
+// Merges |run| into the manifest at |path| under a FolderLock, so that concurrent chunks each
+// add their frames. Written atomically. Throws fcd::Error (CannotCreate / IoError).
 void mergeManifest(const std::string& path, const Manifest& run);
+
+// readManifest, with a damaged manifest read as none (it is then replaced).
+std::optional<Manifest> readManifestOrNone(const std::string& path);
 
 }  // namespace fcd

@@ -3,7 +3,7 @@
 # with --resume. The folder must equal, byte for byte, one clean run over the whole range.
 source "$(dirname "$0")/lib.sh"
 command -v parallel >/dev/null || skip "GNU parallel is not installed"
-RANGE=1-200
+RANGE=1-800
 mkdir "$T/whole" "$T/chunks"
 "$FCD" -q deform "$ANIM" "$MESH" -o "$T/whole" --frames $RANGE --threads 2
 parallel --halt now,fail=1 "$FCD" -q deform "$ANIM" "$MESH" -o "$T/chunks" --frames $RANGE \
@@ -15,14 +15,15 @@ rm -rf "$T/chunks" && mkdir "$T/chunks"
 parallel "$FCD" -q deform "$ANIM" "$MESH" -o "$T/chunks" --frames $RANGE --chunk {}/4 --threads 1 ::: 1 2 4
 "$FCD" -q deform "$ANIM" "$MESH" -o "$T/chunks" --frames $RANGE --chunk 3/4 --threads 1 &
 pid=$!
-for _ in $(seq 100); do
-  n=$(ls "$T/chunks" | grep -c "^spot\.01[0-4]" || true)
-  [ "$n" -ge 20 ] && break
-  sleep 0.05
+# Chunk 3 of 4 writes frames 401-600: stop it once it has written some, then SIGKILL it.
+in_chunk3() { ls "$T/chunks" | awk -F. '/^spot\.[0-9]+\.obj$/ && $2+0 > 400 && $2+0 <= 600' | wc -l; }
+for _ in $(seq 400); do
+  [ "$(in_chunk3)" -ge 10 ] && break
+  sleep 0.02
 done
+kill -STOP $pid
 kill -9 $pid; wait $pid 2>/dev/null || true
-written=$(ls "$T/chunks" | grep -c '^spot\.' || true)
-[ "$written" -lt 200 ] || fail "the killed chunk finished before it was killed; make it slower"
+[ "$(in_chunk3)" -lt 200 ] || fail "the killed chunk finished before it was killed; make it slower"
 # Every frame file present is whole (it opens and has all vertices).
 for f in "$T"/chunks/spot.*.obj; do
   cmp -s "$f" "$T/whole/$(basename "$f")" || fail "$(basename "$f") is not whole after SIGKILL"
