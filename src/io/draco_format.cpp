@@ -15,18 +15,22 @@ namespace fcd {
 
 namespace {
 
-// Reads one attribute per point as |n| doubles, or nothing when |type| is absent.
-std::vector<double> pointValues(const draco::Mesh& m, draco::GeometryAttribute::Type type, int n) {
+// Reads one attribute per point as |n| doubles, or nothing when |type| is absent. 8-bit values
+// that Draco does not mark normalised (colours) are scaled to [0, 1].
+std::vector<double> pointValues(const draco::Mesh& m, draco::GeometryAttribute::Type type, int n,
+                                const std::string& label) {
   const draco::PointAttribute* att = m.GetNamedAttribute(type);
   if (!att || att->num_components() < n) return {};
-  std::vector<double> out(static_cast<size_t>(m.num_points()) * static_cast<size_t>(n));
+  std::vector<double> out;
+  out.reserve(static_cast<size_t>(m.num_points()) * static_cast<size_t>(n));
   std::array<float, 4> v{};
-  const float scale = att->data_type() == draco::DT_UINT8 ? 1.0f / 255 : 1.0f;
+  const float scale = att->data_type() == draco::DT_UINT8 && !att->normalized() ? 1.0f / 255 : 1.0f;
   for (draco::PointIndex p(0); p < m.num_points(); ++p) {
-    att->ConvertValue<float>(att->mapped_index(p), static_cast<int8_t>(n), v.data());
-    for (int k = 0; k < n; ++k)
-      out[p.value() * static_cast<size_t>(n) + static_cast<size_t>(k)] =
-          v[static_cast<size_t>(k)] * scale;
+    const draco::AttributeValueIndex index = att->mapped_index(p);
+    if (index.value() >= att->size() ||
+        !att->ConvertValue<float>(index, static_cast<int8_t>(n), v.data()))
+      fail(ErrorKind::DataInvalid, label, "a Draco attribute value cannot be read");
+    for (int k = 0; k < n; ++k) out.push_back(v[static_cast<size_t>(k)] * scale);
   }
   return out;
 }
@@ -45,12 +49,12 @@ Mesh readDraco(const std::string& bytes, const std::string& label, Diagnostics&)
     fail(ErrorKind::DataInvalid, label,
          "Draco could not decode it: " + decoded.status().error_msg_string());
   const draco::Mesh& dm = *decoded.value();
-  const std::vector<double> pos = pointValues(dm, draco::GeometryAttribute::POSITION, 3);
+  const std::vector<double> pos = pointValues(dm, draco::GeometryAttribute::POSITION, 3, label);
   if (pos.empty())
     fail(ErrorKind::DataInvalid, label, "the Draco mesh has no 3-component positions");
-  const std::vector<double> nor = pointValues(dm, draco::GeometryAttribute::NORMAL, 3);
-  const std::vector<double> uv = pointValues(dm, draco::GeometryAttribute::TEX_COORD, 2);
-  const std::vector<double> col = pointValues(dm, draco::GeometryAttribute::COLOR, 3);
+  const std::vector<double> nor = pointValues(dm, draco::GeometryAttribute::NORMAL, 3, label);
+  const std::vector<double> uv = pointValues(dm, draco::GeometryAttribute::TEX_COORD, 2, label);
+  const std::vector<double> col = pointValues(dm, draco::GeometryAttribute::COLOR, 3, label);
   Mesh mesh;
   const size_t points = dm.num_points();
   for (size_t p = 0; p < points; ++p) {

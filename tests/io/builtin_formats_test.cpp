@@ -100,6 +100,27 @@ TEST(BuiltinFormats, ABrokenInputMeshIsOneLineAndExit65) {
   EXPECT_EQ(listDir(dir.path()), std::vector<std::string>{"cut.ply"});
 }
 
+// Files written by other programs (Draco's test data) read through each reader.
+TEST(BuiltinFormats, FilesFromOtherWritersAreRead) {
+  const Mesh sphere = loadTestMesh("test_sphere.obj");
+  const Mesh ply = loadTestMesh("test_pos_color.ply");
+  EXPECT_EQ(ply.positions.size(), 114u);
+  EXPECT_EQ(ply.faceCount(), 224u);
+  ASSERT_EQ(ply.colors.size(), 114u);
+  for (const Vec3& c : ply.colors)
+    EXPECT_TRUE(c.x >= 0 && c.x <= 1 && c.y >= 0 && c.y <= 1 && c.z >= 0 && c.z <= 1);
+  const Mesh stl = loadTestMesh("test_sphere.stl");  // welded back to the sphere's 114 vertices
+  EXPECT_EQ(stl.positions.size(), sphere.positions.size());
+  EXPECT_EQ(stl.faceCount(), sphere.faceCount());
+  const Mesh drc = loadTestMesh("cube_att.drc");  // one point per distinct corner
+  EXPECT_EQ(drc.positions.size(), 24u);
+  EXPECT_EQ(drc.faceCount(), 12u);
+  EXPECT_EQ(drc.texcoords.size(), 24u);
+  EXPECT_EQ(drc.normals.size(), 24u);
+  // The STL's sphere (axes swapped against the OBJ's) has every vertex on the unit sphere.
+  for (const Vec3& p : stl.positions) EXPECT_NEAR(length(p), 1.0, 1e-6);
+}
+
 TEST(BuiltinFormats, DracoOptionsAreChecked) {
   ScratchDir dir("dopt");
   const CliResult r = runCli({"deform", testdata("anim/taper.json"), testdata("meshes/cube.obj"),
