@@ -31,67 +31,85 @@ struct PlyElement {
   bool has_xyz = false;
 };
 
-}  // namespace
+[[noreturn]] void badPly(const std::string& label, int line, const std::string& why) {
+  fail(ErrorKind::DataInvalid, label + ":" + std::to_string(line), why);
+}
 
-OpenMeshInput checkPlyHeader(const std::string& bytes, const std::string& label) {
-  const auto bad = [&](int line, const std::string& why) {
-    fail(ErrorKind::DataInvalid, label + ":" + std::to_string(line), why);
-  };
-  if (bytes.rfind("ply", 0) != 0) bad(1, "not a PLY file (it does not start with 'ply')");
-  // The header ends at a line that is exactly "end_header" (OpenMesh 9.0 reads on forever
-  // otherwise).
+// The offset of the line after "end_header", which must be a line of its own (OpenMesh 9.0
+// reads on forever otherwise), with nothing but text before it.
+std::size_t headerEnd(const std::string& bytes, const std::string& label) {
+  if (bytes.rfind("ply", 0) != 0) badPly(label, 1, "not a PLY file (it does not start with 'ply')");
   std::size_t end = bytes.find("\nend_header");
   while (end != std::string::npos && bytes.compare(end + 11, 1, "\n") != 0 &&
          bytes.compare(end + 11, 2, "\r\n") != 0)
     end = bytes.find("\nend_header", end + 1);
-  if (end == std::string::npos) bad(1, "the PLY header has no end_header line (truncated file?)");
-  ++end;
-  const std::size_t body = bytes.find('\n', end) + 1;
-  int line_number = 1;
+  if (end == std::string::npos)
+    badPly(label, 1, "the PLY header has no end_header line (truncated file?)");
+  int line = 1;
   for (std::size_t k = 0; k < end; ++k) {
     const auto c = static_cast<unsigned char>(bytes[k]);
-    if (c == '\n') ++line_number;
+    if (c == '\n') ++line;
     if ((c < 32 && c != '\n' && c != '\r' && c != '\t') || c >= 127)
-      bad(line_number, "the PLY header holds a byte that is not text");
+      badPly(label, line, "the PLY header holds a byte that is not text");
   }
-  std::istringstream header(bytes.substr(0, end));
-  std::string line, format;
+  return bytes.find('\n', end + 1) + 1;
+}
+
+struct PlyHeader {
+  std::string format;
   std::vector<PlyElement> elements;
-  int n = 0;
-  while (std::getline(header, line)) {
-    ++n;
+};
+
+PlyHeader parseHeaderLines(const std::string& text, const std::string& label) {
+  std::istringstream header(text);
+  PlyHeader h;
+  std::string line;
+  for (int n = 1; std::getline(header, line); ++n) {
     std::istringstream words(line);
     std::string key;
     words >> key;
     if (key == "format") {
-      words >> format;
-      if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
-        bad(n, "unknown PLY format '" + format + "'");
+      words >> h.format;
+      if (h.format != "ascii" && h.format != "binary_little_endian" &&
+          h.format != "binary_big_endian")
+        badPly(label, n, "unknown PLY format '" + h.format + "'");
     } else if (key == "element") {
       PlyElement e;
       std::string count;
       words >> e.name >> count;
       const auto r = std::from_chars(count.data(), count.data() + count.size(), e.count);
       if (r.ec != std::errc() || r.ptr != count.data() + count.size())
-        bad(n, "element '" + e.name + "' has no valid count");
-      elements.push_back(e);
+        badPly(label, n, "element '" + e.name + "' has no valid count");
+      h.elements.push_back(e);
     } else if (key == "property") {
-      if (elements.empty()) bad(n, "a property before any element");
+      if (h.elements.empty()) badPly(label, n, "a property before any element");
       std::string type, name;
       words >> type;
       if (type == "list") {
         std::string count_type, item_type;
         words >> count_type >> item_type >> name;
-        if (!scalarSize(count_type) || !scalarSize(item_type)) bad(n, "unknown list type");
-        elements.back().min_bytes += scalarSize(count_type);
+        if (!scalarSize(count_type) || !scalarSize(item_type))
+          badPly(label, n, "unknown list type");
+        h.elements.back().min_bytes += scalarSize(count_type);
       } else {
         words >> name;
-        if (!scalarSize(type)) bad(n, "unknown property type '" + type + "'");
-        elements.back().min_bytes += scalarSize(type);
-        if (name == "x") elements.back().has_xyz = true;
+        if (!scalarSize(type)) badPly(label, n, "unknown property type '" + type + "'");
+        h.elements.back().min_bytes += scalarSize(type);
+        if (name == "x") h.elements.back().has_xyz = true;
       }
     }
   }
+  return h;
+}
+
+}  // namespace
+
+OpenMeshInput checkPlyHeader(const std::string& bytes, const std::string& label) {
+  const auto bad = [&](int line, const std::string& why) { badPly(label, line, why); };
+  const std::size_t body = headerEnd(bytes, label);
+  const PlyHeader h = parseHeaderLines(bytes.substr(0, body), label);
+  const std::string& format = h.format;
+  const std::vector<PlyElement>& elements = h.elements;
   if (format.empty()) bad(2, "the PLY header has no format line");
   OpenMeshInput input{".ply", format != "ascii", true, std::nullopt, std::nullopt};
   // Each element needs at least its binary size, or two characters per ASCII element line.
