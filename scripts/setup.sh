@@ -11,7 +11,11 @@ PACKAGES=(
 # Only the interop tests need these, and Blender is large: `setup.sh --interop` (what
 # scripts/test.sh runs) adds Blender with the NumPy its glTF importer needs, and npm for the
 # Khronos glTF validator.
-if [ "${1:-}" = "--interop" ]; then PACKAGES+=(blender python3-numpy npm); fi
+if [ "${1:-}" = "--interop" ]; then
+  PACKAGES+=(blender python3-numpy)
+  # npm only where there is none (a NodeSource nodejs brings its own and conflicts with it).
+  command -v npm >/dev/null || PACKAGES+=(npm)
+fi
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
