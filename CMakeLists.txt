@@ -21,6 +21,9 @@ find_package(valijson REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(Threads REQUIRED)
+# cairo ships no CMake config; its pkg-config file is the Debian package's interface.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 # Flags every fcdeform target shares. Determinism: no fast-math, no contraction, no -march.
 add_library(fcd_flags INTERFACE)

@@ -1,5 +1,5 @@
 # The fcdeform program: argument parsing and messages only; the work is in fcdeform_lib.
-add_library(fcdeform_cli STATIC app.cpp cmd_deform.cpp cmd_misc.cpp)
+add_library(fcdeform_cli STATIC app.cpp cmd_deform.cpp cmd_misc.cpp cmd_plot.cpp cmd_preview.cpp)
 target_include_directories(fcdeform_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fcdeform_cli PUBLIC fcdeform_lib CLI11::CLI11)
 

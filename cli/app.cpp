@@ -38,6 +38,8 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   setupInfo(app, ctx);
   setupSchema(app, ctx);
   setupFormats(app, ctx);
+  setupPlot(app, ctx);
+  setupPreview(app, ctx);
 
   std::vector<std::string> reversed(args.rbegin(), args.rend());
   try {

@@ -23,6 +23,8 @@ void setupValidate(CLI::App& app, Context& ctx);
 void setupInfo(CLI::App& app, Context& ctx);
 void setupSchema(CLI::App& app, Context& ctx);
 void setupFormats(CLI::App& app, Context& ctx);
+void setupPlot(CLI::App& app, Context& ctx);
+void setupPreview(CLI::App& app, Context& ctx);
 
 // Prints a warning line unless --quiet.
 void printWarning(const Context& ctx, const std::string& message);

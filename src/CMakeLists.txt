@@ -30,10 +30,16 @@ add_library(fcdeform_lib STATIC
   nurbs/basis.cpp
   nurbs/factor_curve.cpp
   nurbs/knots.cpp
+  render/axes.cpp
+  render/canvas.cpp
+  render/curve_plot.cpp
+  render/frame_list.cpp
+  render/mesh_preview.cpp
+  render/view.cpp
 )
 target_include_directories(fcdeform_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(fcdeform_lib
-  PUBLIC fcd_flags
+  PUBLIC fcd_flags PkgConfig::CAIRO
   PRIVATE nlohmann_json::nlohmann_json valijson tinyobjloader::tinyobjloader_double
           Threads::Threads)

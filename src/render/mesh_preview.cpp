@@ -1,0 +1,251 @@
+#include "render/mesh_preview.h"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <memory>
+#include <thread>
+
+#include "core/error.h"
+#include "deform/deformer.h"
+#include "render/frame_list.h"
+
+namespace fcd {
+
+namespace {
+
+constexpr double kFill = 0.9;  // of a cell the fitted frames span at most
+constexpr double kAmbient = 0.3;
+constexpr Rgb kRestGrey{0.55, 0.55, 0.55};
+constexpr Rgb kInk{0.15, 0.15, 0.17};
+
+// Positions in view space (right, up, toward the viewer), as floats: they only feed pixels.
+struct ViewPositions {
+  std::vector<float> x, y, z;
+};
+
+ViewPositions project(std::span<const Vec3> positions, const ViewBasis& basis) {
+  ViewPositions v;
+  v.x.resize(positions.size());
+  v.y.resize(positions.size());
+  v.z.resize(positions.size());
+  for (size_t i = 0; i < positions.size(); ++i) {
+    const Vec3 q = basis.apply(positions[i]);
+    v.x[i] = static_cast<float>(q.x);
+    v.y[i] = static_cast<float>(q.y);
+    v.z[i] = static_cast<float>(q.z);
+  }
+  return v;
+}
+
+// The rest pose first, then each frame, evaluated by the kernel `deform` uses.
+std::vector<ViewPositions> evaluateFrames(const Animation& anim, const Mesh& rest,
+                                          const std::vector<int>& frames, const ViewBasis& basis,
+                                          Diagnostics& diag) {
+  const Deformer deformer(anim, rest.positions, DeformerOptions{}, diag);
+  std::vector<ViewPositions> out;
+  out.push_back(project(rest.positions, basis));
+  std::vector<Vec3> positions(rest.positions.size());
+  for (const int f : frames) {
+    deformer.evaluate(f, positions, {});
+    out.push_back(project(positions, basis));
+  }
+  return out;
+}
+
+std::vector<PreviewCell> layoutCells(const std::vector<int>& frames, int& width, int& height) {
+  const int n = static_cast<int>(frames.size());
+  const int cols = n <= 6 ? n : static_cast<int>(std::ceil(std::sqrt(1.5 * n)));
+  const int rows = (n + cols - 1) / cols;
+  if (width == 0) width = cols * kPreviewCellSize;
+  if (height == 0) height = rows * kPreviewCellSize;
+  const double cell_w = std::floor(static_cast<double>(width) / cols);
+  const double cell_h = std::floor(static_cast<double>(height) / rows);
+  if (cell_w < 16 || cell_h < kPreviewLabelHeight + 16)
+    fail(ErrorKind::Usage, "--size",
+         "too small for " + std::to_string(n) + " cells (at least " + std::to_string(cols * 16) +
+             "x" + std::to_string(rows * static_cast<int>(kPreviewLabelHeight + 16)) + ")");
+  std::vector<PreviewCell> cells;
+  for (int i = 0; i < n; ++i)
+    cells.push_back({frames[static_cast<size_t>(i)], (i % cols) * cell_w, (i / cols) * cell_h,
+                     cell_w, cell_h - kPreviewLabelHeight});
+  return cells;
+}
+
+// The same scale and centre for every cell: the union of all the frames' extents fits.
+void fitView(const std::vector<ViewPositions>& frames, PreviewLayout& layout) {
+  float lo_x = std::numeric_limits<float>::max(), lo_y = lo_x;
+  float hi_x = -lo_x, hi_y = -lo_x;
+  for (const ViewPositions& f : frames) {
+    for (size_t i = 0; i < f.x.size(); ++i) {
+      lo_x = std::min(lo_x, f.x[i]);
+      hi_x = std::max(hi_x, f.x[i]);
+      lo_y = std::min(lo_y, f.y[i]);
+      hi_y = std::max(hi_y, f.y[i]);
+    }
+  }
+  layout.center = {0.5 * (static_cast<double>(lo_x) + hi_x),
+                   0.5 * (static_cast<double>(lo_y) + hi_y)};
+  const PreviewCell& c = layout.cells.front();
+  const double sx = hi_x > lo_x ? kFill * c.w / (static_cast<double>(hi_x) - lo_x) : 0;
+  const double sy = hi_y > lo_y ? kFill * c.h / (static_cast<double>(hi_y) - lo_y) : 0;
+  layout.scale = sx > 0 && sy > 0 ? std::min(sx, sy) : std::max({sx, sy, 1.0});
+}
+
+struct FaceOrder {
+  float depth;
+  float shade;
+  std::uint32_t face;
+};
+
+// Faces back to front with their shade. A face's normal (Newell's method, so polygons need no
+// triangulation) is turned towards the viewer, so open meshes show their insides lit.
+std::vector<FaceOrder> sortFaces(const Mesh& mesh, const ViewPositions& v) {
+  static const Vec3 light = [] {
+    const Vec3 l{-0.35, 0.55, 0.75};
+    return (1 / length(l)) * l;
+  }();
+  std::vector<FaceOrder> order;
+  order.reserve(mesh.faceCount());
+  for (std::uint32_t f = 0; f < mesh.faceCount(); ++f) {
+    const std::uint32_t b = mesh.face_offsets[f], e = mesh.face_offsets[f + 1];
+    Vec3 n{};
+    double depth = 0;
+    for (std::uint32_t c = b; c < e; ++c) {
+      const auto i = static_cast<size_t>(mesh.corners[c].v);
+      const auto j = static_cast<size_t>(mesh.corners[c + 1 < e ? c + 1 : b].v);
+      n.x += (static_cast<double>(v.y[i]) - v.y[j]) * (static_cast<double>(v.z[i]) + v.z[j]);
+      n.y += (static_cast<double>(v.z[i]) - v.z[j]) * (static_cast<double>(v.x[i]) + v.x[j]);
+      n.z += (static_cast<double>(v.x[i]) - v.x[j]) * (static_cast<double>(v.y[i]) + v.y[j]);
+      depth += v.z[i];
+    }
+    const double len = length(n);
+    if (!(len > 0)) continue;  // degenerate: nothing to fill
+    const double lit = std::abs(dot(n, light)) / len;
+    order.push_back({static_cast<float>(depth / (e - b)),
+                     static_cast<float>(kAmbient + (1 - kAmbient) * lit), f});
+  }
+  std::sort(order.begin(), order.end(),
+            [](const FaceOrder& a, const FaceOrder& b) { return a.depth < b.depth; });
+  return order;
+}
+
+// Paints |v|'s faces on |cr|, whose origin is the cell's top left.
+void drawFaces(cairo_t* cr, const Mesh& mesh, const ViewPositions& v, const PreviewLayout& l,
+               const PreviewCell& cell, Rgb base) {
+  const double cx = cell.w / 2, cy = cell.h / 2;
+  const auto px = [&](size_t i) { return cx + (v.x[i] - l.center.x) * l.scale; };
+  const auto py = [&](size_t i) { return cy - (v.y[i] - l.center.y) * l.scale; };
+  cairo_set_antialias(cr, CAIRO_ANTIALIAS_NONE);  // no seams between neighbouring faces
+  for (const FaceOrder& o : sortFaces(mesh, v)) {
+    const std::uint32_t b = mesh.face_offsets[o.face], e = mesh.face_offsets[o.face + 1];
+    for (std::uint32_t c = b; c < e; ++c) {
+      const auto i = static_cast<size_t>(mesh.corners[c].v);
+      if (c == b)
+        cairo_move_to(cr, px(i), py(i));
+      else
+        cairo_line_to(cr, px(i), py(i));
+    }
+    cairo_set_source_rgb(cr, base.r * o.shade, base.g * o.shade, base.b * o.shade);
+    cairo_fill(cr);
+  }
+}
+
+using SurfacePtr = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
+
+SurfacePtr newCellSurface(const PreviewCell& cell) {
+  return SurfacePtr(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(cell.w),
+                                               static_cast<int>(cell.h)),
+                    &cairo_surface_destroy);
+}
+
+// One cell's picture: the rest pose faint behind the first cell, then the frame.
+SurfacePtr renderCell(const Mesh& mesh, const std::vector<ViewPositions>& frames,
+                      const PreviewLayout& layout, size_t index) {
+  const PreviewCell& cell = layout.cells[index];
+  SurfacePtr surface = newCellSurface(cell);
+  cairo_t* cr = cairo_create(surface.get());
+  if (index == 0) {
+    SurfacePtr rest = newCellSurface(cell);
+    cairo_t* rc = cairo_create(rest.get());
+    drawFaces(rc, mesh, frames[0], layout, cell, kRestGrey);
+    cairo_destroy(rc);
+    cairo_set_source_surface(cr, rest.get(), 0, 0);
+    cairo_paint_with_alpha(cr, kPreviewRestAlpha);
+  }
+  drawFaces(cr, mesh, frames[index + 1], layout, cell, kPreviewSurface);
+  cairo_destroy(cr);
+  cairo_surface_flush(surface.get());
+  return surface;
+}
+
+// Cells are independent: they are drawn on two threads, each on its own surface.
+std::vector<SurfacePtr> renderCells(const Mesh& mesh, const std::vector<ViewPositions>& frames,
+                                    const PreviewLayout& layout) {
+  const size_t n = layout.cells.size();
+  std::vector<SurfacePtr> out;
+  for (size_t i = 0; i < n; ++i) out.emplace_back(nullptr, &cairo_surface_destroy);
+  std::exception_ptr error;
+  const auto work = [&](size_t first) {
+    try {
+      for (size_t i = first; i < n; i += 2) out[i] = renderCell(mesh, frames, layout, i);
+    } catch (...) {
+      error = std::current_exception();
+    }
+  };
+  std::thread second(work, 1);
+  work(0);
+  second.join();
+  if (error) std::rethrow_exception(error);
+  return out;
+}
+
+void drawLabels(cairo_t* cr, const PreviewLayout& layout) {
+  useFont(cr, 15);
+  setColor(cr, kInk);
+  for (size_t i = 0; i < layout.cells.size(); ++i) {
+    const PreviewCell& c = layout.cells[i];
+    std::string text = "frame " + std::to_string(c.frame);
+    if (i == 0) text += "   (grey: rest pose)";
+    drawText(cr, c.x + c.w / 2, c.y + c.h + kPreviewLabelHeight / 2, text, 0.5, 0.5);
+  }
+}
+
+}  // namespace
+
+Vec2 PreviewLayout::toPixel(size_t cell, Vec3 p) const {
+  const Vec3 q = basis.apply(p);
+  const PreviewCell& c = cells[cell];
+  return {c.x + c.w / 2 + (q.x - center.x) * scale, c.y + c.h / 2 - (q.y - center.y) * scale};
+}
+
+std::string renderPreview(const Animation& anim, const Mesh& rest, const PreviewOptions& options,
+                          PictureFormat format, Diagnostics& diag, PreviewLayout* layout_out) {
+  PreviewLayout layout;
+  const std::vector<int> frames =
+      options.frames.empty() ? spreadFrames(anim.frames, kPreviewDefaultFrames) : options.frames;
+  if (frames.size() > kMaxPreviewFrames)
+    fail(ErrorKind::Usage, "--frames",
+         "more than " + std::to_string(kMaxPreviewFrames) + " frames in one preview");
+  layout.width = options.width;
+  layout.height = options.height;
+  layout.cells = layoutCells(frames, layout.width, layout.height);
+  layout.basis = viewBasis(options.view);
+  const std::vector<ViewPositions> views = evaluateFrames(anim, rest, frames, layout.basis, diag);
+  fitView(views, layout);
+  const std::vector<SurfacePtr> cells = renderCells(rest, views, layout);
+  std::string bytes = renderPicture(format, layout.width, layout.height, [&](cairo_t* cr) {
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_paint(cr);
+    for (size_t i = 0; i < cells.size(); ++i) {
+      cairo_set_source_surface(cr, cells[i].get(), layout.cells[i].x, layout.cells[i].y);
+      cairo_paint(cr);
+    }
+    drawLabels(cr, layout);
+  });
+  if (layout_out) *layout_out = layout;
+  return bytes;
+}
+
+}  // namespace fcd
