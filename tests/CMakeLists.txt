@@ -9,6 +9,7 @@ add_executable(fcdeform_tests
   render/frame_list_test.cpp
   render/mesh_preview_test.cpp
   render/picture_cli_test.cpp
+  render/picture_read.cpp
   support/golden.cpp
   support/test_main.cpp
 )

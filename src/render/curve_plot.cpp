@@ -221,7 +221,7 @@ void drawCurves(cairo_t* cr, const PanelLayout& p, const Channel& ch, const Pane
   }
   const double dash[] = {6, 4};
   cairo_set_dash(cr, dash, 2, 0);
-  cairo_set_line_width(cr, 1.5);
+  cairo_set_line_width(cr, 2);
   for (size_t i = 0; i < frames.size(); ++i) {
     setColor(cr, keyColor(keyPosition(ch, frames[i])));
     linePath(cr, p, d.blends[i].points);
@@ -273,7 +273,7 @@ std::vector<size_t> legendKeys(size_t n) {
 
 void legendEntry(cairo_t* cr, double x, double y, Rgb color, bool dashed, const std::string& text) {
   setColor(cr, color);
-  cairo_set_line_width(cr, dashed ? 1.5 : 2);
+  cairo_set_line_width(cr, 2);
   const double dash[] = {4, 3};
   cairo_set_dash(cr, dash, dashed ? 2 : 0, 0);
   cairo_move_to(cr, x, y);

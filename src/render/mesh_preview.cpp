@@ -20,21 +20,17 @@ constexpr double kAmbient = 0.3;
 constexpr Rgb kRestGrey{0.55, 0.55, 0.55};
 constexpr Rgb kInk{0.15, 0.15, 0.17};
 
-// Positions in view space (right, up, toward the viewer), as floats: they only feed pixels.
-struct ViewPositions {
-  std::vector<float> x, y, z;
+// A position in view space (right, up, toward the viewer), as floats: it only feeds pixels.
+struct ViewPoint {
+  float x, y, z;
 };
+using ViewPositions = std::vector<ViewPoint>;
 
 ViewPositions project(std::span<const Vec3> positions, const ViewBasis& basis) {
-  ViewPositions v;
-  v.x.resize(positions.size());
-  v.y.resize(positions.size());
-  v.z.resize(positions.size());
+  ViewPositions v(positions.size());
   for (size_t i = 0; i < positions.size(); ++i) {
     const Vec3 q = basis.apply(positions[i]);
-    v.x[i] = static_cast<float>(q.x);
-    v.y[i] = static_cast<float>(q.y);
-    v.z[i] = static_cast<float>(q.z);
+    v[i] = {static_cast<float>(q.x), static_cast<float>(q.y), static_cast<float>(q.z)};
   }
   return v;
 }
@@ -78,11 +74,11 @@ void fitView(const std::vector<ViewPositions>& frames, PreviewLayout& layout) {
   float lo_x = std::numeric_limits<float>::max(), lo_y = lo_x;
   float hi_x = -lo_x, hi_y = -lo_x;
   for (const ViewPositions& f : frames) {
-    for (size_t i = 0; i < f.x.size(); ++i) {
-      lo_x = std::min(lo_x, f.x[i]);
-      hi_x = std::max(hi_x, f.x[i]);
-      lo_y = std::min(lo_y, f.y[i]);
-      hi_y = std::max(hi_y, f.y[i]);
+    for (const ViewPoint& p : f) {
+      lo_x = std::min(lo_x, p.x);
+      hi_x = std::max(hi_x, p.x);
+      lo_y = std::min(lo_y, p.y);
+      hi_y = std::max(hi_y, p.y);
     }
   }
   layout.center = {0.5 * (static_cast<double>(lo_x) + hi_x),
@@ -113,12 +109,12 @@ std::vector<FaceOrder> sortFaces(const Mesh& mesh, const ViewPositions& v) {
     Vec3 n{};
     double depth = 0;
     for (std::uint32_t c = b; c < e; ++c) {
-      const auto i = static_cast<size_t>(mesh.corners[c].v);
-      const auto j = static_cast<size_t>(mesh.corners[c + 1 < e ? c + 1 : b].v);
-      n.x += (static_cast<double>(v.y[i]) - v.y[j]) * (static_cast<double>(v.z[i]) + v.z[j]);
-      n.y += (static_cast<double>(v.z[i]) - v.z[j]) * (static_cast<double>(v.x[i]) + v.x[j]);
-      n.z += (static_cast<double>(v.x[i]) - v.x[j]) * (static_cast<double>(v.y[i]) + v.y[j]);
-      depth += v.z[i];
+      const ViewPoint& p = v[static_cast<size_t>(mesh.corners[c].v)];
+      const ViewPoint& q = v[static_cast<size_t>(mesh.corners[c + 1 < e ? c + 1 : b].v)];
+      n.x += (static_cast<double>(p.y) - q.y) * (static_cast<double>(p.z) + q.z);
+      n.y += (static_cast<double>(p.z) - q.z) * (static_cast<double>(p.x) + q.x);
+      n.z += (static_cast<double>(p.x) - q.x) * (static_cast<double>(p.y) + q.y);
+      depth += p.z;
     }
     const double len = length(n);
     if (!(len > 0)) continue;  // degenerate: nothing to fill
@@ -135,8 +131,8 @@ std::vector<FaceOrder> sortFaces(const Mesh& mesh, const ViewPositions& v) {
 void drawFaces(cairo_t* cr, const Mesh& mesh, const ViewPositions& v, const PreviewLayout& l,
                const PreviewCell& cell, Rgb base) {
   const double cx = cell.w / 2, cy = cell.h / 2;
-  const auto px = [&](size_t i) { return cx + (v.x[i] - l.center.x) * l.scale; };
-  const auto py = [&](size_t i) { return cy - (v.y[i] - l.center.y) * l.scale; };
+  const auto px = [&](size_t i) { return cx + (v[i].x - l.center.x) * l.scale; };
+  const auto py = [&](size_t i) { return cy - (v[i].y - l.center.y) * l.scale; };
   cairo_set_antialias(cr, CAIRO_ANTIALIAS_NONE);  // no seams between neighbouring faces
   for (const FaceOrder& o : sortFaces(mesh, v)) {
     const std::uint32_t b = mesh.face_offsets[o.face], e = mesh.face_offsets[o.face + 1];
