@@ -81,8 +81,14 @@ double neutralValue(const Target& t) {
   return t.op == Op::Scale ? 1.0 : 0.0;
 }
 
-double keyPosition(const Channel& ch, double frame) {
-  const double a = ch.keys.front().frame, b = ch.keys.back().frame;
+// Where |frame| sits from the first key to the last (over the frame range for a single key),
+// for its colour.
+double keyPosition(const Animation& anim, const Channel& ch, double frame) {
+  double a = ch.keys.front().frame, b = ch.keys.back().frame;
+  if (!(b > a)) {
+    a = anim.frames.start;
+    b = anim.frames.end;
+  }
   return b > a ? std::clamp((frame - a) / (b - a), 0.0, 1.0) : 0.0;
 }
 
@@ -97,6 +103,7 @@ struct PanelData {
   std::vector<Polyline> keys;
   std::vector<std::vector<Vec2>> controls;
   std::vector<Polyline> blends;
+  std::vector<Rgb> key_colors, blend_colors;
 };
 
 PanelData panelData(const Animation& anim, const Channel& ch, const std::vector<int>& frames) {
@@ -104,8 +111,12 @@ PanelData panelData(const Animation& anim, const Channel& ch, const std::vector<
   for (const Key& k : ch.keys) {
     d.keys.push_back(keyPolyline(k.curve));
     d.controls.push_back(controlPoints(k.curve));
+    d.key_colors.push_back(keyColor(keyPosition(anim, ch, k.frame)));
   }
-  for (const int f : frames) d.blends.push_back(blendPolyline(ch, keyBlendAt(ch, f, anim.frames)));
+  for (const int f : frames) {
+    d.blends.push_back(blendPolyline(ch, keyBlendAt(ch, f, anim.frames)));
+    d.blend_colors.push_back(keyColor(keyPosition(anim, ch, f)));
+  }
   return d;
 }
 
@@ -150,13 +161,29 @@ std::string panelNote(const Channel& ch) {
   std::string note;
   if (ch.amplitude != 1.0) {
     char buf[64];
-    std::snprintf(buf, sizeof buf, "keys x amplitude %g", ch.amplitude);
+    std::snprintf(buf, sizeof buf, "keys \u00d7 amplitude %g", ch.amplitude);
     note = buf;
   }
-  if (ch.time_curve) note += std::string(note.empty() ? "keys" : ",") + " x time curve";
+  if (ch.time_curve) note += std::string(note.empty() ? "keys" : ",") + " \u00d7 time curve";
   if (ch.interpolation == Interpolation::Step)
     note += std::string(note.empty() ? "" : ", ") + "step";
   return note;
+}
+
+// |text| shortened with "..." to at most |width| pixels in the current font.
+std::string fitText(cairo_t* cr, std::string text, double width) {
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, text.c_str(), &e);
+  if (e.x_advance <= width) return text;
+  while (!text.empty()) {
+    // Drop one whole UTF-8 character: its continuation bytes, then its lead byte.
+    while (!text.empty() && (static_cast<unsigned char>(text.back()) & 0xC0) == 0x80)
+      text.pop_back();
+    if (!text.empty()) text.pop_back();
+    cairo_text_extents(cr, (text + "...").c_str(), &e);
+    if (e.x_advance <= width) break;
+  }
+  return text + "...";
 }
 
 void linePath(cairo_t* cr, const PanelLayout& p, const std::vector<Vec2>& points) {
@@ -211,11 +238,10 @@ void drawCurves(cairo_t* cr, const PanelLayout& p, const Channel& ch, const Pane
   cairo_clip(cr);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   for (size_t k = 0; k < ch.keys.size(); ++k)
-    drawControls(cr, p, d.controls[k], ch.keys[k].curve.weights(),
-                 keyColor(keyPosition(ch, ch.keys[k].frame)));
+    drawControls(cr, p, d.controls[k], ch.keys[k].curve.weights(), d.key_colors[k]);
   cairo_set_line_width(cr, 2);
   for (size_t k = 0; k < ch.keys.size(); ++k) {
-    setColor(cr, keyColor(keyPosition(ch, ch.keys[k].frame)));
+    setColor(cr, d.key_colors[k]);
     linePath(cr, p, d.keys[k].points);
     cairo_stroke(cr);
   }
@@ -223,7 +249,7 @@ void drawCurves(cairo_t* cr, const PanelLayout& p, const Channel& ch, const Pane
   cairo_set_dash(cr, dash, 2, 0);
   cairo_set_line_width(cr, 2);
   for (size_t i = 0; i < frames.size(); ++i) {
-    setColor(cr, keyColor(keyPosition(ch, frames[i])));
+    setColor(cr, d.blend_colors[i]);
     linePath(cr, p, d.blends[i].points);
     cairo_stroke(cr);
   }
@@ -256,7 +282,7 @@ void drawAxes(cairo_t* cr, const Animation& anim, const PanelLayout& p, const Ch
   drawText(cr, 0, 0, verticalLabel(anim, ch.target), 0.5, 0);
   cairo_restore(cr);
   useFont(cr, 15, true);
-  drawText(cr, p.x, p.y - 26, panelTitle(ch), 0, 0.5);
+  drawText(cr, p.x, p.y - 26, fitText(cr, panelTitle(ch), p.w + kMarginRight - 12), 0, 0.5);
   const std::string note = panelNote(ch);
   useFont(cr, 11);
   if (!note.empty()) drawText(cr, p.x + p.w, p.y - 8, note, 1, 1);
@@ -284,7 +310,7 @@ void legendEntry(cairo_t* cr, double x, double y, Rgb color, bool dashed, const 
   drawText(cr, x + 26, y, text, 0, 0.5);
 }
 
-void drawLegend(cairo_t* cr, const PanelLayout& p, const Channel& ch,
+void drawLegend(cairo_t* cr, const PanelLayout& p, const Channel& ch, const PanelData& d,
                 const std::vector<int>& frames) {
   useFont(cr, 11);
   const double x = p.x + p.w + 12;
@@ -296,11 +322,11 @@ void drawLegend(cairo_t* cr, const PanelLayout& p, const Channel& ch,
       y += 16;
     }
     const Key& k = ch.keys[shown[i]];
-    legendEntry(cr, x, y, keyColor(keyPosition(ch, k.frame)), false, frameLabel(k.frame) + " key");
+    legendEntry(cr, x, y, d.key_colors[shown[i]], false, frameLabel(k.frame) + " key");
     y += 16;
   }
   for (size_t i = 0; i < frames.size() && y < p.y + p.h; ++i) {
-    legendEntry(cr, x, y, keyColor(keyPosition(ch, frames[i])), true, frameLabel(frames[i]));
+    legendEntry(cr, x, y, d.blend_colors[i], true, frameLabel(frames[i]));
     y += 16;
   }
 }
@@ -364,7 +390,7 @@ std::string renderCurvePlot(const Animation& anim, const PlotOptions& options,
       drawBackground(cr, p);
       drawCurves(cr, p, ch, d, options.frames);
       drawAxes(cr, anim, p, ch);
-      drawLegend(cr, p, ch, options.frames);
+      drawLegend(cr, p, ch, d, options.frames);
     }
   });
 }
