@@ -92,22 +92,47 @@ void fitView(const std::vector<ViewPositions>& frames, PreviewLayout& layout) {
 struct FaceOrder {
   float depth;
   float shade;
-  std::uint32_t face;
+  std::uint32_t first;  // into CellFaces::corners
+  std::uint32_t count;
 };
 
-// Faces back to front with their shade. A face's normal (Newell's method, so polygons need no
-// triangulation) is turned towards the viewer, so open meshes show their insides lit.
-std::vector<FaceOrder> sortFaces(const Mesh& mesh, const ViewPositions& v) {
-  static const Vec3 light = [] {
-    const Vec3 l{-0.35, 0.55, 0.75};
-    return (1 / length(l)) * l;
-  }();
+struct PixelPoint {
+  float x, y;
+};
+
+// The faces one cell paints, back to front, with their corners already in pixels (so that
+// painting, in depth order, reads each face from one place rather than chasing indices).
+struct CellFaces {
+  std::vector<PixelPoint> corners;
   std::vector<FaceOrder> order;
-  order.reserve(mesh.faceCount());
+};
+
+// Whether [lo, hi] holds a pixel centre (k + 0.5). Without antialiasing cairo paints exactly
+// the pixels whose centres a shape covers, so a face that spans no centre on some axis paints
+// nothing: with 1M faces most are such specks, and skipping them saves most of the work.
+constexpr float kSlack = 0.25f;
+bool spansPixelCentre(float lo, float hi) {
+  return std::floor(hi - 0.5f + kSlack) >= std::ceil(lo - 0.5f - kSlack);
+}
+
+// A face's normal comes from Newell's method (so polygons need no triangulation) and is
+// turned towards the viewer, so open meshes show their insides lit.
+CellFaces sortFaces(const Mesh& mesh, const ViewPositions& v, const PreviewLayout& l,
+                    const PreviewCell& cell) {
+  static const Vec3 light = [] {
+    const Vec3 d{-0.35, 0.55, 0.75};
+    return (1 / length(d)) * d;
+  }();
+  const double cx = cell.w / 2, cy = cell.h / 2;
+  CellFaces out;
+  out.order.reserve(mesh.faceCount());
+  out.corners.reserve(mesh.corners.size());
   for (std::uint32_t f = 0; f < mesh.faceCount(); ++f) {
     const std::uint32_t b = mesh.face_offsets[f], e = mesh.face_offsets[f + 1];
     Vec3 n{};
     double depth = 0;
+    float lo_x = std::numeric_limits<float>::max(), lo_y = lo_x, hi_x = -lo_x, hi_y = -lo_x;
+    const auto first = static_cast<std::uint32_t>(out.corners.size());
     for (std::uint32_t c = b; c < e; ++c) {
       const ViewPoint& p = v[static_cast<size_t>(mesh.corners[c].v)];
       const ViewPoint& q = v[static_cast<size_t>(mesh.corners[c + 1 < e ? c + 1 : b].v)];
@@ -115,34 +140,39 @@ std::vector<FaceOrder> sortFaces(const Mesh& mesh, const ViewPositions& v) {
       n.y += (static_cast<double>(p.z) - q.z) * (static_cast<double>(p.x) + q.x);
       n.z += (static_cast<double>(p.x) - q.x) * (static_cast<double>(p.y) + q.y);
       depth += p.z;
+      const PixelPoint px{static_cast<float>(cx + (p.x - l.center.x) * l.scale),
+                          static_cast<float>(cy - (p.y - l.center.y) * l.scale)};
+      lo_x = std::min(lo_x, px.x);
+      hi_x = std::max(hi_x, px.x);
+      lo_y = std::min(lo_y, px.y);
+      hi_y = std::max(hi_y, px.y);
+      out.corners.push_back(px);
     }
     const double len = length(n);
-    if (!(len > 0)) continue;  // degenerate: nothing to fill
+    if (!(len > 0) || !spansPixelCentre(lo_x, hi_x) || !spansPixelCentre(lo_y, hi_y)) {
+      out.corners.resize(first);  // paints nothing
+      continue;
+    }
     const double lit = std::abs(dot(n, light)) / len;
-    order.push_back({static_cast<float>(depth / (e - b)),
-                     static_cast<float>(kAmbient + (1 - kAmbient) * lit), f});
+    out.order.push_back({static_cast<float>(depth / (e - b)),
+                         static_cast<float>(kAmbient + (1 - kAmbient) * lit), first, e - b});
   }
-  std::sort(order.begin(), order.end(),
-            [](const FaceOrder& a, const FaceOrder& b) { return a.depth < b.depth; });
-  return order;
+  // Ties go in face order, so that the picture does not depend on the sort's whims.
+  std::sort(out.order.begin(), out.order.end(), [](const FaceOrder& a, const FaceOrder& b) {
+    return a.depth < b.depth || (a.depth == b.depth && a.first < b.first);
+  });
+  return out;
 }
 
 // Paints |v|'s faces on |cr|, whose origin is the cell's top left.
 void drawFaces(cairo_t* cr, const Mesh& mesh, const ViewPositions& v, const PreviewLayout& l,
                const PreviewCell& cell, Rgb base) {
-  const double cx = cell.w / 2, cy = cell.h / 2;
-  const auto px = [&](size_t i) { return cx + (v[i].x - l.center.x) * l.scale; };
-  const auto py = [&](size_t i) { return cy - (v[i].y - l.center.y) * l.scale; };
   cairo_set_antialias(cr, CAIRO_ANTIALIAS_NONE);  // no seams between neighbouring faces
-  for (const FaceOrder& o : sortFaces(mesh, v)) {
-    const std::uint32_t b = mesh.face_offsets[o.face], e = mesh.face_offsets[o.face + 1];
-    for (std::uint32_t c = b; c < e; ++c) {
-      const auto i = static_cast<size_t>(mesh.corners[c].v);
-      if (c == b)
-        cairo_move_to(cr, px(i), py(i));
-      else
-        cairo_line_to(cr, px(i), py(i));
-    }
+  const CellFaces faces = sortFaces(mesh, v, l, cell);
+  for (const FaceOrder& o : faces.order) {
+    const PixelPoint* p = &faces.corners[o.first];
+    cairo_move_to(cr, p[0].x, p[0].y);
+    for (std::uint32_t c = 1; c < o.count; ++c) cairo_line_to(cr, p[c].x, p[c].y);
     cairo_set_source_rgb(cr, base.r * o.shade, base.g * o.shade, base.b * o.shade);
     cairo_fill(cr);
   }
