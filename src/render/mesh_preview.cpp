@@ -1,6 +1,7 @@
 #include "render/mesh_preview.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -35,18 +36,42 @@ ViewPositions project(std::span<const Vec3> positions, const ViewBasis& basis) {
   return v;
 }
 
+// Runs job(i) for every i in [0, n) on two threads, taking the next i as each finishes: frames
+// and cells are independent of each other.
+template <typename Job>
+void onTwoThreads(size_t n, const Job& job) {
+  std::atomic<size_t> next{0};
+  std::exception_ptr errors[2];
+  const auto work = [&](int slot) {
+    try {
+      for (size_t i = next++; i < n; i = next++) job(i);
+    } catch (...) {
+      errors[slot] = std::current_exception();
+      next = n;
+    }
+  };
+  std::thread second(work, 1);
+  work(0);
+  second.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
 // The rest pose first, then each frame, evaluated by the kernel `deform` uses.
 std::vector<ViewPositions> evaluateFrames(const Animation& anim, const Mesh& rest,
                                           const std::vector<int>& frames, const ViewBasis& basis,
                                           Diagnostics& diag) {
   const Deformer deformer(anim, rest.positions, DeformerOptions{}, diag);
-  std::vector<ViewPositions> out;
-  out.push_back(project(rest.positions, basis));
-  std::vector<Vec3> positions(rest.positions.size());
-  for (const int f : frames) {
-    deformer.evaluate(f, positions, {});
-    out.push_back(project(positions, basis));
-  }
+  std::vector<ViewPositions> out(frames.size() + 1);
+  onTwoThreads(out.size(), [&](size_t i) {
+    if (i == 0) {
+      out[0] = project(rest.positions, basis);
+      return;
+    }
+    std::vector<Vec3> positions(rest.positions.size());
+    deformer.evaluate(frames[i - 1], positions, {});
+    out[i] = project(positions, basis);
+  });
   return out;
 }
 
@@ -179,11 +204,17 @@ void drawFaces(cairo_t* cr, const Mesh& mesh, const ViewPositions& v, const Prev
 }
 
 using SurfacePtr = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
+using ContextPtr = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
 
 SurfacePtr newCellSurface(const PreviewCell& cell) {
-  return SurfacePtr(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(cell.w),
-                                               static_cast<int>(cell.h)),
-                    &cairo_surface_destroy);
+  SurfacePtr s(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(cell.w),
+                                          static_cast<int>(cell.h)),
+               &cairo_surface_destroy);
+  if (cairo_surface_status(s.get()) != CAIRO_STATUS_SUCCESS)
+    fail(ErrorKind::IoError, "",
+         std::string("cannot create a preview cell: ") +
+             cairo_status_to_string(cairo_surface_status(s.get())));
+  return s;
 }
 
 // One cell's picture: the rest pose faint behind the first cell, then the frame.
@@ -191,39 +222,26 @@ SurfacePtr renderCell(const Mesh& mesh, const std::vector<ViewPositions>& frames
                       const PreviewLayout& layout, size_t index) {
   const PreviewCell& cell = layout.cells[index];
   SurfacePtr surface = newCellSurface(cell);
-  cairo_t* cr = cairo_create(surface.get());
+  const ContextPtr cr(cairo_create(surface.get()), &cairo_destroy);
   if (index == 0) {
     SurfacePtr rest = newCellSurface(cell);
-    cairo_t* rc = cairo_create(rest.get());
-    drawFaces(rc, mesh, frames[0], layout, cell, kRestGrey);
-    cairo_destroy(rc);
-    cairo_set_source_surface(cr, rest.get(), 0, 0);
-    cairo_paint_with_alpha(cr, kPreviewRestAlpha);
+    drawFaces(ContextPtr(cairo_create(rest.get()), &cairo_destroy).get(), mesh, frames[0], layout,
+              cell, kRestGrey);
+    cairo_set_source_surface(cr.get(), rest.get(), 0, 0);
+    cairo_paint_with_alpha(cr.get(), kPreviewRestAlpha);
   }
-  drawFaces(cr, mesh, frames[index + 1], layout, cell, kPreviewSurface);
-  cairo_destroy(cr);
+  drawFaces(cr.get(), mesh, frames[index + 1], layout, cell, kPreviewSurface);
   cairo_surface_flush(surface.get());
   return surface;
 }
 
-// Cells are independent: they are drawn on two threads, each on its own surface.
+// Each cell is drawn on its own surface.
 std::vector<SurfacePtr> renderCells(const Mesh& mesh, const std::vector<ViewPositions>& frames,
                                     const PreviewLayout& layout) {
   const size_t n = layout.cells.size();
   std::vector<SurfacePtr> out;
   for (size_t i = 0; i < n; ++i) out.emplace_back(nullptr, &cairo_surface_destroy);
-  std::exception_ptr error;
-  const auto work = [&](size_t first) {
-    try {
-      for (size_t i = first; i < n; i += 2) out[i] = renderCell(mesh, frames, layout, i);
-    } catch (...) {
-      error = std::current_exception();
-    }
-  };
-  std::thread second(work, 1);
-  work(0);
-  second.join();
-  if (error) std::rethrow_exception(error);
+  onTwoThreads(n, [&](size_t i) { out[i] = renderCell(mesh, frames, layout, i); });
   return out;
 }
 
