@@ -6,6 +6,7 @@
 #include <exception>
 #include <limits>
 #include <memory>
+#include <string>
 #include <thread>
 
 #include "core/error.h"
@@ -27,11 +28,17 @@ struct ViewPoint {
 };
 using ViewPositions = std::vector<ViewPoint>;
 
-ViewPositions project(std::span<const Vec3> positions, const ViewBasis& basis) {
+// Throws fcd::Error (DataInvalid) naming |what| when a position does not fit a float, which
+// only a runaway deformation produces.
+ViewPositions project(std::span<const Vec3> positions, const ViewBasis& basis,
+                      const std::string& what) {
   ViewPositions v(positions.size());
   for (size_t i = 0; i < positions.size(); ++i) {
     const Vec3 q = basis.apply(positions[i]);
     v[i] = {static_cast<float>(q.x), static_cast<float>(q.y), static_cast<float>(q.z)};
+    if (!std::isfinite(v[i].x) || !std::isfinite(v[i].y) || !std::isfinite(v[i].z))
+      fail(ErrorKind::DataInvalid, "",
+           what + ": the mesh reaches coordinates too large to draw (beyond 3e38)");
   }
   return v;
 }
@@ -65,12 +72,12 @@ std::vector<ViewPositions> evaluateFrames(const Animation& anim, const Mesh& res
   std::vector<ViewPositions> out(frames.size() + 1);
   onTwoThreads(out.size(), [&](size_t i) {
     if (i == 0) {
-      out[0] = project(rest.positions, basis);
+      out[0] = project(rest.positions, basis, "the rest pose");
       return;
     }
     std::vector<Vec3> positions(rest.positions.size());
     deformer.evaluate(frames[i - 1], positions, {});
-    out[i] = project(positions, basis);
+    out[i] = project(positions, basis, "frame " + std::to_string(frames[i - 1]));
   });
   return out;
 }

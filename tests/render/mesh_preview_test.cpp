@@ -186,5 +186,20 @@ TEST(MeshPreview, RefusesTooManyFramesAndTooSmallSizes) {
   }
 }
 
+TEST(MeshPreview, RefusesPositionsTooLargeToDraw) {
+  const Animation anim = parseAnimation(R"js({"version": 1, "frames": {"start": 1, "end": 2},
+      "channels": [{"target": "Tx(u)", "keys": [
+        {"frame": 1, "curve": {"degree": 1, "values": [0, 1e300]}}]}]})js",
+                                        "huge.json");
+  Diagnostics diag;
+  try {
+    renderPreview(anim, loadTestMesh("cube.obj"), PreviewOptions{}, PictureFormat::Png, diag);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::DataInvalid);
+    EXPECT_NE(std::string(e.what()).find("frame 1"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace fcd
