@@ -1,4 +1,4 @@
-// Axis arithmetic shared by the pictures: linear maps from data to pixels and "nice" tick
+// Axis arithmetic for the plots: "nice" tick
 // positions (steps of 1, 2 or 5 times a power of ten, as plotting libraries choose them).
 #pragma once
 
@@ -6,12 +6,6 @@
 #include <vector>
 
 namespace fcd {
-
-// Maps [d0, d1] onto [p0, p1] linearly (p1 < p0 for a vertical axis that grows upwards).
-struct LinearMap {
-  double d0 = 0, d1 = 1, p0 = 0, p1 = 1;
-  double operator()(double d) const { return p0 + (d - d0) * (p1 - p0) / (d1 - d0); }
-};
 
 struct Ticks {
   double lo = 0, hi = 1;  // the axis range

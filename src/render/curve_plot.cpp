@@ -130,7 +130,9 @@ Ticks factorTicks(const Target& target, const PanelData& d) {
   for (const auto& line : d.keys) std::for_each(line.points.begin(), line.points.end(), extend);
   for (const auto& line : d.blends) std::for_each(line.points.begin(), line.points.end(), extend);
   for (const auto& cps : d.controls) std::for_each(cps.begin(), cps.end(), extend);
-  const double pad = 0.05 * (hi - lo);
+  lo = std::max(lo, -1e300);
+  hi = std::min(hi, 1e300);
+  const double pad = 0.05 * hi - 0.05 * lo;
   return niceTicks(lo - pad, hi + pad, 5);
 }
 

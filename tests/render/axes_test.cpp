@@ -21,6 +21,13 @@ TEST(Axes, NiceTicksUseStepsOfOneTwoFive) {
   EXPECT_NEAR(s.values.back(), 1.0, 1e-15);
 }
 
+TEST(Axes, ExtremeRangesGiveFewTicksAndNoHang) {
+  EXPECT_LE(niceTicks(-1.7e308, 1.7e308, 5).values.size(), 10u);
+  EXPECT_LE(niceTicks(5e-324, 1e-323, 5).values.size(), 1000u);
+  const Ticks t = niceTicks(0, 1e300, 5);
+  EXPECT_EQ(t.values.size(), 6u);
+}
+
 TEST(Axes, EmptySpanIsWidened) {
   const Ticks t = niceTicks(5, 5, 5);
   EXPECT_LT(t.lo, 5);
@@ -33,13 +40,12 @@ TEST(Axes, TickLabels) {
   EXPECT_EQ(tickLabel(150, 50), "150");
   EXPECT_EQ(tickLabel(-1e-17, 0.2), "0.0");
   EXPECT_EQ(tickLabel(0.25, 0.05), "0.25");
-}
-
-TEST(Axes, LinearMapFlipsForVerticalAxes) {
-  const LinearMap m{0, 10, 200, 100};
-  EXPECT_DOUBLE_EQ(m(0), 200);
-  EXPECT_DOUBLE_EQ(m(10), 100);
-  EXPECT_DOUBLE_EQ(m(5), 150);
+  // Tiny and huge steps switch to scientific notation with just enough digits.
+  EXPECT_EQ(tickLabel(5e-13, 5e-13), "5e-13");
+  EXPECT_EQ(tickLabel(1.5e-12, 5e-13), "1.5e-12");
+  EXPECT_EQ(tickLabel(2e8, 5e7), "2e+08");
+  EXPECT_EQ(tickLabel(2.5e8, 5e7), "2.5e+08");
+  EXPECT_EQ(tickLabel(0, 5e7), "0");
 }
 
 }  // namespace
