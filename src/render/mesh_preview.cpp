@@ -7,6 +7,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <system_error>
 #include <thread>
 
 #include "core/error.h"
@@ -43,13 +44,14 @@ ViewPositions project(std::span<const Vec3> positions, const ViewBasis& basis,
   return v;
 }
 
-// Runs job(i) for every i in [0, n) on two threads, taking the next i as each finishes: frames
-// and cells are independent of each other.
+// Runs job(i) for every i in [0, n) on up to one thread per core (at most 8), each taking the
+// next i as it finishes: frames and cells are independent of each other.
 template <typename Job>
-void onTwoThreads(size_t n, const Job& job) {
+void inParallel(size_t n, const Job& job) {
+  const size_t threads = std::clamp<size_t>(std::thread::hardware_concurrency(), 1, 8);
   std::atomic<size_t> next{0};
-  std::exception_ptr errors[2];
-  const auto work = [&](int slot) {
+  std::vector<std::exception_ptr> errors(std::min(threads, n));
+  const auto work = [&](size_t slot) {
     try {
       for (size_t i = next++; i < n; i = next++) job(i);
     } catch (...) {
@@ -57,9 +59,16 @@ void onTwoThreads(size_t n, const Job& job) {
       next = n;
     }
   };
-  std::thread second(work, 1);
-  work(0);
-  second.join();
+  std::vector<std::thread> pool;
+  for (size_t t = 1; t < errors.size(); ++t) {
+    try {
+      pool.emplace_back(work, t);
+    } catch (const std::system_error&) {
+      break;  // no more threads: the running ones take the remaining jobs
+    }
+  }
+  if (!errors.empty()) work(0);
+  for (std::thread& t : pool) t.join();
   for (const std::exception_ptr& e : errors)
     if (e) std::rethrow_exception(e);
 }
@@ -70,7 +79,7 @@ std::vector<ViewPositions> evaluateFrames(const Animation& anim, const Mesh& res
                                           Diagnostics& diag) {
   const Deformer deformer(anim, rest.positions, DeformerOptions{}, diag);
   std::vector<ViewPositions> out(frames.size() + 1);
-  onTwoThreads(out.size(), [&](size_t i) {
+  inParallel(out.size(), [&](size_t i) {
     if (i == 0) {
       out[0] = project(rest.positions, basis, "the rest pose");
       return;
@@ -248,7 +257,7 @@ std::vector<SurfacePtr> renderCells(const Mesh& mesh, const std::vector<ViewPosi
   const size_t n = layout.cells.size();
   std::vector<SurfacePtr> out;
   for (size_t i = 0; i < n; ++i) out.emplace_back(nullptr, &cairo_surface_destroy);
-  onTwoThreads(n, [&](size_t i) { out[i] = renderCell(mesh, frames, layout, i); });
+  inParallel(n, [&](size_t i) { out[i] = renderCell(mesh, frames, layout, i); });
   return out;
 }
 
