@@ -19,4 +19,10 @@ target_compile_definitions(fcdeform_tests PRIVATE
   FCD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(fcdeform_tests PRIVATE fcdeform_cli GTest::gtest tinyobjloader::tinyobjloader_double
                       EXPAT::EXPAT PkgConfig::CAIRO)
-gtest_discover_tests(fcdeform_tests DISCOVERY_TIMEOUT 60)
+if(FCD_SANITIZE)
+  # fontconfig (under cairo's text) keeps its caches until exit; LeakSanitizer would report them.
+  gtest_discover_tests(fcdeform_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
+                       "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+else()
+  gtest_discover_tests(fcdeform_tests DISCOVERY_TIMEOUT 60)
+endif()
