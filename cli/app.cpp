@@ -45,6 +45,8 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   setupInfo(app, ctx);
   setupSchema(app, ctx);
   setupFormats(app, ctx);
+  setupPlot(app, ctx);
+  setupPreview(app, ctx);
   for (CLI::App* sub : app.get_subcommands({})) sub->footer(kExitCodes);
 
   std::vector<std::string> reversed(args.rbegin(), args.rend());

@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(EXPAT REQUIRED)
 include(GoogleTest)
 
 # Unit and in-process CLI tests, mirroring src/. Test data is found through FCD_TESTDATA.
@@ -24,6 +25,12 @@ add_executable(fcdeform_tests
   nurbs/basis_test.cpp
   nurbs/factor_curve_test.cpp
   nurbs/knots_test.cpp
+  render/axes_test.cpp
+  render/curve_plot_test.cpp
+  render/frame_list_test.cpp
+  render/mesh_preview_test.cpp
+  render/picture_cli_test.cpp
+  render/picture_read.cpp
   support/golden.cpp
   support/test_main.cpp
 )
@@ -35,11 +42,17 @@ target_compile_definitions(fcdeform_tests PRIVATE
 # fcdeform_lib, so that their link order here is src/'s (glb_writer_test checks it).
 target_link_libraries(fcdeform_tests PRIVATE fcdeform_cli GTest::gtest
                       tinyobjloader::tinyobjloader_double nlohmann_json::nlohmann_json
-                      OpenMeshCore ${CMAKE_DL_LIBS})
+                      OpenMeshCore EXPAT::EXPAT PkgConfig::CAIRO ${CMAKE_DL_LIBS})
 target_include_directories(fcdeform_tests PRIVATE
   $<TARGET_PROPERTY:TinyGLTF::TinyGLTF,INTERFACE_INCLUDE_DIRECTORIES>
   $<TARGET_PROPERTY:draco::draco,INTERFACE_INCLUDE_DIRECTORIES>)
-gtest_discover_tests(fcdeform_tests DISCOVERY_TIMEOUT 60)
+if(FCD_SANITIZE)
+  # fontconfig (under cairo's text) keeps its caches until exit; LeakSanitizer would report them.
+  gtest_discover_tests(fcdeform_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
+                       "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+else()
+  gtest_discover_tests(fcdeform_tests DISCOVERY_TIMEOUT 60)
+endif()
 
 # A few runs of the real program as a separate process: its exit status as a shell sees it.
 function(fcd_exit_test name expected)
