@@ -51,7 +51,8 @@ TEST(Cli, DeformWritesOneObjPerFrame) {
 }
 
 TEST(Cli, EveryExampleDeformsEveryMesh) {
-  for (const auto& e : fs::directory_iterator(testdata("anim")))
+  for (const auto& e : fs::directory_iterator(testdata("anim"))) {
+    if (e.path().extension() != ".json") continue;
     for (const char* mesh : {"cube.obj", "octagon.obj", "test_sphere.obj"}) {
       test::ScratchDir out("cli-ex");
       const auto r = runCli({"deform", e.path().string(), testdata(std::string("meshes/") + mesh),
@@ -60,6 +61,7 @@ TEST(Cli, EveryExampleDeformsEveryMesh) {
       EXPECT_EQ(test::listDir(out.path()).size(), 3u);
       EXPECT_EQ(runCli({"validate", e.path().string()}).code, 0);
     }
+  }
 }
 
 TEST(Cli, FramesNamePrecisionAndNormalsOptions) {
