@@ -9,6 +9,7 @@ add_executable(fcdeform_tests
   deform/combine_test.cpp
   deform/deformer_test.cpp
   io/obj_test.cpp
+  job/deform_job_test.cpp
   job/frame_spec_test.cpp
   job/golden_test.cpp
   job/output_names_test.cpp
