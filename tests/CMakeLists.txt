@@ -21,6 +21,7 @@ add_executable(fcdeform_tests
   job/deform_job_test.cpp
   job/frame_spec_test.cpp
   job/golden_test.cpp
+  job/normals_end_to_end_test.cpp
   job/output_names_test.cpp
   nurbs/basis_test.cpp
   nurbs/factor_curve_test.cpp
