@@ -8,6 +8,7 @@ endif()
 option(FCD_BUILD_TESTS "Build the test suite" ON)
 option(FCD_WERROR "Treat warnings as errors" OFF)
 option(FCD_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(FCD_FUZZ "Build the libFuzzer targets (needs clang; see the fuzz preset)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -25,17 +26,29 @@ find_package(Threads REQUIRED)
 # Flags every fcdeform target shares. Determinism: no fast-math, no contraction, no -march.
 add_library(fcd_flags INTERFACE)
 # -Wno-restrict: GCC 12 reports std::string concatenation falsely at -O2/-O3 (GCC bug 105651).
-target_compile_options(fcd_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-restrict
+target_compile_options(fcd_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
                        -ffp-contract=off $<$<BOOL:${FCD_WERROR}>:-Werror>)
 if(FCD_SANITIZE)
   target_compile_options(fcd_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                          -fno-sanitize-recover=undefined)
   target_link_options(fcd_flags INTERFACE -fsanitize=address,undefined)
 endif()
+if(FCD_FUZZ)
+  # Every target gets coverage instrumentation; only the fuzzers link libFuzzer's main.
+  target_compile_options(fcd_flags INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(fcd_flags INTERFACE -fsanitize=address,undefined)
+endif()
 
 add_subdirectory(src)
 add_subdirectory(cli)
-if(FCD_BUILD_TESTS)
+if(FCD_BUILD_TESTS OR FCD_FUZZ)
   enable_testing()
+endif()
+if(FCD_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(FCD_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

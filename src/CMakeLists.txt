@@ -21,10 +21,12 @@ add_library(fcdeform_lib STATIC
   io/builtin_formats.cpp
   io/format.cpp
   io/mesh_input.cpp
+  io/mesh_limits.cpp
   io/obj_reader.cpp
   io/obj_writer.cpp
   job/deform_job.cpp
   job/frame_spec.cpp
+  job/output_checks.cpp
   job/output_names.cpp
   mesh/mesh.cpp
   nurbs/basis.cpp

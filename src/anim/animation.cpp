@@ -1,5 +1,6 @@
 #include "anim/animation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -26,6 +27,8 @@ class Parser {
     if (!j.is_number()) error(pointer, "expected a number");
     const double v = j.get<double>();
     if (!std::isfinite(v)) error(pointer, "number is not finite");
+    if (std::fabs(v) > kMaxMagnitude)
+      error(pointer, "number " + j.dump() + " is too large (the limit is 1e15 in magnitude)");
     return v;
   }
 
@@ -118,7 +121,7 @@ class Parser {
     Animation a;
     if (doc.contains("name")) a.name = doc["name"].get<std::string>();
     const json& fr = doc["frames"];
-    const int limit = 1 << 30;
+    const int limit = kMaxFrameNumber;
     a.frames.start = integer(fr["start"], "/frames/start", -limit, limit);
     a.frames.end = integer(fr["end"], "/frames/end", -limit, limit);
     if (fr.contains("step")) a.frames.step = integer(fr["step"], "/frames/step", 1, limit);
@@ -137,6 +140,10 @@ class Parser {
       for (int i = 0; i < 3; ++i)
         if (d.max[i] < d.min[i])
           error("/domain/max/" + std::to_string(i), "domain max is below its min");
+        else if (d.max[i] > d.min[i] &&
+                 d.max[i] - d.min[i] < 1e-9 * std::max({1.0, std::fabs(d.min[i]), std::fabs(d.max[i])}))
+          error("/domain/max/" + std::to_string(i),
+                "domain is too thin along this axis (make it flat, min = max, or wider)");
       a.domain = d;
     }
     if (doc.contains("pivot")) a.pivot = vec3(doc["pivot"], "/pivot");
@@ -189,6 +196,22 @@ Animation parseAnimation(std::string_view text, const std::string& file) {
     if (colon != std::string::npos) what = what.substr(colon);
     fail(ErrorKind::DataInvalid, file + ":" + std::to_string(line) + ":" + std::to_string(col),
          "invalid JSON: " + what);
+  } catch (const json::exception& e) {
+    // out_of_range 406: a number beyond double ("1e400"); nlohmann gives no position, so the
+    // quoted token is looked up in the text.
+    std::string what = e.what();
+    const auto open = what.find('\''), close = what.rfind('\'');
+    std::string where = file;
+    if (open != std::string::npos && close > open + 1) {
+      const size_t at = text.find(what.substr(open + 1, close - open - 1));
+      if (at != std::string_view::npos) {
+        const auto [line, col] = lineAndColumn(text, at);
+        where += ":" + std::to_string(line) + ":" + std::to_string(col);
+      }
+    }
+    const auto colon = what.find("] ");
+    if (colon != std::string::npos) what = what.substr(colon + 2);
+    fail(ErrorKind::DataInvalid, where, "invalid JSON: " + what);
   }
   validateAgainstSchema(doc, file);
   return Parser(file).animation(doc);

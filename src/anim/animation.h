@@ -52,10 +52,14 @@ struct Animation {
   std::vector<Channel> channels;
 };
 
-// Limits that keep absurd but valid JSON from being attempted.
+// Limits that keep absurd but valid JSON from being attempted (docs/robustness.md).
 inline constexpr size_t kMaxControlPoints = 4096;
 inline constexpr size_t kMaxKeysPerChannel = 100000;
 inline constexpr long long kMaxFramesPerRun = 1000000;
+inline constexpr int kMaxFrameNumber = 1 << 30;  // |frame| in frames.start/end, --frames
+// Every number in a description has a magnitude of at most kMaxMagnitude, so that products
+// of a few of them (amplitude * value * time factor * coordinate) stay far from overflow.
+inline constexpr double kMaxMagnitude = 1e15;
 
 // Parses and checks a description: JSON syntax (errors "file:line:col: ..."), the JSON Schema,
 // then the semantics (errors "file: /json/pointer: ..."). |file| labels the messages.

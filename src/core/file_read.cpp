@@ -1,17 +1,28 @@
 #include "core/file_read.h"
 
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <memory>
 
 #include "core/error.h"
 
 namespace fcd {
 
+namespace {
+
+struct FileCloser {
+  int fd;
+  ~FileCloser() { ::close(fd); }
+};
+
+}  // namespace
+
 void requireRegularFile(const std::string& path) {
+  if (path.empty()) fail(ErrorKind::InputMissing, "(empty path)", "no file name given");
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0)
     fail(ErrorKind::InputMissing, path, std::strerror(errno));
@@ -22,19 +33,27 @@ void requireRegularFile(const std::string& path) {
 
 std::string readFile(const std::string& path, std::uint64_t max_bytes) {
   requireRegularFile(path);
-  std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!f) fail(ErrorKind::InputMissing, path, std::strerror(errno));
+  // O_NONBLOCK: should the path become a FIFO between the check and the open, open() must not
+  // wait for a writer. The descriptor is checked again, so what is read is what was checked.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+  if (fd < 0) fail(ErrorKind::InputMissing, path, std::strerror(errno));
+  const FileCloser closer{fd};
   struct stat st {};
-  if (::fstat(fileno(f.get()), &st) != 0 || !S_ISREG(st.st_mode))
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode))
     fail(ErrorKind::InputMissing, path, "is not a regular file");
   if (static_cast<std::uint64_t>(st.st_size) > max_bytes)
     fail(ErrorKind::DataInvalid, path,
          "file is too large (" + std::to_string(st.st_size) + " bytes, limit " +
              std::to_string(max_bytes) + ")");
   std::string data(static_cast<size_t>(st.st_size), '\0');
-  const size_t got = data.empty() ? 0 : std::fread(data.data(), 1, data.size(), f.get());
-  if (got != data.size() || std::ferror(f.get()))
-    fail(ErrorKind::InputMissing, path, "read error");
+  size_t got = 0;
+  while (got < data.size()) {
+    const ssize_t n = ::read(fd, data.data() + got, data.size() - got);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) fail(ErrorKind::InputMissing, path, std::string("read error: ") + std::strerror(errno));
+    if (n == 0) fail(ErrorKind::InputMissing, path, "the file shrank while it was read");
+    got += static_cast<size_t>(n);
+  }
   return data;
 }
 

@@ -20,7 +20,11 @@ std::string temporaryPathFor(const std::string& final_path) {
 
 void writeFileAtomic(const std::string& final_path, std::string_view bytes) {
   const std::string tmp = temporaryPathFor(final_path);
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  // A stale temporary (or a symlink planted under its name) is removed, never written through:
+  // O_EXCL | O_NOFOLLOW create a fresh file or fail. rename() then replaces the final name
+  // itself, so an existing symlink there is replaced, not followed.
+  ::unlink(tmp.c_str());
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
   if (fd < 0) fail(ErrorKind::CannotCreate, final_path, std::strerror(errno));
   size_t done = 0;
   while (done < bytes.size()) {

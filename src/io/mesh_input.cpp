@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "core/file_read.h"
+#include "io/mesh_limits.h"
 
 namespace fcd {
 
@@ -20,7 +21,8 @@ const FormatDescriptor& inputFormatFor(const std::string& path, const std::strin
 Mesh loadMesh(const std::string& path, const std::string& format, const FormatRegistry& registry,
               Diagnostics& diag) {
   const FormatDescriptor& f = inputFormatFor(path, format, registry);
-  const std::string bytes = readFile(path);
+  // The file is held in memory while a reader builds the mesh from it (docs/robustness.md).
+  const std::string bytes = readFile(path, memoryBudgetBytes() / 8);
   Mesh mesh = f.read(bytes, path, diag);
   checkMesh(mesh, path);
   return mesh;

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "core/error.h"
+#include "io/mesh_limits.h"
 #include "io/obj_format.h"
 
 #include <tiny_obj_loader.h>
@@ -136,6 +137,18 @@ class Scanner {
   std::vector<std::string_view> tok_;
 };
 
+// tinyobjloader's peak memory per element, measured on Debian 12 (about 200 bytes per face
+// while it parses), plus our own copies; checked before it runs.
+void checkObjSize(const ObjScan& s, std::size_t text_bytes, const std::string& label) {
+  const std::size_t faces = s.face_offsets.size() - 1;
+  checkElementCount(s.positions, 0, 0, "vertices", label);
+  checkElementCount(s.corners.size(), 0, 0, "face corners", label);
+  checkMemory(2 * std::uint64_t{text_bytes} + 64 * std::uint64_t{s.positions} +
+                  48 * std::uint64_t{s.texcoords + s.normals} + 200 * std::uint64_t{faces} +
+                  36 * std::uint64_t{s.corners.size()},
+              "reading this OBJ file", label);
+}
+
 }  // namespace
 
 Mesh readObj(const std::string& bytes, const std::string& label, Diagnostics& diag) {
@@ -143,6 +156,7 @@ Mesh readObj(const std::string& bytes, const std::string& label, Diagnostics& di
   const bool bom = bytes.size() >= 3 && bytes.compare(0, 3, "\xEF\xBB\xBF") == 0;
   const std::string text = bom ? bytes.substr(3) : bytes;
   ObjScan scan = Scanner(text, label).run();
+  checkObjSize(scan, text.size(), label);
 
   tinyobj::ObjReaderConfig config;
   config.triangulate = false;

@@ -10,6 +10,7 @@
 #include "io/atomic_file.h"
 #include "io/mesh_input.h"
 #include "job/frame_spec.h"
+#include "job/output_checks.h"
 #include "job/output_names.h"
 
 namespace fcd {
@@ -17,16 +18,6 @@ namespace fcd {
 namespace fs = std::filesystem;
 
 namespace {
-
-void checkOutputFolder(const std::string& dir) {
-  std::error_code ec;
-  const fs::file_status st = fs::status(dir, ec);
-  if (ec || !fs::exists(st))
-    fail(ErrorKind::CannotCreate, dir, "output folder does not exist (create it first)");
-  if (!fs::is_directory(st)) fail(ErrorKind::CannotCreate, dir, "output path is not a folder");
-  if (::access(dir.c_str(), W_OK | X_OK) != 0)
-    fail(ErrorKind::CannotCreate, dir, "output folder is not writable");
-}
 
 const FormatDescriptor& outputFormat(const DeformOptions& o, const FormatRegistry& registry) {
   const FormatDescriptor* f = nullptr;
@@ -95,6 +86,7 @@ DeformResult runDeform(const DeformOptions& o, const FormatRegistry& registry, D
   const Mesh input = loadMesh(o.mesh_path, o.input_format, registry, diag);
 
   const FrameRange range = o.frames.value_or(anim.frames);
+  checkFrameCount(range);
   const std::vector<int> frames = framesOf(range);
   const std::string stem = stemOf(o.mesh_path);
   const std::string ext = out_format.extensions.front();
@@ -113,6 +105,7 @@ DeformResult runDeform(const DeformOptions& o, const FormatRegistry& registry, D
     if (!o.overwrite && fs::exists(fs::symlink_status(paths[i], ec)))
       fail(ErrorKind::CannotCreate, paths[i], "output exists (use --overwrite to replace it)");
   }
+  checkOutputPaths(paths, o.out_dir, {o.mesh_path, o.animation_path}, o.overwrite);
 
   Mesh rest = o.normals == NormalsMode::Recompute ? withVertexNormalSlots(input)
               : o.normals == NormalsMode::None    ? withoutNormals(input)
@@ -147,6 +140,7 @@ DeformResult runDeform(const DeformOptions& o, const FormatRegistry& registry, D
         transformNormals(rest.normals, rest.normal_vertex, jacobians, normals);
       else if (o.normals == NormalsMode::Recompute)
         recomputeNormals(rest, positions, normals);
+      checkFrameFinite(frame, positions, normals);
       const FrameView view{frame, frame / anim.fps, positions, normals};
       FrameWritten written{frame, paths[sequence ? 0 : i], 0, 0};
       if (sequence) {
@@ -167,6 +161,7 @@ DeformResult runDeform(const DeformOptions& o, const FormatRegistry& registry, D
     }
   } catch (...) {
     if (sequence) sequence->abort();
+    removeOutputs(result.files);  // a failed run leaves no partial sequence
     throw;
   }
   result.frames = frames.size();

@@ -50,6 +50,11 @@ namespace {
 
 bool finite(Vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
+bool bounded(Vec3 v) {
+  return std::fabs(v.x) <= kMaxCoordinate && std::fabs(v.y) <= kMaxCoordinate &&
+         std::fabs(v.z) <= kMaxCoordinate;
+}
+
 }  // namespace
 
 void checkMesh(const Mesh& mesh, const std::string& file) {
@@ -59,6 +64,8 @@ void checkMesh(const Mesh& mesh, const std::string& file) {
   for (size_t i = 0; i < mesh.positions.size(); ++i)
     if (!finite(mesh.positions[i]))
       bad("vertex " + std::to_string(i + 1) + " has a coordinate that is not a finite number");
+    else if (!bounded(mesh.positions[i]))
+      bad("vertex " + std::to_string(i + 1) + " has a coordinate beyond 1e15 in magnitude");
   for (size_t i = 0; i < mesh.normals.size(); ++i)
     if (!finite(mesh.normals[i]))
       bad("normal " + std::to_string(i + 1) + " is not made of finite numbers");

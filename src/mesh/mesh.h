@@ -53,8 +53,13 @@ Mesh withVertexNormalSlots(const Mesh& mesh);
 // A copy of |mesh| without normals.
 Mesh withoutNormals(const Mesh& mesh);
 
+// Positions whose magnitude exceeds this are refused, so that the domain's extent and the
+// deformation's products stay finite.
+inline constexpr double kMaxCoordinate = 1e15;
+
 // Throws fcd::Error (DataInvalid) naming |file| when the mesh is unusable: no faces, a face of
-// fewer than 3 corners, an index out of range, or a non-finite number.
+// fewer than 3 corners, an index out of range, a non-finite number or a position beyond
+// kMaxCoordinate.
 void checkMesh(const Mesh& mesh, const std::string& file);
 
 }  // namespace fcd

@@ -42,6 +42,16 @@ FactorCurve FactorCurve::build(const CurveSpec& spec, const std::string& where) 
                std::to_string(spec.abscissas[i]) + " follows " +
                std::to_string(spec.abscissas[i - 1]));
   }
+  if (points) {
+    // Abscissas closer than this make the slope df/ds overflow.
+    const double extent = std::max({1.0, std::fabs(spec.abscissas.front()),
+                                    std::fabs(spec.abscissas.back())});
+    for (size_t i = 1; i < count; ++i)
+      if (spec.abscissas[i] - spec.abscissas[i - 1] < kMinRelativeSpacing * extent)
+        fail(ErrorKind::DataInvalid, index(where, key, i),
+             "abscissa is too close to the previous one (at least " +
+                 std::to_string(kMinRelativeSpacing * extent) + " apart)");
+  }
   c.degree_ = p;
   c.values_ = spec.values;
   c.abscissas_ = spec.abscissas;
@@ -53,9 +63,9 @@ FactorCurve FactorCurve::build(const CurveSpec& spec, const std::string& where) 
            "expected " + std::to_string(count) + " weights (one per control point), got " +
                std::to_string(spec.weights.size()));
     for (size_t i = 0; i < count; ++i)
-      if (!std::isfinite(spec.weights[i]) || !(spec.weights[i] > 0))
+      if (!(spec.weights[i] >= kMinWeight && spec.weights[i] <= kMaxWeight))
         fail(ErrorKind::DataInvalid, index(where, "weights", i),
-             "weights must be positive finite numbers");
+             "weights must be positive numbers from 1e-12 to 1e12");
     c.weights_ = spec.weights;
   }
   const int n = static_cast<int>(count);

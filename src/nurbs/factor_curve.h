@@ -15,6 +15,12 @@
 
 namespace fcd {
 
+// Limits on valid but degenerate curves (docs/robustness.md), so that values and slopes stay
+// finite: weights within [kMinWeight, kMaxWeight], and consecutive abscissas at least
+// kMinRelativeSpacing * max(1, |s_0|, |s_n|) apart (knot spans: see knots.h).
+inline constexpr double kMinWeight = 1e-12, kMaxWeight = 1e12;
+inline constexpr double kMinRelativeSpacing = 1e-9;
+
 // The curve as written in a description, before checking. Empty |knots|/|weights| mean
 // "default" (uniform clamped, all 1). Empty |abscissas| means the values form.
 struct CurveSpec {

@@ -1,5 +1,6 @@
 #include "nurbs/knots.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
@@ -48,6 +49,15 @@ std::vector<double> clampedKnots(const std::vector<double>& given, int count, in
       failKnots(where + "/" + std::to_string(i), "knots must not decrease");
   const double lo = knots.front(), hi = knots.back();
   if (!(hi > lo)) failKnots(where, "knot vector spans nothing (first knot equals last)");
+  // Spans narrower than this would make the basis derivatives overflow.
+  const double min_span = kMinRelativeKnotSpan * (hi - lo);
+  if (hi - lo < kMinRelativeKnotSpan * std::max({1.0, std::fabs(lo), std::fabs(hi)}))
+    failKnots(where, "knot vector spans too little for its magnitude");
+  for (size_t i = 1; i < knots.size(); ++i)
+    if (knots[i] > knots[i - 1] && knots[i] - knots[i - 1] < min_span)
+      failKnots(where, "knots " + std::to_string(knots[i - 1]) + " and " +
+                           std::to_string(knots[i]) + " are too close (a span narrower than " +
+                           "1e-9 of the knot range)");
   for (int i = 0; i <= p; ++i)
     if (knots[i] != lo || knots[knots.size() - 1 - i] != hi)
       failKnots(where, "knot vector is not clamped: the end knots must repeat " +
