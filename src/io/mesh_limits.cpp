@@ -31,9 +31,8 @@ std::uint64_t memoryBudgetBytes() {
   return budget;
 }
 
-void checkElementCount(std::uint64_t count, std::uint64_t min_bytes_each,
-                       std::uint64_t file_bytes, const std::string& what,
-                       const std::string& label) {
+void checkElementCount(std::uint64_t count, std::uint64_t min_bytes_each, std::uint64_t file_bytes,
+                       const std::string& what, const std::string& label) {
   if (count > kMaxMeshElements)
     fail(ErrorKind::DataInvalid, label,
          std::to_string(count) + " " + what + " exceed the limit of " +

@@ -17,9 +17,8 @@ std::uint64_t memoryBudgetBytes();
 
 // Throws fcd::Error (DataInvalid) naming |label| when |count| elements of |what| could not fit
 // in a file of |file_bytes| at |min_bytes_each| bytes apiece, or exceed kMaxMeshElements.
-void checkElementCount(std::uint64_t count, std::uint64_t min_bytes_each,
-                       std::uint64_t file_bytes, const std::string& what,
-                       const std::string& label);
+void checkElementCount(std::uint64_t count, std::uint64_t min_bytes_each, std::uint64_t file_bytes,
+                       const std::string& what, const std::string& label);
 
 // Throws fcd::Error (DataInvalid) naming |label| when |bytes| (what reading |what| is expected
 // to need) exceeds memoryBudgetBytes().

@@ -36,12 +36,20 @@ FrameRange parseFrameSpec(const std::string& spec) {
     if (!readInt(spec, pos, k)) bad("no step after x");
   }
   if (pos != spec.size()) bad("unexpected '" + spec.substr(pos) + "'");
-  const long long limit = 1 << 30;
-  if (a < -limit || a > limit || b < -limit || b > limit) bad("frame number out of range");
+  // Well-formed but beyond a limit: a data error (65) like the same range in a description.
+  auto beyond = [&](const std::string& why) {
+    fail(ErrorKind::DataInvalid, "--frames " + spec, why);
+  };
+  const long long limit = kMaxFrameNumber;
+  if (a < -limit || a > limit || b < -limit || b > limit)
+    beyond("frame numbers must lie within -" + std::to_string(limit) + ".." +
+           std::to_string(limit));
   if (b < a) bad("the end frame comes before the start");
-  if (k < 1 || k > limit) bad("the step must be at least 1");
+  if (k < 1) bad("the step must be at least 1");
+  if (k > limit) beyond("the step exceeds " + std::to_string(limit));
   if ((b - a) / k + 1 > kMaxFramesPerRun)
-    bad("more than " + std::to_string(kMaxFramesPerRun) + " frames");
+    beyond(std::to_string((b - a) / k + 1) + " frames exceed the limit of " +
+           std::to_string(kMaxFramesPerRun) + " per run");
   return {static_cast<int>(a), static_cast<int>(b), static_cast<int>(k)};
 }
 

@@ -9,7 +9,8 @@
 
 namespace fcd {
 
-// Throws fcd::Error (Usage) when |spec| is not a range.
+// Throws fcd::Error: Usage when |spec| is not a range, DataInvalid when it is one beyond the
+// limits (frame numbers within ±kMaxFrameNumber, at most kMaxFramesPerRun frames).
 FrameRange parseFrameSpec(const std::string& spec);
 
 // The frames of |range| in order.

@@ -30,7 +30,8 @@ void checkOutputFolder(const std::string& dir) {
 namespace {
 
 bool sameFile(const std::string& a, const std::string& b) {
-  struct stat sa {}, sb {};
+  struct stat sa {
+  }, sb{};
   return ::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev &&
          sa.st_ino == sb.st_ino;
 }
@@ -41,7 +42,8 @@ void checkOutputPaths(const std::vector<std::string>& paths, const std::string& 
                       const std::vector<std::string>& inputs, bool overwrite) {
   std::error_code ec;
   const fs::path folder = fs::canonical(out_dir, ec);
-  if (ec) fail(ErrorKind::CannotCreate, out_dir, "output folder cannot be resolved: " + ec.message());
+  if (ec)
+    fail(ErrorKind::CannotCreate, out_dir, "output folder cannot be resolved: " + ec.message());
   std::set<std::string> seen;
   for (const std::string& path : paths) {
     const fs::path p(path);
@@ -67,12 +69,11 @@ void checkOutputPaths(const std::vector<std::string>& paths, const std::string& 
 void checkFrameCount(const FrameRange& range) {
   if (range.step < 1 || range.end < range.start)
     fail(ErrorKind::DataInvalid, "frames", "the frame range is empty");
-  const long long count =
-      (static_cast<long long>(range.end) - range.start) / range.step + 1;
+  const long long count = (static_cast<long long>(range.end) - range.start) / range.step + 1;
   if (count > kMaxFramesPerRun)
     fail(ErrorKind::DataInvalid, "frames",
-         std::to_string(count) + " frames exceed the limit of " +
-             std::to_string(kMaxFramesPerRun) + " per run");
+         std::to_string(count) + " frames exceed the limit of " + std::to_string(kMaxFramesPerRun) +
+             " per run");
 }
 
 void checkFrameFinite(int frame, std::span<const Vec3> positions, std::span<const Vec3> normals) {

@@ -49,8 +49,8 @@ FactorCurve FactorCurve::build(const CurveSpec& spec, const std::string& where) 
     for (size_t i = 1; i < count; ++i)
       if (spec.abscissas[i] - spec.abscissas[i - 1] < kMinRelativeSpacing * extent)
         fail(ErrorKind::DataInvalid, index(where, key, i),
-             "abscissa is too close to the previous one (at least " +
-                 std::to_string(kMinRelativeSpacing * extent) + " apart)");
+             "abscissa is too close to the previous one (they must be at least 1e-9 * "
+                 "max(1, |first|, |last|) apart)");
   }
   c.degree_ = p;
   c.values_ = spec.values;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "core/error.h"
 
@@ -17,6 +18,12 @@ std::vector<double> uniformClampedKnots(int count, int p, double lo, double hi) 
     knots.push_back(lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(interior + 1));
   for (int i = 0; i <= p; ++i) knots.push_back(hi);
   return knots;
+}
+
+static std::string shortNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
 }
 
 static void failKnots(const std::string& where, const std::string& message) {
@@ -55,9 +62,8 @@ std::vector<double> clampedKnots(const std::vector<double>& given, int count, in
     failKnots(where, "knot vector spans too little for its magnitude");
   for (size_t i = 1; i < knots.size(); ++i)
     if (knots[i] > knots[i - 1] && knots[i] - knots[i - 1] < min_span)
-      failKnots(where, "knots " + std::to_string(knots[i - 1]) + " and " +
-                           std::to_string(knots[i]) + " are too close (a span narrower than " +
-                           "1e-9 of the knot range)");
+      failKnots(where, "knots " + shortNumber(knots[i - 1]) + " and " + shortNumber(knots[i]) +
+                           " are too close (a span narrower than 1e-9 of the knot range)");
   for (int i = 0; i <= p; ++i)
     if (knots[i] != lo || knots[knots.size() - 1 - i] != hi)
       failKnots(where, "knot vector is not clamped: the end knots must repeat " +
