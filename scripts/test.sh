@@ -1,8 +1,20 @@
 #!/usr/bin/env bash
-# Sets up, builds with warnings as errors, and runs the whole test suite.
+# Sets up, builds with warnings as errors, and runs the whole test suite; then the same suite
+# under AddressSanitizer + UndefinedBehaviorSanitizer, then each fuzz target for a bounded time
+# (FCD_FUZZ_SECONDS, 30 s by default) on its seed corpus. See docs/robustness.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cmake --preset ci >/dev/null
-cmake --build --preset ci
+cmake --build --preset ci -j2
 ctest --preset ci --timeout 600
+
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+cmake --preset asan-ubsan >/dev/null
+cmake --build --preset asan-ubsan -j2
+ctest --preset asan-ubsan -LE 'interop|fuzz|slurm' --timeout 900
+
+cmake --preset fuzz >/dev/null
+cmake --build --preset fuzz -j2
+ctest --preset fuzz -L fuzz -j2

@@ -6,6 +6,7 @@ add_executable(fcdeform_tests
   robustness/confinement_test.cpp
   robustness/corpus_test.cpp
   robustness/degenerate_test.cpp
+  robustness/fuzz_regression_test.cpp
   robustness/inputs_test.cpp
   robustness/limits_test.cpp
   robustness/obj_reader_holes_test.cpp

@@ -45,11 +45,17 @@ void checkOutputPaths(const std::vector<std::string>& paths, const std::string& 
   if (ec)
     fail(ErrorKind::CannotCreate, out_dir, "output folder cannot be resolved: " + ec.message());
   std::set<std::string> seen;
+  fs::path checked_parent;  // every output usually shares one parent: resolve it once
   for (const std::string& path : paths) {
     const fs::path p(path);
     const std::string name = p.filename().string();
-    if (name.empty() || name == "." || name == ".." || name.find('\0') != std::string::npos ||
-        fs::canonical(p.parent_path(), ec) != folder || ec)
+    bool inside = !name.empty() && name != "." && name != ".." &&
+                  name.find('\0') == std::string::npos;
+    if (inside && p.parent_path() != checked_parent) {
+      inside = fs::canonical(p.parent_path(), ec) == folder && !ec;
+      if (inside) checked_parent = p.parent_path();
+    }
+    if (!inside)
       fail(ErrorKind::CannotCreate, path, "output would be written outside the output folder");
     if (!seen.insert(name).second)
       fail(ErrorKind::Usage, path, "two outputs would get the same name (add {frame} to --name)");

@@ -6,12 +6,15 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <set>
 
 #include "anim/animation.h"
 #include "anim/schema.h"
+#include "core/error.h"
 #include "io/atomic_file.h"
+#include "job/output_checks.h"
 #include "support/golden.h"
 
 namespace fcd::test {
@@ -71,6 +74,31 @@ TEST(Confinement, SymlinkedOutputFolderWritesIntoItsTarget) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(listDir(root / "real"), (std::vector<std::string>{"cube.0001.obj", "cube.0002.obj"}));
   EXPECT_EQ(listDir(root.path()), (std::vector<std::string>{"link", "real"}));
+}
+
+ErrorKind kindOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.kind();
+  }
+  return ErrorKind{};
+}
+
+TEST(Confinement, EveryOutputPathMustResolveIntoTheFolder) {
+  const ScratchDir root("confine");
+  std::filesystem::create_directories(root / "out");
+  std::filesystem::create_directories(root / "elsewhere");
+  std::filesystem::create_directory_symlink(root / "elsewhere", root / "out/sub");
+  const std::string out = root / "out";
+  const auto check = [&](const std::vector<std::string>& paths) {
+    return kindOf([&] { checkOutputPaths(paths, out, {kCube}, false); });
+  };
+  EXPECT_EQ(check({out + "/a.obj", out + "/b.obj"}), ErrorKind{});
+  EXPECT_EQ(check({out + "/../a.obj"}), ErrorKind::CannotCreate);
+  EXPECT_EQ(check({out + "/sub/a.obj"}), ErrorKind::CannotCreate);
+  EXPECT_EQ(check({out + "/.."}), ErrorKind::CannotCreate);
+  EXPECT_EQ(check({out + "/a.obj", out + "/b.obj", out + "/a.obj"}), ErrorKind::Usage);
 }
 
 void collectKeys(const nlohmann::json& j, std::set<std::string>& keys) {
