@@ -30,8 +30,10 @@ target_compile_options(fcd_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                        $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
                        -ffp-contract=off $<$<BOOL:${FCD_WERROR}>:-Werror>)
 if(FCD_SANITIZE)
+  # GCC's -Wmaybe-uninitialized misfires under ASan (in std::regex, used by valijson).
   target_compile_options(fcd_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
-                         -fno-sanitize-recover=undefined)
+                         -fno-sanitize-recover=undefined
+                         $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   target_link_options(fcd_flags INTERFACE -fsanitize=address,undefined)
 endif()
 if(FCD_FUZZ)

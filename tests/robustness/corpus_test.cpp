@@ -22,6 +22,9 @@ struct BadCase {
   std::string message;
 };
 
+// gtest prints the parameter in test names and failures: the file says it all.
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.file; }
+
 std::vector<BadCase> loadTable() {
   std::ifstream in(testdata("bad/expected.tsv"));
   std::vector<BadCase> cases;
