@@ -23,7 +23,9 @@ struct BadCase {
 };
 
 // gtest prints the parameter in test names and failures: the file says it all.
-void PrintTo(const BadCase& c, std::ostream* os) { *os << c.file; }
+void PrintTo(const BadCase& c, std::ostream* os) {
+  *os << c.file;
+}
 
 std::vector<BadCase> loadTable() {
   std::ifstream in(testdata("bad/expected.tsv"));

@@ -121,27 +121,32 @@ TEST(Inputs, OutputOverTheInputIsRefusedAndTheInputSurvives) {
   EXPECT_EQ(listDir(dir.path()), (std::vector<std::string>{"cube.obj", "twist.json"}));
 }
 
-TEST(Inputs, OutputFolderMissingNotAFolderOrUnwritable) {
+TEST(Inputs, OutputFolderMissingOrNotAFolder) {
   const ScratchDir dir("inputs");
   expectError(runCli({"deform", kTwist, kCube, "-o", dir / "missing"}), 73, dir / "missing",
               "does not exist");
   std::ofstream(dir / "file") << "x";
   expectError(runCli({"deform", kTwist, kCube, "-o", dir / "file"}), 73, dir / "file",
               "not a folder");
+  expectError(runCli({"deform", kTwist, kCube, "-o", ""}), 73, "-o", "no output folder given");
+  EXPECT_EQ(listDir(dir.path()), (std::vector<std::string>{"file"}));
+}
+
+TEST(Inputs, OutputFolderUnwritable) {
   // Permissions do not stop root, but a read-only mount does (/sys in many containers).
-  if (isReadOnlyMount("/sys"))
+  if (isReadOnlyMount("/sys")) {
     expectError(runCli({"deform", kTwist, kCube, "-o", "/sys"}), 73, "/sys", "read-only");
-  if (::geteuid() != 0) {
+  } else if (::geteuid() != 0) {
+    const ScratchDir dir("inputs");
     fs::create_directory(dir / "locked");
     ::chmod((dir / "locked").c_str(), 0555);
     expectError(runCli({"deform", kTwist, kCube, "-o", dir / "locked"}), 73, dir / "locked",
                 "not writable");
-    fs::remove(dir / "locked");
+    EXPECT_TRUE(listDir(dir / "locked").empty());
+  } else {
+    GTEST_SKIP() << "running as root with no read-only mount to write to: permissions do not "
+                    "stop root, so there is no unwritable folder to test";
   }
-  EXPECT_EQ(listDir(dir.path()), (std::vector<std::string>{"file"}));
-  if (::geteuid() == 0 && !isReadOnlyMount("/sys"))
-    GTEST_SKIP() << "running as root with no read-only mount: the unwritable folder case is "
-                    "untested here";
 }
 
 TEST(Inputs, ExistingOutputsAreKeptUnlessOverwriteAndNeverReplacedIfNotFiles) {
