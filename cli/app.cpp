@@ -19,6 +19,14 @@ const char* kExitCodes =
     "  73  output cannot be created (or exists; see --overwrite)\n"
     "  74  I/O error while writing\n";
 
+// An error is one line on stderr, even when a library's message or a file name holds a
+// line break.
+std::string oneLine(std::string text) {
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  std::replace(text.begin(), text.end(), '\r', ' ');
+  return text;
+}
+
 }  // namespace
 
 void printWarning(const Context& ctx, const std::string& message) {
@@ -50,13 +58,13 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   try {
     return ctx.action ? ctx.action() : 2;
   } catch (const Error& e) {
-    err << "fcdeform: error: " << e.what() << "\n";
+    err << "fcdeform: error: " << oneLine(e.what()) << "\n";
     return exitCode(e.kind());
   } catch (const std::bad_alloc&) {
     err << "fcdeform: error: out of memory\n";
     return exitCode(ErrorKind::DataInvalid);
   } catch (const std::exception& e) {
-    err << "fcdeform: error: internal: " << e.what() << "\n";
+    err << "fcdeform: error: internal: " << oneLine(e.what()) << "\n";
     return exitCode(ErrorKind::IoError);
   }
 }

@@ -168,5 +168,14 @@ TEST(Inputs, ExistingOutputsAreKeptUnlessOverwriteAndNeverReplacedIfNotFiles) {
   EXPECT_EQ(listDir(out.path()), (std::vector<std::string>{"cube.0003.obj"}));
 }
 
+TEST(Inputs, ErrorIsOneLineEvenWhenTheFileNameHasALineBreak) {
+  const ScratchDir dir("inputs"), out("inputs-out");
+  std::ofstream(dir / "two\nlines.obj") << "";
+  const CliResult r = runCli({"deform", kTwist, dir / "two\nlines.obj", "-o", out.str()});
+  EXPECT_EQ(r.code, 65);
+  EXPECT_EQ(linesOf(r.err).size(), 1u) << r.err;
+  EXPECT_NE(r.err.find("two lines.obj: the mesh has no vertices"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace fcd::test
