@@ -21,6 +21,14 @@ const char* kExitCodes =
     "  74   I/O error while writing (disk full, file-size limit)\n"
     "  130  interrupted (SIGINT); 143 terminated (SIGTERM); temporaries removed\n";
 
+// An error is one line on stderr, even when a library's message or a file name holds a
+// line break.
+std::string oneLine(std::string text) {
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  std::replace(text.begin(), text.end(), '\r', ' ');
+  return text;
+}
+
 }  // namespace
 
 void printWarning(const Context& ctx, const std::string& message) {
@@ -67,13 +75,13 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     return ctx.action ? ctx.action() : 2;
   } catch (const Error& e) {
     int code = exitCode(e.kind());
-    ctx.log->error(e.what(), code);
+    ctx.log->error(oneLine(e.what()), code);
     return code;
   } catch (const std::bad_alloc&) {
     ctx.log->error("out of memory", 65);
     return exitCode(ErrorKind::DataInvalid);
   } catch (const std::exception& e) {
-    ctx.log->error(std::string("internal: ") + e.what(), 74);
+    ctx.log->error(oneLine(std::string("internal: ") + e.what()), 74);
     return exitCode(ErrorKind::IoError);
   }
 }

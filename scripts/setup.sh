@@ -10,6 +10,7 @@ PACKAGES=(
   libopenmesh-dev libdraco-dev draco libtinygltf-dev
   parallel slurm-wlm munge
   libcairo2-dev fonts-dejavu-core libexpat1-dev
+  clang libclang-rt-14-dev
 )
 # Only the interop tests need these, and Blender is large: `setup.sh --interop` (what
 # scripts/test.sh runs) adds Blender with the NumPy its glTF importer needs, and npm for the

@@ -27,6 +27,7 @@ add_library(fcdeform_lib STATIC
   io/mdd_writer.cpp
   io/mesh_encoding.cpp
   io/mesh_input.cpp
+  io/mesh_limits.cpp
   io/obj_reader.cpp
   io/obj_writer.cpp
   io/off_format.cpp
@@ -38,6 +39,7 @@ add_library(fcdeform_lib STATIC
   job/deform_job.cpp
   job/frame_spec.cpp
   job/manifest.cpp
+  job/output_checks.cpp
   job/output_names.cpp
   job/shared_sequence.cpp
   mesh/mesh.cpp

@@ -32,13 +32,23 @@ add_executable(fcdeform_tests
   render/mesh_preview_test.cpp
   render/picture_cli_test.cpp
   render/picture_read.cpp
+  robustness/confinement_test.cpp
+  robustness/corpus_test.cpp
+  robustness/degenerate_test.cpp
+  robustness/fuzz_regression_test.cpp
+  robustness/inputs_test.cpp
+  robustness/limits_test.cpp
+  robustness/obj_reader_holes_test.cpp
   support/golden.cpp
+  support/subprocess.cpp
   support/test_main.cpp
 )
 target_include_directories(fcdeform_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(fcdeform_tests PRIVATE
   FCD_TESTDATA="${PROJECT_SOURCE_DIR}/testdata"
-  FCD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  FCD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FCD_BINARY="$<TARGET_FILE:fcdeform>")
+add_dependencies(fcdeform_tests fcdeform)  # subprocess tests run the real binary
 # The tests read fcdeform's output with the real libraries. TinyGLTF and draco come only through
 # fcdeform_lib, so that their link order here is src/'s (glb_writer_test checks it).
 target_link_libraries(fcdeform_tests PRIVATE fcdeform_cli GTest::gtest

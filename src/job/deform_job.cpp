@@ -15,8 +15,10 @@
 #include "deform/deformer.h"
 #include "io/atomic_file.h"
 #include "io/mesh_input.h"
+#include "io/mesh_limits.h"
 #include "job/frame_spec.h"
 #include "job/manifest.h"
+#include "job/output_checks.h"
 #include "job/output_names.h"
 #include "job/shared_sequence.h"
 
@@ -25,16 +27,6 @@ namespace fcd {
 namespace fs = std::filesystem;
 
 namespace {
-
-void checkOutputFolder(const std::string& dir) {
-  std::error_code ec;
-  const fs::file_status st = fs::status(dir, ec);
-  if (ec || !fs::exists(st))
-    fail(ErrorKind::CannotCreate, dir, "output folder does not exist (create it first)");
-  if (!fs::is_directory(st)) fail(ErrorKind::CannotCreate, dir, "output path is not a folder");
-  if (::access(dir.c_str(), W_OK | X_OK) != 0)
-    fail(ErrorKind::CannotCreate, dir, "output folder is not writable");
-}
 
 const FormatDescriptor& outputFormat(const DeformOptions& o, const FormatRegistry& registry) {
   const FormatDescriptor* f = nullptr;
@@ -83,12 +75,6 @@ std::string stemOf(const std::string& path) {
   const std::string name = fs::path(path).filename().string();
   const size_t dot = name.rfind('.');
   return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
-}
-
-bool samePath(const std::string& a, const std::string& b) {
-  std::error_code ec;
-  if (fs::exists(a, ec) && fs::exists(b, ec)) return fs::equivalent(a, b, ec);
-  return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec);
 }
 
 // A run killed with SIGKILL leaves its temporary behind; the next run over the same outputs
@@ -169,7 +155,8 @@ Job prepareJob(const DeformOptions& o, const FormatRegistry& registry, Diagnosti
     checkOutputFolder(o.out_dir);
   }
   j.mesh_label = o.mesh_path == "-" ? "<stdin>" : o.mesh_path;
-  j.mesh_bytes = o.mesh_bytes ? *o.mesh_bytes : readFile(o.mesh_path);
+  // The file is held in memory while a reader builds the mesh from it (docs/robustness.md).
+  j.mesh_bytes = o.mesh_bytes ? *o.mesh_bytes : readFile(o.mesh_path, memoryBudgetBytes() / 8);
   const Mesh input = in_format.read(j.mesh_bytes, j.mesh_label, diag);
   checkMesh(input, j.mesh_label);
   j.rest = o.normals == NormalsMode::Recompute ? withVertexNormalSlots(input)
@@ -178,6 +165,7 @@ Job prepareJob(const DeformOptions& o, const FormatRegistry& registry, Diagnosti
   j.analytic = o.normals == NormalsMode::Analytic && j.rest.hasNormals();
 
   j.range = o.frames.value_or(j.anim.frames);
+  checkFrameCount(j.range);
   j.all_frames = framesOf(j.range);
   j.frames = o.chunk ? chunkFrames(j.all_frames, *o.chunk) : j.all_frames;
   if (j.to_stdout && j.frames.size() != 1)
@@ -199,13 +187,12 @@ Job prepareJob(const DeformOptions& o, const FormatRegistry& registry, Diagnosti
         j.paths.push_back(
             (fs::path(o.out_dir) / expandNamePattern(j.pattern, j.stem, f, ext)).string());
   }
-  for (size_t i = 0; i < j.paths.size(); ++i) {
-    if (samePath(j.paths[i], j.mesh_label) || samePath(j.paths[i], o.animation_path))
-      fail(ErrorKind::CannotCreate, j.paths[i], "output would overwrite an input file");
-    if (i > 0 && j.paths[i] == j.paths[i - 1])
-      fail(ErrorKind::Usage, "--name " + j.pattern,
-           "the pattern gives every frame the same name (add {frame})");
-  }
+  // Outputs stay in the folder, never on an input, never over what is not a file; whether an
+  // existing frame may be replaced is decided with the manifest (completeFrames).
+  std::vector<std::string> inputs{o.animation_path};
+  if (o.mesh_path != "-") inputs.push_back(o.mesh_path);
+  if (!j.to_stdout) checkOutputPaths(j.paths, o.out_dir, inputs, true);
+
 
   // The manifest's identity of this job: what changes the bytes, nothing a chunk changes.
   Manifest& m = j.identity;
@@ -343,6 +330,7 @@ DeformResult runDeform(const DeformOptions& o, const FormatRegistry& registry, D
       transformNormals(j.rest.normals, j.rest.normal_vertex, s.jacobians, s.normals);
     else if (o.normals == NormalsMode::Recompute)
       recomputeNormals(j.rest, s.positions, s.normals);
+    checkFrameFinite(s.frame, s.positions, s.normals);
     if (!j.sequence) {
       s.bytes.clear();
       s.encoder->encode(j.rest, {s.frame, s.frame / j.anim.fps, s.positions, s.normals}, s.bytes);

@@ -1,6 +1,8 @@
 #include "nurbs/knots.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "core/error.h"
 
@@ -16,6 +18,12 @@ std::vector<double> uniformClampedKnots(int count, int p, double lo, double hi) 
     knots.push_back(lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(interior + 1));
   for (int i = 0; i <= p; ++i) knots.push_back(hi);
   return knots;
+}
+
+static std::string shortNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
 }
 
 static void failKnots(const std::string& where, const std::string& message) {
@@ -48,6 +56,14 @@ std::vector<double> clampedKnots(const std::vector<double>& given, int count, in
       failKnots(where + "/" + std::to_string(i), "knots must not decrease");
   const double lo = knots.front(), hi = knots.back();
   if (!(hi > lo)) failKnots(where, "knot vector spans nothing (first knot equals last)");
+  // Spans narrower than this would make the basis derivatives overflow.
+  const double min_span = kMinRelativeKnotSpan * (hi - lo);
+  if (hi - lo < kMinRelativeKnotSpan * std::max({1.0, std::fabs(lo), std::fabs(hi)}))
+    failKnots(where, "knot vector spans too little for its magnitude");
+  for (size_t i = 1; i < knots.size(); ++i)
+    if (knots[i] > knots[i - 1] && knots[i] - knots[i - 1] < min_span)
+      failKnots(where, "knots " + shortNumber(knots[i - 1]) + " and " + shortNumber(knots[i]) +
+                           " are too close (a span narrower than 1e-9 of the knot range)");
   for (int i = 0; i <= p; ++i)
     if (knots[i] != lo || knots[knots.size() - 1 - i] != hi)
       failKnots(where, "knot vector is not clamped: the end knots must repeat " +

@@ -19,14 +19,23 @@ TEST(FrameSpec, Forms) {
 }
 
 TEST(FrameSpec, ErrorsAreUsageNamingTheOption) {
-  for (const char* bad : {"", "a", "1-", "1-b", "5-1", "1-4x0", "1-4x", "1-4y2", "1.5",
-                          "99999999999", "1-2000000000"}) {
+  for (const char* bad : {"", "a", "1-", "1-b", "5-1", "1-4x0", "1-4x", "1-4y2", "1.5"}) {
     try {
       parseFrameSpec(bad);
       ADD_FAILURE() << "accepted '" << bad << "'";
     } catch (const Error& e) {
       EXPECT_EQ(e.kind(), ErrorKind::Usage) << bad;
       EXPECT_EQ(e.where(), std::string("--frames ") + bad);
+    }
+  }
+  // Well-formed but absurd ranges are a limit (65), not a typo (docs/robustness.md).
+  for (const char* absurd : {"99999999999", "1-2000000000"}) {
+    try {
+      parseFrameSpec(absurd);
+      ADD_FAILURE() << "accepted '" << absurd << "'";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::DataInvalid) << absurd;
+      EXPECT_EQ(e.where(), std::string("--frames ") + absurd);
     }
   }
 }

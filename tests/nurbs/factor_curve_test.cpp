@@ -208,7 +208,7 @@ TEST(FactorCurve, ParameterSolveIsAccurateTo1e12) {
 
 TEST(FactorCurve, ParameterSolveWithRepeatedKnotsAndExtremeWeights) {
   // Interior knots of multiplicity p make s(t) only C0 there; Newton must not be trusted blindly.
-  const std::vector<double> x{0, 1e-9, 0.5, 0.5 + 1e-9, 0.9, 1}, f{0, 1, 2, 3, 4, 5};
+  const std::vector<double> x{0, 1e-8, 0.5, 0.5 + 1e-8, 0.9, 1}, f{0, 1, 2, 3, 4, 5};
   const std::vector<double> w{1, 1e4, 1e-4, 1e3, 1e-3, 1};
   const std::pair<int, std::vector<double>> cases[] = {
       {2, {0, 0, 0, 0.2, 0.2, 0.7, 1, 1, 1}},

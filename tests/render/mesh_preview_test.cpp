@@ -187,9 +187,12 @@ TEST(MeshPreview, RefusesTooManyFramesAndTooSmallSizes) {
 }
 
 TEST(MeshPreview, RefusesPositionsTooLargeToDraw) {
+  // Each factor is within the description limits (1e15); their product (1e45) is not drawable.
   const Animation anim = parseAnimation(R"js({"version": 1, "frames": {"start": 1, "end": 2},
-      "channels": [{"target": "Tx(u)", "keys": [
-        {"frame": 1, "curve": {"degree": 1, "values": [0, 1e300]}}]}]})js",
+      "channels": [
+        {"target": "Sx(u)", "keys": [{"frame": 1, "curve": {"degree": 1, "values": [1e15, 1e15]}}]},
+        {"target": "Sx(v)", "keys": [{"frame": 1, "curve": {"degree": 1, "values": [1e15, 1e15]}}]},
+        {"target": "Sx(w)", "keys": [{"frame": 1, "curve": {"degree": 1, "values": [1e15, 1e15]}}]}]})js",
                                         "huge.json");
   Diagnostics diag;
   try {
