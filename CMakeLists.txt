@@ -6,6 +6,7 @@ if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR)
 endif()
 
 option(FCD_BUILD_TESTS "Build the test suite" ON)
+option(FCD_BUILD_BENCH "Build the benchmark program (bench/)" ON)
 option(FCD_WERROR "Treat warnings as errors" OFF)
 option(FCD_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 
@@ -21,6 +22,7 @@ find_package(valijson REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(Threads REQUIRED)
+find_package(TBB REQUIRED)
 
 # Flags every fcdeform target shares. Determinism: no fast-math, no contraction, no -march.
 add_library(fcd_flags INTERFACE)
@@ -35,6 +37,9 @@ endif()
 
 add_subdirectory(src)
 add_subdirectory(cli)
+if(FCD_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
 if(FCD_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -5,7 +5,7 @@ SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 PACKAGES=(
   build-essential cmake ninja-build pkg-config
-  libcli11-dev nlohmann-json3-dev libtinyobjloader-dev libvalijson-dev libgtest-dev
+  libcli11-dev nlohmann-json3-dev libtinyobjloader-dev libvalijson-dev libgtest-dev libtbb-dev
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

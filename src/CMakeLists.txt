@@ -36,4 +36,4 @@ target_include_directories(fcdeform_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(fcdeform_lib
   PUBLIC fcd_flags
   PRIVATE nlohmann_json::nlohmann_json valijson tinyobjloader::tinyobjloader_double
-          Threads::Threads)
+          Threads::Threads TBB::tbb)

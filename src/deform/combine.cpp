@@ -1,6 +1,7 @@
 #include "deform/combine.h"
 
 #include <cmath>
+#include <new>
 
 namespace fcd {
 
@@ -40,23 +41,29 @@ Mat3 rotationMatrix(const double r[3], const std::array<int, 3>& order, Mat3* pa
   return rot;
 }
 
-Vec3 deformVertex(const DomainMap& map, Vec3 p, const VertexFactors& f, Mat3* jacobian) {
-  constexpr int kT = 0, kS = 9, kR = 18;
+namespace {
+
+constexpr int kT = 0, kS = 9, kR = 18;
+
+// The summed translations, multiplied scales and summed angles (radians) of a vertex.
+struct Factors {
   double t[3], s[3], r[3];
+};
+
+Factors combineFactors(const VertexFactors& f, double angle_scale) {
+  Factors c;
   for (int a = 0; a < 3; ++a) {
     const int b = 3 * a;
-    t[a] = (f.value[kT + b] + f.value[kT + b + 1]) + f.value[kT + b + 2];
-    s[a] = (f.value[kS + b] * f.value[kS + b + 1]) * f.value[kS + b + 2];
-    r[a] = ((f.value[kR + b] + f.value[kR + b + 1]) + f.value[kR + b + 2]) * map.angle_scale;
+    c.t[a] = (f.value[kT + b] + f.value[kT + b + 1]) + f.value[kT + b + 2];
+    c.s[a] = (f.value[kS + b] * f.value[kS + b + 1]) * f.value[kS + b + 2];
+    c.r[a] = ((f.value[kR + b] + f.value[kR + b + 1]) + f.value[kR + b + 2]) * angle_scale;
   }
-  const Vec3 d = p - map.pivot;
-  const Vec3 g{s[0] * d.x, s[1] * d.y, s[2] * d.z};
-  Mat3 dR[3];
-  const Mat3 R = rotationMatrix(r, map.rotation_order, jacobian ? dR : nullptr);
-  const Vec3 out = (map.pivot + R * g) + Vec3{t[0], t[1], t[2]};
-  if (!jacobian) return out;
+  return c;
+}
 
-  // Column b of J: ∂p'/∂p_b = R diag(s) e_b + (1/extent_b) ∂p'/∂q_b.
+// Column b of J: ∂p'/∂p_b = R diag(s) e_b + (1/extent_b) ∂p'/∂q_b.
+void jacobianColumns(const DomainMap& map, const VertexFactors& f, const double s[3], Vec3 d,
+                     Vec3 g, const Mat3& R, const Mat3 dR[3], Mat3* jacobian) {
   Vec3 dRg[3];
   for (int a = 0; a < 3; ++a) dRg[a] = dR[a] * g;
   for (int b = 0; b < 3; ++b) {
@@ -78,6 +85,98 @@ Vec3 deformVertex(const DomainMap& map, Vec3 p, const VertexFactors& f, Mat3* ja
     const Vec3 col = R * e + map.inv_extent[b] * dq;
     for (int a = 0; a < 3; ++a) jacobian->m[a][b] = col[a];
   }
+}
+
+}  // namespace
+
+Vec3 deformVertex(const DomainMap& map, Vec3 p, const VertexFactors& f, Mat3* jacobian) {
+  const Factors c = combineFactors(f, map.angle_scale);
+  const Vec3 d = p - map.pivot;
+  const Vec3 g{c.s[0] * d.x, c.s[1] * d.y, c.s[2] * d.z};
+  Mat3 dR[3];
+  const Mat3 R = rotationMatrix(c.r, map.rotation_order, jacobian ? dR : nullptr);
+  const Vec3 out = (map.pivot + R * g) + Vec3{c.t[0], c.t[1], c.t[2]};
+  if (jacobian) jacobianColumns(map, f, c.s, d, g, R, dR, jacobian);
+  return out;
+}
+
+CombinePlan makeCombinePlan(const DomainMap& map, const bool active[27]) {
+  CombinePlan plan;
+  const auto& order = map.rotation_order;
+  for (int k = 0; k < 3; ++k) {
+    const int b = kR + 3 * order[k];
+    plan.turns[k] = active[b] || active[b + 1] || active[b + 2];
+    // An axis without curves has angle ((0 + 0) + 0) * angle_scale = +0.
+    if (!plan.turns[k]) plan.factor[k] = axisRotation(order[k], 0.0, &plan.dfactor[k]);
+  }
+  plan.first_two_constant = !plan.turns[0] && !plan.turns[1];
+  if (plan.first_two_constant) {
+    plan.f10 = plan.factor[1] * plan.factor[0];
+    plan.f1d0 = plan.factor[1] * plan.dfactor[0];
+    plan.d1f0 = plan.dfactor[1] * plan.factor[0];
+  }
+  plan.all_constant = plan.first_two_constant && !plan.turns[2];
+  if (plan.all_constant) {
+    const double zero[3] = {0.0, 0.0, 0.0};
+    plan.rot = rotationMatrix(zero, order, plan.partials);
+  }
+  return plan;
+}
+
+namespace {
+
+// Storage for a Mat3 that is not zeroed first: Mat3's default member initialiser would clear
+// every matrix of the hot loop, and on this machine the compiler's `rep stos` for that cost
+// more than the rotation itself.
+union RawMat3 {
+  RawMat3() {}
+  Mat3 m;
+  void set(const Mat3& v) { new (&m) Mat3(v); }
+};
+
+}  // namespace
+
+Vec3 deformVertexPlanned(const CombinePlan& plan, const DomainMap& map, Vec3 p,
+                         const VertexFactors& f, Mat3* jacobian) {
+  const Factors c = combineFactors(f, map.angle_scale);
+  const Vec3 d = p - map.pivot;
+  const Vec3 g{c.s[0] * d.x, c.s[1] * d.y, c.s[2] * d.z};
+  const auto& order = map.rotation_order;
+  if (plan.all_constant) {
+    const Vec3 out = (map.pivot + plan.rot * g) + Vec3{c.t[0], c.t[1], c.t[2]};
+    if (jacobian) jacobianColumns(map, f, c.s, d, g, plan.rot, plan.partials, jacobian);
+    return out;
+  }
+  // The same products as rotationMatrix, R = F2 (F1 F0), with the constant ones reused.
+  RawMat3 turned[3], dturned[3], R, dR[3];
+  const Mat3* F[3];
+  const Mat3* dF[3];
+  for (int k = 0; k < 3; ++k) {
+    if (plan.turns[k]) {
+      if (jacobian) {
+        Mat3 dk;
+        turned[k].set(axisRotation(order[k], c.r[order[k]], &dk));
+        dturned[k].set(dk);
+      } else {
+        turned[k].set(axisRotation(order[k], c.r[order[k]], nullptr));
+      }
+      F[k] = &turned[k].m;
+      dF[k] = &dturned[k].m;
+    } else {
+      F[k] = &plan.factor[k];
+      dF[k] = &plan.dfactor[k];
+    }
+  }
+  RawMat3 f10;
+  f10.set(plan.first_two_constant ? plan.f10 : *F[1] * *F[0]);
+  R.set(*F[2] * f10.m);
+  const Vec3 out = (map.pivot + R.m * g) + Vec3{c.t[0], c.t[1], c.t[2]};
+  if (!jacobian) return out;
+  dR[order[0]].set(*F[2] * (plan.first_two_constant ? plan.f1d0 : *F[1] * *dF[0]));
+  dR[order[1]].set(*F[2] * (plan.first_two_constant ? plan.d1f0 : *dF[1] * *F[0]));
+  dR[order[2]].set(*dF[2] * f10.m);
+  const Mat3 partials[3] = {dR[0].m, dR[1].m, dR[2].m};
+  jacobianColumns(map, f, c.s, d, g, R.m, partials, jacobian);
   return out;
 }
 

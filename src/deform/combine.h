@@ -29,6 +29,29 @@ struct VertexFactors {
 Mat3 rotationMatrix(const double r[3], const std::array<int, 3>& order, Mat3* partials);
 
 // The deformed position of rest point |p|; with |jacobian| not null, also J = ∂p'/∂p.
+// The reference form: every step computed at every call.
 Vec3 deformVertex(const DomainMap& map, Vec3 p, const VertexFactors& f, Mat3* jacobian);
+
+// What deformVertex computes identically at every vertex of a frame, given which of the 27
+// slots hold curves (the others keep their reset() values): a rotation axis without an R curve
+// has angle +0, so its factor matrix, its derivative and the products made only of such
+// factors are constants. Computing them once yields the very same doubles (IEEE arithmetic
+// without contraction is deterministic), so deformVertexPlanned equals deformVertex bit for
+// bit while calling sin/cos only for the axes that turn.
+struct CombinePlan {
+  bool turns[3] = {false, false, false};  // by application step k (axis rotation_order[k])
+  Mat3 factor[3], dfactor[3];             // step k's matrix and derivative, where constant
+  bool first_two_constant = false;        // steps 0 and 1 both constant
+  Mat3 f10, f1d0, d1f0;                   // F1 F0, F1 dF0, dF1 F0, where constant
+  bool all_constant = false;
+  Mat3 rot, partials[3];  // R and ∂R/∂r_a, where constant
+};
+
+// |active[i]| says whether slot i (Target::index()) is set from a curve.
+CombinePlan makeCombinePlan(const DomainMap& map, const bool active[27]);
+
+// deformVertex with |plan|'s constants; |f| must hold reset() values in the inactive slots.
+Vec3 deformVertexPlanned(const CombinePlan& plan, const DomainMap& map, Vec3 p,
+                         const VertexFactors& f, Mat3* jacobian);
 
 }  // namespace fcd

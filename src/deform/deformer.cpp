@@ -1,102 +1,287 @@
 #include "deform/deformer.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <atomic>
 #include <cassert>
+#include <cstdint>
+#include <mutex>
 
 namespace fcd {
 
+namespace {
+
+struct KeyTable {
+  std::vector<double> value, slope;  // per vertex
+};
+
+// Key table memory. Holding every key of every channel (keys × vertices doubles, twice that
+// with slopes) is simplest, but the heavy benchmark description (6 channels × 8 keys) on 1M
+// vertices would hold 384 MB (768 MB with slopes). A frame reads at most two keys per
+// channel and a sequence walks through the keys in order, so when all of them do not fit in
+// the budget the cache keeps only the most recently used tables: up to three per channel (the
+// pair a frame blends and the next, for frames evaluated in parallel), each built on first
+// use. In frame order every key is still computed exactly once; out of order (chunks, frames
+// far apart) an evicted table is rebuilt, which costs time, never a different result. Tables
+// in use stay alive through their shared_ptr, so eviction is safe while other threads read.
+class TableCache {
+ public:
+  explicit TableCache(std::size_t capacity) : capacity_(capacity) {
+    entries_.reserve(capacity + 1);
+  }
+
+  // The table of |key| of |channel|, built by |build| when it is not held. Concurrent callers
+  // asking for the same table wait for one build.
+  template <class Build>
+  std::shared_ptr<const KeyTable> get(int channel, int key, const Build& build) {
+    std::shared_ptr<Slot> slot;
+    {
+      std::lock_guard lock(mutex_);
+      ++clock_;
+      for (Entry& e : entries_) {
+        if (e.channel == channel && e.key == key) {
+          e.used = clock_;
+          slot = e.slot;
+          break;
+        }
+      }
+      if (!slot) {
+        if (entries_.size() >= capacity_) {
+          auto oldest =
+              std::min_element(entries_.begin(), entries_.end(),
+                               [](const Entry& a, const Entry& b) { return a.used < b.used; });
+          entries_.erase(oldest);
+        }
+        slot = std::make_shared<Slot>();
+        entries_.push_back({channel, key, slot, clock_});
+      }
+    }
+    std::call_once(slot->once, [&] {
+      build(slot->table);
+      built_.fetch_add(1, std::memory_order_relaxed);
+    });
+    return std::shared_ptr<const KeyTable>(slot, &slot->table);
+  }
+
+  std::size_t built() const { return built_.load(std::memory_order_relaxed); }
+
+ private:
+  struct Slot {
+    std::once_flag once;
+    KeyTable table;
+  };
+  struct Entry {
+    int channel, key;
+    std::shared_ptr<Slot> slot;
+    std::uint64_t used;
+  };
+  std::size_t capacity_;
+  std::mutex mutex_;
+  std::vector<Entry> entries_;
+  std::uint64_t clock_ = 0;
+  std::atomic<std::size_t> built_{0};
+};
+
+// Vertices per task when a frame is split over threads: large enough that scheduling costs
+// nothing, small enough to balance two cores.
+constexpr std::size_t kGrain = 16384;
+
+}  // namespace
+
+struct Deformer::Impl {
+  std::unique_ptr<TableCache> cache;  // null: curves evaluated on the fly
+  int threads = 1;
+  std::unique_ptr<tbb::task_arena> arena;  // when threads > 1
+
+  // Runs body(begin, end) over [0, n), split over the arena's threads when there is one.
+  template <class Body>
+  void forRange(std::size_t n, const Body& body) const {
+    if (!arena || n < 2 * kGrain) {
+      body(std::size_t{0}, n);
+      return;
+    }
+    // isolate: a thread waiting here runs only these tasks, never another frame's, so a
+    // table build inside std::call_once cannot be re-entered by the same thread.
+    arena->execute([&] {
+      tbb::this_task_arena::isolate([&] {
+        tbb::parallel_for(
+            tbb::blocked_range<std::size_t>(0, n, kGrain),
+            [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
+      });
+    });
+  }
+};
+
+struct Deformer::FramePlan {
+  struct Source {
+    int slot = 0, channel = 0;
+    KeyBlend blend;
+    const double *v0 = nullptr, *v1 = nullptr, *s0 = nullptr, *s1 = nullptr;
+  };
+  bool tables = false;
+  int count = 0;
+  Source sources[kTargetCount];
+  std::shared_ptr<const KeyTable> held[2 * kTargetCount];  // keeps the tables read alive
+};
+
 Deformer::Deformer(const Animation& anim, std::span<const Vec3> rest,
                    const DeformerOptions& options, Diagnostics& diag)
-    : anim_(anim), rest_(rest), jacobians_(options.jacobians) {
+    : anim_(anim), rest_(rest), jacobians_(options.jacobians), impl_(std::make_unique<Impl>()) {
   map_ = makeDomainMap(anim, boundingBox(rest), diag);
   coords_.resize(rest.size());
   for (size_t i = 0; i < rest.size(); ++i) coords_[i] = map_.normalise(rest[i]);
 
-  std::size_t keys = 0;
-  for (const Channel& c : anim.channels) keys += c.keys.size();
-  const std::size_t per_key = rest.size() * sizeof(double) * (jacobians_ ? 2 : 1);
-  if (keys == 0 || per_key == 0 || keys > options.table_budget / per_key) return;
+  // A later channel on the same target replaces an earlier one, so only the last one counts.
+  slot_channel_.assign(kTargetCount, -1);
+  for (size_t c = 0; c < anim.channels.size(); ++c)
+    slot_channel_[anim.channels[c].target.index()] = static_cast<int>(c);
+  bool active[kTargetCount];
+  std::size_t keys = 0, need = 0, want = 0;
+  for (int s = 0; s < kTargetCount; ++s) {
+    active[s] = slot_channel_[s] >= 0;
+    if (!active[s]) continue;
+    const std::size_t k = anim.channels[slot_channel_[s]].keys.size();
+    keys += k;
+    need += std::min<std::size_t>(k, 2);
+    want += std::min<std::size_t>(k, 3);
+  }
+  combine_ = makeCombinePlan(map_, active);
 
-  // The exact curve evaluation (and parameter solve, for points curves) happens here once.
-  tables_.resize(anim.channels.size());
-  for (size_t c = 0; c < anim.channels.size(); ++c) {
-    const Channel& ch = anim.channels[c];
-    tables_[c].resize(ch.keys.size());
-    for (size_t k = 0; k < ch.keys.size(); ++k) {
-      KeyTable& t = tables_[c][k];
-      t.value.resize(rest.size());
-      if (jacobians_) t.slope.resize(rest.size());
-      const FactorCurve& curve = ch.keys[k].curve;
-      const int coord = ch.target.coord;
-      for (size_t i = 0; i < rest.size(); ++i) {
-        const CurveSample s = curve.evaluate(coords_[i][coord]);
-        t.value[i] = s.value;
-        if (jacobians_) t.slope[i] = s.slope;
-      }
+  impl_->threads = std::max(1, options.threads);
+  if (impl_->threads > 1) impl_->arena = std::make_unique<tbb::task_arena>(impl_->threads);
+
+  const std::size_t per_key = rest.size() * sizeof(double) * (jacobians_ ? 2 : 1);
+  if (keys == 0 || per_key == 0) return;
+  const std::size_t fit = options.table_budget / per_key;
+  if (keys <= fit)
+    impl_->cache = std::make_unique<TableCache>(keys);
+  else if (need <= fit)
+    impl_->cache = std::make_unique<TableCache>(std::max(need, std::min(want, fit)));
+  // else: not even one frame's tables fit; evaluate the curves on the fly.
+}
+
+Deformer::~Deformer() = default;
+Deformer::Deformer(Deformer&&) noexcept = default;
+
+bool Deformer::usesTables() const {
+  return impl_->cache != nullptr;
+}
+
+std::size_t Deformer::tablesBuilt() const {
+  return impl_->cache ? impl_->cache->built() : 0;
+}
+
+void Deformer::planFrame(double frame, bool jacobians, FramePlan& plan) const {
+  plan.tables = impl_->cache != nullptr;
+  plan.count = 0;
+  int held = 0;
+  for (int s = 0; s < kTargetCount; ++s) {
+    const int c = slot_channel_[s];
+    if (c < 0) continue;
+    const Channel& ch = anim_.channels[c];
+    FramePlan::Source& src = plan.sources[plan.count++];
+    src.slot = s;
+    src.channel = c;
+    src.blend = keyBlendAt(ch, frame, anim_.frames);
+    if (!plan.tables) continue;
+    // The exact curve evaluation (and parameter solve, for points curves) happens here, once
+    // per key and vertex, split over the threads.
+    const auto table = [&](int k) {
+      auto t = impl_->cache->get(c, k, [&](KeyTable& out) {
+        const FactorCurve& curve = ch.keys[k].curve;
+        const int coord = ch.target.coord;
+        out.value.resize(rest_.size());
+        if (jacobians_) out.slope.resize(rest_.size());
+        impl_->forRange(rest_.size(), [&](std::size_t b, std::size_t e) {
+          for (std::size_t i = b; i < e; ++i) {
+            const CurveSample cs = curve.evaluate(coords_[i][coord]);
+            out.value[i] = cs.value;
+            if (jacobians_) out.slope[i] = cs.slope;
+          }
+        });
+      });
+      plan.held[held++] = t;
+      return t.get();
+    };
+    const KeyTable* t0 = table(src.blend.k0);
+    src.v0 = t0->value.data();
+    src.s0 = jacobians ? t0->slope.data() : nullptr;
+    if (src.blend.w1 != 0.0) {
+      const KeyTable* t1 = table(src.blend.k1);
+      src.v1 = t1->value.data();
+      src.s1 = jacobians ? t1->slope.data() : nullptr;
     }
   }
 }
 
-void Deformer::blendsAt(double frame, std::vector<KeyBlend>& out) const {
-  out.resize(anim_.channels.size());
-  for (size_t c = 0; c < anim_.channels.size(); ++c)
-    out[c] = keyBlendAt(anim_.channels[c], frame, anim_.frames);
-}
-
+// The hot loop: flat arrays, no allocation, no virtual call. Each vertex sets the same slots
+// with the same expressions as deformPoint, so the results are the same doubles.
 template <bool kJacobian>
-void Deformer::evaluateRange(const std::vector<KeyBlend>& blends, size_t begin, size_t end,
-                             std::span<Vec3> positions, std::span<Mat3> jacobians) const {
+void Deformer::run(const FramePlan& plan, std::size_t begin, std::size_t end, Vec3* positions,
+                   Mat3* jacobians) const {
   VertexFactors f;
-  const size_t channels = anim_.channels.size();
-  for (size_t i = begin; i < end; ++i) {
-    f.reset();
-    for (size_t c = 0; c < channels; ++c) {
-      const KeyBlend& b = blends[c];
-      const int slot = anim_.channels[c].target.index();
-      if (!tables_.empty()) {
-        const KeyTable& t0 = tables_[c][b.k0];
-        const KeyTable& t1 = tables_[c][b.k1];
+  f.reset();  // inactive slots keep these values; active ones are written at every vertex
+  const int count = plan.count;
+  for (std::size_t i = begin; i < end; ++i) {
+    for (int j = 0; j < count; ++j) {
+      const FramePlan::Source& s = plan.sources[j];
+      const KeyBlend& b = s.blend;
+      if (plan.tables) {
         if (b.w1 == 0.0) {
-          f.value[slot] = b.w0 * t0.value[i];
-          if constexpr (kJacobian) f.slope[slot] = b.w0 * t0.slope[i];
+          f.value[s.slot] = b.w0 * s.v0[i];
+          if constexpr (kJacobian) f.slope[s.slot] = b.w0 * s.s0[i];
         } else {
-          f.value[slot] = b.w0 * t0.value[i] + b.w1 * t1.value[i];
-          if constexpr (kJacobian) f.slope[slot] = b.w0 * t0.slope[i] + b.w1 * t1.slope[i];
+          f.value[s.slot] = b.w0 * s.v0[i] + b.w1 * s.v1[i];
+          if constexpr (kJacobian) f.slope[s.slot] = b.w0 * s.s0[i] + b.w1 * s.s1[i];
         }
       } else {
-        const CurveSample s =
-            sampleChannel(anim_.channels[c], b, coords_[i][anim_.channels[c].target.coord]);
-        f.value[slot] = s.value;
-        f.slope[slot] = s.slope;
+        const Channel& ch = anim_.channels[s.channel];
+        const CurveSample cs = sampleChannel(ch, b, coords_[i][ch.target.coord]);
+        f.value[s.slot] = cs.value;
+        f.slope[s.slot] = cs.slope;
       }
     }
-    if constexpr (kJacobian)
-      positions[i] = deformVertex(map_, rest_[i], f, &jacobians[i]);
-    else
-      positions[i] = deformVertex(map_, rest_[i], f, nullptr);
+    Mat3* jacobian = nullptr;
+    if constexpr (kJacobian) jacobian = &jacobians[i - begin];
+    positions[i - begin] = deformVertexPlanned(combine_, map_, rest_[i], f, jacobian);
   }
 }
 
-void Deformer::evaluate(double frame, std::span<Vec3> positions,
-                        std::span<Mat3> jacobians) const {
+void Deformer::evaluate(double frame, std::span<Vec3> positions, std::span<Mat3> jacobians) const {
   assert(positions.size() == rest_.size());
   assert(jacobians.empty() || (jacobians_ && jacobians.size() == rest_.size()));
-  std::vector<KeyBlend> blends;
-  blendsAt(frame, blends);
+  FramePlan plan;
+  planFrame(frame, !jacobians.empty(), plan);
+  impl_->forRange(rest_.size(), [&](std::size_t b, std::size_t e) {
+    if (jacobians.empty())
+      run<false>(plan, b, e, positions.data() + b, nullptr);
+    else
+      run<true>(plan, b, e, positions.data() + b, jacobians.data() + b);
+  });
+}
+
+void Deformer::evaluateRange(double frame, std::size_t begin, std::size_t end,
+                             std::span<Vec3> positions, std::span<Mat3> jacobians) const {
+  assert(begin <= end && end <= rest_.size() && positions.size() == end - begin);
+  assert(jacobians.empty() || (jacobians_ && jacobians.size() == end - begin));
+  FramePlan plan;
+  planFrame(frame, !jacobians.empty(), plan);
   if (jacobians.empty())
-    evaluateRange<false>(blends, 0, rest_.size(), positions, jacobians);
+    run<false>(plan, begin, end, positions.data(), nullptr);
   else
-    evaluateRange<true>(blends, 0, rest_.size(), positions, jacobians);
+    run<true>(plan, begin, end, positions.data(), jacobians.data());
 }
 
 Vec3 Deformer::deformPoint(double frame, Vec3 p, Mat3* jacobian) const {
-  std::vector<KeyBlend> blends;
-  blendsAt(frame, blends);
   const Vec3 q = map_.normalise(p);
   VertexFactors f;
   f.reset();
-  for (size_t c = 0; c < anim_.channels.size(); ++c) {
-    const Channel& ch = anim_.channels[c];
-    const CurveSample s = sampleChannel(ch, blends[c], q[ch.target.coord]);
+  for (const Channel& ch : anim_.channels) {
+    const CurveSample s =
+        sampleChannel(ch, keyBlendAt(ch, frame, anim_.frames), q[ch.target.coord]);
     f.value[ch.target.index()] = s.value;
     f.slope[ch.target.index()] = s.slope;
   }

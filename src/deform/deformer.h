@@ -1,11 +1,14 @@
 // The per-frame kernel. Built once from a checked animation and the rest positions, it caches
-// what does not change between frames: each vertex's normalised coordinates and, within a
-// memory budget, every key curve's value and slope at every vertex (a stencil table in the
-// manner of OpenSubdiv), so that a frame is a blend of cached arrays. Frames are independent:
-// evaluate() may run for several frames at once from different threads.
+// what does not change between frames: each vertex's normalised coordinates and each key
+// curve's value (and slope) at every vertex, a stencil table in the manner of OpenSubdiv, so
+// that a frame is a blend of cached flat arrays. Tables are built on first use and held within
+// a memory budget (see TableCache in deformer.cpp). Frames are independent: evaluate() may run
+// for several frames at once from different threads, and its results never depend on the
+// thread count.
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -18,8 +21,9 @@
 namespace fcd {
 
 struct DeformerOptions {
-  bool jacobians = false;                  // whether evaluate() may be asked for Jacobians
-  std::size_t table_budget = 512u << 20;   // bytes of key tables; above it, evaluate on the fly
+  bool jacobians = false;                 // whether evaluate() may be asked for Jacobians
+  std::size_t table_budget = 256u << 20;  // bytes of key tables held at once
+  int threads = 1;  // evaluate() splits a frame's vertices over this many threads (TBB)
 };
 
 class Deformer {
@@ -27,33 +31,45 @@ class Deformer {
   // |rest| must stay alive and unchanged for the Deformer's lifetime.
   Deformer(const Animation& anim, std::span<const Vec3> rest, const DeformerOptions& options,
            Diagnostics& diag);
+  ~Deformer();
+  Deformer(Deformer&&) noexcept;
+  Deformer& operator=(Deformer&&) = delete;
 
   // Deformed positions at |frame| into |positions| (size = vertex count), and Jacobians
   // ∂p'/∂p into |jacobians| when it is not empty (needs options.jacobians).
   void evaluate(double frame, std::span<Vec3> positions, std::span<Mat3> jacobians) const;
 
-  // One point, straight from the curves (no tables): for tests, plots and single samples.
+  // The same for vertices [begin, end) only, in the calling thread: |positions| (and
+  // |jacobians| when not empty) hold end - begin entries, for vertex begin first.
+  void evaluateRange(double frame, std::size_t begin, std::size_t end, std::span<Vec3> positions,
+                     std::span<Mat3> jacobians) const;
+
+  // One point, straight from the curves (no tables), by the reference deformVertex: for
+  // tests, plots and single samples. evaluate() gives the same doubles bit for bit.
   Vec3 deformPoint(double frame, Vec3 p, Mat3* jacobian) const;
 
   const DomainMap& domain() const { return map_; }
   std::size_t vertexCount() const { return rest_.size(); }
-  bool usesTables() const { return !tables_.empty(); }
+  bool usesTables() const;
+  // How many key tables have been computed so far (each once unless evicted and needed again).
+  std::size_t tablesBuilt() const;
 
  private:
-  struct KeyTable {
-    std::vector<double> value, slope;  // per vertex
-  };
-  void blendsAt(double frame, std::vector<KeyBlend>& out) const;
+  struct FramePlan;
+  struct Impl;
+  void planFrame(double frame, bool jacobians, FramePlan& plan) const;
   template <bool kJacobian>
-  void evaluateRange(const std::vector<KeyBlend>& blends, size_t begin, size_t end,
-                     std::span<Vec3> positions, std::span<Mat3> jacobians) const;
+  void run(const FramePlan& plan, std::size_t begin, std::size_t end, Vec3* positions,
+           Mat3* jacobians) const;
 
   const Animation& anim_;
   std::span<const Vec3> rest_;
   DomainMap map_;
   bool jacobians_ = false;
-  std::vector<Vec3> coords_;                   // normalised (u, v, w) per vertex
-  std::vector<std::vector<KeyTable>> tables_;  // [channel][key], empty when over budget
+  std::vector<Vec3> coords_;       // normalised (u, v, w) per vertex
+  std::vector<int> slot_channel_;  // per slot (Target::index()), the channel setting it or -1
+  CombinePlan combine_;
+  std::unique_ptr<Impl> impl_;  // key table cache and thread arena
 };
 
 }  // namespace fcd

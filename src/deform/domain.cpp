@@ -27,8 +27,8 @@ DomainMap makeDomainMap(const Animation& anim, const Box& rest_box, Diagnostics&
       m.inv_extent[a] = 1.0 / m.extent[a];
     } else {
       m.inv_extent[a] = 0.0;
-      diag.warn(std::string("the domain has zero extent along ") + "xyz"[a] +
-                ": coordinate " + "uvw"[a] + " is 0 for every vertex");
+      diag.warn(std::string("the domain has zero extent along ") + "xyz"[a] + ": coordinate " +
+                "uvw"[a] + " is 0 for every vertex");
     }
     m.pivot[a] = m.origin[a] + anim.pivot[a] * m.extent[a];
   }

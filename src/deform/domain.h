@@ -18,10 +18,10 @@ struct Box {
 Box boundingBox(std::span<const Vec3> points);
 
 struct DomainMap {
-  Vec3 origin;       // domain min
-  Vec3 extent;       // max - min
-  Vec3 inv_extent;   // 1 / extent, 0 on a flat axis
-  Vec3 pivot;        // world position of the pivot
+  Vec3 origin;               // domain min
+  Vec3 extent;               // max - min
+  Vec3 inv_extent;           // 1 / extent, 0 on a flat axis
+  Vec3 pivot;                // world position of the pivot
   double angle_scale = 1.0;  // description angle unit to radians
   std::array<int, 3> rotation_order{0, 1, 2};
 
