@@ -38,6 +38,15 @@ double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+// CPU seconds of this process (all threads): the machine may be shared, wall time then
+// overstates what the work costs.
+double cpuSeconds() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+}
+
 double peakRssMb(int who) {
   rusage ru{};
   getrusage(who, &ru);
@@ -260,14 +269,17 @@ int cmdEval(const std::string& anim_path, const std::string& mesh_path, int fram
   for (int i = 0; i < frames; ++i) deformer.evaluate(frameAt(i), pos, jac);
   const double first = since(t0);
   t0 = Clock::now();
+  const double cpu0 = cpuSeconds();
   int passes = 0;
   do {  // repeat to at least a second so that small meshes time well
     for (int i = 0; i < frames; ++i) deformer.evaluate(frameAt(i), pos, jac);
     ++passes;
   } while (since(t0) < 1.0);
   const double steady = since(t0) / (passes * frames);
-  std::printf("%zu %.6f %.9f %zu %.1f\n", m.positions.size(), first / frames, steady,
-              deformer.tablesBuilt(), peakRssMb(RUSAGE_SELF));
+  const double steady_cpu = (cpuSeconds() - cpu0) / (passes * frames);
+  // vertices, first-pass s/frame, steady s/frame (wall), steady CPU s/frame, tables, peak MB
+  std::printf("%zu %.6f %.9f %.9f %zu %.1f\n", m.positions.size(), first / frames, steady,
+              steady_cpu, deformer.tablesBuilt(), peakRssMb(RUSAGE_SELF));
   return 0;
 }
 

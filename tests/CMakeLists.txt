@@ -4,6 +4,7 @@ include(GoogleTest)
 # Unit and in-process CLI tests, mirroring src/. Test data is found through FCD_TESTDATA.
 add_executable(fcdeform_tests
   deform/deformer_test.cpp
+  io/number_format_test.cpp
   support/golden.cpp
   support/test_main.cpp
 )

@@ -116,12 +116,97 @@ CombinePlan makeCombinePlan(const DomainMap& map, const bool active[27]) {
     plan.d1f0 = plan.dfactor[1] * plan.factor[0];
   }
   plan.all_constant = plan.first_two_constant && !plan.turns[2];
+  if (plan.turns[0] + plan.turns[1] + plan.turns[2] == 1)
+    plan.single_turn = plan.turns[0] ? 0 : plan.turns[1] ? 1 : 2;
   if (plan.all_constant) {
     const double zero[3] = {0.0, 0.0, 0.0};
     plan.rot = rotationMatrix(zero, order, plan.partials);
   }
   return plan;
 }
+
+namespace {
+
+// axisRotation with the axis known at compile time, so that the matrices stay in registers.
+template <int kAxis>
+void axisRotationFixed(double angle, Mat3& r, Mat3* derivative) {
+  constexpr int i = (kAxis + 1) % 3, j = (kAxis + 2) % 3;
+  const double c = std::cos(angle), s = std::sin(angle);
+  r = Mat3::identity();
+  r.m[i][i] = c;
+  r.m[i][j] = -s;
+  r.m[j][i] = s;
+  r.m[j][j] = c;
+  if (derivative) {
+    *derivative = Mat3{};
+    derivative->m[i][i] = -s;
+    derivative->m[i][j] = -c;
+    derivative->m[j][i] = c;
+    derivative->m[j][j] = -s;
+  }
+}
+
+// The common case, one axis turning (a twist): only application step kStep, about axis kAxis,
+// varies; the products are those of rotationMatrix, in the same order.
+// flatten: inline the matrix products and factor sums; called out of line they cost more than
+// the arithmetic.
+template <int kStep, int kAxis, bool kJacobian>
+[[gnu::flatten]] Vec3 deformOneTurn(const CombinePlan& plan, const DomainMap& map, Vec3 p,
+                                    const VertexFactors& f, Mat3* jacobian) {
+  const Factors c = combineFactors(f, map.angle_scale);
+  const Vec3 d = p - map.pivot;
+  const Vec3 g{c.s[0] * d.x, c.s[1] * d.y, c.s[2] * d.z};
+  Mat3 T, dT;
+  axisRotationFixed<kAxis>(c.r[kAxis], T, kJacobian ? &dT : nullptr);
+  const Mat3& F0 = kStep == 0 ? T : plan.factor[0];
+  const Mat3& F1 = kStep == 1 ? T : plan.factor[1];
+  const Mat3& F2 = kStep == 2 ? T : plan.factor[2];
+  const Mat3 f10 = kStep == 2 ? plan.f10 : F1 * F0;
+  const Mat3 R = F2 * f10;
+  const Vec3 out = (map.pivot + R * g) + Vec3{c.t[0], c.t[1], c.t[2]};
+  if constexpr (kJacobian) {
+    const Mat3& dF0 = kStep == 0 ? dT : plan.dfactor[0];
+    const Mat3& dF1 = kStep == 1 ? dT : plan.dfactor[1];
+    const Mat3& dF2 = kStep == 2 ? dT : plan.dfactor[2];
+    const auto& order = map.rotation_order;
+    Mat3 dR[3];
+    dR[order[0]] = F2 * (kStep == 2 ? plan.f1d0 : F1 * dF0);
+    dR[order[1]] = F2 * (kStep == 2 ? plan.d1f0 : dF1 * F0);
+    dR[order[2]] = dF2 * f10;
+    jacobianColumns(map, f, c.s, d, g, R, dR, jacobian);
+  }
+  return out;
+}
+
+template <int kStep, bool kJacobian>
+Vec3 deformOneTurnAt(int axis, const CombinePlan& plan, const DomainMap& map, Vec3 p,
+                     const VertexFactors& f, Mat3* jacobian) {
+  switch (axis) {
+    case 0:
+      return deformOneTurn<kStep, 0, kJacobian>(plan, map, p, f, jacobian);
+    case 1:
+      return deformOneTurn<kStep, 1, kJacobian>(plan, map, p, f, jacobian);
+    default:
+      return deformOneTurn<kStep, 2, kJacobian>(plan, map, p, f, jacobian);
+  }
+}
+
+template <bool kJacobian>
+Vec3 deformOneTurnStep(const CombinePlan& plan, const DomainMap& map, Vec3 p,
+                       const VertexFactors& f, Mat3* jacobian) {
+  const int step = plan.single_turn;
+  const int axis = map.rotation_order[step];
+  switch (step) {
+    case 0:
+      return deformOneTurnAt<0, kJacobian>(axis, plan, map, p, f, jacobian);
+    case 1:
+      return deformOneTurnAt<1, kJacobian>(axis, plan, map, p, f, jacobian);
+    default:
+      return deformOneTurnAt<2, kJacobian>(axis, plan, map, p, f, jacobian);
+  }
+}
+
+}  // namespace
 
 namespace {
 
@@ -138,6 +223,10 @@ union RawMat3 {
 
 Vec3 deformVertexPlanned(const CombinePlan& plan, const DomainMap& map, Vec3 p,
                          const VertexFactors& f, Mat3* jacobian) {
+  if (plan.single_turn >= 0) {
+    return jacobian ? deformOneTurnStep<true>(plan, map, p, f, jacobian)
+                    : deformOneTurnStep<false>(plan, map, p, f, nullptr);
+  }
   const Factors c = combineFactors(f, map.angle_scale);
   const Vec3 d = p - map.pivot;
   const Vec3 g{c.s[0] * d.x, c.s[1] * d.y, c.s[2] * d.z};

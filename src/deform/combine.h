@@ -44,6 +44,7 @@ struct CombinePlan {
   bool first_two_constant = false;        // steps 0 and 1 both constant
   Mat3 f10, f1d0, d1f0;                   // F1 F0, F1 dF0, dF1 F0, where constant
   bool all_constant = false;
+  int single_turn = -1;   // the one step that turns, when exactly one does
   Mat3 rot, partials[3];  // R and ∂R/∂r_a, where constant
 };
 

@@ -1,35 +1,123 @@
-// Locale-independent, exact number formatting for text formats (std::to_chars): the same
-// bytes on every machine.
+// Locale-independent, exact number formatting for text formats: the same bytes on every
+// machine. Fixed notation has a fast path for the usual magnitudes (exact integer arithmetic,
+// several times faster than std::to_chars) that writes exactly what std::to_chars would.
 #pragma once
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <string>
 
 namespace fcd {
 
+// Room writeFixed needs. Numbers whose fixed form does not fit are written in scientific form.
+inline constexpr int kFixedMax = 64;
+inline constexpr int kShortestMax = 32;
+
+namespace detail {
+
+__extension__ typedef unsigned __int128 Uint128;  // GCC and Clang on 64-bit targets
+
+inline constexpr char kDigitPairs[] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
+// Writes the |width| lowest decimal digits of |v| (zero-padded) ending at |end|.
+inline void writeDigitsBackwards(char* end, std::uint64_t v, int width) {
+  while (width >= 2) {
+    std::memcpy(end -= 2, kDigitPairs + 2 * (v % 100), 2);
+    v /= 100;
+    width -= 2;
+  }
+  if (width) *--end = static_cast<char>('0' + v % 10);
+}
+
+inline int digitCount(std::uint64_t v) {
+  int n = 1;
+  while (v >= 10) v /= 10, ++n;
+  return n;
+}
+
+// |v| rounded to |precision| decimals, as an integer count of 10^-precision, rounding half to
+// even on exact ties (as std::to_chars does); false when out of the fast path's range.
+inline bool scaledRound(double v, int precision, std::uint64_t& q) {
+  static constexpr std::uint64_t kPow10[] = {1,      10,      100,      1000,     10000,
+                                             100000, 1000000, 10000000, 100000000};
+  const double a = std::fabs(v);
+  if (!(a < 1e10) || precision > 8) return false;  // also NaN
+  if (a == 0) {
+    q = 0;
+    return true;
+  }
+  int e2 = 0;
+  const double frac = std::frexp(a, &e2);  // a = frac * 2^e2, frac in [0.5, 1)
+  const auto m = static_cast<std::uint64_t>(std::ldexp(frac, 53));  // exact: a = m * 2^(e2-53)
+  const int shift = 53 - e2;                                        // > 0 since a < 2^34
+  const Uint128 n = static_cast<Uint128>(m) * kPow10[precision];    // < 2^80
+  if (shift >= 100) {  // n / 2^shift < 2^-20: rounds to 0
+    q = 0;
+    return true;
+  }
+  const Uint128 one = 1;
+  const Uint128 rem = n & ((one << shift) - 1), half = one << (shift - 1);
+  q = static_cast<std::uint64_t>(n >> shift);
+  if (rem > half || (rem == half && (q & 1))) ++q;
+  return true;
+}
+
+}  // namespace detail
+
+// Writes |v| with |precision| digits after the point at |p| (room for kFixedMax) and returns
+// the end; "-0.000" becomes "0.000".
+inline char* writeFixed(char* p, double v, int precision) {
+  std::uint64_t q = 0;
+  if (detail::scaledRound(v, precision, q)) {
+    static constexpr std::uint64_t kPow10[] = {1,      10,      100,      1000,     10000,
+                                               100000, 1000000, 10000000, 100000000};
+    if (q != 0 && std::signbit(v)) *p++ = '-';
+    const std::uint64_t whole = q / kPow10[precision], part = q % kPow10[precision];
+    const int n = detail::digitCount(whole);
+    detail::writeDigitsBackwards(p + n, whole, n);
+    p += n;
+    if (precision > 0) {
+      *p++ = '.';
+      detail::writeDigitsBackwards(p + precision, part, precision);
+      p += precision;
+    }
+    return p;
+  }
+  auto r = std::to_chars(p, p + kFixedMax, v, std::chars_format::fixed, precision);
+  if (r.ec != std::errc())  // |v| too large for the room: fall back to scientific
+    r = std::to_chars(p, p + kFixedMax, v, std::chars_format::scientific, precision);
+  if (*p == '-') {
+    bool zero = true;
+    for (const char* c = p + 1; c < r.ptr; ++c)
+      if (*c >= '1' && *c <= '9') zero = false;
+    if (zero) {
+      std::memmove(p, p + 1, static_cast<size_t>(r.ptr - p - 1));
+      return r.ptr - 1;
+    }
+  }
+  return r.ptr;
+}
+
+// Writes the shortest text that reads back as exactly |v| (room for kShortestMax).
+inline char* writeShortest(char* p, double v) {
+  return std::to_chars(p, p + kShortestMax, v).ptr;
+}
+
 // Appends |v| with |precision| digits after the point; "-0.000" becomes "0.000".
 inline void appendFixed(std::string& out, double v, int precision) {
-  char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, precision);
-  if (r.ec != std::errc()) {  // |v| too large for the buffer: fall back to scientific
-    r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific, precision);
-  }
-  const char* begin = buf;
-  if (buf[0] == '-') {
-    bool zero = true;
-    for (const char* p = buf + 1; p < r.ptr; ++p)
-      if (*p >= '1' && *p <= '9') zero = false;
-    if (zero) begin = buf + 1;
-  }
-  out.append(begin, static_cast<size_t>(r.ptr - begin));
+  char buf[kFixedMax];
+  out.append(buf, static_cast<size_t>(writeFixed(buf, v, precision) - buf));
 }
 
 // Appends the shortest text that reads back as exactly |v|.
 inline void appendShortest(std::string& out, double v) {
-  char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, static_cast<size_t>(r.ptr - buf));
+  char buf[kShortestMax];
+  out.append(buf, static_cast<size_t>(writeShortest(buf, v) - buf));
 }
 
 inline void appendInt(std::string& out, long long v) {

@@ -1,5 +1,6 @@
 // OBJ out: positions and normals change per frame; texture coordinates, faces and grouping
 // statements are formatted once and copied into every frame.
+#include <algorithm>
 #include <mutex>
 
 #include "io/number_format.h"
@@ -21,39 +22,64 @@ class ObjEncoder final : public FrameEncoder {
     appendInt(out, frame.frame);
     out += '\n';
     out += head_;
+    const bool colors = !rest.colors.empty();
+    // The changing lines are written straight into the buffer: one bounds check per line.
+    const size_t line_max = 4 + 3 * (kFixedMax + 1) + (colors ? 3 * (kShortestMax + 1) : 0);
+    LineWriter w(out, line_max);
     for (size_t i = 0; i < frame.positions.size(); ++i) {
-      const Vec3& p = frame.positions[i];
-      out += "v ";
-      appendVec(out, p);
-      if (!rest.colors.empty()) {
-        out += ' ';
-        appendShortestVec(out, rest.colors[i]);
+      char* p = w.line();
+      *p++ = 'v';
+      p = writeVec(p, frame.positions[i]);
+      if (colors) {
+        const Vec3& c = rest.colors[i];
+        for (int a = 0; a < 3; ++a) *p++ = ' ', p = writeShortest(p, c[a]);
       }
-      out += '\n';
+      *p++ = '\n';
+      w.done(p);
     }
+    w.finish();
     out += texcoords_;
+    LineWriter wn(out, line_max);
     for (const Vec3& n : frame.normals) {
-      out += "vn ";
-      appendVec(out, n);
-      out += '\n';
+      char* p = wn.line();
+      *p++ = 'v';
+      *p++ = 'n';
+      p = writeVec(p, n);
+      *p++ = '\n';
+      wn.done(p);
     }
+    wn.finish();
     out += faces_;
   }
 
  private:
-  void appendVec(std::string& out, const Vec3& v) const {
-    appendFixed(out, v.x, precision_);
-    out += ' ';
-    appendFixed(out, v.y, precision_);
-    out += ' ';
-    appendFixed(out, v.z, precision_);
-  }
-  static void appendShortestVec(std::string& out, const Vec3& v) {
-    appendShortest(out, v.x);
-    out += ' ';
-    appendShortest(out, v.y);
-    out += ' ';
-    appendShortest(out, v.z);
+  // Appends lines of at most |line_max| bytes to |out| through a raw pointer, growing |out| in
+  // large steps, and trims it to what was written in finish().
+  class LineWriter {
+   public:
+    LineWriter(std::string& out, size_t line_max)
+        : out_(out), used_(out.size()), line_max_(line_max) {}
+    char* line() {
+      if (out_.size() - used_ < line_max_)
+        out_.resize(std::max(out_.size() * 3 / 2, used_ + (line_max_ << 12)));
+      return out_.data() + used_;
+    }
+    void done(const char* end) { used_ = static_cast<size_t>(end - out_.data()); }
+    void finish() { out_.resize(used_); }
+
+   private:
+    std::string& out_;
+    size_t used_;
+    size_t line_max_;
+  };
+
+  char* writeVec(char* p, const Vec3& v) const {
+    *p++ = ' ';
+    p = writeFixed(p, v.x, precision_);
+    *p++ = ' ';
+    p = writeFixed(p, v.y, precision_);
+    *p++ = ' ';
+    return writeFixed(p, v.z, precision_);
   }
 
   void formatFixedParts(const Mesh& rest) {
