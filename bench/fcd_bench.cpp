@@ -6,7 +6,7 @@
 //                                  times Deformer::evaluate alone, first pass and steady state
 //   pc2 ANIM MESH FRAMES OUT.pc2   deform and write a PC2 file (stand-in until fcdeform has a
 //                                  PC2 writer): float32 xyz, one large write per frame
-//   time OUT -- CMD ARGS...        runs CMD, writes "wall_seconds peak_rss_mb" to OUT
+//   time OUT -- CMD ARGS...        runs CMD, writes "wall_s peak_rss_mb cpu_s" to OUT
 // It links the fcdeform library and prints plain numbers for the script to tabulate.
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -331,7 +331,10 @@ int cmdTime(const std::string& out, char** argv) {
   rusage ru{};
   wait4(pid, &status, 0, &ru);
   const double wall = since(t0);
-  std::ofstream(out) << wall << ' ' << static_cast<double>(ru.ru_maxrss) / 1024.0 << '\n';
+  const double cpu = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+                     1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+  std::ofstream(out) << wall << ' ' << static_cast<double>(ru.ru_maxrss) / 1024.0 << ' ' << cpu
+                     << '\n';
   return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
 }
 

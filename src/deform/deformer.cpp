@@ -87,7 +87,7 @@ class TableCache {
 
 // Vertices per task when a frame is split over threads: large enough that scheduling costs
 // nothing, small enough to balance two cores.
-constexpr std::size_t kGrain = 16384;
+constexpr std::size_t kGrain = 4096;
 
 }  // namespace
 
