@@ -51,11 +51,14 @@ inline bool scaledRound(double v, int precision, std::uint64_t& q) {
     q = 0;
     return true;
   }
-  int e2 = 0;
-  const double frac = std::frexp(a, &e2);  // a = frac * 2^e2, frac in [0.5, 1)
-  const auto m = static_cast<std::uint64_t>(std::ldexp(frac, 53));  // exact: a = m * 2^(e2-53)
-  const int shift = 53 - e2;                                        // > 0 since a < 2^34
-  const Uint128 n = static_cast<Uint128>(m) * kPow10[precision];    // < 2^80
+  // a = m * 2^-shift exactly, from the bits (frexp and ldexp are library calls).
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &a, sizeof bits);
+  const int biased = static_cast<int>(bits >> 52);  // sign is clear
+  const std::uint64_t m =
+      (bits & ((std::uint64_t{1} << 52) - 1)) | (biased ? std::uint64_t{1} << 52 : 0);
+  const int shift = 1075 - (biased ? biased : 1);                 // > 0 since a < 2^34
+  const Uint128 n = static_cast<Uint128>(m) * kPow10[precision];  // < 2^80
   if (shift >= 100) {  // n / 2^shift < 2^-20: rounds to 0
     q = 0;
     return true;

@@ -112,7 +112,7 @@ TEST(Deformer, ThreadsAndTableBudgetsDoNotChangeABit) {
   const Mesh mesh = spot();
   const Animation anim = parseAnimation(kEverything, "everything");
   const size_t table = mesh.positions.size() * sizeof(double) * 2;
-  // Two threads split a frame only above 32768 vertices: twelve shifted copies of spot.
+  // Two threads split a frame into tasks of 4096 vertices: twelve shifted copies of spot.
   Mesh big;
   for (int k = 0; k < 12; ++k)
     for (const Vec3& p : mesh.positions) big.positions.push_back(p + Vec3{0.01 * k, 0, 0.02 * k});
