@@ -47,6 +47,16 @@ double cpuSeconds() {
          1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
 }
 
+// Resident memory now (MB), to tell what stays from what loading the mesh needed briefly.
+double currentRssMb() {
+  long pages = 0, resident = 0;
+  if (FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
+    std::fclose(f);
+  }
+  return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1 << 20);
+}
+
 double peakRssMb(int who) {
   rusage ru{};
   getrusage(who, &ru);
@@ -277,9 +287,10 @@ int cmdEval(const std::string& anim_path, const std::string& mesh_path, int fram
   } while (since(t0) < 1.0);
   const double steady = since(t0) / (passes * frames);
   const double steady_cpu = (cpuSeconds() - cpu0) / (passes * frames);
-  // vertices, first-pass s/frame, steady s/frame (wall), steady CPU s/frame, tables, peak MB
-  std::printf("%zu %.6f %.9f %.9f %zu %.1f\n", m.positions.size(), first / frames, steady,
-              steady_cpu, deformer.tablesBuilt(), peakRssMb(RUSAGE_SELF));
+  // vertices, first-pass s/frame, steady s/frame (wall), steady CPU s/frame, tables, peak MB,
+  // resident MB at the end (mesh, deformer, its tables and the output arrays)
+  std::printf("%zu %.6f %.9f %.9f %zu %.1f %.1f\n", m.positions.size(), first / frames, steady,
+              steady_cpu, deformer.tablesBuilt(), peakRssMb(RUSAGE_SELF), currentRssMb());
   return 0;
 }
 

@@ -20,7 +20,7 @@ def load(path):
 
 def main():
     r = load(sys.argv[1])
-    rows, ratios = [], []
+    rows, ratios, notes = [], [], []
     meshes = [m for m in ("30k", "1m") if f"{m}.vertices" in r]
 
     def marginal(m, a, b, n):
@@ -91,6 +91,13 @@ def main():
         ratio(f"{m}: heavy / light, kernel per frame after the first", x, "<= 1.2", x <= 1.2)
         x = pc2["heavy"] / pc2["light"]
         ratio(f"{m}: heavy / light, PC2 per frame (tables built on the way)", x, "<= 1.2", x <= 1.2)
+        notes.append(f"{m}: heavy description, first pass (builds its "
+                     f"{r[f'{m}.eval.heavy.t1.tables']:.0f} key tables): "
+                     f"{r[f'{m}.eval.heavy.t1.first']:.3f} s/frame, then "
+                     f"{ev['heavy', 1]:.4f}; resident after loading: light "
+                     f"{r[f'{m}.eval.light.t1.rss']:.0f} MB, heavy "
+                     f"{r[f'{m}.eval.heavy.t1.rss']:.0f} MB (peak while reading the mesh "
+                     f"{r[f'{m}.eval.light.t1.peak']:.0f} MB)")
         p1, pn = r[f"{m}.pc2.light.1.peak"], r[f"{m}.pc2.light.{n_seq}.peak"]
         ratio(f"{m}: PC2 peak MB, 1 frame -> {n_seq} frames", f"{p1:.0f} -> {pn:.0f}", "< 400",
               pn < 400 and pn <= p1 * 1.05 + 5)
@@ -116,6 +123,8 @@ def main():
     for name, value, target, verdict in ratios:
         val = f"{value:.2f}" if isinstance(value, float) else value
         print(f"| {name} | {val} | {target} | {verdict} |")
+    for note in notes:
+        print(f"\n{note}.")
     if fit:
         a, b, c, worst = fit
         print(f"\nLinear fit of the PC2 runs, T = a + b*V + c*V*F: a = {a:.3f} s, "

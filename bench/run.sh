@@ -100,9 +100,10 @@ for m in $MESHES; do
   # Evaluation alone (no writer): first pass (builds key tables) and steady state.
   for kind in light heavy; do
     for t in 1 2; do
-      read -r _ first steady steady_cpu tables peak < <("$FB" eval "$kind$m.json" "spot$m.obj" $SEQN $t)
+      read -r _ first steady steady_cpu tables peak rss < <("$FB" eval "$kind$m.json" "spot$m.obj" $SEQN $t)
       put "$m.eval.$kind.t$t.first" "$first"; put "$m.eval.$kind.t$t.steady" "$steady"
       put "$m.eval.$kind.t$t.cpu" "$steady_cpu"; put "$m.eval.$kind.t$t.peak" "$peak"
+      put "$m.eval.$kind.t$t.rss" "$rss"; put "$m.eval.$kind.t$t.tables" "$tables"
     done
   done
 
