@@ -72,24 +72,61 @@ inline bool scaledRound(double v, int precision, std::uint64_t& q) {
 
 }  // namespace detail
 
+namespace detail {
+
+// The digits of |q| (in units of 10^-kPrecision) with the point; the divisions by a constant
+// compile to multiplications.
+template <int kPrecision>
+char* writeScaled(char* p, std::uint64_t q) {
+  constexpr std::uint64_t kScale = [] {
+    std::uint64_t s = 1;
+    for (int i = 0; i < kPrecision; ++i) s *= 10;
+    return s;
+  }();
+  const std::uint64_t whole = q / kScale, part = q % kScale;
+  const int n = digitCount(whole);
+  writeDigitsBackwards(p + n, whole, n);
+  p += n;
+  if constexpr (kPrecision > 0) {
+    *p++ = '.';
+    writeDigitsBackwards(p + kPrecision, part, kPrecision);
+    p += kPrecision;
+  }
+  return p;
+}
+
+inline char* writeScaled(char* p, std::uint64_t q, int precision) {
+  switch (precision) {
+    case 0:
+      return writeScaled<0>(p, q);
+    case 1:
+      return writeScaled<1>(p, q);
+    case 2:
+      return writeScaled<2>(p, q);
+    case 3:
+      return writeScaled<3>(p, q);
+    case 4:
+      return writeScaled<4>(p, q);
+    case 5:
+      return writeScaled<5>(p, q);
+    case 6:
+      return writeScaled<6>(p, q);
+    case 7:
+      return writeScaled<7>(p, q);
+    default:
+      return writeScaled<8>(p, q);
+  }
+}
+
+}  // namespace detail
+
 // Writes |v| with |precision| digits after the point at |p| (room for kFixedMax) and returns
 // the end; "-0.000" becomes "0.000".
 inline char* writeFixed(char* p, double v, int precision) {
   std::uint64_t q = 0;
   if (detail::scaledRound(v, precision, q)) {
-    static constexpr std::uint64_t kPow10[] = {1,      10,      100,      1000,     10000,
-                                               100000, 1000000, 10000000, 100000000};
     if (q != 0 && std::signbit(v)) *p++ = '-';
-    const std::uint64_t whole = q / kPow10[precision], part = q % kPow10[precision];
-    const int n = detail::digitCount(whole);
-    detail::writeDigitsBackwards(p + n, whole, n);
-    p += n;
-    if (precision > 0) {
-      *p++ = '.';
-      detail::writeDigitsBackwards(p + precision, part, precision);
-      p += precision;
-    }
-    return p;
+    return detail::writeScaled(p, q, precision);
   }
   auto r = std::to_chars(p, p + kFixedMax, v, std::chars_format::fixed, precision);
   if (r.ec != std::errc())  // |v| too large for the room: fall back to scientific
