@@ -35,12 +35,14 @@ def main():
                      peak))
         return spf
 
-    def ratio(name, value, target, ok):
-        ratios.append((name, value, target, "met" if ok else "missed"))
+    def ratio(name, value, target, ok, cpu=None):
+        ratios.append((name, value, cpu, target, "met" if ok else "missed"))
 
     for m in meshes:
         n_obj, n_seq = int(r[f"{m}.obj.frames"]), int(r[f"{m}.seq.frames"])
+        cpu_of = {}
         obj, obj_cpu = marginal(m, "obj1", "obj", n_obj)
+        cpu_of["obj"] = obj_cpu
         row(m, n_obj, "OBJ", "fcdeform", 1, obj, obj_cpu, r[f"{m}.obj.peak"])
         obj2 = None
         if f"{m}.obj.t2.wall" in r:
@@ -56,6 +58,7 @@ def main():
         pc2 = {}
         for kind in ("light", "heavy"):
             pc2[kind], cpu = marginal(m, f"pc2.{kind}.1", f"pc2.{kind}.{n_seq}", n_seq)
+            cpu_of[f"pc2.{kind}"] = cpu
             row(m, n_seq, "PC2", f"{pc2_name}, {kind}", 1, pc2[kind], cpu,
                 r[f"{m}.pc2.{kind}.{n_seq}.peak"])
         dd = r[f"{m}.dd.wall"] / n_seq
@@ -76,9 +79,11 @@ def main():
             x = bl_exp / min(obj, obj2 or obj)
             ratio(f"{m}: Blender OBJ export / fcdeform OBJ", x, ">= 20 (1M)", x >= 20 or not big)
         x = min(obj, obj2 or obj) / cat
-        ratio(f"{m}: fcdeform OBJ / cat of its bytes", x, "<= 1.5", x <= 1.5)
+        ratio(f"{m}: fcdeform OBJ / cat of its bytes", x, "<= 1.5", x <= 1.5,
+              cpu_of["obj"] / (r[f"{m}.cat.cpu"] / n_obj))
         x = pc2["light"] / dd
-        ratio(f"{m}: PC2 / dd of the same bytes", x, "<= 1.5", x <= 1.5)
+        ratio(f"{m}: PC2 / dd of the same bytes", x, "<= 1.5", x <= 1.5,
+              cpu_of["pc2.light"] / (r[f"{m}.dd.cpu"] / n_seq))
         if bl_ev:
             x = bl_ev / min(ev["light", 1], ev["light", 2])
             ratio(f"{m}: Blender positions / fcdeform kernel", x, ">= 30", x >= 30)
@@ -88,9 +93,11 @@ def main():
             x = obj / obj2
             ratio(f"{m}: OBJ 1 thread / --threads 2", x, ">= 1.8", x >= 1.8)
         x = ev["heavy", 1] / ev["light", 1]
-        ratio(f"{m}: heavy / light, kernel per frame after the first", x, "<= 1.2", x <= 1.2)
+        ratio(f"{m}: heavy / light, kernel per frame after the first", x, "<= 1.2", x <= 1.2,
+              r[f"{m}.eval.heavy.t1.cpu"] / r[f"{m}.eval.light.t1.cpu"])
         x = pc2["heavy"] / pc2["light"]
-        ratio(f"{m}: heavy / light, PC2 per frame (tables built on the way)", x, "<= 1.2", x <= 1.2)
+        ratio(f"{m}: heavy / light, PC2 per frame (tables built on the way)", x, "<= 1.2", x <= 1.2,
+              cpu_of["pc2.heavy"] / cpu_of["pc2.light"])
         notes.append(f"{m}: heavy description, first pass (builds its "
                      f"{r[f'{m}.eval.heavy.t1.tables']:.0f} key tables): "
                      f"{r[f'{m}.eval.heavy.t1.first']:.3f} s/frame, then "
@@ -119,10 +126,11 @@ def main():
         cpu = f"{cpf:.4f}" if cpf else "-"
         print(f"| {m} | {v} | {f} | {fmt} | {what} | {t} | {spf:.4f} | {cpu} | {vfs:.3g} "
               f"| {peak:.0f} |")
-    print("\n| ratio | measured | target | |\n|---|---:|---|---|")
-    for name, value, target, verdict in ratios:
+    print("\n| ratio | measured (wall) | same in CPU time | target | |\n|---|---:|---:|---|---|")
+    for name, value, cpu, target, verdict in ratios:
         val = f"{value:.2f}" if isinstance(value, float) else value
-        print(f"| {name} | {val} | {target} | {verdict} |")
+        c = f"{cpu:.2f}" if cpu else "-"
+        print(f"| {name} | {val} | {c} | {target} | {verdict} (wall) |")
     for note in notes:
         print(f"\n{note}.")
     if fit:
