@@ -6,6 +6,7 @@ if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR)
 endif()
 
 option(FCD_BUILD_TESTS "Build the test suite" ON)
+option(FCD_BUILD_BENCH "Build the benchmark program (bench/)" ON)
 option(FCD_WERROR "Treat warnings as errors" OFF)
 option(FCD_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(FCD_FUZZ "Build the libFuzzer targets (needs clang; see the fuzz preset)" OFF)
@@ -29,6 +30,7 @@ find_package(Threads REQUIRED)
 # cairo ships no CMake config; its pkg-config file is the Debian package's interface.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+find_package(TBB REQUIRED)
 
 # Flags every fcdeform target shares. Determinism: no fast-math, no contraction, no -march.
 add_library(fcd_flags INTERFACE)
@@ -52,6 +54,9 @@ endif()
 
 add_subdirectory(src)
 add_subdirectory(cli)
+if(FCD_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
 if(FCD_BUILD_TESTS OR FCD_FUZZ)
   enable_testing()
 endif()

@@ -61,7 +61,7 @@ target_include_directories(fcdeform_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(fcdeform_lib
   PUBLIC fcd_flags PkgConfig::CAIRO
   PRIVATE nlohmann_json::nlohmann_json valijson tinyobjloader::tinyobjloader_double
-          PkgConfig::XXHASH Threads::Threads OpenMeshCore
+          PkgConfig::XXHASH Threads::Threads TBB::tbb OpenMeshCore
           # libdraco.so carries an older tinygltf under the same symbol names: whichever library
           # comes first serves both, so TinyGLTF must stay before draco (glb_writer_test checks).
           TinyGLTF::TinyGLTF draco::draco)

@@ -9,10 +9,12 @@ add_executable(fcdeform_tests
   cli/cli_test.cpp
   compare/compare_test.cpp
   deform/combine_test.cpp
+  deform/deformer_fast_path_test.cpp
   deform/deformer_test.cpp
   io/builtin_formats_test.cpp
   io/draco_format_test.cpp
   io/glb_writer_test.cpp
+  io/number_format_test.cpp
   io/obj_test.cpp
   io/off_format_test.cpp
   io/ply_format_test.cpp
