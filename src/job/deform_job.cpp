@@ -277,7 +277,6 @@ DeformResult runDeform(const DeformOptions& o, const FormatRegistry& registry, D
   const Job j = prepareJob(o, registry, diag);
   std::vector<bool> done = completeFrames(j, o, diag);
   removeStaleTemporaries(j.paths);
-  const Deformer deformer(j.anim, j.rest.positions, {.jacobians = j.analytic}, diag);
 
   SequenceInfo info(j.range.start, j.range.end, j.range.step, j.anim.fps);
   std::unique_ptr<SequenceWriter> sequence;
@@ -309,9 +308,14 @@ DeformResult runDeform(const DeformOptions& o, const FormatRegistry& registry, D
     if (on_frame) on_frame({j.frames[i], j.paths[j.sequence ? 0 : i], 0, 0, true, j.frames.size()});
   }
 
-  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  const size_t workers = std::max<size_t>(
-      1, std::min<size_t>(todo.size(), o.threads > 0 ? static_cast<size_t>(o.threads) : hw));
+  // Frames run in parallel; a lone frame (or the table builds) splits its vertices instead.
+  const size_t cores =
+      o.threads > 0 ? static_cast<size_t>(o.threads) : std::max(1u, std::thread::hardware_concurrency());
+  const size_t workers = std::max<size_t>(1, std::min(todo.size(), cores));
+  const Deformer deformer(j.anim, j.rest.positions,
+                          {.jacobians = j.analytic,
+                           .threads = static_cast<int>(workers > 1 ? 1 : cores)},
+                          diag);
   std::vector<FrameSlot> slots(workers);
   for (FrameSlot& s : slots) {
     s.positions.resize(j.rest.positions.size());
