@@ -35,6 +35,7 @@ add_library(fcdeform_lib STATIC
   io/pc2_writer.cpp
   io/ply_format.cpp
   io/point_cache_file.cpp
+  io/point_cache_writer.cpp
   io/stl_format.cpp
   job/deform_job.cpp
   job/frame_spec.cpp

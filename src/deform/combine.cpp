@@ -7,10 +7,9 @@ namespace fcd {
 
 namespace {
 
-Mat3 axisRotation(int axis, double angle, Mat3* derivative) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  Mat3 r = Mat3::identity();
-  const int i = (axis + 1) % 3, j = (axis + 2) % 3;  // the plane turned about |axis|
+// The rotation by angle (cos c, sin s) in the plane (i, j), and its derivative.
+inline void fillPlaneRotation(int i, int j, double c, double s, Mat3& r, Mat3* derivative) {
+  r = Mat3::identity();
   r.m[i][i] = c;
   r.m[i][j] = -s;
   r.m[j][i] = s;
@@ -22,6 +21,13 @@ Mat3 axisRotation(int axis, double angle, Mat3* derivative) {
     derivative->m[j][i] = c;
     derivative->m[j][j] = -s;
   }
+}
+
+Mat3 axisRotation(int axis, double angle, Mat3* derivative) {
+  Mat3 r;
+  // The plane turned about |axis|.
+  fillPlaneRotation((axis + 1) % 3, (axis + 2) % 3, std::cos(angle), std::sin(angle), r,
+                    derivative);
   return r;
 }
 
@@ -130,20 +136,8 @@ namespace {
 // axisRotation with the axis known at compile time, so that the matrices stay in registers.
 template <int kAxis>
 void axisRotationFixed(double angle, Mat3& r, Mat3* derivative) {
-  constexpr int i = (kAxis + 1) % 3, j = (kAxis + 2) % 3;
-  const double c = std::cos(angle), s = std::sin(angle);
-  r = Mat3::identity();
-  r.m[i][i] = c;
-  r.m[i][j] = -s;
-  r.m[j][i] = s;
-  r.m[j][j] = c;
-  if (derivative) {
-    *derivative = Mat3{};
-    derivative->m[i][i] = -s;
-    derivative->m[i][j] = -c;
-    derivative->m[j][i] = c;
-    derivative->m[j][j] = -s;
-  }
+  fillPlaneRotation((kAxis + 1) % 3, (kAxis + 2) % 3, std::cos(angle), std::sin(angle), r,
+                    derivative);
 }
 
 // The common case, one axis turning (a twist): only application step kStep, about axis kAxis,
