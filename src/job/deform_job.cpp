@@ -124,7 +124,7 @@ struct FrameSlot {
 
 // Everything a run needs, read and checked before the first byte is written.
 struct Job {
-  std::string anim_text, mesh_bytes, mesh_label, stem;
+  std::string anim_text, mesh_checksum, mesh_label, stem;
   Animation anim;
   const FormatDescriptor* out = nullptr;
   bool to_stdout = false, sequence = false, analytic = false;
@@ -155,13 +155,19 @@ Job prepareJob(const DeformOptions& o, const FormatRegistry& registry, Diagnosti
     checkOutputFolder(o.out_dir);
   }
   j.mesh_label = o.mesh_path == "-" ? "<stdin>" : o.mesh_path;
-  // The file is held in memory while a reader builds the mesh from it (docs/robustness.md).
-  j.mesh_bytes = o.mesh_bytes ? *o.mesh_bytes : readFile(o.mesh_path, memoryBudgetBytes() / 8);
-  const Mesh input = in_format.read(j.mesh_bytes, j.mesh_label, diag);
-  checkMesh(input, j.mesh_label);
-  j.rest = o.normals == NormalsMode::Recompute ? withVertexNormalSlots(input)
-           : o.normals == NormalsMode::None    ? withoutNormals(input)
-                                               : input;
+  {
+    // The file is held in memory only while a reader builds the mesh from it
+    // (docs/robustness.md).
+    std::string file;
+    if (!o.mesh_bytes) file = readFile(o.mesh_path, memoryBudgetBytes() / 8);
+    const std::string& bytes = o.mesh_bytes ? *o.mesh_bytes : file;
+    Mesh input = in_format.read(bytes, j.mesh_label, diag);
+    checkMesh(input, j.mesh_label);
+    j.mesh_checksum = checksumHex(bytes);
+    j.rest = o.normals == NormalsMode::Recompute ? withVertexNormalSlots(std::move(input))
+             : o.normals == NormalsMode::None    ? withoutNormals(std::move(input))
+                                                 : std::move(input);
+  }
   j.analytic = o.normals == NormalsMode::Analytic && j.rest.hasNormals();
 
   j.range = o.frames.value_or(j.anim.frames);
@@ -193,12 +199,11 @@ Job prepareJob(const DeformOptions& o, const FormatRegistry& registry, Diagnosti
   if (o.mesh_path != "-") inputs.push_back(o.mesh_path);
   if (!j.to_stdout) checkOutputPaths(j.paths, o.out_dir, inputs, true);
 
-
   // The manifest's identity of this job: what changes the bytes, nothing a chunk changes.
   Manifest& m = j.identity;
   m.tool_version = kVersion;
   m.mesh_name = fs::path(o.mesh_path).filename().string();
-  m.mesh_checksum = checksumHex(j.mesh_bytes);
+  m.mesh_checksum = j.mesh_checksum;
   m.animation_name = fs::path(o.animation_path).filename().string();
   m.animation_checksum = checksumHex(j.anim_text);
   m.options = {{"format", j.out->name},
@@ -309,13 +314,12 @@ DeformResult runDeform(const DeformOptions& o, const FormatRegistry& registry, D
   }
 
   // Frames run in parallel; a lone frame (or the table builds) splits its vertices instead.
-  const size_t cores =
-      o.threads > 0 ? static_cast<size_t>(o.threads) : std::max(1u, std::thread::hardware_concurrency());
+  const size_t cores = o.threads > 0 ? static_cast<size_t>(o.threads)
+                                     : std::max(1u, std::thread::hardware_concurrency());
   const size_t workers = std::max<size_t>(1, std::min(todo.size(), cores));
-  const Deformer deformer(j.anim, j.rest.positions,
-                          {.jacobians = j.analytic,
-                           .threads = static_cast<int>(workers > 1 ? 1 : cores)},
-                          diag);
+  const Deformer deformer(
+      j.anim, j.rest.positions,
+      {.jacobians = j.analytic, .threads = static_cast<int>(workers > 1 ? 1 : cores)}, diag);
   std::vector<FrameSlot> slots(workers);
   for (FrameSlot& s : slots) {
     s.positions.resize(j.rest.positions.size());

@@ -9,46 +9,58 @@ namespace fcd {
 
 void tieNormalsToVertices(Mesh& mesh) {
   if (mesh.normals.empty()) return;
-  std::unordered_map<std::uint64_t, std::int32_t> slot_of;
+  // Most vertices use one normal: the first is kept per vertex, only others go to the map.
+  std::vector<std::int32_t> first_vn(mesh.positions.size(), -1), first_slot(mesh.positions.size());
+  std::unordered_map<std::uint64_t, std::int32_t> other_slot;
   std::vector<Vec3> slots;
   std::vector<std::int32_t> slot_vertex;
   for (Corner& c : mesh.corners) {
     if (c.vn < 0) continue;
-    const std::uint64_t key =
-        (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.v)) << 32) |
-        static_cast<std::uint32_t>(c.vn);
-    auto [it, fresh] = slot_of.try_emplace(key, static_cast<std::int32_t>(slots.size()));
-    if (fresh) {
+    const auto fresh = [&] {
       slots.push_back(mesh.normals[c.vn]);
       slot_vertex.push_back(c.v);
+      return static_cast<std::int32_t>(slots.size() - 1);
+    };
+    if (first_vn[c.v] < 0) {
+      first_vn[c.v] = c.vn;
+      c.vn = first_slot[c.v] = fresh();
+    } else if (first_vn[c.v] == c.vn) {
+      c.vn = first_slot[c.v];
+    } else {
+      const std::uint64_t key =
+          (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.v)) << 32) |
+          static_cast<std::uint32_t>(c.vn);
+      const auto it = other_slot.find(key);
+      c.vn = it != other_slot.end() ? it->second : other_slot[key] = fresh();
     }
-    c.vn = it->second;
   }
   mesh.normals = std::move(slots);
   mesh.normal_vertex = std::move(slot_vertex);
 }
 
-Mesh withVertexNormalSlots(const Mesh& mesh) {
-  Mesh m = mesh;
-  m.normals.assign(mesh.positions.size(), Vec3{});
-  m.normal_vertex.resize(mesh.positions.size());
+Mesh withVertexNormalSlots(Mesh m) {
+  m.normals.assign(m.positions.size(), Vec3{});
+  m.normal_vertex.resize(m.positions.size());
   for (size_t i = 0; i < m.normal_vertex.size(); ++i)
     m.normal_vertex[i] = static_cast<std::int32_t>(i);
   for (Corner& c : m.corners) c.vn = c.v;
   return m;
 }
 
-Mesh withoutNormals(const Mesh& mesh) {
-  Mesh m = mesh;
+Mesh withoutNormals(Mesh m) {
   m.normals.clear();
+  m.normals.shrink_to_fit();
   m.normal_vertex.clear();
+  m.normal_vertex.shrink_to_fit();
   for (Corner& c : m.corners) c.vn = -1;
   return m;
 }
 
 namespace {
 
-bool finite(Vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(Vec3 v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 bool bounded(Vec3 v) {
   return std::fabs(v.x) <= kMaxCoordinate && std::fabs(v.y) <= kMaxCoordinate &&
@@ -82,8 +94,7 @@ void checkMesh(const Mesh& mesh, const std::string& file) {
     bad("face table is inconsistent");
   for (size_t f = 0; f < mesh.faceCount(); ++f) {
     const std::uint32_t b = mesh.face_offsets[f], e = mesh.face_offsets[f + 1];
-    if (e < b + 3)
-      bad("face " + std::to_string(f + 1) + " has fewer than 3 corners");
+    if (e < b + 3) bad("face " + std::to_string(f + 1) + " has fewer than 3 corners");
     for (std::uint32_t k = b; k < e; ++k) {
       const Corner& c = mesh.corners[k];
       const std::string at = "face " + std::to_string(f + 1) + ": ";

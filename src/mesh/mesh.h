@@ -31,8 +31,8 @@ struct Mesh {
   std::vector<Vec3> positions;
   std::vector<Vec3> colors;  // per position, or empty
   std::vector<Vec2> texcoords;
-  std::vector<Vec3> normals;                // per normal slot
-  std::vector<std::int32_t> normal_vertex;  // slot -> position index
+  std::vector<Vec3> normals;                   // per normal slot
+  std::vector<std::int32_t> normal_vertex;     // slot -> position index
   std::vector<std::uint32_t> face_offsets{0};  // face f has corners [offsets[f], offsets[f+1])
   std::vector<Corner> corners;
   std::vector<MeshStatement> statements;
@@ -43,15 +43,16 @@ struct Mesh {
 };
 
 // Re-indexes independent OBJ-style normals (|normals| indexed by corner.vn) into slots, one per
-// distinct (position, normal) pair in order of first use.
+// distinct (position, normal) pair in order of first use. Every corner's indices must be in
+// range.
 void tieNormalsToVertices(Mesh& mesh);
 
-// A copy of |mesh| whose normals are one slot per position (corner.vn = corner.v), for
+// |mesh| with normals that are one slot per position (corner.vn = corner.v), for
 // normals recomputed from the deformed faces; the slot values are left zero.
-Mesh withVertexNormalSlots(const Mesh& mesh);
+Mesh withVertexNormalSlots(Mesh mesh);
 
-// A copy of |mesh| without normals.
-Mesh withoutNormals(const Mesh& mesh);
+// |mesh| without normals.
+Mesh withoutNormals(Mesh mesh);
 
 // Positions whose magnitude exceeds this are refused, so that the domain's extent and the
 // deformation's products stay finite.
