@@ -14,6 +14,7 @@ add_library(fcdeform_lib STATIC
   anim/schema.cpp
   compare/compare.cpp
   compare/point_cache_reader.cpp
+  core/checksum.cpp
   core/file_read.cpp
   deform/combine.cpp
   deform/deformer.cpp
@@ -21,6 +22,7 @@ add_library(fcdeform_lib STATIC
   deform/normals.cpp
   io/atomic_file.cpp
   io/builtin_formats.cpp
+  io/byte_sink.cpp
   io/draco_format.cpp
   io/format.cpp
   io/glb_writer.cpp

@@ -12,6 +12,7 @@ add_executable(fcdeform_tests
   deform/deformer_fast_path_test.cpp
   deform/deformer_test.cpp
   io/builtin_formats_test.cpp
+  io/byte_sink_test.cpp
   io/draco_format_test.cpp
   io/glb_writer_test.cpp
   io/number_format_test.cpp

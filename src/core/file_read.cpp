@@ -10,9 +10,6 @@
 
 #include "core/error.h"
 
-#define XXH_INLINE_ALL
-#include <xxhash.h>
-
 namespace fcd {
 
 namespace {
@@ -57,13 +54,6 @@ std::string readFile(const std::string& path, std::uint64_t max_bytes) {
     got += static_cast<size_t>(n);
   }
   return data;
-}
-
-std::string checksumHex(std::string_view data) {
-  const unsigned long long h = XXH64(data.data(), data.size(), 0);
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", h);
-  return buf;
 }
 
 }  // namespace fcd

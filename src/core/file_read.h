@@ -4,7 +4,6 @@
 
 #include <cstdint>
 #include <string>
-#include <string_view>
 
 namespace fcd {
 
@@ -12,9 +11,5 @@ namespace fcd {
 // and (DataInvalid) when it is larger than |max_bytes|.
 void requireRegularFile(const std::string& path);
 std::string readFile(const std::string& path, std::uint64_t max_bytes = 1ull << 34);
-
-// The XXH64 hash (seed 0) of |data| as 16 hex digits, as `xxhsum -H1` prints it: a fast
-// content checksum for manifests.
-std::string checksumHex(std::string_view data);
 
 }  // namespace fcd

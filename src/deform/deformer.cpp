@@ -93,12 +93,12 @@ constexpr std::size_t kGrain = 4096;
 
 struct Deformer::Impl {
   std::unique_ptr<TableCache> cache;  // null: curves evaluated on the fly
-  int threads = 1;
-  std::unique_ptr<tbb::task_arena> arena;  // when threads > 1
+  // Thread arenas for splitting a frame's vertices and a table's; null for one thread.
+  std::unique_ptr<tbb::task_arena> frame_arena, table_arena;
 
-  // Runs body(begin, end) over [0, n), split over the arena's threads when there is one.
+  // Runs body(begin, end) over [0, n), split over |arena|'s threads when there is one.
   template <class Body>
-  void forRange(std::size_t n, const Body& body) const {
+  static void forRange(tbb::task_arena* arena, std::size_t n, const Body& body) {
     if (!arena || n < 2 * kGrain) {
       body(std::size_t{0}, n);
       return;
@@ -150,8 +150,10 @@ Deformer::Deformer(const Animation& anim, std::span<const Vec3> rest,
   }
   combine_ = makeCombinePlan(map_, active);
 
-  impl_->threads = std::max(1, options.threads);
-  if (impl_->threads > 1) impl_->arena = std::make_unique<tbb::task_arena>(impl_->threads);
+  const int threads = std::max(1, options.threads);
+  const int table_threads = options.table_threads > 0 ? options.table_threads : threads;
+  if (threads > 1) impl_->frame_arena = std::make_unique<tbb::task_arena>(threads);
+  if (table_threads > 1) impl_->table_arena = std::make_unique<tbb::task_arena>(table_threads);
 
   const std::size_t per_key = rest.size() * sizeof(double) * (jacobians_ ? 2 : 1);
   if (keys == 0 || per_key == 0) return;
@@ -195,7 +197,7 @@ void Deformer::planFrame(double frame, bool jacobians, FramePlan& plan) const {
         const int coord = ch.target.coord;
         out.value.resize(rest_.size());
         if (jacobians_) out.slope.resize(rest_.size());
-        impl_->forRange(rest_.size(), [&](std::size_t b, std::size_t e) {
+        Impl::forRange(impl_->table_arena.get(), rest_.size(), [&](std::size_t b, std::size_t e) {
           for (std::size_t i = b; i < e; ++i) {
             const CurveSample cs = curve.evaluate(coords_[i][coord]);
             out.value[i] = cs.value;
@@ -255,7 +257,7 @@ void Deformer::evaluate(double frame, std::span<Vec3> positions, std::span<Mat3>
   assert(jacobians.empty() || (jacobians_ && jacobians.size() == rest_.size()));
   FramePlan plan;
   planFrame(frame, !jacobians.empty(), plan);
-  impl_->forRange(rest_.size(), [&](std::size_t b, std::size_t e) {
+  Impl::forRange(impl_->frame_arena.get(), rest_.size(), [&](std::size_t b, std::size_t e) {
     if (jacobians.empty())
       run<false>(plan, b, e, positions.data() + b, nullptr);
     else

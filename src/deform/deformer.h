@@ -24,6 +24,10 @@ struct DeformerOptions {
   bool jacobians = false;                 // whether evaluate() may be asked for Jacobians
   std::size_t table_budget = 256u << 20;  // bytes of key tables held at once
   int threads = 1;  // evaluate() splits a frame's vertices over this many threads (TBB)
+  // Key tables are built with this many threads (0: as |threads|). A run that evaluates frames
+  // in parallel, one thread each, still builds a table with every core while the frames that
+  // need it wait for it.
+  int table_threads = 0;
 };
 
 class Deformer {

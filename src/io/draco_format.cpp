@@ -97,7 +97,7 @@ class DracoEncoder final : public FrameEncoder {
  public:
   explicit DracoEncoder(const WriteOptions& o) : bits_(o.draco_bits), speed_(o.draco_speed) {}
 
-  void encode(const Mesh& rest, const FrameView& frame, std::string& out) override {
+  void encode(const Mesh& rest, const FrameView& frame, ByteSink& sink) const override {
     std::call_once(once_, [&] { triangles_ = fanTriangles(rest); });
     draco::Mesh dm;
     dm.set_num_points(static_cast<uint32_t>(frame.positions.size()));
@@ -118,13 +118,13 @@ class DracoEncoder final : public FrameEncoder {
     if (!status.ok())
       fail(ErrorKind::DataInvalid, "frame " + std::to_string(frame.frame),
            "Draco could not encode the mesh: " + status.error_msg_string());
-    out.append(buffer.data(), buffer.size());
+    sink.append(std::string_view(buffer.data(), buffer.size()));
   }
 
  private:
   int bits_, speed_;
-  std::once_flag once_;
-  std::vector<std::uint32_t> triangles_;
+  mutable std::once_flag once_;
+  mutable std::vector<std::uint32_t> triangles_;
 };
 
 }  // namespace

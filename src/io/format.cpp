@@ -6,7 +6,17 @@
 
 namespace fcd {
 
-void FormatRegistry::add(FormatDescriptor format) { formats_.push_back(std::move(format)); }
+std::string encodeFrame(const FrameEncoder& encoder, const Mesh& rest, const FrameView& frame) {
+  std::string bytes;
+  ByteSink sink(bytes);
+  encoder.encode(rest, frame, sink);
+  sink.flush();
+  return bytes;
+}
+
+void FormatRegistry::add(FormatDescriptor format) {
+  formats_.push_back(std::move(format));
+}
 
 const FormatDescriptor* FormatRegistry::byName(const std::string& name) const {
   for (const FormatDescriptor& f : formats_)

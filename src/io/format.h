@@ -1,8 +1,8 @@
 // Mesh formats as descriptors in one explicit registry (see builtin_formats.cpp).
 //
 // Readers take the file's bytes, so stdin, tests and fuzzers need no disk. Writers come in two
-// kinds behind one interface: per-frame formats encode one frame into a buffer, which the job
-// writes to its own file; whole-sequence formats (point caches, glTF) receive every frame of
+// kinds behind one interface: per-frame formats encode one frame into a ByteSink, which the job
+// streams to its own file; whole-sequence formats (point caches, glTF) receive every frame of
 // the sequence and write one file. Whole frames cross the interface, never single vertices.
 #pragma once
 
@@ -15,6 +15,7 @@
 
 #include "core/diagnostics.h"
 #include "core/vec.h"
+#include "io/byte_sink.h"
 #include "mesh/mesh.h"
 
 namespace fcd {
@@ -54,9 +55,13 @@ struct SequenceInfo {
 class FrameEncoder {
  public:
   virtual ~FrameEncoder() = default;
-  // Appends the encoded file for |frame| of |rest| to |out|.
-  virtual void encode(const Mesh& rest, const FrameView& frame, std::string& out) = 0;
+  // Puts the encoded file for |frame| of |rest| into |out|. One encoder serves every frame of
+  // a run and may encode several at once, from different threads.
+  virtual void encode(const Mesh& rest, const FrameView& frame, ByteSink& out) const = 0;
 };
+
+// The encoded file for |frame| as one string.
+std::string encodeFrame(const FrameEncoder& encoder, const Mesh& rest, const FrameView& frame);
 
 class SequenceWriter {
  public:

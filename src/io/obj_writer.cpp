@@ -1,7 +1,7 @@
 // OBJ out: positions and normals change per frame; texture coordinates, faces and grouping
 // statements are formatted once and copied into every frame.
-#include <algorithm>
 #include <mutex>
+#include <string>
 
 #include "io/number_format.h"
 #include "io/obj_format.h"
@@ -14,20 +14,16 @@ class ObjEncoder final : public FrameEncoder {
  public:
   explicit ObjEncoder(const WriteOptions& options) : precision_(options.precision) {}
 
-  void encode(const Mesh& rest, const FrameView& frame, std::string& out) override {
+  void encode(const Mesh& rest, const FrameView& frame, ByteSink& out) const override {
     std::call_once(once_, [&] { formatFixedParts(rest); });
-    out.reserve(out.size() + head_.size() + texcoords_.size() + faces_.size() +
-                (frame.positions.size() + frame.normals.size()) * (3 * (precision_ + 6) + 4));
-    out += "# fcdeform frame ";
-    appendInt(out, frame.frame);
-    out += '\n';
-    out += head_;
+    std::string first = "# fcdeform frame " + std::to_string(frame.frame) + "\n";
+    out.append(first);
+    out.append(head_);
     const bool colors = !rest.colors.empty();
-    // The changing lines are written straight into the buffer: one bounds check per line.
+    // The changing lines are written straight into the sink: one bounds check per line.
     const size_t line_max = 4 + 3 * (kFixedMax + 1) + (colors ? 3 * (kShortestMax + 1) : 0);
-    LineWriter w(out, line_max);
     for (size_t i = 0; i < frame.positions.size(); ++i) {
-      char* p = w.line();
+      char* p = out.reserve(line_max);
       *p++ = 'v';
       p = writeVec(p, frame.positions[i]);
       if (colors) {
@@ -35,44 +31,21 @@ class ObjEncoder final : public FrameEncoder {
         for (int a = 0; a < 3; ++a) *p++ = ' ', p = writeShortest(p, c[a]);
       }
       *p++ = '\n';
-      w.done(p);
+      out.commit(p);
     }
-    w.finish();
-    out += texcoords_;
-    LineWriter wn(out, line_max);
+    out.append(texcoords_);
     for (const Vec3& n : frame.normals) {
-      char* p = wn.line();
+      char* p = out.reserve(line_max);
       *p++ = 'v';
       *p++ = 'n';
       p = writeVec(p, n);
       *p++ = '\n';
-      wn.done(p);
+      out.commit(p);
     }
-    wn.finish();
-    out += faces_;
+    out.append(faces_);
   }
 
  private:
-  // Appends lines of at most |line_max| bytes to |out| through a raw pointer, growing |out| in
-  // large steps, and trims it to what was written in finish().
-  class LineWriter {
-   public:
-    LineWriter(std::string& out, size_t line_max)
-        : out_(out), used_(out.size()), line_max_(line_max) {}
-    char* line() {
-      if (out_.size() - used_ < line_max_)
-        out_.resize(std::max(out_.size() * 3 / 2, used_ + (line_max_ << 12)));
-      return out_.data() + used_;
-    }
-    void done(const char* end) { used_ = static_cast<size_t>(end - out_.data()); }
-    void finish() { out_.resize(used_); }
-
-   private:
-    std::string& out_;
-    size_t used_;
-    size_t line_max_;
-  };
-
   char* writeVec(char* p, const Vec3& v) const {
     *p++ = ' ';
     p = writeFixed(p, v.x, precision_);
@@ -82,7 +55,7 @@ class ObjEncoder final : public FrameEncoder {
     return writeFixed(p, v.z, precision_);
   }
 
-  void formatFixedParts(const Mesh& rest) {
+  void formatFixedParts(const Mesh& rest) const {
     size_t s = 0;
     for (; s < rest.statements.size() && rest.statements[s].before_face == 0; ++s)
       head_ += rest.statements[s].text + '\n';
@@ -114,8 +87,8 @@ class ObjEncoder final : public FrameEncoder {
   }
 
   int precision_;
-  std::once_flag once_;
-  std::string head_, texcoords_, faces_;
+  mutable std::once_flag once_;
+  mutable std::string head_, texcoords_, faces_;
 };
 
 }  // namespace

@@ -80,7 +80,8 @@ class OffEncoder final : public FrameEncoder {
  public:
   explicit OffEncoder(const WriteOptions& o) : precision_(o.precision) {}
 
-  void encode(const Mesh& rest, const FrameView& frame, std::string& out) override {
+  void encode(const Mesh& rest, const FrameView& frame, ByteSink& sink) const override {
+    std::string out;
     const std::vector<Vec3> normals = normalsPerVertex(rest, frame.normals);
     out += normals.empty() ? "OFF\n" : "NOFF\n";
     appendInt(out, static_cast<long long>(frame.positions.size()));
@@ -104,6 +105,7 @@ class OffEncoder final : public FrameEncoder {
       }
       out += '\n';
     }
+    sink.append(out);
   }
 
  private:

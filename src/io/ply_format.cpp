@@ -146,7 +146,8 @@ class PlyEncoder final : public FrameEncoder {
  public:
   explicit PlyEncoder(const WriteOptions& o) : ascii_(o.ascii), precision_(o.precision) {}
 
-  void encode(const Mesh& rest, const FrameView& frame, std::string& out) override {
+  void encode(const Mesh& rest, const FrameView& frame, ByteSink& sink) const override {
+    std::string out;
     const std::vector<Vec3> normals = normalsPerVertex(rest, frame.normals);
     const bool colors = !rest.colors.empty();
     std::uint32_t widest = 0;
@@ -187,6 +188,7 @@ class PlyEncoder final : public FrameEncoder {
         for (std::uint32_t k = k0; k < k1; ++k) appendI32(out, rest.corners[k].v);
       }
     }
+    sink.append(out);
   }
 
  private:

@@ -46,7 +46,8 @@ void appendVec(std::string& out, const Vec3& v) {
 
 class StlEncoder final : public FrameEncoder {
  public:
-  void encode(const Mesh& rest, const FrameView& frame, std::string& out) override {
+  void encode(const Mesh& rest, const FrameView& frame, ByteSink& sink) const override {
+    std::string out;
     std::call_once(once_, [&] { triangles_ = fanTriangles(rest); });
     std::string header = "fcdeform frame " + std::to_string(frame.frame);
     header.resize(80, ' ');
@@ -66,11 +67,12 @@ class StlEncoder final : public FrameEncoder {
       appendVec(out, c);
       out += std::string(2, '\0');  // attribute byte count
     }
+    sink.append(out);
   }
 
  private:
-  std::once_flag once_;
-  std::vector<std::uint32_t> triangles_;
+  mutable std::once_flag once_;
+  mutable std::vector<std::uint32_t> triangles_;
 };
 
 }  // namespace

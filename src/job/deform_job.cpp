@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "core/checksum.h"
 #include "core/error.h"
 #include "core/file_read.h"
 #include "core/version.h"
@@ -116,8 +117,9 @@ std::string normalsName(NormalsMode m) {
 struct FrameSlot {
   std::vector<Vec3> positions, normals;
   std::vector<Mat3> jacobians;
-  std::unique_ptr<FrameEncoder> encoder;
-  std::string bytes;
+  std::string bytes;  // the frame for standard output
+  std::uint64_t size = 0;
+  std::string checksum;
   int frame = 0;
   double seconds = 0;
 };
@@ -317,16 +319,19 @@ DeformResult runDeform(const DeformOptions& o, const FormatRegistry& registry, D
   const size_t cores = o.threads > 0 ? static_cast<size_t>(o.threads)
                                      : std::max(1u, std::thread::hardware_concurrency());
   const size_t workers = std::max<size_t>(1, std::min(todo.size(), cores));
-  const Deformer deformer(
-      j.anim, j.rest.positions,
-      {.jacobians = j.analytic, .threads = static_cast<int>(workers > 1 ? 1 : cores)}, diag);
+  const Deformer deformer(j.anim, j.rest.positions,
+                          {.jacobians = j.analytic,
+                           .threads = static_cast<int>(workers > 1 ? 1 : cores),
+                           .table_threads = static_cast<int>(cores)},
+                          diag);
   std::vector<FrameSlot> slots(workers);
   for (FrameSlot& s : slots) {
     s.positions.resize(j.rest.positions.size());
     s.normals.resize(j.rest.normals.size());
     s.jacobians.resize(j.analytic ? j.rest.positions.size() : 0);
-    if (!j.sequence) s.encoder = j.out->frame_encoder(o.write);
   }
+  const std::unique_ptr<FrameEncoder> encoder =
+      j.sequence ? nullptr : j.out->frame_encoder(o.write);
 
   // Computes (and for per-frame formats encodes and writes) j.frames[todo[k]] in slot |s|.
   auto work = [&](FrameSlot& s, size_t k) {
@@ -339,10 +344,23 @@ DeformResult runDeform(const DeformOptions& o, const FormatRegistry& registry, D
     else if (o.normals == NormalsMode::Recompute)
       recomputeNormals(j.rest, s.positions, s.normals);
     checkFrameFinite(s.frame, s.positions, s.normals);
-    if (!j.sequence) {
-      s.bytes.clear();
-      s.encoder->encode(j.rest, {s.frame, s.frame / j.anim.fps, s.positions, s.normals}, s.bytes);
-      if (!j.to_stdout) writeFileAtomic(j.paths[i], s.bytes);
+    const FrameView view{s.frame, s.frame / j.anim.fps, s.positions, s.normals};
+    if (j.to_stdout) {
+      s.bytes = encodeFrame(*encoder, j.rest, view);
+      s.size = s.bytes.size();
+    } else if (!j.sequence) {
+      // Streamed to the file and its checksum in pieces that are still in the cache.
+      AtomicFile file(j.paths[i]);
+      Checksum sum;
+      ByteSink sink([&](std::string_view piece) {
+        file.write(piece);
+        sum.update(piece);
+      });
+      encoder->encode(j.rest, view, sink);
+      sink.flush();
+      file.commit();
+      s.size = sink.size();
+      s.checksum = sum.hex();
     }
     s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
@@ -385,13 +403,12 @@ DeformResult runDeform(const DeformOptions& o, const FormatRegistry& registry, D
           o.stdout_sink->flush();
           if (!*o.stdout_sink) fail(ErrorKind::IoError, "<stdout>", "write failed");
         } else {
-          written.push_back(
-              {s.frame, fs::path(path).filename().string(), s.bytes.size(), checksumHex(s.bytes)});
+          written.push_back({s.frame, fs::path(path).filename().string(), s.size, s.checksum});
           result.files.push_back(path);
         }
         if (on_frame)
-          on_frame({s.frame, path, sequence ? sequence->lastFrameBytes().size() : s.bytes.size(),
-                    s.seconds, false, j.frames.size()});
+          on_frame({s.frame, path, sequence ? sequence->lastFrameBytes().size() : s.size, s.seconds,
+                    false, j.frames.size()});
       }
     }
     if (sequence) sequence->finish();

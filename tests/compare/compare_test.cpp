@@ -19,9 +19,7 @@ using test::ScratchDir;
 void writeObj(const Mesh& mesh, const std::string& path, size_t moved, Vec3 offset) {
   std::vector<Vec3> p = mesh.positions;
   p[moved] = p[moved] + offset;
-  std::string bytes;
-  objFormat().frame_encoder({})->encode(mesh, {1, 0, p, mesh.normals}, bytes);
-  writeFileAtomic(path, bytes);
+  writeFileAtomic(path, encodeFrame(*objFormat().frame_encoder({}), mesh, {1, 0, p, mesh.normals}));
 }
 
 TEST(Compare, FindsTheFrameAndVertexOverTheTolerance) {

@@ -43,9 +43,7 @@ inline std::vector<Vec3> movedNormals(const Mesh& mesh) {
 inline std::string encodeFrame(const std::string& format, const WriteOptions& options,
                                const Mesh& mesh, const FrameView& frame) {
   const FormatRegistry registry = builtinFormats();
-  std::string out;
-  registry.byName(format)->frame_encoder(options)->encode(mesh, frame, out);
-  return out;
+  return fcd::encodeFrame(*registry.byName(format)->frame_encoder(options), mesh, frame);
 }
 
 inline void writeBytes(const std::string& path, const std::string& bytes) {

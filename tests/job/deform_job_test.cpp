@@ -5,6 +5,7 @@
 #include <atomic>
 #include <sstream>
 
+#include "core/checksum.h"
 #include "core/error.h"
 #include "core/file_read.h"
 #include "io/atomic_file.h"

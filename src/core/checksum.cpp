@@ -1,0 +1,42 @@
+#include "core/checksum.h"
+
+#include <cstdio>
+
+#define XXH_INLINE_ALL
+#include <xxhash.h>
+
+namespace fcd {
+
+namespace {
+
+std::string hex(unsigned long long h) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", h);
+  return buf;
+}
+
+}  // namespace
+
+std::string checksumHex(std::string_view data) {
+  return hex(XXH64(data.data(), data.size(), 0));
+}
+
+struct Checksum::State {
+  XXH64_state_t xxh;
+};
+
+Checksum::Checksum() : state_(std::make_unique<State>()) {
+  XXH64_reset(&state_->xxh, 0);
+}
+
+Checksum::~Checksum() = default;
+
+void Checksum::update(std::string_view bytes) {
+  XXH64_update(&state_->xxh, bytes.data(), bytes.size());
+}
+
+std::string Checksum::hex() const {
+  return fcd::hex(XXH64_digest(&state_->xxh));
+}
+
+}  // namespace fcd

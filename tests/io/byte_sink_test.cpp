@@ -1,0 +1,87 @@
+#include "io/byte_sink.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+
+#include "core/checksum.h"
+#include "io/atomic_file.h"
+#include "support/golden.h"
+
+namespace fcd {
+namespace {
+
+// Some lines through reserve/commit and some large spans through append, as the OBJ writer
+// does.
+void fill(ByteSink& sink) {
+  for (int i = 0; i < 5000; ++i) {
+    char* p = sink.reserve(40);
+    const int n = std::snprintf(p, 40, "v %d %d %d\n", i, 2 * i, 3 * i);
+    sink.commit(p + n);
+    if (i % 1000 == 999) sink.append(std::string(3000 + i, 'a' + i % 26));
+  }
+}
+
+TEST(ByteSink, DrainedPiecesAreTheCollectedBytes) {
+  std::string collected = "kept:";
+  {
+    ByteSink sink(collected);
+    fill(sink);
+    sink.flush();
+    EXPECT_EQ(sink.size(), collected.size() - 5);
+  }
+  ASSERT_EQ(collected.substr(0, 5), "kept:") << "a collecting sink appends";
+
+  std::string joined;
+  std::size_t pieces = 0, largest = 0;
+  ByteSink sink(
+      [&](std::string_view piece) {
+        joined += piece;
+        ++pieces;
+        largest = std::max(largest, piece.size());
+      },
+      4096);
+  fill(sink);
+  sink.flush();
+  EXPECT_EQ(joined, collected.substr(5));
+  EXPECT_EQ(sink.size(), joined.size());
+  EXPECT_LE(largest, 4096u) << "pieces stay within the chunk";
+  EXPECT_GT(pieces, joined.size() / 4096) << "the bytes go out as the buffer fills";
+}
+
+TEST(ByteSink, StreamedChecksumIsTheWholeChecksum) {
+  std::string all;
+  ByteSink collect(all);
+  fill(collect);
+  collect.flush();
+  Checksum sum;
+  ByteSink sink([&](std::string_view piece) { sum.update(piece); }, 1000);
+  fill(sink);
+  sink.flush();
+  EXPECT_EQ(sum.hex(), checksumHex(all));
+  EXPECT_EQ(checksumHex(""), "ef46db3751d8e999") << "XXH64 of nothing, as xxhsum -H1 prints it";
+}
+
+TEST(AtomicFile, NothingAppearsUntilCommitAndNothingStaysWithout) {
+  const test::ScratchDir dir("atomic_file");
+  const std::string path = dir / "out.obj";
+  {
+    AtomicFile file(path);
+    file.write("half a frame");
+    EXPECT_FALSE(std::filesystem::exists(path));
+    EXPECT_TRUE(std::filesystem::exists(temporaryPathFor(path)));
+  }  // destroyed without commit, as when an exception passes
+  EXPECT_TRUE(test::listDir(dir.path()).empty());
+  {
+    AtomicFile file(path);
+    file.write("whole ");
+    file.write("frame");
+    file.commit();
+  }
+  EXPECT_EQ(test::readText(path), "whole frame");
+  EXPECT_EQ(test::listDir(dir.path()).size(), 1u);
+}
+
+}  // namespace
+}  // namespace fcd
