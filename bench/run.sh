@@ -35,8 +35,10 @@ RES=$WORK/results.txt
 put() { echo "$1 $2" >> "$RES"; }
 
 # timed KEY CMD...: wall seconds, peak RSS (MB) and CPU seconds of CMD, recorded under KEY.
+# Each run starts with no dirty pages, so that none pays for writing back another's bytes.
 timed() {
   local key=$1; shift
+  sync
   if ! "$FB" time "$WORK/t.txt" -- "$@" > "$WORK/log.txt" 2>&1; then
     echo "run.sh: failed: $*" >&2; cat "$WORK/log.txt" >&2; exit 1
   fi

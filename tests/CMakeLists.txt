@@ -8,6 +8,7 @@ add_executable(fcdeform_tests
   anim/key_blend_test.cpp
   cli/cli_test.cpp
   compare/compare_test.cpp
+  core/trig_test.cpp
   deform/combine_test.cpp
   deform/deformer_fast_path_test.cpp
   deform/deformer_test.cpp

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <new>
 
+#include "core/trig.h"
+
 namespace fcd {
 
 namespace {
@@ -26,8 +28,8 @@ inline void fillPlaneRotation(int i, int j, double c, double s, Mat3& r, Mat3* d
 Mat3 axisRotation(int axis, double angle, Mat3* derivative) {
   Mat3 r;
   // The plane turned about |axis|.
-  fillPlaneRotation((axis + 1) % 3, (axis + 2) % 3, std::cos(angle), std::sin(angle), r,
-                    derivative);
+  const SinCos sc = sinCos(angle);
+  fillPlaneRotation((axis + 1) % 3, (axis + 2) % 3, sc.cos, sc.sin, r, derivative);
   return r;
 }
 
@@ -136,8 +138,8 @@ namespace {
 // axisRotation with the axis known at compile time, so that the matrices stay in registers.
 template <int kAxis>
 void axisRotationFixed(double angle, Mat3& r, Mat3* derivative) {
-  fillPlaneRotation((kAxis + 1) % 3, (kAxis + 2) % 3, std::cos(angle), std::sin(angle), r,
-                    derivative);
+  const SinCos sc = sinCos(angle);
+  fillPlaneRotation((kAxis + 1) % 3, (kAxis + 2) % 3, sc.cos, sc.sin, r, derivative);
 }
 
 // The common case, one axis turning (a twist): only application step kStep, about axis kAxis,
@@ -215,12 +217,65 @@ union RawMat3 {
 
 }  // namespace
 
+namespace {
+// Any number of turning axes; the plan's constant factors reused.
+Vec3 deformGeneral(const CombinePlan& plan, const DomainMap& map, Vec3 p, const VertexFactors& f,
+                   Mat3* jacobian);
+}  // namespace
+
 Vec3 deformVertexPlanned(const CombinePlan& plan, const DomainMap& map, Vec3 p,
                          const VertexFactors& f, Mat3* jacobian) {
   if (plan.single_turn >= 0) {
     return jacobian ? deformOneTurnStep<true>(plan, map, p, f, jacobian)
                     : deformOneTurnStep<false>(plan, map, p, f, nullptr);
   }
+  return deformGeneral(plan, map, p, f, jacobian);
+}
+
+namespace {
+
+template <int kStep, int kAxis, bool kJacobian>
+void oneTurnBatch(const CombinePlan& plan, const DomainMap& map, const Vec3* p,
+                  const VertexFactors* f, std::size_t n, Vec3* out, Mat3* jacobians) {
+  for (std::size_t i = 0; i < n; ++i)
+    out[i] = deformOneTurn<kStep, kAxis, kJacobian>(plan, map, p[i], f[i],
+                                                    kJacobian ? jacobians + i : nullptr);
+}
+
+template <bool kJacobian>
+void oneTurnBatchAt(const CombinePlan& plan, const DomainMap& map, const Vec3* p,
+                    const VertexFactors* f, std::size_t n, Vec3* out, Mat3* jacobians) {
+  // Which step and axis turn is fixed for the whole frame: chosen once, not per vertex.
+  using Batch = void (*)(const CombinePlan&, const DomainMap&, const Vec3*, const VertexFactors*,
+                         std::size_t, Vec3*, Mat3*);
+  static constexpr Batch kBatches[3][3] = {
+      {oneTurnBatch<0, 0, kJacobian>, oneTurnBatch<0, 1, kJacobian>, oneTurnBatch<0, 2, kJacobian>},
+      {oneTurnBatch<1, 0, kJacobian>, oneTurnBatch<1, 1, kJacobian>, oneTurnBatch<1, 2, kJacobian>},
+      {oneTurnBatch<2, 0, kJacobian>, oneTurnBatch<2, 1, kJacobian>,
+       oneTurnBatch<2, 2, kJacobian>}};
+  const int step = plan.single_turn;
+  kBatches[step][map.rotation_order[step]](plan, map, p, f, n, out, jacobians);
+}
+
+}  // namespace
+
+void deformVerticesPlanned(const CombinePlan& plan, const DomainMap& map, const Vec3* p,
+                           const VertexFactors* f, std::size_t n, Vec3* out, Mat3* jacobians) {
+  if (plan.single_turn >= 0) {
+    if (jacobians)
+      oneTurnBatchAt<true>(plan, map, p, f, n, out, jacobians);
+    else
+      oneTurnBatchAt<false>(plan, map, p, f, n, out, nullptr);
+    return;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    out[i] = deformGeneral(plan, map, p[i], f[i], jacobians ? jacobians + i : nullptr);
+}
+
+namespace {
+
+Vec3 deformGeneral(const CombinePlan& plan, const DomainMap& map, Vec3 p, const VertexFactors& f,
+                   Mat3* jacobian) {
   const Factors c = combineFactors(f, map.angle_scale);
   const Vec3 d = p - map.pivot;
   const Vec3 g{c.s[0] * d.x, c.s[1] * d.y, c.s[2] * d.z};
@@ -262,5 +317,7 @@ Vec3 deformVertexPlanned(const CombinePlan& plan, const DomainMap& map, Vec3 p,
   jacobianColumns(map, f, c.s, d, g, R.m, partials, jacobian);
   return out;
 }
+
+}  // namespace
 
 }  // namespace fcd

@@ -5,6 +5,8 @@
 // The Jacobian J = ∂p'/∂p follows by the chain rule through q = (p − min) / extent.
 #pragma once
 
+#include <cstddef>
+
 #include "core/vec.h"
 #include "deform/domain.h"
 
@@ -54,5 +56,10 @@ CombinePlan makeCombinePlan(const DomainMap& map, const bool active[27]);
 // deformVertex with |plan|'s constants; |f| must hold reset() values in the inactive slots.
 Vec3 deformVertexPlanned(const CombinePlan& plan, const DomainMap& map, Vec3 p,
                          const VertexFactors& f, Mat3* jacobian);
+
+// deformVertexPlanned for |n| vertices: out[i] (and jacobians[i] when not null) from p[i] and
+// f[i]. The kind of rotation is chosen once for the batch, so the per-vertex code is inlined.
+void deformVerticesPlanned(const CombinePlan& plan, const DomainMap& map, const Vec3* p,
+                           const VertexFactors* f, std::size_t n, Vec3* out, Mat3* jacobians);
 
 }  // namespace fcd

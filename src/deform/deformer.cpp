@@ -219,36 +219,45 @@ void Deformer::planFrame(double frame, bool jacobians, FramePlan& plan) const {
   }
 }
 
+// Vertices whose factors are gathered before they are combined in one batch: the batch's
+// factors (432 bytes a vertex) stay in the L1 cache.
+constexpr std::size_t kBatch = 32;
+
 // The hot loop: flat arrays, no allocation, no virtual call. Each vertex sets the same slots
 // with the same expressions as deformPoint, so the results are the same doubles.
 template <bool kJacobian>
 void Deformer::run(const FramePlan& plan, std::size_t begin, std::size_t end, Vec3* positions,
                    Mat3* jacobians) const {
-  VertexFactors f;
-  f.reset();  // inactive slots keep these values; active ones are written at every vertex
+  VertexFactors f[kBatch];
+  for (VertexFactors& v : f) v.reset();  // inactive slots keep these values
   const int count = plan.count;
-  for (std::size_t i = begin; i < end; ++i) {
+  for (std::size_t b = begin; b < end; b += kBatch) {
+    const std::size_t n = std::min(kBatch, end - b);
     for (int j = 0; j < count; ++j) {
       const FramePlan::Source& s = plan.sources[j];
-      const KeyBlend& b = s.blend;
-      if (plan.tables) {
-        if (b.w1 == 0.0) {
-          f.value[s.slot] = b.w0 * s.v0[i];
-          if constexpr (kJacobian) f.slope[s.slot] = b.w0 * s.s0[i];
-        } else {
-          f.value[s.slot] = b.w0 * s.v0[i] + b.w1 * s.v1[i];
-          if constexpr (kJacobian) f.slope[s.slot] = b.w0 * s.s0[i] + b.w1 * s.s1[i];
+      const KeyBlend& kb = s.blend;
+      const int slot = s.slot;
+      if (!plan.tables) {
+        const Channel& ch = anim_.channels[s.channel];
+        for (std::size_t k = 0; k < n; ++k) {
+          const CurveSample cs = sampleChannel(ch, kb, coords_[b + k][ch.target.coord]);
+          f[k].value[slot] = cs.value;
+          f[k].slope[slot] = cs.slope;
+        }
+      } else if (kb.w1 == 0.0) {
+        for (std::size_t k = 0; k < n; ++k) {
+          f[k].value[slot] = kb.w0 * s.v0[b + k];
+          if constexpr (kJacobian) f[k].slope[slot] = kb.w0 * s.s0[b + k];
         }
       } else {
-        const Channel& ch = anim_.channels[s.channel];
-        const CurveSample cs = sampleChannel(ch, b, coords_[i][ch.target.coord]);
-        f.value[s.slot] = cs.value;
-        f.slope[s.slot] = cs.slope;
+        for (std::size_t k = 0; k < n; ++k) {
+          f[k].value[slot] = kb.w0 * s.v0[b + k] + kb.w1 * s.v1[b + k];
+          if constexpr (kJacobian) f[k].slope[slot] = kb.w0 * s.s0[b + k] + kb.w1 * s.s1[b + k];
+        }
       }
     }
-    Mat3* jacobian = nullptr;
-    if constexpr (kJacobian) jacobian = &jacobians[i - begin];
-    positions[i - begin] = deformVertexPlanned(combine_, map_, rest_[i], f, jacobian);
+    deformVerticesPlanned(combine_, map_, rest_.data() + b, f, n, positions + (b - begin),
+                          kJacobian ? jacobians + (b - begin) : nullptr);
   }
 }
 
