@@ -55,7 +55,8 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   setupFormats(app, ctx);
   setupPlot(app, ctx);
   setupPreview(app, ctx);
-  for (CLI::App* sub : app.get_subcommands({})) sub->footer(kExitCodes);
+  // -q, -v and --log-json may also follow the subcommand, where scripts tend to put them.
+  for (CLI::App* sub : app.get_subcommands({})) sub->footer(kExitCodes)->fallthrough();
 
   std::vector<std::string> reversed(args.rbegin(), args.rend());
   try {

@@ -237,6 +237,10 @@ TEST(Cli, FlatMeshWarnsOnceAndDeforms) {
       {"-q", "deform", testdata("anim/taper_twist.json"), mesh, "-o", out.str(), "--frames", "47"});
   EXPECT_EQ(r.code, 0);
   EXPECT_EQ(r.err, "") << "--quiet drops warnings";
+  r = runCli({"deform", testdata("anim/taper_twist.json"), mesh, "-o", out.str(), "--frames",
+              "46", "--quiet"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "") << "--quiet may follow the subcommand";
 }
 
 TEST(Cli, OutputBytesAreReproducible) {
