@@ -234,9 +234,11 @@ Vec3 deformVertexPlanned(const CombinePlan& plan, const DomainMap& map, Vec3 p,
 
 namespace {
 
+// flatten: the whole per-vertex computation inlined into the loop.
 template <int kStep, int kAxis, bool kJacobian>
-void oneTurnBatch(const CombinePlan& plan, const DomainMap& map, const Vec3* p,
-                  const VertexFactors* f, std::size_t n, Vec3* out, Mat3* jacobians) {
+[[gnu::flatten]] void oneTurnBatch(const CombinePlan& plan, const DomainMap& map, const Vec3* p,
+                                   const VertexFactors* f, std::size_t n, Vec3* out,
+                                   Mat3* jacobians) {
   for (std::size_t i = 0; i < n; ++i)
     out[i] = deformOneTurn<kStep, kAxis, kJacobian>(plan, map, p[i], f[i],
                                                     kJacobian ? jacobians + i : nullptr);
@@ -257,6 +259,13 @@ void oneTurnBatchAt(const CombinePlan& plan, const DomainMap& map, const Vec3* p
   kBatches[step][map.rotation_order[step]](plan, map, p, f, n, out, jacobians);
 }
 
+[[gnu::flatten]] void generalBatch(const CombinePlan& plan, const DomainMap& map, const Vec3* p,
+                                   const VertexFactors* f, std::size_t n, Vec3* out,
+                                   Mat3* jacobians) {
+  for (std::size_t i = 0; i < n; ++i)
+    out[i] = deformGeneral(plan, map, p[i], f[i], jacobians ? jacobians + i : nullptr);
+}
+
 }  // namespace
 
 void deformVerticesPlanned(const CombinePlan& plan, const DomainMap& map, const Vec3* p,
@@ -268,8 +277,7 @@ void deformVerticesPlanned(const CombinePlan& plan, const DomainMap& map, const 
       oneTurnBatchAt<false>(plan, map, p, f, n, out, nullptr);
     return;
   }
-  for (std::size_t i = 0; i < n; ++i)
-    out[i] = deformGeneral(plan, map, p[i], f[i], jacobians ? jacobians + i : nullptr);
+  generalBatch(plan, map, p, f, n, out, jacobians);
 }
 
 namespace {
