@@ -55,11 +55,12 @@ def main():
             row(m, r[f"{m}.blender.export.frames"], "OBJ", "Blender 3.4 export", "auto", bl_exp, 0,
                 r[f"{m}.blender.export.process.peak"])
         pc2_name = "fcdeform" if r.get("has_pc2") == 1 else "PC2 stand-in (fcd_bench)"
+        pc2_threads = 2 if r.get("has_pc2") == 1 and r.get("has_threads") == 1 else 1
         pc2 = {}
         for kind in ("light", "heavy"):
             pc2[kind], cpu = marginal(m, f"pc2.{kind}.1", f"pc2.{kind}.{n_seq}", n_seq)
             cpu_of[f"pc2.{kind}"] = cpu
-            row(m, n_seq, "PC2", f"{pc2_name}, {kind}", 1, pc2[kind], cpu,
+            row(m, n_seq, "PC2", f"{pc2_name}, {kind}", pc2_threads, pc2[kind], cpu,
                 r[f"{m}.pc2.{kind}.{n_seq}.peak"])
         dd = r[f"{m}.dd.wall"] / n_seq
         row(m, n_seq, "PC2 bytes", "dd", 1, dd, r[f"{m}.dd.cpu"] / n_seq, r[f"{m}.dd.peak"])

@@ -72,8 +72,10 @@ for m in $MESHES; do
   echo "== $m: $V vertices" >&2
 
   # OBJ sequence; one frame alone gives the start-up cost (reading the mesh) to subtract.
-  fresh obj1; timed "$m.obj1" "$FCD" deform "light$m.json" "spot$m.obj" -o obj1 --frames 1
-  fresh obj; timed "$m.obj" "$FCD" deform "light$m.json" "spot$m.obj" -o obj --frames "$OBJF"
+  # fcdeform uses every core by default: the first runs are held to one thread.
+  T1=(); [ $HAS_THREADS = 1 ] && T1=(--threads 1)
+  fresh obj1; timed "$m.obj1" "$FCD" deform "light$m.json" "spot$m.obj" -o obj1 --frames 1 "${T1[@]}"
+  fresh obj; timed "$m.obj" "$FCD" deform "light$m.json" "spot$m.obj" -o obj --frames "$OBJF" "${T1[@]}"
   put "$m.obj.bytes" "$(bytes_in obj)"
   if [ $HAS_THREADS = 1 ]; then
     fresh obj2; timed "$m.obj.t2" "$FCD" deform "light$m.json" "spot$m.obj" -o obj2 --frames "$OBJF" --threads 2
@@ -89,7 +91,7 @@ for m in $MESHES; do
     for n in 1 $SEQN; do
       fresh pc2
       if [ $HAS_PC2 = 1 ]; then
-        timed "$m.pc2.$kind.$n" "$FCD" deform "$kind$m.json" "spot$m.obj" -o pc2 --format pc2 --normals none --frames "1-$n"
+        timed "$m.pc2.$kind.$n" "$FCD" deform "$kind$m.json" "spot$m.obj" -o pc2 --format pc2 --normals none --frames "1-$n" --threads 2
       else
         timed "$m.pc2.$kind.$n" "$FB" pc2 "$kind$m.json" "spot$m.obj" $n pc2/out.pc2
       fi
