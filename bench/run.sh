@@ -34,16 +34,25 @@ RES=$WORK/results.txt
 : > "$RES"
 put() { echo "$1 $2" >> "$RES"; }
 
-# timed KEY CMD...: wall seconds, peak RSS (MB) and CPU seconds of CMD, recorded under KEY.
-# Each run starts with no dirty pages, so that none pays for writing back another's bytes.
+# timed KEY CMD...: wall seconds, peak RSS (MB) and CPU seconds of CMD, recorded under KEY; the
+# fastest of $REPEAT runs (short runs are repeated, so that one hiccup of a shared machine does
+# not become the figure). Each run starts with no dirty pages, so that none pays for writing
+# back another's bytes; CMD must not mind being run again.
+REPEAT=1
 timed() {
   local key=$1; shift
-  sync
-  if ! "$FB" time "$WORK/t.txt" -- "$@" > "$WORK/log.txt" 2>&1; then
-    echo "run.sh: failed: $*" >&2; cat "$WORK/log.txt" >&2; exit 1
-  fi
-  read -r wall peak cpu < "$WORK/t.txt"
-  put "$key.wall" "$wall"; put "$key.peak" "$peak"; put "$key.cpu" "$cpu"
+  local best="" k
+  for ((k = 0; k < REPEAT; k++)); do
+    sync
+    if ! "$FB" time "$WORK/t.txt" -- "$@" > "$WORK/log.txt" 2>&1; then
+      echo "run.sh: failed: $*" >&2; cat "$WORK/log.txt" >&2; exit 1
+    fi
+    read -r wall peak cpu < "$WORK/t.txt"
+    if [ -z "$best" ] || awk -v a="$wall" -v b="$best" 'BEGIN { exit !(a < b) }'; then
+      best=$wall; best_peak=$peak; best_cpu=$cpu
+    fi
+  done
+  put "$key.wall" "$best"; put "$key.peak" "$best_peak"; put "$key.cpu" "$best_cpu"
 }
 bytes_in() { find "$1" -type f -printf '%s\n' | awk '{s += $1} END {print s + 0}'; }
 fresh() { rm -rf "$1"; mkdir -p "$1"; }
@@ -60,7 +69,8 @@ put load "$(cut -d' ' -f1 /proc/loadavg)"
 
 if [ $QUICK = 1 ]; then MESHES="30k"; else MESHES="30k 1m"; fi
 for m in $MESHES; do
-  split=3; [ "$m" = 1m ] && split=18
+  split=3; REPEAT=3
+  [ "$m" = 1m ] && split=18 && REPEAT=1
   [ -s "spot$m.obj" ] || "$FB" mesh "$ROOT/testdata/meshes/spot.obj" $split "spot$m.obj" >/dev/null
   "$FB" anim light "spot$m.obj" "light$m.json"
   "$FB" anim heavy "spot$m.obj" "heavy$m.json"
@@ -74,11 +84,11 @@ for m in $MESHES; do
   # OBJ sequence; one frame alone gives the start-up cost (reading the mesh) to subtract.
   # fcdeform uses every core by default: the first runs are held to one thread.
   T1=(); [ $HAS_THREADS = 1 ] && T1=(--threads 1)
-  fresh obj1; timed "$m.obj1" "$FCD" deform "light$m.json" "spot$m.obj" -o obj1 --frames 1 "${T1[@]}"
-  fresh obj; timed "$m.obj" "$FCD" deform "light$m.json" "spot$m.obj" -o obj --frames "$OBJF" "${T1[@]}"
+  fresh obj1; timed "$m.obj1" "$FCD" deform "light$m.json" "spot$m.obj" -o obj1 --frames 1 "${T1[@]}" --overwrite
+  fresh obj; timed "$m.obj" "$FCD" deform "light$m.json" "spot$m.obj" -o obj --frames "$OBJF" "${T1[@]}" --overwrite
   put "$m.obj.bytes" "$(bytes_in obj)"
   if [ $HAS_THREADS = 1 ]; then
-    fresh obj2; timed "$m.obj.t2" "$FCD" deform "light$m.json" "spot$m.obj" -o obj2 --frames "$OBJF" --threads 2
+    fresh obj2; timed "$m.obj.t2" "$FCD" deform "light$m.json" "spot$m.obj" -o obj2 --frames "$OBJF" --threads 2 --overwrite
     cmp -s obj/spot$m.0045.obj obj2/spot$m.0045.obj || { echo "run.sh: --threads 2 changed the bytes" >&2; exit 1; }
     rm -rf obj2
   fi
@@ -91,7 +101,7 @@ for m in $MESHES; do
     for n in 1 $SEQN; do
       fresh pc2
       if [ $HAS_PC2 = 1 ]; then
-        timed "$m.pc2.$kind.$n" "$FCD" deform "$kind$m.json" "spot$m.obj" -o pc2 --format pc2 --normals none --frames "1-$n" --threads 2
+        timed "$m.pc2.$kind.$n" "$FCD" deform "$kind$m.json" "spot$m.obj" -o pc2 --format pc2 --normals none --frames "1-$n" --threads 2 --overwrite
       else
         timed "$m.pc2.$kind.$n" "$FB" pc2 "$kind$m.json" "spot$m.obj" $n pc2/out.pc2
       fi
