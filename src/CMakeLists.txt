@@ -30,13 +30,16 @@ add_library(fcdeform_lib STATIC
   io/mesh_limits.cpp
   io/obj_reader.cpp
   io/obj_writer.cpp
+  io/off_check.cpp
   io/off_format.cpp
   io/openmesh_reader.cpp
   io/pc2_writer.cpp
+  io/ply_check.cpp
   io/ply_format.cpp
   io/point_cache_file.cpp
   io/point_cache_writer.cpp
   io/stl_format.cpp
+  io/stream_tokens.cpp
   job/deform_job.cpp
   job/frame_spec.cpp
   job/manifest.cpp

@@ -3,6 +3,7 @@
 #include <stdlib.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cerrno>
@@ -135,6 +136,18 @@ std::size_t joinDuplicates(Mesh& mesh, std::size_t file_vertices) {
 }
 
 }  // namespace
+
+void FaceCornerPairs::check(const std::string& label, bool place_is_line) const {
+  const std::uint64_t limit = std::max<std::uint64_t>(std::uint64_t{1} << 30, 8 * corners_);
+  if (pairs_ <= limit) return;
+  fail(ErrorKind::DataInvalid,
+       place_is_line ? label + ":" + std::to_string(widest_place_)
+                     : label + ": byte " + std::to_string(widest_place_),
+       "face " + std::to_string(widest_face_) + " has " + std::to_string(widest_) +
+           " corners: OpenMesh compares every pair of corners in a face, and the faces of this "
+           "file make " +
+           std::to_string(pairs_) + " pairs, more than the limit of " + std::to_string(limit));
+}
 
 Mesh readWithOpenMesh(const std::string& bytes, const OpenMeshInput& input,
                       const std::string& label, Diagnostics& diag) {

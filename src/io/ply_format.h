@@ -6,15 +6,9 @@
 #include <string>
 
 #include "io/format.h"
-#include "io/openmesh_reader.h"
 
 namespace fcd {
 
 FormatDescriptor plyFormat();
-
-// Checks the header against the file size before OpenMesh sees it (OpenMesh 9.0 loops forever
-// on a header without end_header) and returns the declared counts. Throws fcd::Error
-// (DataInvalid) naming |label|.
-OpenMeshInput checkPlyHeader(const std::string& bytes, const std::string& label);
 
 }  // namespace fcd

@@ -1,4 +1,4 @@
-#include "io/ply_format.h"
+#include "io/ply_check.h"
 
 #include <gtest/gtest.h>
 
@@ -6,6 +6,7 @@
 #include <chrono>
 
 #include "core/error.h"
+#include "io/byte_order.h"
 #include "io/format_test_util.h"
 #include "io/openmesh_test_reader.h"
 
@@ -142,7 +143,7 @@ TEST(PlyFormat, HeaderWithoutEndIsRejectedBeforeOpenMeshSeesIt) {
   // OpenMesh 9.0 loops forever on this one.
   const std::string bytes = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n";
   try {
-    checkPlyHeader(bytes, "cut.ply");
+    checkPlyFile(bytes, "cut.ply");
     FAIL() << "accepted";
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), ErrorKind::DataInvalid);
@@ -159,7 +160,7 @@ TEST(PlyFormat, CountsLargerThanTheFileAreRejected) {
       "end_header\n" +
       std::string(100, '\0');
   try {
-    checkPlyHeader(bytes, "big.ply");
+    checkPlyFile(bytes, "big.ply");
     FAIL() << "accepted";
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), ErrorKind::DataInvalid);
@@ -173,6 +174,121 @@ TEST(PlyFormat, ATruncatedBodyIsAnErrorNotAHang) {
   bytes.resize(bytes.size() - 40);
   Diagnostics diag;
   EXPECT_THROW(builtinFormats().byName("ply")->read(bytes, "t.ply", diag), Error);
+}
+
+// The message checkPlyFile gives for |bytes|, or "accepted".
+std::string plyError(const std::string& bytes) {
+  try {
+    checkPlyFile(bytes, "t.ply");
+    return "accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::DataInvalid) << e.what();
+    return e.what();
+  }
+}
+
+const std::string kXyz = "property float x\nproperty float y\nproperty float z\n";
+
+// A binary little-endian PLY of one triangle: |vertex| and |face| are the property lines after
+// x, y, z and the face's, |tail| what follows end_header (12 bytes a vertex, 13 a face).
+std::string binaryPly(const std::string& face_decl = "property list uchar int vertex_indices\n",
+                      const std::string& before_end = "") {
+  std::string b = "ply\nformat binary_little_endian 1.0\nelement vertex 3\n" + kXyz +
+                  "element face 1\n" + face_decl + before_end + "end_header\n";
+  for (float x : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f}) appendF32(b, x);
+  b += '\3';
+  for (std::int32_t i : {0, 1, 2}) appendI32(b, i);
+  return b;
+}
+
+// Fuzz finding ply-timeout-077e9f8a: "format binary_little_endian com". OpenMesh 9.0 reads
+// the version as a float; the failed extraction leaves the stream failed, and its header loop
+// (which checks only bad()) re-reads the last keyword forever.
+TEST(PlyFormat, AVersionThatIsNotANumberIsRefused) {
+  EXPECT_EQ(
+      plyError("ply\nformat binary_little_endian com\nelement vertex 3\n" + kXyz + "end_header\n"),
+      "t.ply:2: the PLY format version must be a number such as 1.0, not 'com'");
+  EXPECT_EQ(plyError("ply\nformat ascii 1e99\nend_header\n"),
+            "t.ply:2: the PLY format version must be a number such as 1.0, not '1e99'");
+  // A count past 2^32 - 1 fails the same way.
+  EXPECT_EQ(plyError("ply\nformat ascii 1.0\nelement vertex 4294967296\n" + kXyz + "end_header\n"),
+            "t.ply:3: element 'vertex' has no valid count ('4294967296')");
+}
+
+TEST(PlyFormat, TheBinaryBodyStartsWhereOpenMeshStartsIt) {
+  EXPECT_EQ(plyError(binaryPly()), "accepted");
+  // OpenMesh counts 12 bytes from the end of the previous word: a comment line or trailing
+  // blanks before end_header move the body.
+  EXPECT_EQ(plyError(binaryPly("property list uchar int vertex_indices\n", "comment last\n")),
+            "t.ply:10: a comment is the last line before end_header: OpenMesh 9.0 then reads the "
+            "binary data from the wrong byte (move the comment up)");
+  EXPECT_EQ(plyError(binaryPly("property list uchar int vertex_indices  \n")),
+            "t.ply:9: end_header must be a line of its own, right after the previous header line "
+            "and without trailing blanks: OpenMesh 9.0 finds the binary data by counting bytes "
+            "from there");
+  std::string crlf = binaryPly();
+  for (std::size_t k = crlf.find("\nend_header\n") + 12; k-- > 0;)
+    if (crlf[k] == '\n') crlf.insert(k, "\r");
+  EXPECT_EQ(plyError(crlf), "accepted");
+}
+
+TEST(PlyFormat, TheBinaryBodyIsScannedRecordByRecord) {
+  std::string b = binaryPly();
+  const std::size_t face = b.size() - 13;
+  b[face] = '\xff';
+  EXPECT_EQ(plyError(b), "t.ply: byte " + std::to_string(face) +
+                             ": face 0 claims a list of 255 entries, more than the rest of the "
+                             "file holds (damaged file?)");
+  b = binaryPly();
+  b[b.size() - 4] = 3;
+  EXPECT_EQ(plyError(b), "t.ply: byte " + std::to_string(b.size() - 4) +
+                             ": face 0: vertex index 3 is out of range (3 vertices)");
+  b = binaryPly("property list int int vertex_indices\n");
+  b.insert(b.size() - 12, std::string(3, '\0'));                   // a 4-byte count
+  for (std::size_t k = 16; k > 12; --k) b[b.size() - k] = '\xff';  // -1: 4294967295 to OpenMesh
+  EXPECT_EQ(plyError(b), "t.ply: byte " + std::to_string(b.size() - 16) +
+                             ": face 0 claims a list of -1 entries, more than the rest of the "
+                             "file holds (damaged file?)");
+  EXPECT_EQ(plyError(binaryPly() + "x"),
+            "t.ply: byte " + std::to_string(binaryPly().size()) +
+                ": 1 bytes follow the last element the header declares (damaged file?)");
+}
+
+TEST(PlyFormat, PropertiesOpenMeshMisreadsAreRefused) {
+  const std::string head = "ply\nformat binary_little_endian 1.0\nelement vertex 3\n";
+  EXPECT_EQ(plyError(head + "property int x\nproperty float y\nproperty float z\nend_header\n"),
+            "t.ply:4: property 'x' of element 'vertex' must be float or double for OpenMesh 9.0, "
+            "not 'int'");
+  EXPECT_EQ(plyError(head + kXyz + "property double red\nend_header\n"),
+            "t.ply:7: colour property 'red' of element 'vertex' is a double, which OpenMesh 9.0 "
+            "misreads (use uchar or float)");
+  EXPECT_EQ(plyError(head + kXyz + "property list uchar float extra\nend_header\n"),
+            "t.ply:7: list property 'extra' of element 'vertex': OpenMesh 9.0 reads only the "
+            "faces' vertex_indices list and misreads the records that hold another");
+  EXPECT_EQ(plyError(binaryPly("property uchar flags\nproperty list uchar int vertex_indices\n")),
+            "t.ply:8: the face element must start with a 'vertex_indices' list: OpenMesh 9.0 "
+            "drops properties before it and misreads the faces");
+  EXPECT_EQ(plyError(binaryPly("property list uint int vertex_indices\n")),
+            "t.ply:8: OpenMesh 9.0 reads list counts of type uchar, uint8, uint16 or int, not "
+            "'uint'");
+  EXPECT_EQ(plyError(head + "property float x\nproperty float y\nend_header\n"),
+            "t.ply:3: the vertex element needs the properties x, y and z, once each");
+}
+
+TEST(PlyFormat, TheAsciiBodyIsReadAsOpenMeshReadsIt) {
+  const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\n" + kXyz +
+                           "element face 1\nproperty list uchar int vertex_indices\n";
+  // Words, whatever the lines; a comment before end_header is harmless in ASCII.
+  EXPECT_EQ(plyError(head + "comment c\nend_header\n0 0 0 1 0 0\n0 1 0 3 0 1 2\n"), "accepted");
+  // "-1" is 4294967295 indices to OpenMesh's unsigned count, read far past the end.
+  EXPECT_EQ(plyError(head + "end_header\n0 0 0\n1 0 0\n0 1 0\n-1 0 1 2\n"),
+            "t.ply:13: face 0 needs a corner count, not '-1'");
+  EXPECT_EQ(plyError(head + "end_header\n0 0 0\n1 1e39 0\n0 1 0\n3 0 1 2\n"),
+            "t.ply:11: '1e39' is not a number OpenMesh can read (it reads y as float32)");
+  EXPECT_EQ(plyError(head + "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"),
+            "t.ply:13: vertex index 7 is out of range (3 vertices)");
+  EXPECT_EQ(plyError(head + "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n"),
+            "t.ply: truncated PLY: the header declares 1 face elements, the file ends in face 0");
 }
 
 }  // namespace
