@@ -21,6 +21,7 @@ add_library(fcdeform_lib STATIC
   deform/normals.cpp
   io/atomic_file.cpp
   io/builtin_formats.cpp
+  io/draco_check.cpp
   io/draco_format.cpp
   io/format.cpp
   io/glb_writer.cpp

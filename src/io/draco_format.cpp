@@ -5,6 +5,7 @@
 #include <mutex>
 
 #include "core/error.h"
+#include "io/draco_check.h"
 #include "io/mesh_encoding.h"
 
 #include <draco/compression/decode.h>
@@ -36,6 +37,7 @@ std::vector<double> pointValues(const draco::Mesh& m, draco::GeometryAttribute::
 }
 
 Mesh readDraco(const std::string& bytes, const std::string& label, Diagnostics&) {
+  checkDracoFile(bytes, label);  // before Draco sizes its tables from the counts
   draco::DecoderBuffer buffer;
   buffer.Init(bytes.data(), bytes.size());
   auto type = draco::Decoder::GetEncodedGeometryType(&buffer);

@@ -1,4 +1,5 @@
 #include "io/draco_format.h"
+#include "io/draco_check.h"
 
 #include <gtest/gtest.h>
 
@@ -10,6 +11,9 @@
 #include "io/mesh_encoding.h"
 
 #include <draco/compression/decode.h>
+#include <draco/compression/encode.h>
+#include <draco/mesh/mesh.h>
+#include <draco/metadata/geometry_metadata.h>
 
 namespace fcd::test {
 namespace {
@@ -132,6 +136,121 @@ TEST(DracoFormat, GarbageIsAnErrorNamingTheFile) {
     EXPECT_EQ(e.kind(), ErrorKind::DataInvalid);
     EXPECT_EQ(std::string(e.what()).rfind("g.drc: ", 0), 0u) << e.what();
   }
+}
+
+// |mesh| encoded by the Draco library itself with |method| at |speed|, with metadata (entries,
+// a sub-metadata and a position attribute's) when |metadata|.
+std::string dracoLibraryEncode(const Mesh& mesh, draco::MeshEncoderMethod method, int speed,
+                               bool metadata) {
+  draco::Mesh dm;
+  dm.set_num_points(static_cast<uint32_t>(mesh.positions.size()));
+  const std::vector<std::uint32_t> t = fanTriangles(mesh);
+  for (size_t k = 0; k < t.size(); k += 3)
+    dm.AddFace({draco::PointIndex(t[k]), draco::PointIndex(t[k + 1]), draco::PointIndex(t[k + 2])});
+  draco::GeometryAttribute ga;
+  ga.Init(draco::GeometryAttribute::POSITION, nullptr, 3, draco::DT_FLOAT32, false,
+          sizeof(float) * 3, 0);
+  const int id = dm.AddAttribute(ga, true, static_cast<uint32_t>(mesh.positions.size()));
+  for (size_t i = 0; i < mesh.positions.size(); ++i) {
+    const float v[3] = {static_cast<float>(mesh.positions[i].x),
+                        static_cast<float>(mesh.positions[i].y),
+                        static_cast<float>(mesh.positions[i].z)};
+    dm.attribute(id)->SetAttributeValue(draco::AttributeValueIndex(static_cast<uint32_t>(i)), v);
+  }
+  if (metadata) {
+    auto md = std::make_unique<draco::GeometryMetadata>();
+    md->AddEntryString("name", "fcdeform test");
+    md->AddEntryIntArray("ints", {1, 2, 3});
+    auto sub = std::make_unique<draco::Metadata>();
+    sub->AddEntryDouble("scale", 2.5);
+    auto subsub = std::make_unique<draco::Metadata>();
+    subsub->AddEntryInt("depth", 2);
+    sub->AddSubMetadata("deeper", std::move(subsub));
+    md->AddSubMetadata("sub", std::move(sub));
+    md->AddSubMetadata("empty", std::make_unique<draco::Metadata>());
+    dm.AddMetadata(std::move(md));
+    auto am = std::make_unique<draco::AttributeMetadata>();
+    am->AddEntryString("what", "positions");
+    dm.AddAttributeMetadata(id, std::move(am));
+  }
+  draco::Encoder encoder;
+  encoder.SetEncodingMethod(method);
+  encoder.SetSpeedOptions(speed, speed);
+  encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, 11);
+  draco::EncoderBuffer buffer;
+  const draco::Status status = encoder.EncodeMeshToBuffer(dm, &buffer);
+  EXPECT_TRUE(status.ok()) << status.error_msg_string();
+  return std::string(buffer.data(), buffer.size());
+}
+
+// The pre-check must take whatever Draco writes: both methods, every speed (the edgebreaker
+// traversal is valence-coded at the slow speeds, plain at the fast ones), with metadata.
+TEST(DracoFormat, ThePreCheckAcceptsWhatDracoWrites) {
+  for (const char* name : {"spot.obj", "cube.obj", "test_sphere.obj", "cornell_box.obj"}) {
+    const Mesh mesh = loadTestMesh(name);
+    for (const auto method : {draco::MESH_SEQUENTIAL_ENCODING, draco::MESH_EDGEBREAKER_ENCODING})
+      for (int speed : {0, 3, 5, 7, 10})
+        for (bool metadata : {false, true}) {
+          SCOPED_TRACE(std::string(name) + " method " + std::to_string(method) + " speed " +
+                       std::to_string(speed) + (metadata ? " with metadata" : ""));
+          const std::string bytes = dracoLibraryEncode(mesh, method, speed, metadata);
+          const DracoCounts c = checkDracoFile(bytes, "d.drc");
+          EXPECT_EQ(c.version_major, 2);
+          EXPECT_EQ(c.version_minor, 2);
+          EXPECT_EQ(c.method, method);
+          EXPECT_EQ(c.faces, fanTriangles(mesh).size() / 3);
+          Diagnostics diag;
+          const Mesh back = builtinFormats().byName("draco")->read(bytes, "d.drc", diag);
+          EXPECT_EQ(back.faceCount(), c.faces);
+        }
+  }
+}
+
+// The message checkDracoFile gives for |bytes|, or "accepted".
+std::string dracoError(const std::string& bytes) {
+  try {
+    checkDracoFile(bytes, "d.drc");
+    return "accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::DataInvalid) << e.what();
+    return e.what();
+  }
+}
+
+// Fuzz findings draco-oom-*: a version 1.1 edgebreaker header whose 32-bit face count says
+// 117 901 063 in a 193-byte file; Draco 1.5.5 reserved 1.4 GB for its corner table first.
+TEST(DracoFormat, CountsTheFileCannotHoldAreRefusedBeforeDracoAllocates) {
+  std::string v11 = std::string("DRACO") + '\1' + '\1' + '\1' + '\1' + std::string(2, '\0') + '\0' +
+                    std::string(4, '\0') + std::string(8, '\7') + '\0' + std::string(4, '\7') +
+                    std::string(4, '\0') + std::string(160, '\0');
+  EXPECT_EQ(dracoError(v11),
+            "d.drc: byte 12: the Draco header claims 117901063 faces, but the 160 bytes after the "
+            "counts cannot encode that many: fcdeform reads at most 1024 per byte of Draco data "
+            "(damaged file?)");
+  // A current edgebreaker file: the face count is a varint after the vertex count.
+  const Mesh cube = loadTestMesh("cube.obj");
+  std::string eb = dracoLibraryEncode(cube, draco::MESH_EDGEBREAKER_ENCODING, 10, false);
+  ASSERT_EQ(dracoError(eb), "accepted");
+  const std::size_t counts = 12;               // after the 11-byte header and the traversal type
+  ASSERT_EQ(static_cast<int>(eb[counts]), 8);  // vertices
+  ASSERT_EQ(static_cast<int>(eb[counts + 1]), 12);  // faces
+  eb.replace(counts + 1, 1, "\xff\xff\xff\x0f");    // 33554431 faces
+  EXPECT_EQ(dracoError(eb),
+            "d.drc: byte 12: the Draco header claims 33554431 faces, but its 11 symbols make at "
+            "most 22 (damaged file?)");
+  std::string seq = dracoLibraryEncode(cube, draco::MESH_SEQUENTIAL_ENCODING, 10, false);
+  ASSERT_EQ(dracoError(seq), "accepted");
+  ASSERT_EQ(static_cast<int>(seq[11]), 12);  // faces, then points
+  ASSERT_EQ(static_cast<int>(seq[12]), 8);
+  seq.replace(12, 1, "\xff\xff\xff\x7f");  // 268435455 points
+  EXPECT_NE(dracoError(seq).find("d.drc: byte 11: the Draco header claims 268435455 points"),
+            std::string::npos);
+  EXPECT_EQ(dracoError(std::string("DRACO\2\2\0\0\0\0", 11)),
+            "d.drc: byte 7: the Draco file holds a point cloud, not a mesh");
+  EXPECT_EQ(dracoError(std::string("DRACO\3\0\1\0\0\0", 11)),
+            "d.drc: byte 5: Draco mesh bitstream version 3.0 (Draco 1.5.5 reads 1.0 to 2.2)");
+  EXPECT_EQ(dracoError(std::string("DRACO\2\2\1\1\0", 10)),
+            "d.drc: byte 9: truncated Draco file: it ends in the header");
 }
 
 }  // namespace

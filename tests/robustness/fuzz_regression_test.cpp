@@ -68,5 +68,16 @@ TEST(FuzzRegression, PlyVersionThatIsNotANumberIsRefused) {
                "number such as 1.0, not 'com'");
 }
 
+// fuzz_draco_reader, draco-oom-3fd36da7 and draco-oom-6715db1e: version 1.1 edgebreaker
+// headers whose 32-bit face counts claim 117 and 387 million faces in 193 and 228 bytes;
+// Draco 1.5.5 allocated 1.4 and 1.5 GB (CornerTable::Reset, vector::reserve) before failing.
+TEST(FuzzRegression, DracoFaceCountsPastTheFileAreRefused) {
+  for (const char* name : {"draco_faces_past_file_117M.drc", "draco_faces_past_file_387M.drc"}) {
+    const Error e = readError("draco", name);
+    EXPECT_EQ(e.kind(), ErrorKind::DataInvalid);
+    EXPECT_EQ(e.where(), std::string(name) + ": byte 12");
+  }
+}
+
 }  // namespace
 }  // namespace fcd
