@@ -60,14 +60,19 @@ TEST(Inputs, FoldersNamedLikeFiles) {
               "is a directory");
 }
 
+// Permissions do not stop root: as root (CI), the program runs as nobody for these two.
 TEST(Inputs, UnreadableFile) {
-  if (::geteuid() == 0)
-    GTEST_SKIP() << "running as root: permissions do not stop reads, so there is nothing to test";
   const ScratchDir out("inputs");
   fs::copy_file(kCube, out / "locked.obj");
-  ::chmod((out / "locked.obj").c_str(), 0);
-  expectError(runCli({"deform", kTwist, out / "locked.obj", "-o", out.str()}), 66,
-              out / "locked.obj", "Permission denied");
+  ASSERT_EQ(::chmod((out / "locked.obj").c_str(), 0), 0);
+  if (::geteuid() == 0) {  // the -o folder is nobody's
+    ASSERT_EQ(::chown(out.path().c_str(), 65534, 65534), 0);
+  }
+  const UnprivilegedResult r =
+      runFcdeformUnprivileged({"deform", kTwist, out / "locked.obj", "-o", out.str()});
+  if (!r.skip.empty()) GTEST_SKIP() << r.skip;
+  expectError(r, 66, out / "locked.obj", "Permission denied");
+  EXPECT_EQ(listDir(out.path()), (std::vector<std::string>{"locked.obj"}));
 }
 
 TEST(Inputs, FifoNamedLikeAMeshOrDescriptionDoesNotBlock) {
@@ -133,20 +138,17 @@ TEST(Inputs, OutputFolderMissingOrNotAFolder) {
 }
 
 TEST(Inputs, OutputFolderUnwritable) {
-  // Permissions do not stop root, but a read-only mount does (/sys in many containers).
-  if (isReadOnlyMount("/sys")) {
+  const ScratchDir dir("inputs");
+  fs::create_directory(dir / "locked");
+  ASSERT_EQ(::chmod((dir / "locked").c_str(), 0555), 0);
+  const UnprivilegedResult r =
+      runFcdeformUnprivileged({"deform", kTwist, kCube, "-o", dir / "locked"});
+  if (!r.skip.empty()) GTEST_SKIP() << r.skip;
+  expectError(r, 73, dir / "locked", "not writable");
+  EXPECT_TRUE(listDir(dir / "locked").empty());
+  // A read-only mount stops root too (/sys in many containers).
+  if (isReadOnlyMount("/sys"))
     expectError(runCli({"deform", kTwist, kCube, "-o", "/sys"}), 73, "/sys", "read-only");
-  } else if (::geteuid() != 0) {
-    const ScratchDir dir("inputs");
-    fs::create_directory(dir / "locked");
-    ::chmod((dir / "locked").c_str(), 0555);
-    expectError(runCli({"deform", kTwist, kCube, "-o", dir / "locked"}), 73, dir / "locked",
-                "not writable");
-    EXPECT_TRUE(listDir(dir / "locked").empty());
-  } else {
-    GTEST_SKIP() << "running as root with no read-only mount to write to: permissions do not "
-                    "stop root, so there is no unwritable folder to test";
-  }
 }
 
 TEST(Inputs, ExistingOutputsAreKeptUnlessOverwriteAndNeverReplacedIfNotFiles) {

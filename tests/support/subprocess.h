@@ -16,6 +16,16 @@ struct ProcessResult {
 // Runs FCD_BINARY with |args| (stdin from /dev/null), stopped after |timeout_seconds|.
 ProcessResult runFcdeform(const std::vector<std::string>& args, int timeout_seconds = 10);
 
+// runFcdeform, but when the tests run as root the program runs as the unprivileged user nobody
+// (uid and gid 65534, no supplementary groups), so that file permissions bind it as they bind
+// a user. When root cannot become nobody (a user namespace that does not map 65534), returns a
+// result with |skip| saying why.
+struct UnprivilegedResult : ProcessResult {
+  std::string skip;
+};
+UnprivilegedResult runFcdeformUnprivileged(const std::vector<std::string>& args,
+                                           int timeout_seconds = 10);
+
 // The lines of |text| (a final line without '\n' counts).
 std::vector<std::string> linesOf(const std::string& text);
 
