@@ -48,6 +48,22 @@ OffMagic offMagic(std::string_view line, bool has_newline, const std::string& la
            " on the first line (OpenMesh reads only [ST][C][N]OFF and one space and BINARY there)");
 }
 
+// OpenMesh 9.0's getColorType: the rest of a COFF vertex or face line, trimmed, counted by its
+// single spaces (tabs do not count), less 2 for texture coordinates. It prints "Error in file
+// format" to stderr for any count but 0 to 6, so such a line is refused here.
+void checkColorRest(std::string_view rest, bool texcoords, const std::string& where) {
+  while (!rest.empty() && isStreamSpace(rest.front())) rest.remove_prefix(1);
+  while (!rest.empty() && isStreamSpace(rest.back())) rest.remove_suffix(1);
+  long count = rest.empty() ? 0 : 1;
+  for (const char c : rest) count += c == ' ';
+  if (texcoords) count -= 2;
+  if (count < 0 || count > 6)
+    fail(ErrorKind::DataInvalid, where,
+         "OpenMesh 9.0 reads the rest of this line as a colour (3 or 4 values" +
+             std::string(texcoords ? ", after 2 texture coordinates" : "") + ") and cannot read " +
+             quoted(rest));
+}
+
 // ASCII OFF as OpenMesh 9.0 reads it: the counts are the first three numbers after the first
 // line (it skips no comments), each vertex is 3 numbers (6 with normals) and then the rest of
 // its line, each face a corner count and as many indices (and the rest of its line for COFF).
@@ -98,6 +114,7 @@ void checkAsciiOff(const std::string& bytes, std::size_t body, const OffMagic& m
         fail(ErrorKind::DataInvalid, at(in.line()),
              quoted(t) + " is not a number OpenMesh can read (it reads OFF as float32)");
     }
+    if (m.colors) checkColorRest(in.restOfLine(), m.texcoords, at(in.line()));
     in.skipLine();
   }
   FaceCornerPairs pairs;
@@ -128,7 +145,10 @@ void checkAsciiOff(const std::string& bytes, std::size_t body, const OffMagic& m
              "vertex index " + std::to_string(*index) + " is out of range (" +
                  std::to_string(vertices) + " vertices)");
     }
-    if (m.colors) in.skipLine();
+    if (m.colors) {
+      checkColorRest(in.restOfLine(), false, at(in.line()));
+      in.skipLine();
+    }
   }
   pairs.check(label, true);
   input.vertices = vertices;

@@ -165,6 +165,16 @@ TEST(OffFormat, TheBodyIsReadAsOpenMeshReadsIt) {
   EXPECT_EQ(offError("OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 0.5 0 0\n3 0 2 1\n"),
             "t.off:6: face 1 needs a corner count, not '0.5' (face colours need a COFF header)");
   EXPECT_EQ(offError("COFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 0.5 0 0\n3 0 2 1\n"), "accepted");
+  // OpenMesh prints to stderr on a colour of other than 0 to 6 values.
+  EXPECT_EQ(offError("COFF\n3 1 0\n0 0 0 1 2 3 4 5 6 7\n1 0 0\n0 1 0\n3 0 1 2\n"),
+            "t.off:3: OpenMesh 9.0 reads the rest of this line as a colour (3 or 4 values) and "
+            "cannot read '1 2 3 4 5 6 7'");
+  EXPECT_EQ(offError("STCOFF\n3 1 0\n0 0 0 1\n1 0 0\n0 1 0\n3 0 1 2\n"),
+            "t.off:3: OpenMesh 9.0 reads the rest of this line as a colour (3 or 4 values, after 2 "
+            "texture coordinates) and cannot read '1'");
+  EXPECT_EQ(offError("COFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 1  2  3  4\n"),
+            "t.off:6: OpenMesh 9.0 reads the rest of this line as a colour (3 or 4 values) and "
+            "cannot read '1  2  3  4'");
   // NOFF: six numbers a vertex; the third takes "3 0 1" from the face line, as in OpenMesh.
   EXPECT_EQ(offError("NOFF\n3 1 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0\n3 0 1 2\n"),
             "t.off: truncated OFF: the header declares 1 faces, the file ends before face 0");
