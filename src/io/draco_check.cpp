@@ -121,12 +121,12 @@ DracoCounts checkDracoFile(const std::string& bytes, const std::string& label) {
   if (v >= version(1, 3) && (flags & 0x8000)) skipMetadata(in);
 
   std::size_t counts_at = in.pos();
-  const auto tooMany = [&](std::uint64_t n, const char* what) {
+  const auto tooMany = [&](std::uint64_t n, const char* what, std::uint64_t per_byte) {
     in.bad(counts_at, "the Draco header claims " + std::to_string(n) + " " + what + ", but the " +
                           std::to_string(in.left()) +
                           " bytes after the counts cannot encode that many: fcdeform reads at "
                           "most " +
-                          std::to_string(kMaxDracoElementsPerByte) +
+                          std::to_string(per_byte) + " " + what +
                           " per byte of Draco data (damaged file?)");
   };
   if (c.method == 0) {  // MeshSequentialDecoder::DecodeConnectivity
@@ -137,7 +137,8 @@ DracoCounts checkDracoFile(const std::string& bytes, const std::string& label) {
       in.bad(counts_at, "the Draco header claims " + std::to_string(c.faces) + " faces, but only " +
                             std::to_string(in.left()) +
                             " bytes follow for their indices (damaged file?)");
-    if (c.vertices > kMaxDracoElementsPerByte * in.left()) tooMany(c.vertices, "points");
+    if (c.vertices > kMaxDracoVerticesPerByte * in.left())
+      tooMany(c.vertices, "points", kMaxDracoVerticesPerByte);
   } else {  // MeshEdgebreakerDecoder: the traversal type, then the connectivity counts
     const std::size_t traversal_at = in.pos();
     if (in.fixed(1, "the header") > 2)
@@ -157,9 +158,10 @@ DracoCounts checkDracoFile(const std::string& bytes, const std::string& label) {
       in.bad(counts_at, "the Draco header claims " + std::to_string(c.faces) + " faces, but its " +
                             std::to_string(symbols) + " symbols make at most " +
                             std::to_string(2 * symbols) + " (damaged file?)");
-    if (c.faces > kMaxDracoElementsPerByte * in.left()) tooMany(c.faces, "faces");
-    if (c.vertices + splits > kMaxDracoElementsPerByte * in.left())
-      tooMany(c.vertices + splits, "vertices");
+    if (c.faces > kMaxDracoFacesPerByte * in.left())
+      tooMany(c.faces, "faces", kMaxDracoFacesPerByte);
+    if (c.vertices + splits > kMaxDracoVerticesPerByte * in.left())
+      tooMany(c.vertices + splits, "vertices", kMaxDracoVerticesPerByte);
   }
   checkElementCount(3 * c.faces, 0, 0, "face corners", in.at(counts_at));
   checkElementCount(c.vertices, 0, 0, "vertices", in.at(counts_at));

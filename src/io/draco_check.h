@@ -4,10 +4,10 @@
 // connectivity: a damaged 200-byte file claiming 400 million faces made it allocate 1.5 GB
 // (CornerTable::Reset, vector::reserve) before failing. checkDracoFile parses the header
 // (magic, version, geometry type, method, flags, metadata, traversal type) and the counts as
-// that decoder reads them, and refuses counts that cannot be right: more faces or vertices
-// than kMaxDracoElementsPerByte per byte of the data that follows them, or counts Draco itself
-// would refuse once it had decoded them (an edgebreaker mesh has at most two faces per
-// symbol), and what the memory budget cannot hold.
+// that decoder reads them, and refuses counts that cannot be right: more faces or vertices per
+// byte of the data that follows them than the limits below, counts Draco itself would refuse
+// once it had decoded them (an edgebreaker mesh has at most two faces per symbol), and what
+// the memory budget cannot hold.
 #pragma once
 
 #include <cstdint>
@@ -15,10 +15,14 @@
 
 namespace fcd {
 
-// Draco's entropy coding gets real meshes to a few faces per byte (1 to 30 at its default
-// quantisation); only degenerate input such as a flat grid quantised to a few bits goes past
-// a few hundred. A count beyond this many per remaining byte is taken as damage.
-inline constexpr std::uint64_t kMaxDracoElementsPerByte = 1024;
+// Draco's entropy coding can decode a few bytes into a large mesh, so a count cannot be proved
+// wrong by the file's size; these are limits instead, per byte of the data after the counts.
+// Measured: fcdeform's writer makes 0.05 to 0.4 vertices a byte (any --draco-bits); Draco's
+// encoder on a flat 700 x 700 grid makes 27 faces and 13 vertices a byte at its default 11-bit
+// quantisation, 65 and 33 at 4 bits, 470 and 240 at 1 bit (refused). Each vertex may carry
+// attributes of up to 255 components, which Draco allocates before it reads them.
+inline constexpr std::uint64_t kMaxDracoFacesPerByte = 128;
+inline constexpr std::uint64_t kMaxDracoVerticesPerByte = 64;
 
 struct DracoCounts {
   int version_major = 0, version_minor = 0;

@@ -225,7 +225,7 @@ TEST(DracoFormat, CountsTheFileCannotHoldAreRefusedBeforeDracoAllocates) {
                     std::string(4, '\0') + std::string(160, '\0');
   EXPECT_EQ(dracoError(v11),
             "d.drc: byte 12: the Draco header claims 117901063 faces, but the 160 bytes after the "
-            "counts cannot encode that many: fcdeform reads at most 1024 per byte of Draco data "
+            "counts cannot encode that many: fcdeform reads at most 128 faces per byte of Draco data "
             "(damaged file?)");
   // A current edgebreaker file: the face count is a varint after the vertex count.
   const Mesh cube = loadTestMesh("cube.obj");
