@@ -20,6 +20,7 @@ add_executable(fcdeform_tests
   io/ply_format_test.cpp
   io/point_cache_test.cpp
   io/stl_format_test.cpp
+  io/stream_tokens_test.cpp
   job/deform_job_test.cpp
   job/frame_spec_test.cpp
   job/golden_test.cpp

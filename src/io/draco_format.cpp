@@ -22,6 +22,12 @@ std::vector<double> pointValues(const draco::Mesh& m, draco::GeometryAttribute::
                                 const std::string& label) {
   const draco::PointAttribute* att = m.GetNamedAttribute(type);
   if (!att || att->num_components() < n) return {};
+  // Draco converts a bool component by loading its byte as a bool, undefined for a byte that is
+  // neither 0 nor 1 (found by fuzzing); no geometry is boolean anyway.
+  if (att->data_type() == draco::DT_BOOL)
+    fail(ErrorKind::DataInvalid, label,
+         "the Draco " + draco::GeometryAttribute::TypeToString(type) +
+             " attribute is of type bool, which fcdeform does not read");
   std::vector<double> out;
   out.reserve(static_cast<size_t>(m.num_points()) * static_cast<size_t>(n));
   std::array<float, 4> v{};

@@ -71,10 +71,19 @@ locale_t cLocale() {
 
 std::optional<float> streamFloat(std::string_view token) {
   if (!isDecimalNumber(token)) return std::nullopt;
-  const std::string text(token);
+  char small[64];
+  std::string large;
+  const char* text = small;
+  if (token.size() < sizeof small) {
+    token.copy(small, token.size());
+    small[token.size()] = '\0';
+  } else {
+    large = std::string(token);
+    text = large.c_str();
+  }
   char* end = nullptr;
-  const float v = ::strtof_l(text.c_str(), &end, cLocale());
-  if (end != text.c_str() + text.size() || std::isinf(v)) return std::nullopt;  // overflow
+  const float v = ::strtof_l(text, &end, cLocale());
+  if (end != text + token.size() || std::isinf(v)) return std::nullopt;  // overflow
   return v;
 }
 

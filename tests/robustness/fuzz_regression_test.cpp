@@ -79,5 +79,15 @@ TEST(FuzzRegression, DracoFaceCountsPastTheFileAreRefused) {
   }
 }
 
+// fuzz_draco_reader, crash-19ef9656: a position attribute of type bool holding the byte 154.
+// Draco's ConvertValue loads it as a bool (undefined behaviour, reported by UBSan).
+TEST(FuzzRegression, DracoBoolAttributeIsRefused) {
+  const Error e = readError("draco", "draco_bool_positions.drc");
+  EXPECT_EQ(e.kind(), ErrorKind::DataInvalid);
+  EXPECT_STREQ(e.what(),
+               "draco_bool_positions.drc: the Draco POSITION attribute is of type "
+               "bool, which fcdeform does not read");
+}
+
 }  // namespace
 }  // namespace fcd
