@@ -23,6 +23,12 @@ namespace fcd {
 // attributes of up to 255 components, which Draco allocates before it reads them.
 inline constexpr std::uint64_t kMaxDracoFacesPerByte = 128;
 inline constexpr std::uint64_t kMaxDracoVerticesPerByte = 64;
+// The attribute values the decoder allocates (vertices x components x (value size + 4)) may
+// take this many bytes per byte of the file, or kMinDracoAttributeBytes, whichever is more (and
+// never more than the memory budget): checked once Draco has read the attribute descriptors,
+// before it allocates the values. The positions of the grid above take about 310 a byte.
+inline constexpr std::uint64_t kMaxDracoAttributeBytesPerByte = 4096;
+inline constexpr std::uint64_t kMinDracoAttributeBytes = std::uint64_t{64} << 20;
 
 struct DracoCounts {
   int version_major = 0, version_minor = 0;

@@ -1,5 +1,6 @@
 #include "io/draco_format.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <mutex>
@@ -7,9 +8,12 @@
 #include "core/error.h"
 #include "io/draco_check.h"
 #include "io/mesh_encoding.h"
+#include "io/mesh_limits.h"
 
 #include <draco/compression/decode.h>
 #include <draco/compression/encode.h>
+#include <draco/compression/mesh/mesh_edgebreaker_decoder.h>
+#include <draco/compression/mesh/mesh_sequential_decoder.h>
 #include <draco/mesh/mesh.h>
 
 namespace fcd {
@@ -42,21 +46,68 @@ std::vector<double> pointValues(const draco::Mesh& m, draco::GeometryAttribute::
   return out;
 }
 
+// Draco's mesh decoder of |Base|, stopped before it allocates the attribute values when they
+// would take more than |allowance| bytes: vertices x components x (value size + 4 for Draco's
+// integer copy), known once the attribute descriptors are read and before any value is.
+template <class Base>
+class AttributeBoundedDecoder final : public Base {
+ public:
+  explicit AttributeBoundedDecoder(std::uint64_t allowance) : allowance_(allowance) {}
+  std::uint64_t refused = 0;  // the bytes it would have taken, when it stopped
+
+ protected:
+  bool DecodeAllAttributes() override {
+    const draco::PointCloud* pc = this->point_cloud();
+    std::uint64_t per_point = 0;
+    for (int32_t i = 0; i < pc->num_attributes(); ++i) {
+      const draco::PointAttribute* a = pc->attribute(i);
+      const int32_t size = draco::DataTypeLength(a->data_type());
+      per_point += std::uint64_t{a->num_components()} *
+                   static_cast<std::uint64_t>(std::max<int32_t>(size, 0) + 4);
+    }
+    const std::uint64_t need = per_point * pc->num_points();
+    if (need > allowance_) {
+      refused = need;
+      return false;
+    }
+    return Base::DecodeAllAttributes();
+  }
+
+ private:
+  std::uint64_t allowance_;
+};
+
 Mesh readDraco(const std::string& bytes, const std::string& label, Diagnostics&) {
-  checkDracoFile(bytes, label);  // before Draco sizes its tables from the counts
+  // The counts before Draco sizes its tables from them, the attributes before it allocates them.
+  const DracoCounts counts = checkDracoFile(bytes, label);
+  const std::uint64_t allowance =
+      std::min(memoryBudgetBytes(),
+               std::max(kMinDracoAttributeBytes, kMaxDracoAttributeBytesPerByte * bytes.size()));
+  std::unique_ptr<draco::MeshDecoder> decoder;
+  const std::uint64_t* refused = nullptr;
+  if (counts.method == 0) {
+    auto d = std::make_unique<AttributeBoundedDecoder<draco::MeshSequentialDecoder>>(allowance);
+    refused = &d->refused;
+    decoder = std::move(d);
+  } else {
+    auto d = std::make_unique<AttributeBoundedDecoder<draco::MeshEdgebreakerDecoder>>(allowance);
+    refused = &d->refused;
+    decoder = std::move(d);
+  }
   draco::DecoderBuffer buffer;
   buffer.Init(bytes.data(), bytes.size());
-  auto type = draco::Decoder::GetEncodedGeometryType(&buffer);
-  if (!type.ok())
-    fail(ErrorKind::DataInvalid, label, "not a Draco file: " + type.status().error_msg_string());
-  if (type.value() != draco::TRIANGULAR_MESH)
-    fail(ErrorKind::DataInvalid, label, "the Draco file holds a point cloud, not a mesh");
-  draco::Decoder decoder;
-  auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
-  if (!decoded.ok())
+  const draco::DecoderOptions options;
+  auto decoded = std::make_unique<draco::Mesh>();
+  const draco::Status status = decoder->Decode(options, &buffer, decoded.get());
+  if (*refused)
     fail(ErrorKind::DataInvalid, label,
-         "Draco could not decode it: " + decoded.status().error_msg_string());
-  const draco::Mesh& dm = *decoded.value();
+         "the Draco attributes of " + std::to_string(decoded->num_points()) +
+             " vertices would take " + std::to_string(*refused >> 20) + " MiB, more than the " +
+             std::to_string(allowance >> 20) + " MiB fcdeform allows for a file of " +
+             std::to_string(bytes.size()) + " bytes (damaged file?)");
+  if (!status.ok())
+    fail(ErrorKind::DataInvalid, label, "Draco could not decode it: " + status.error_msg_string());
+  const draco::Mesh& dm = *decoded;
   const std::vector<double> pos = pointValues(dm, draco::GeometryAttribute::POSITION, 3, label);
   if (pos.empty())
     fail(ErrorKind::DataInvalid, label, "the Draco mesh has no 3-component positions");
