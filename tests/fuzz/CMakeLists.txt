@@ -5,7 +5,7 @@
 # a crash leaves its input as crash-* in the build tree: turn it into a case in testdata/bad/.
 
 # Mesh readers fuzzed, by registry name: one fuzz_<name>_reader target each.
-set(FCD_FUZZ_FORMATS "obj;stl" CACHE STRING "Format names whose readers are fuzzed")
+set(FCD_FUZZ_FORMATS "obj;stl;ply;off;draco" CACHE STRING "Format names whose readers are fuzzed")
 set(FCD_FUZZ_SECONDS 30 CACHE STRING "Seconds each fuzz target runs under ctest -L fuzz")
 
 set(FCD_FUZZ_LIMITS -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024)
