@@ -50,6 +50,11 @@ def main():
             row(m, n_obj, "OBJ", "fcdeform --threads 2", 2, obj2, obj2_cpu, r[f"{m}.obj.t2.peak"])
         cat = r[f"{m}.cat.wall"] / n_obj
         row(m, n_obj, "OBJ bytes", "cat", 1, cat, r[f"{m}.cat.cpu"] / n_obj, r[f"{m}.cat.peak"])
+        ddobj = r.get(f"{m}.ddobj.wall")
+        if ddobj:
+            ddobj /= n_obj
+            row(m, n_obj, "OBJ bytes", "dd, 1 MB writes, a file a frame", 1, ddobj,
+                r[f"{m}.ddobj.cpu"] / n_obj, r[f"{m}.ddobj.peak"])
         bl_exp = r.get(f"{m}.blender.export.per_frame")
         if bl_exp:
             row(m, r[f"{m}.blender.export.frames"], "OBJ", "Blender 3.4 export", "auto", bl_exp, 0,
@@ -82,6 +87,10 @@ def main():
         x = min(obj, obj2 or obj) / cat
         ratio(f"{m}: fcdeform OBJ / cat of its bytes", x, "<= 1.5", x <= 1.5,
               cpu_of["obj"] / (r[f"{m}.cat.cpu"] / n_obj))
+        if ddobj:
+            x = min(obj, obj2 or obj) / ddobj
+            ratio(f"{m}: fcdeform OBJ / dd of its bytes (write(), a file a frame)", x,
+                  "(<= 1.5 against cat)", x <= 1.5)
         x = pc2["light"] / dd
         ratio(f"{m}: PC2 / dd of the same bytes", x, "<= 1.5", x <= 1.5,
               cpu_of["pc2.light"] / (r[f"{m}.dd.cpu"] / n_seq))

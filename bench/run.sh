@@ -92,8 +92,12 @@ for m in $MESHES; do
     cmp -s obj/spot$m.0045.obj obj2/spot$m.0045.obj || { echo "run.sh: --threads 2 changed the bytes" >&2; exit 1; }
     rm -rf obj2
   fi
-  # The bytes alone: cat the sequence into one new file in the same folder.
+  # The bytes alone: cat the sequence into one new file in the same folder (coreutils' cat
+  # copies in the kernel, with copy_file_range), and the same bytes written from memory as
+  # fcdeform writes them: with write(), 1 MB at a time, into a new file a frame.
   timed "$m.cat" sh -c "cat obj/*.obj > obj/all.cat"
+  FRAMEBYTES=$(( $(find obj -name '*.obj' -printf '%s\n' | awk '{s += $1} END {print s + 0}') / OBJN ))
+  timed "$m.ddobj" sh -c "for i in \$(seq $OBJN); do dd if=/dev/zero of=obj/dd\$i.bin bs=1M count=$FRAMEBYTES iflag=count_bytes status=none; done"
   rm -rf obj obj1
 
   # Point cache (PC2) against dd of as many bytes.

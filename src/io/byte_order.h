@@ -9,12 +9,18 @@
 
 namespace fcd {
 
-inline void appendU32(std::string& out, std::uint32_t v, bool big_endian = false) {
-  char b[4];
+inline void writeU32(char* b, std::uint32_t v, bool big_endian = false) {
   for (int i = 0; i < 4; ++i) {
     const int shift = big_endian ? 8 * (3 - i) : 8 * i;
     b[i] = static_cast<char>((v >> shift) & 0xffu);
   }
+}
+inline void writeF32(char* b, float v, bool big_endian = false) {
+  writeU32(b, std::bit_cast<std::uint32_t>(v), big_endian);
+}
+inline void appendU32(std::string& out, std::uint32_t v, bool big_endian = false) {
+  char b[4];
+  writeU32(b, v, big_endian);
   out.append(b, 4);
 }
 inline void appendI32(std::string& out, std::int32_t v, bool big_endian = false) {

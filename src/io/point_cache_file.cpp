@@ -23,7 +23,9 @@ void PointCacheFile::create(const std::string& final_path, std::uint64_t size) {
     temp_path_.clear();
     fail(ErrorKind::CannotCreate, final_path, std::strerror(errno));
   }
-  if (::ftruncate(fd_, static_cast<off_t>(size)) != 0) failIo("cannot size the file", errno);
+  // The blocks are reserved now, so that a full disk fails the run before its first frame.
+  if (const int err = ::posix_fallocate(fd_, 0, static_cast<off_t>(size)); err != 0)
+    failIo("cannot size the file", err);
 }
 
 bool PointCacheFile::openShared(const std::string& shared_path, std::uint64_t size) {
@@ -51,8 +53,10 @@ void PointCacheFile::writeAt(std::uint64_t offset, std::string_view bytes) {
 }
 
 void PointCacheFile::commit() {
-  // fsync first: ftruncate reserves no blocks, so a full disk may only show up here.
-  if (::fsync(fd_) != 0) failIo("write failed", errno);
+  // A shared file's frames are recorded in the manifest once committed, and other chunks trust
+  // them: they must be on disk first (and ftruncate reserved no blocks, so a full disk may only
+  // show up here). A whole-run file is only renamed, which a killed run cannot tear.
+  if (shared_ && ::fsync(fd_) != 0) failIo("write failed", errno);
   const int fd = fd_;
   fd_ = -1;
   if (::close(fd) != 0) failIo("write failed", errno);

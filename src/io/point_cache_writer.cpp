@@ -26,12 +26,13 @@ class PointCacheWriter final : public SequenceWriter {
   }
 
   void writeFrame(const FrameView& frame) override {
-    buffer_.clear();
-    buffer_.reserve(points_ * 12);
+    buffer_.resize(points_ * 12);
+    char* out = buffer_.data();
     for (const Vec3& p : frame.positions) {
-      appendF32(buffer_, static_cast<float>(p.x), big_endian_);
-      appendF32(buffer_, static_cast<float>(p.y), big_endian_);
-      appendF32(buffer_, static_cast<float>(p.z), big_endian_);
+      writeF32(out, static_cast<float>(p.x), big_endian_);
+      writeF32(out + 4, static_cast<float>(p.y), big_endian_);
+      writeF32(out + 8, static_cast<float>(p.z), big_endian_);
+      out += 12;
     }
     file_.writeAt(header_bytes_ + info_.indexOf(frame.frame) * points_ * 12, buffer_);
   }

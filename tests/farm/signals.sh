@@ -27,6 +27,15 @@ set -e
 echo "$err" | grep -q "spot.0001.obj" || fail "file-size limit: message does not name the file: $err"
 no_temporaries "$T/limit"
 [ -z "$(ls "$T/limit" | grep '\.obj$' || true)" ] || fail "file-size limit: a frame file was left"
+# The same for a point cache, whose blocks are reserved before the first frame.
+set +e
+err=$( (ulimit -f 100; "$FCD" deform "$ANIM" "$MESH" -o "$T/limit" --frames 1-60 --format pc2) 2>&1 >/dev/null)
+rc=$?
+set -e
+[ $rc -eq 74 ] || fail "file-size limit, pc2: exit $rc, expected 74 ($err)"
+echo "$err" | grep -q "spot.pc2" || fail "file-size limit, pc2: message does not name the file: $err"
+no_temporaries "$T/limit"
+[ ! -e "$T/limit/spot.pc2" ] || fail "file-size limit, pc2: the cache was left"
 
 # A folder that cannot be written: 73 before any work. Root ignores permission bits, so use a
 # read-only tmpfs where this process may mount one.
