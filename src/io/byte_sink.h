@@ -1,8 +1,8 @@
 // Where an encoder puts a file's bytes. A sink with a drain keeps a small buffer and hands it
-// on (to a file, a checksum) each time it fills, so that the bytes are written while they are
-// still in the cache (on the development machine, writing a 210 MB frame from one buffer ran
-// at a quarter of the speed of the same bytes in 1 MB pieces) and a frame never sits whole in
-// memory. A sink without a drain collects everything into a string (tests, standard output).
+// on (to a file, a checksum) each time it fills, so that a frame never sits whole in memory and
+// its bytes are written and summed while they are still in the cache (`dd` on the development
+// machine wrote 1 MB blocks up to four times as fast as 210 MB ones). A sink without a drain
+// collects everything into a string (tests, standard output).
 #pragma once
 
 #include <cstdint>
