@@ -15,9 +15,12 @@
 
 #include "core/error.h"
 
-// OpenMesh's headers raise -Wmaybe-uninitialized at -O2; the warning is theirs, not ours.
+// OpenMesh's headers raise GCC's -Wmaybe-uninitialized at -O2; the warning is theirs, not ours
+// (clang, for the fuzzers, has no such warning).
 #pragma GCC diagnostic push
+#if !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/IO/reader/OFFReader.hh>
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
