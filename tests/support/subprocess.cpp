@@ -16,15 +16,41 @@ extern char** environ;
 
 namespace fcd::test {
 
+namespace {
+
+// fcdeform with |args| under timeout(1), which kills it after |timeout_seconds| (and 2 more).
+std::vector<std::string> timeoutCommand(const std::vector<std::string>& args,
+                                        int timeout_seconds) {
+  std::vector<std::string> argv = {"timeout", "-k", "2", std::to_string(timeout_seconds),
+                                   FCD_BINARY};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return argv;
+}
+
+// A null-terminated argv over |args|, which must outlive it.
+std::vector<char*> pointersTo(std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  return argv;
+}
+
+// The exit code (128 + signal when killed) and the output of a finished child.
+void collect(int status, const std::string& out_path, const std::string& err_path,
+             ProcessResult& r) {
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.timed_out = r.code == 124 || r.code == 137;
+  r.out = readText(out_path);
+  r.err = readText(err_path);
+}
+
+}  // namespace
+
 ProcessResult runFcdeform(const std::vector<std::string>& args, int timeout_seconds) {
   const ScratchDir io("proc");
   const std::string out_path = io / "stdout", err_path = io / "stderr";
-  std::vector<std::string> argv_s = {"timeout", "-k", "2", std::to_string(timeout_seconds),
-                                     FCD_BINARY};
-  argv_s.insert(argv_s.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : argv_s) argv.push_back(a.data());
-  argv.push_back(nullptr);
+  std::vector<std::string> argv_s = timeoutCommand(args, timeout_seconds);
+  const std::vector<char*> argv = pointersTo(argv_s);
 
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
@@ -44,10 +70,7 @@ ProcessResult runFcdeform(const std::vector<std::string>& args, int timeout_seco
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  r.timed_out = r.code == 124 || r.code == 137;
-  r.out = readText(out_path);
-  r.err = readText(err_path);
+  collect(status, out_path, err_path, r);
   return r;
 }
 
@@ -61,12 +84,8 @@ UnprivilegedResult runFcdeformUnprivileged(const std::vector<std::string>& args,
   constexpr uid_t kNobody = 65534;
   const ScratchDir io("proc");
   const std::string out_path = io / "stdout", err_path = io / "stderr";
-  std::vector<std::string> argv_s = {"timeout", "-k", "2", std::to_string(timeout_seconds),
-                                     FCD_BINARY};
-  argv_s.insert(argv_s.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : argv_s) argv.push_back(a.data());
-  argv.push_back(nullptr);
+  std::vector<std::string> argv_s = timeoutCommand(args, timeout_seconds);
+  const std::vector<char*> argv = pointersTo(argv_s);
   // The child reports a failure to become nobody (or to start) through this pipe; exec closes it.
   int report[2];
   if (::pipe2(report, O_CLOEXEC) != 0) {
@@ -114,10 +133,7 @@ UnprivilegedResult runFcdeformUnprivileged(const std::vector<std::string>& args,
              ": " + std::strerror(codes[1]);
     return r;
   }
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  r.timed_out = r.code == 124 || r.code == 137;
-  r.out = readText(out_path);
-  r.err = readText(err_path);
+  collect(status, out_path, err_path, r);
   return r;
 }
 
