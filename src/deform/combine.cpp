@@ -144,11 +144,9 @@ void axisRotationFixed(double angle, Mat3& r, Mat3* derivative) {
 
 // The common case, one axis turning (a twist): only application step kStep, about axis kAxis,
 // varies; the products are those of rotationMatrix, in the same order.
-// flatten: inline the matrix products and factor sums; called out of line they cost more than
-// the arithmetic.
 template <int kStep, int kAxis, bool kJacobian>
-[[gnu::flatten]] Vec3 deformOneTurn(const CombinePlan& plan, const DomainMap& map, Vec3 p,
-                                    const VertexFactors& f, Mat3* jacobian) {
+Vec3 deformOneTurn(const CombinePlan& plan, const DomainMap& map, Vec3 p, const VertexFactors& f,
+                   Mat3* jacobian) {
   const Factors c = combineFactors(f, map.angle_scale);
   const Vec3 d = p - map.pivot;
   const Vec3 g{c.s[0] * d.x, c.s[1] * d.y, c.s[2] * d.z};
@@ -174,38 +172,6 @@ template <int kStep, int kAxis, bool kJacobian>
   return out;
 }
 
-template <int kStep, bool kJacobian>
-Vec3 deformOneTurnAt(int axis, const CombinePlan& plan, const DomainMap& map, Vec3 p,
-                     const VertexFactors& f, Mat3* jacobian) {
-  switch (axis) {
-    case 0:
-      return deformOneTurn<kStep, 0, kJacobian>(plan, map, p, f, jacobian);
-    case 1:
-      return deformOneTurn<kStep, 1, kJacobian>(plan, map, p, f, jacobian);
-    default:
-      return deformOneTurn<kStep, 2, kJacobian>(plan, map, p, f, jacobian);
-  }
-}
-
-template <bool kJacobian>
-Vec3 deformOneTurnStep(const CombinePlan& plan, const DomainMap& map, Vec3 p,
-                       const VertexFactors& f, Mat3* jacobian) {
-  const int step = plan.single_turn;
-  const int axis = map.rotation_order[step];
-  switch (step) {
-    case 0:
-      return deformOneTurnAt<0, kJacobian>(axis, plan, map, p, f, jacobian);
-    case 1:
-      return deformOneTurnAt<1, kJacobian>(axis, plan, map, p, f, jacobian);
-    default:
-      return deformOneTurnAt<2, kJacobian>(axis, plan, map, p, f, jacobian);
-  }
-}
-
-}  // namespace
-
-namespace {
-
 // Storage for a Mat3 that is not zeroed first: Mat3's default member initialiser would clear
 // every matrix of the hot loop, and on this machine the compiler's `rep stos` for that cost
 // more than the rotation itself.
@@ -215,73 +181,7 @@ union RawMat3 {
   void set(const Mat3& v) { new (&m) Mat3(v); }
 };
 
-}  // namespace
-
-namespace {
-// Any number of turning axes; the plan's constant factors reused.
-Vec3 deformGeneral(const CombinePlan& plan, const DomainMap& map, Vec3 p, const VertexFactors& f,
-                   Mat3* jacobian);
-}  // namespace
-
-Vec3 deformVertexPlanned(const CombinePlan& plan, const DomainMap& map, Vec3 p,
-                         const VertexFactors& f, Mat3* jacobian) {
-  if (plan.single_turn >= 0) {
-    return jacobian ? deformOneTurnStep<true>(plan, map, p, f, jacobian)
-                    : deformOneTurnStep<false>(plan, map, p, f, nullptr);
-  }
-  return deformGeneral(plan, map, p, f, jacobian);
-}
-
-namespace {
-
-// flatten: the whole per-vertex computation inlined into the loop.
-template <int kStep, int kAxis, bool kJacobian>
-[[gnu::flatten]] void oneTurnBatch(const CombinePlan& plan, const DomainMap& map, const Vec3* p,
-                                   const VertexFactors* f, std::size_t n, Vec3* out,
-                                   Mat3* jacobians) {
-  for (std::size_t i = 0; i < n; ++i)
-    out[i] = deformOneTurn<kStep, kAxis, kJacobian>(plan, map, p[i], f[i],
-                                                    kJacobian ? jacobians + i : nullptr);
-}
-
-template <bool kJacobian>
-void oneTurnBatchAt(const CombinePlan& plan, const DomainMap& map, const Vec3* p,
-                    const VertexFactors* f, std::size_t n, Vec3* out, Mat3* jacobians) {
-  // Which step and axis turn is fixed for the whole frame: chosen once, not per vertex.
-  using Batch = void (*)(const CombinePlan&, const DomainMap&, const Vec3*, const VertexFactors*,
-                         std::size_t, Vec3*, Mat3*);
-  static constexpr Batch kBatches[3][3] = {
-      {oneTurnBatch<0, 0, kJacobian>, oneTurnBatch<0, 1, kJacobian>, oneTurnBatch<0, 2, kJacobian>},
-      {oneTurnBatch<1, 0, kJacobian>, oneTurnBatch<1, 1, kJacobian>, oneTurnBatch<1, 2, kJacobian>},
-      {oneTurnBatch<2, 0, kJacobian>, oneTurnBatch<2, 1, kJacobian>,
-       oneTurnBatch<2, 2, kJacobian>}};
-  const int step = plan.single_turn;
-  kBatches[step][map.rotation_order[step]](plan, map, p, f, n, out, jacobians);
-}
-
-[[gnu::flatten]] void generalBatch(const CombinePlan& plan, const DomainMap& map, const Vec3* p,
-                                   const VertexFactors* f, std::size_t n, Vec3* out,
-                                   Mat3* jacobians) {
-  for (std::size_t i = 0; i < n; ++i)
-    out[i] = deformGeneral(plan, map, p[i], f[i], jacobians ? jacobians + i : nullptr);
-}
-
-}  // namespace
-
-void deformVerticesPlanned(const CombinePlan& plan, const DomainMap& map, const Vec3* p,
-                           const VertexFactors* f, std::size_t n, Vec3* out, Mat3* jacobians) {
-  if (plan.single_turn >= 0) {
-    if (jacobians)
-      oneTurnBatchAt<true>(plan, map, p, f, n, out, jacobians);
-    else
-      oneTurnBatchAt<false>(plan, map, p, f, n, out, nullptr);
-    return;
-  }
-  generalBatch(plan, map, p, f, n, out, jacobians);
-}
-
-namespace {
-
+// Any number of turning axes, with the plan's constant factors reused.
 Vec3 deformGeneral(const CombinePlan& plan, const DomainMap& map, Vec3 p, const VertexFactors& f,
                    Mat3* jacobian) {
   const Factors c = combineFactors(f, map.angle_scale);
@@ -326,6 +226,51 @@ Vec3 deformGeneral(const CombinePlan& plan, const DomainMap& map, Vec3 p, const 
   return out;
 }
 
+// flatten: the whole per-vertex computation (matrix products, factor sums) inlined into the
+// loop; called out of line they cost more than the arithmetic.
+template <int kStep, int kAxis, bool kJacobian>
+[[gnu::flatten]] void oneTurnBatch(const CombinePlan& plan, const DomainMap& map, const Vec3* p,
+                                   const VertexFactors* f, std::size_t n, Vec3* out,
+                                   Mat3* jacobians) {
+  for (std::size_t i = 0; i < n; ++i)
+    out[i] = deformOneTurn<kStep, kAxis, kJacobian>(plan, map, p[i], f[i],
+                                                    kJacobian ? jacobians + i : nullptr);
+}
+
+template <bool kJacobian>
+void oneTurnBatchAt(const CombinePlan& plan, const DomainMap& map, const Vec3* p,
+                    const VertexFactors* f, std::size_t n, Vec3* out, Mat3* jacobians) {
+  // Which step and axis turn is fixed for the whole frame: chosen once, not per vertex.
+  using Batch = void (*)(const CombinePlan&, const DomainMap&, const Vec3*, const VertexFactors*,
+                         std::size_t, Vec3*, Mat3*);
+  static constexpr Batch kBatches[3][3] = {
+      {oneTurnBatch<0, 0, kJacobian>, oneTurnBatch<0, 1, kJacobian>, oneTurnBatch<0, 2, kJacobian>},
+      {oneTurnBatch<1, 0, kJacobian>, oneTurnBatch<1, 1, kJacobian>, oneTurnBatch<1, 2, kJacobian>},
+      {oneTurnBatch<2, 0, kJacobian>, oneTurnBatch<2, 1, kJacobian>,
+       oneTurnBatch<2, 2, kJacobian>}};
+  const int step = plan.single_turn;
+  kBatches[step][map.rotation_order[step]](plan, map, p, f, n, out, jacobians);
+}
+
+[[gnu::flatten]] void generalBatch(const CombinePlan& plan, const DomainMap& map, const Vec3* p,
+                                   const VertexFactors* f, std::size_t n, Vec3* out,
+                                   Mat3* jacobians) {
+  for (std::size_t i = 0; i < n; ++i)
+    out[i] = deformGeneral(plan, map, p[i], f[i], jacobians ? jacobians + i : nullptr);
+}
+
 }  // namespace
+
+void deformVerticesPlanned(const CombinePlan& plan, const DomainMap& map, const Vec3* p,
+                           const VertexFactors* f, std::size_t n, Vec3* out, Mat3* jacobians) {
+  if (plan.single_turn >= 0) {
+    if (jacobians)
+      oneTurnBatchAt<true>(plan, map, p, f, n, out, jacobians);
+    else
+      oneTurnBatchAt<false>(plan, map, p, f, n, out, nullptr);
+    return;
+  }
+  generalBatch(plan, map, p, f, n, out, jacobians);
+}
 
 }  // namespace fcd

@@ -38,7 +38,7 @@ Vec3 deformVertex(const DomainMap& map, Vec3 p, const VertexFactors& f, Mat3* ja
 // slots hold curves (the others keep their reset() values): a rotation axis without an R curve
 // has angle +0, so its factor matrix, its derivative and the products made only of such
 // factors are constants. Computing them once yields the very same doubles (IEEE arithmetic
-// without contraction is deterministic), so deformVertexPlanned equals deformVertex bit for
+// without contraction is deterministic), so deformVerticesPlanned equals deformVertex bit for
 // bit while calling sin/cos only for the axes that turn.
 struct CombinePlan {
   bool turns[3] = {false, false, false};  // by application step k (axis rotation_order[k])
@@ -53,12 +53,9 @@ struct CombinePlan {
 // |active[i]| says whether slot i (Target::index()) is set from a curve.
 CombinePlan makeCombinePlan(const DomainMap& map, const bool active[27]);
 
-// deformVertex with |plan|'s constants; |f| must hold reset() values in the inactive slots.
-Vec3 deformVertexPlanned(const CombinePlan& plan, const DomainMap& map, Vec3 p,
-                         const VertexFactors& f, Mat3* jacobian);
-
-// deformVertexPlanned for |n| vertices: out[i] (and jacobians[i] when not null) from p[i] and
-// f[i]. The kind of rotation is chosen once for the batch, so the per-vertex code is inlined.
+// deformVertex with |plan|'s constants for |n| vertices: out[i] (and jacobians[i] when not
+// null) from p[i] and f[i], whose inactive slots must hold reset() values. The kind of rotation
+// is chosen once for the batch, so the per-vertex code is inlined.
 void deformVerticesPlanned(const CombinePlan& plan, const DomainMap& map, const Vec3* p,
                            const VertexFactors* f, std::size_t n, Vec3* out, Mat3* jacobians);
 
