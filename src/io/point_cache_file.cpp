@@ -23,6 +23,10 @@ void PointCacheFile::create(const std::string& final_path, std::uint64_t size) {
     temp_path_.clear();
     fail(ErrorKind::CannotCreate, final_path, std::strerror(errno));
   }
+  reserve(size);
+}
+
+void PointCacheFile::reserve(std::uint64_t size) {
   // The blocks are reserved now, so that a full disk fails the run before its first frame.
   if (const int err = ::posix_fallocate(fd_, 0, static_cast<off_t>(size)); err != 0)
     failIo("cannot size the file", err);
@@ -38,6 +42,7 @@ bool PointCacheFile::openShared(const std::string& shared_path, std::uint64_t si
   if (::fstat(fd_, &st) != 0) failIo("cannot stat the file", errno);
   if (static_cast<std::uint64_t>(st.st_size) == size) return false;
   if (::ftruncate(fd_, static_cast<off_t>(size)) != 0) failIo("cannot size the file", errno);
+  reserve(size);
   return true;
 }
 
@@ -54,8 +59,8 @@ void PointCacheFile::writeAt(std::uint64_t offset, std::string_view bytes) {
 
 void PointCacheFile::commit() {
   // A shared file's frames are recorded in the manifest once committed, and other chunks trust
-  // them: they must be on disk first (and ftruncate reserved no blocks, so a full disk may only
-  // show up here). A whole-run file is only renamed, which a killed run cannot tear.
+  // them: they must be on disk first. A whole-run file is only renamed, which a killed run
+  // cannot tear.
   if (shared_ && ::fsync(fd_) != 0) failIo("write failed", errno);
   const int fd = fd_;
   fd_ = -1;

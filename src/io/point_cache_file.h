@@ -31,6 +31,7 @@ class PointCacheFile {
   void discard() noexcept;
 
  private:
+  void reserve(std::uint64_t size);
   [[noreturn]] void failIo(const std::string& what, int err);
 
   std::string final_path_, temp_path_;
