@@ -54,7 +54,8 @@ timed() {
   done
   put "$key.wall" "$best"; put "$key.peak" "$best_peak"; put "$key.cpu" "$best_cpu"
 }
-bytes_in() { find "$1" -type f -printf '%s\n' | awk '{s += $1} END {printf "%.0f\n", s}'; }
+# bytes_in DIR [PATTERN]: the bytes of the files in DIR (whose names match PATTERN).
+bytes_in() { find "$1" -type f -name "${2:-*}" -printf '%s\n' | awk '{s += $1} END {printf "%.0f\n", s}'; }
 fresh() { rm -rf "$1"; mkdir -p "$1"; }
 
 HAS_PC2=0; "$FCD" formats 2>/dev/null | grep -qw pc2 && HAS_PC2=1
@@ -96,7 +97,7 @@ for m in $MESHES; do
   # copies in the kernel, with copy_file_range), and the same bytes written from memory as
   # fcdeform writes them: with write(), 1 MB at a time, into a new file a frame.
   timed "$m.cat" sh -c "cat obj/*.obj > obj/all.cat"
-  FRAMEBYTES=$(( $(find obj -name '*.obj' -printf '%s\n' | awk '{s += $1} END {printf "%.0f\n", s}') / OBJN ))
+  FRAMEBYTES=$(( $(bytes_in obj '*.obj') / OBJN ))
   timed "$m.ddobj" sh -c "for i in \$(seq $OBJN); do dd if=/dev/zero of=obj/dd\$i.bin bs=1M count=$FRAMEBYTES iflag=count_bytes status=none; done"
   rm -rf obj obj1
 
