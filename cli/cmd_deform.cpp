@@ -1,12 +1,13 @@
 // fcdeform deform ANIM.json MESH -o OUT_DIR
 #include <chrono>
 #include <filesystem>
-#include <iterator>
 #include <sstream>
 
 #include "commands.h"
 #include "core/diagnostics.h"
 #include "core/error.h"
+#include "core/file_read.h"
+#include "io/mesh_limits.h"
 #include "job/deform_job.h"
 #include "job/frame_spec.h"
 #include "signals.h"
@@ -29,6 +30,31 @@ Chunk parseChunk(const std::string& s) {
   if (!(in >> c.index >> slash >> c.count) || slash != '/' || !in.eof())
     fail(ErrorKind::Usage, "--chunk " + s, "expected I/N, e.g. 2/4");
   return c;
+}
+
+// "wrote 2 frames (46 complete already) of 2930 vertices to out: a.0003.obj, a.0005.obj".
+std::string summaryLine(const DeformResult& r, const std::string& out_dir) {
+  namespace fs = std::filesystem;
+  const std::size_t wrote = r.frames - r.skipped;
+  std::ostringstream line;
+  line << "wrote " << wrote << " frame" << (wrote == 1 ? "" : "s");
+  if (r.skipped) line << " (" << r.skipped << " complete already)";
+  line << " of " << r.vertices << " vertices to " << out_dir;
+  if (r.sequence) {
+    if (!r.files.empty())
+      line << ": " << fs::path(r.files.front()).filename().string();
+    else if (wrote > 0)
+      line << " (the file appears once every frame of the job is in)";
+    return line.str();
+  }
+  constexpr std::size_t kRunsShown = 8;
+  for (std::size_t k = 0; k < r.written.size() && k < kRunsShown; ++k) {
+    const WrittenRun& run = r.written[k];
+    line << (k == 0 ? ": " : ", ") << fs::path(run.first_file).filename().string();
+    if (run.last != run.first) line << " .. " << fs::path(run.last_file).filename().string();
+  }
+  if (r.written.size() > kRunsShown) line << " and " << r.written.size() - kRunsShown << " more runs";
+  return line.str();
 }
 
 }  // namespace
@@ -71,7 +97,7 @@ void setupDeform(CLI::App& app, Context& ctx) {
   cmd->add_flag("--overwrite", o.overwrite, "Replace existing output files");
   cmd->add_flag("--resume", o.resume,
                 "Skip frames the manifest shows complete (checksums verified); write the rest");
-  cmd->add_flag("--no-manifest", args->no_manifest, "Do not write OUT_DIR/<stem>.manifest.json");
+  cmd->add_flag("--no-manifest", args->no_manifest, "Do not write OUT_DIR/<stem>.<format>.manifest.json");
   cmd->add_option("--threads", o.threads, "Frames computed at once (default: one per core)")
       ->check(CLI::Range(0, 1024));
   cmd->callback([&ctx, args] {
@@ -86,7 +112,7 @@ void setupDeform(CLI::App& app, Context& ctx) {
       if (opts.mesh_path == "-") {
         if (opts.input_format.empty())
           fail(ErrorKind::Usage, "-", "reading a mesh from stdin needs --input-format");
-        opts.mesh_bytes = std::string(std::istreambuf_iterator<char>(ctx.in), {});
+        opts.mesh_bytes = readStream(ctx.in, "<stdin>", meshFileLimitBytes());
       }
       if (opts.out_dir == "-") opts.stdout_sink = &ctx.out;
       opts.cancel = installStopHandlers();
@@ -108,18 +134,8 @@ void setupDeform(CLI::App& app, Context& ctx) {
       ctx.log->finished(
           r.frames, r.skipped,
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-      if (ctx.log->mode() == LogMode::Normal && opts.out_dir != "-") {
-        ctx.out << "wrote " << (r.frames - r.skipped) << " frame"
-                << (r.frames - r.skipped == 1 ? "" : "s");
-        if (r.skipped) ctx.out << " (" << r.skipped << " complete already)";
-        ctx.out << " of " << r.vertices << " vertices to " << opts.out_dir;
-        if (!r.files.empty()) {
-          ctx.out << ": " << std::filesystem::path(r.files.front()).filename().string();
-          if (r.files.size() > 1)
-            ctx.out << " .. " << std::filesystem::path(r.files.back()).filename().string();
-        }
-        ctx.out << "\n";
-      }
+      if (ctx.log->mode() == LogMode::Normal && opts.out_dir != "-")
+        ctx.out << summaryLine(r, opts.out_dir) << "\n";
       return 0;
     };
   });

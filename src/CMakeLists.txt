@@ -20,7 +20,6 @@ add_library(fcdeform_lib STATIC
   deform/deformer.cpp
   deform/domain.cpp
   deform/normals.cpp
-  io/atomic_file.cpp
   io/builtin_formats.cpp
   io/byte_sink.cpp
   io/draco_check.cpp
@@ -39,16 +38,29 @@ add_library(fcdeform_lib STATIC
   io/pc2_writer.cpp
   io/ply_check.cpp
   io/ply_format.cpp
-  io/point_cache_file.cpp
   io/point_cache_writer.cpp
   io/stl_format.cpp
   io/stream_tokens.cpp
+  fsys/atomic_file.cpp
+  fsys/dir.cpp
+  fsys/folder_lock.cpp
+  fsys/shared_file.cpp
+  fsys/stale_temporaries.cpp
+  fsys/temp_name.cpp
   job/deform_job.cpp
+  job/frame_files_target.cpp
+  job/frame_loop.cpp
   job/frame_spec.cpp
+  job/journal.cpp
   job/manifest.cpp
   job/output_checks.cpp
   job/output_names.cpp
-  job/shared_sequence.cpp
+  job/output_target.cpp
+  job/plan.cpp
+  job/point_cache_target.cpp
+  job/stdout_target.cpp
+  job/verify.cpp
+  job/whole_file_target.cpp
   mesh/mesh.cpp
   nurbs/basis.cpp
   nurbs/factor_curve.cpp

@@ -10,7 +10,7 @@
 #include "core/file_read.h"
 #include "deform/domain.h"
 #include "io/mesh_input.h"
-#include "job/manifest.h"
+#include "job/journal.h"
 
 namespace fcd {
 
@@ -123,12 +123,13 @@ std::map<std::string, std::string> folderFrames(const std::string& dir,
   return files;
 }
 
+// The files a manifest and its journal vouch for, by name.
 std::map<std::string, std::string> manifestFrames(const std::string& path) {
-  const std::optional<Manifest> m = readManifest(path);
-  if (!m) fail(ErrorKind::InputMissing, path, "no such manifest");
+  const Manifest m = readJobRecord(path);
   std::map<std::string, std::string> files;
-  for (const ManifestEntry& e : m->frames)
+  for (const ManifestEntry& e : m.frames)
     files[e.file] = (fs::path(path).parent_path() / e.file).string();
+  if (m.complete) files[m.complete->file] = (fs::path(path).parent_path() / m.complete->file).string();
   return files;
 }
 

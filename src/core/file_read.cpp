@@ -56,4 +56,20 @@ std::string readFile(const std::string& path, std::uint64_t max_bytes) {
   return data;
 }
 
+std::string readStream(std::istream& in, const std::string& label, std::uint64_t max_bytes) {
+  std::string data;
+  std::string block(std::size_t{1} << 20, '\0');
+  while (in) {
+    in.read(block.data(), static_cast<std::streamsize>(block.size()));
+    const auto n = static_cast<std::uint64_t>(in.gcount());
+    if (data.size() + n > max_bytes)
+      fail(ErrorKind::DataInvalid, label,
+           "more than the limit of " + std::to_string(max_bytes) +
+               " bytes for a mesh (an eighth of the memory budget)");
+    data.append(block.data(), static_cast<std::size_t>(n));
+  }
+  if (in.bad()) fail(ErrorKind::InputMissing, label, "read error");
+  return data;
+}
+
 }  // namespace fcd

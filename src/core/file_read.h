@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <istream>
 #include <string>
 
 namespace fcd {
@@ -11,5 +12,9 @@ namespace fcd {
 // and (DataInvalid) when it is larger than |max_bytes|.
 void requireRegularFile(const std::string& path);
 std::string readFile(const std::string& path, std::uint64_t max_bytes = 1ull << 34);
+
+// All of |in| (standard input), held to |max_bytes|: throws fcd::Error (DataInvalid) naming
+// |label| and the limit past it, (InputMissing) on a read error.
+std::string readStream(std::istream& in, const std::string& label, std::uint64_t max_bytes);
 
 }  // namespace fcd

@@ -2,6 +2,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/info.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
@@ -150,8 +151,12 @@ Deformer::Deformer(const Animation& anim, std::span<const Vec3> rest,
   }
   combine_ = makeCombinePlan(map_, active);
 
-  const int threads = std::max(1, options.threads);
-  const int table_threads = options.table_threads > 0 ? options.table_threads : threads;
+  // TBB allows arenas of at most its default concurrency (the cores this process may use) and
+  // prints a warning on stderr for a larger one: ask for no more (the bytes do not depend on it).
+  const int allowed = std::max(1, tbb::info::default_concurrency());
+  const int threads = std::clamp(options.threads, 1, allowed);
+  const int table_threads =
+      std::clamp(options.table_threads > 0 ? options.table_threads : threads, 1, allowed);
   if (threads > 1) impl_->frame_arena = std::make_unique<tbb::task_arena>(threads);
   if (table_threads > 1) impl_->table_arena = std::make_unique<tbb::task_arena>(table_threads);
 

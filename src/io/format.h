@@ -36,7 +36,7 @@ struct FrameView {
 };
 
 // The whole sequence a run belongs to, fixed by the full frame range (so that chunks of one
-// job agree on it), and the frames of it this run writes.
+// job agree on it).
 struct SequenceInfo {
   SequenceInfo() = default;
   SequenceInfo(int first, int last, int every, double rate)
@@ -44,10 +44,6 @@ struct SequenceInfo {
 
   int start = 1, end = 1, step = 1;
   double fps = 24;
-  // When set, a chunkable writer puts its frames into this file, which the chunks of one job
-  // share: it is opened without truncating (sized and given its header when new), finish()
-  // only flushes it and abort() leaves it; the job renames it when every frame is in.
-  std::string shared_file;
   std::size_t frameCount() const { return static_cast<std::size_t>((end - start) / step + 1); }
   std::size_t indexOf(int frame) const { return static_cast<std::size_t>((frame - start) / step); }
 };
@@ -63,19 +59,30 @@ class FrameEncoder {
 // The encoded file for |frame| as one string.
 std::string encodeFrame(const FrameEncoder& encoder, const Mesh& rest, const FrameView& frame);
 
+// A whole-sequence format that needs every frame before it can write its file (glTF).
 class SequenceWriter {
  public:
   virtual ~SequenceWriter() = default;
-  // Opens |path| (written under a temporary name until finish()).
-  virtual void begin(const Mesh& rest, const SequenceInfo& info, const std::string& path) = 0;
+  // Checks that the sequence fits the format (throws fcd::Error naming |label|) and prepares.
+  virtual void begin(const Mesh& rest, const SequenceInfo& info, const std::string& label) = 0;
   // Frames arrive in increasing order.
   virtual void writeFrame(const FrameView& frame) = 0;
-  virtual void finish() = 0;
-  // The bytes the last writeFrame() stored for its frame (for the manifest's checksum), or
-  // empty where a frame has no bytes of its own.
-  virtual std::string_view lastFrameBytes() const { return {}; }
-  // Removes whatever begin() created; safe to call at any point.
-  virtual void abort() = 0;
+  // Puts the whole file into |out|, in pieces: the job's sink may stop it (a signal).
+  virtual void finish(ByteSink& out) = 0;
+};
+
+// A sequence format whose frames each have a fixed place in the file (point caches), so that
+// the frames, or chunks of frames, of one sequence can be written in any order and by several
+// processes into one file. The job owns the file; this says what goes where.
+class FixedFrameEncoder {
+ public:
+  virtual ~FixedFrameEncoder() = default;
+  // The bytes before the first frame.
+  virtual std::string header(const Mesh& rest, const SequenceInfo& info) const = 0;
+  // Each frame's size; frame k lies at header + k * frameBytes.
+  virtual std::size_t frameBytes(const Mesh& rest) const = 0;
+  // The bytes of |frame| into |out| (resized). May run on several threads at once.
+  virtual void encode(const FrameView& frame, std::string& out) const = 0;
 };
 
 // What a format can carry of a mesh; used to warn once when something is lost.
@@ -97,16 +104,17 @@ struct FormatDescriptor {
   FormatCarries carries;
   // Reader: |label| names the source in errors. Null when the format cannot be read.
   std::function<Mesh(const std::string& bytes, const std::string& label, Diagnostics&)> read;
-  // Exactly one of these is set for a writable format.
+  // Exactly one of these is set for a writable format: a file per frame, one file for the
+  // sequence written at the end, or one file for the sequence with a fixed place per frame
+  // (which chunks of one job can fill together).
   std::function<std::unique_ptr<FrameEncoder>(const WriteOptions&)> frame_encoder;
   std::function<std::unique_ptr<SequenceWriter>(const WriteOptions&)> sequence_writer;
-  // A sequence format whose frames sit at fixed offsets (SequenceInfo::shared_file works),
-  // so that chunks of one job can fill one file.
-  bool chunkable = false;
+  std::function<std::unique_ptr<FixedFrameEncoder>(const WriteOptions&)> fixed_frame_encoder;
 
   bool canRead() const { return static_cast<bool>(read); }
-  bool canWrite() const { return frame_encoder || sequence_writer; }
-  bool isSequence() const { return static_cast<bool>(sequence_writer); }
+  bool canWrite() const { return frame_encoder || sequence_writer || fixed_frame_encoder; }
+  bool isSequence() const { return sequence_writer || fixed_frame_encoder; }
+  bool isChunkable() const { return static_cast<bool>(fixed_frame_encoder); }
 };
 
 class FormatRegistry {

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cstring>
 #include <limits>
-#include <sstream>
+#include <ostream>
+#include <streambuf>
 
 #include "core/error.h"
-#include "io/atomic_file.h"
 #include "io/mesh_encoding.h"
 
 #include <tiny_gltf.h>
@@ -28,7 +28,7 @@ class GlbBuilder {
   // Adds |count| elements of |components| floats (or uint32 when |indices|) as one accessor
   // in its own buffer view; min and max per component for the float accessors that need them.
   int add(const void* data, std::size_t count, int components, bool indices, int target,
-          bool bounds) {
+          bool bounds, const float* known_min = nullptr, const float* known_max = nullptr) {
     std::vector<unsigned char>& bin = model_.buffers[0].data;
     const std::size_t bytes = count * static_cast<std::size_t>(components) * 4;
     tinygltf::BufferView view;
@@ -45,7 +45,10 @@ class GlbBuilder {
         indices ? TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT : TINYGLTF_COMPONENT_TYPE_FLOAT;
     a.type = components == 3 ? TINYGLTF_TYPE_VEC3 : TINYGLTF_TYPE_SCALAR;
     a.count = count;
-    if (bounds) {
+    if (bounds && known_min) {
+      a.minValues.assign(known_min, known_min + components);
+      a.maxValues.assign(known_max, known_max + components);
+    } else if (bounds) {
       const auto* f = static_cast<const float*>(data);
       a.minValues.assign(static_cast<size_t>(components), std::numeric_limits<double>::infinity());
       a.maxValues.assign(static_cast<size_t>(components), -std::numeric_limits<double>::infinity());
@@ -65,18 +68,40 @@ class GlbBuilder {
   tinygltf::Model model_;
 };
 
+// An ostream's buffer that hands tinygltf's output straight on to a ByteSink, so that the file
+// is never whole in memory twice and the sink's drain (a signal check, a write) runs as it goes.
+class SinkBuffer final : public std::streambuf {
+ public:
+  explicit SinkBuffer(ByteSink& sink) : sink_(sink) {}
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (c != traits_type::eof()) {
+      const char ch = static_cast<char>(c);
+      sink_.append(std::string_view(&ch, 1));
+    }
+    return traits_type::not_eof(c);
+  }
+  std::streamsize xsputn(const char* s, std::streamsize n) override {
+    sink_.append(std::string_view(s, static_cast<std::size_t>(n)));
+    return n;
+  }
+
+ private:
+  ByteSink& sink_;
+};
+
 class GlbWriter final : public SequenceWriter {
  public:
-  void begin(const Mesh& rest, const SequenceInfo& info, const std::string& path) override {
+  void begin(const Mesh& rest, const SequenceInfo& info, const std::string& label) override {
     info_ = info;
-    path_ = path;
     triangles_ = fanTriangles(rest);
     // glb chunk lengths are uint32: refuse before the first frame rather than at the end.
     const double frames = static_cast<double>(info.frameCount());
     const double bytes = 12.0 * rest.positions.size() * (frames + 1) + 4.0 * triangles_.size() +
                          4.0 * frames * (frames + 1);
     if (bytes > 4.0e9)
-      fail(ErrorKind::Usage, path,
+      fail(ErrorKind::Usage, label,
            "a glb of " + std::to_string(info.frameCount()) + " frames of " +
                std::to_string(rest.positions.size()) +
                " vertices would pass glTF's 4 GB limit (split the frame range)");
@@ -85,28 +110,40 @@ class GlbWriter final : public SequenceWriter {
       rest_.insert(rest_.end(),
                    {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)});
     deltas_.assign(info.frameCount() * rest_.size(), 0.0f);
+    bounds_.assign(info.frameCount() * 6, 0.0f);
   }
 
   void writeFrame(const FrameView& frame) override {
-    float* d = deltas_.data() + info_.indexOf(frame.frame) * rest_.size();
+    const std::size_t k = info_.indexOf(frame.frame);
+    float* d = deltas_.data() + k * rest_.size();
+    float* lo = bounds_.data() + 6 * k;
+    float* hi = lo + 3;
+    for (int c = 0; c < 3; ++c) {
+      lo[c] = std::numeric_limits<float>::infinity();
+      hi[c] = -std::numeric_limits<float>::infinity();
+    }
     for (std::size_t i = 0; i < frame.positions.size(); ++i) {
       // The difference of the float32 values, so that rest + delta is the float32 position.
       d[3 * i] = static_cast<float>(frame.positions[i].x) - rest_[3 * i];
       d[3 * i + 1] = static_cast<float>(frame.positions[i].y) - rest_[3 * i + 1];
       d[3 * i + 2] = static_cast<float>(frame.positions[i].z) - rest_[3 * i + 2];
+      for (int c = 0; c < 3; ++c) {
+        lo[c] = std::min(lo[c], d[3 * i + c]);
+        hi[c] = std::max(hi[c], d[3 * i + c]);
+      }
     }
   }
 
-  void finish() override {
+  void finish(ByteSink& out) override {
     const tinygltf::Model model = build();
-    std::ostringstream out;
+    SinkBuffer buffer(out);
+    std::ostream stream(&buffer);
+    stream.exceptions(std::ios::badbit);  // the sink's errors (a signal, a full disk) pass
     tinygltf::TinyGLTF gltf;
-    if (!gltf.WriteGltfSceneToStream(&model, out, false, true))
-      fail(ErrorKind::IoError, path_, "tinygltf could not write the glb");
-    writeFileAtomic(path_, out.str());
+    if (!gltf.WriteGltfSceneToStream(&model, stream, false, true))
+      fail(ErrorKind::IoError, "glb", "tinygltf could not write the glb");
+    out.flush();
   }
-
-  void abort() override { deltas_.clear(); }
 
  private:
   tinygltf::Model build() const {
@@ -119,8 +156,8 @@ class GlbWriter final : public SequenceWriter {
     tinygltf::Mesh mesh;
     std::vector<tinygltf::Value> names;
     for (std::size_t k = 0; k < frames; ++k) {
-      const int acc =
-          b.add(deltas_.data() + k * rest_.size(), points, 3, false, kArrayBuffer, true);
+      const int acc = b.add(deltas_.data() + k * rest_.size(), points, 3, false, kArrayBuffer, true,
+                            bounds_.data() + 6 * k, bounds_.data() + 6 * k + 3);
       prim.targets.push_back({{"POSITION", acc}});
       names.emplace_back("frame " + std::to_string(info_.start + static_cast<int>(k) * info_.step));
     }
@@ -163,9 +200,9 @@ class GlbWriter final : public SequenceWriter {
   }
 
   SequenceInfo info_;
-  std::string path_;
   std::vector<std::uint32_t> triangles_;
   std::vector<float> rest_, deltas_;
+  std::vector<float> bounds_;  // per frame: the deltas' min x, y, z and max x, y, z
 };
 
 }  // namespace

@@ -28,8 +28,9 @@ FormatDescriptor mddFormat() {
   f.extensions = {"mdd"};
   f.summary = "MDD point cache, the whole sequence in one file (big-endian float32 positions)";
   f.carries = pointCacheCarries();
-  f.chunkable = true;
-  f.sequence_writer = [](const WriteOptions&) { return makePointCacheWriter(mddHeader, true); };
+  f.fixed_frame_encoder = [](const WriteOptions&) {
+    return makePointCacheEncoder(mddHeader, true);
+  };
   return f;
 }
 

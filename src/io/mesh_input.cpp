@@ -22,7 +22,7 @@ Mesh loadMesh(const std::string& path, const std::string& format, const FormatRe
               Diagnostics& diag) {
   const FormatDescriptor& f = inputFormatFor(path, format, registry);
   // The file is held in memory while a reader builds the mesh from it (docs/robustness.md).
-  const std::string bytes = readFile(path, memoryBudgetBytes() / 8);
+  const std::string bytes = readFile(path, meshFileLimitBytes());
   Mesh mesh = f.read(bytes, path, diag);
   checkMesh(mesh, path);
   return mesh;

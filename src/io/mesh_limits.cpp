@@ -20,6 +20,10 @@ std::string gib(std::uint64_t bytes) {
 
 }  // namespace
 
+std::uint64_t meshFileLimitBytes() {
+  return memoryBudgetBytes() / 8;
+}
+
 std::uint64_t memoryBudgetBytes() {
   const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
   std::uint64_t budget = pages > 0 && page > 0

@@ -15,6 +15,10 @@ inline constexpr std::uint64_t kMaxMeshElements = 0x7fffffff;
 // process's address-space limit when one is set.
 std::uint64_t memoryBudgetBytes();
 
+// The largest mesh file read (it is held in memory while a reader builds the mesh from it): an
+// eighth of the memory budget. Standard input is held to it too.
+std::uint64_t meshFileLimitBytes();
+
 // Throws fcd::Error (DataInvalid) naming |label| when |count| elements of |what| could not fit
 // in a file of |file_bytes| at |min_bytes_each| bytes apiece, or exceed kMaxMeshElements.
 void checkElementCount(std::uint64_t count, std::uint64_t min_bytes_each, std::uint64_t file_bytes,

@@ -26,8 +26,9 @@ FormatDescriptor pc2Format() {
   f.extensions = {"pc2"};
   f.summary = "PC2 point cache, the whole sequence in one file (float32 positions only)";
   f.carries = pointCacheCarries();
-  f.chunkable = true;
-  f.sequence_writer = [](const WriteOptions&) { return makePointCacheWriter(pc2Header, false); };
+  f.fixed_frame_encoder = [](const WriteOptions&) {
+    return makePointCacheEncoder(pc2Header, false);
+  };
   return f;
 }
 

@@ -33,11 +33,11 @@ struct DeformOptions {
   std::string name_pattern;  // empty: defaultNamePattern()
   std::string format;        // writer; empty: the name pattern's extension, else "obj"
   std::string input_format;  // reader; empty: the mesh's extension
-  bool overwrite = false;    // replace existing outputs instead of refusing
-  bool resume = false;       // skip frames the manifest shows complete
-  bool manifest = true;      // write OUT_DIR/<stem>.manifest.json
+  bool overwrite = false;    // replace existing outputs, or another job's, instead of refusing
+  bool resume = false;       // skip frames the manifest vouches for (checked); write the rest
+  bool manifest = true;      // keep OUT_DIR/<stem>.<format>.manifest.json
   int threads = 0;           // 0: one per core
-  // Set (by a signal handler) to stop between frames; the run then throws ErrorKind::Interrupted.
+  // Set (by a signal handler) to stop; the run then throws ErrorKind::Interrupted.
   const std::atomic<int>* cancel = nullptr;
 };
 
@@ -50,10 +50,18 @@ struct FrameWritten {
   std::size_t total = 0;  // frames in this run
 };
 
+// Frames this run wrote that follow each other in the run's range, and the files they went to.
+struct WrittenRun {
+  int first = 0, last = 0;
+  std::string first_file, last_file;
+};
+
 struct DeformResult {
-  std::vector<std::string> files;
+  std::vector<std::string> files;  // files completed by this run
+  std::vector<WrittenRun> written;  // the frames written, as runs
   std::size_t vertices = 0, faces = 0, frames = 0, skipped = 0;
-  std::string manifest;  // its path, or empty
+  bool sequence = false;  // one file for the whole sequence
+  std::string manifest;   // its path, or empty
 };
 
 using FrameCallback = std::function<void(const FrameWritten&)>;
@@ -63,7 +71,7 @@ using FrameCallback = std::function<void(const FrameWritten&)>;
 std::vector<int> chunkFrames(const std::vector<int>& frames, const Chunk& chunk);
 
 // Throws fcd::Error. Everything is checked before the first frame is written; a failure
-// leaves no partial file behind.
+// leaves whole files only, and a manifest that vouches for them.
 DeformResult runDeform(const DeformOptions& options, const FormatRegistry& registry,
                        Diagnostics& diag, const FrameCallback& on_frame = {});
 

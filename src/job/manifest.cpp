@@ -1,28 +1,35 @@
 #include "job/manifest.h"
 
-#include <fcntl.h>
-#include <sys/file.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
-#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
-#include "core/file_read.h"
-#include "io/atomic_file.h"
 
 namespace fcd {
 
-namespace fs = std::filesystem;
 using nlohmann::json;
 
 bool Manifest::sameJob(const Manifest& o) const {
-  return tool_version == o.tool_version && mesh_name == o.mesh_name &&
-         mesh_checksum == o.mesh_checksum && animation_name == o.animation_name &&
-         animation_checksum == o.animation_checksum && options == o.options;
+  return differenceFrom(o).empty();
+}
+
+std::string Manifest::differenceFrom(const Manifest& o) const {
+  if (tool_version != o.tool_version)
+    return "it was made by fcdeform " + tool_version + ", this is " + o.tool_version;
+  if (mesh_name != o.mesh_name || mesh_checksum != o.mesh_checksum)
+    return "its mesh is " + mesh_name + " (checksum " + mesh_checksum + "), this run's is " +
+           o.mesh_name + " (checksum " + o.mesh_checksum + ")";
+  if (animation_name != o.animation_name || animation_checksum != o.animation_checksum)
+    return "its description is " + animation_name + " (checksum " + animation_checksum +
+           "), this run's is " + o.animation_name + " (checksum " + o.animation_checksum + ")";
+  for (const auto& [key, value] : o.options) {
+    const auto it = options.find(key);
+    const std::string theirs = it == options.end() ? "(none)" : it->second;
+    if (theirs != value) return "its option " + key + " is " + theirs + ", this run's is " + value;
+  }
+  for (const auto& [key, value] : options)
+    if (!o.options.count(key)) return "its option " + key + " is " + value + ", this run has none";
+  return "";
 }
 
 const ManifestEntry* Manifest::find(int frame) const {
@@ -31,9 +38,33 @@ const ManifestEntry* Manifest::find(int frame) const {
   return it != frames.end() && it->frame == frame ? &*it : nullptr;
 }
 
-std::string manifestPathFor(const std::string& out_dir, const std::string& stem) {
-  return (fs::path(out_dir) / (stem + ".manifest.json")).string();
+std::string manifestNameFor(const std::string& stem, const std::string& format) {
+  return stem + "." + format + ".manifest.json";
 }
+
+namespace {
+
+json entryJson(const ManifestEntry& e, bool with_frame) {
+  json j;
+  if (with_frame) j["frame"] = e.frame;
+  j["file"] = e.file;
+  if (e.offset) j["offset"] = *e.offset;
+  j["bytes"] = e.bytes;
+  j["checksum"] = e.checksum;
+  return j;
+}
+
+ManifestEntry entryFrom(const json& j, bool with_frame) {
+  ManifestEntry e;
+  if (with_frame) e.frame = j.at("frame").get<int>();
+  e.file = j.at("file").get<std::string>();
+  if (j.contains("offset")) e.offset = j.at("offset").get<std::uint64_t>();
+  e.bytes = j.at("bytes").get<std::uint64_t>();
+  e.checksum = j.at("checksum").get<std::string>();
+  return e;
+}
+
+}  // namespace
 
 std::string manifestToJson(const Manifest& m) {
   json j;
@@ -44,17 +75,13 @@ std::string manifestToJson(const Manifest& m) {
   j["animation"] = {{"name", m.animation_name}, {"checksum", m.animation_checksum}};
   j["options"] = m.options;
   json frames = json::array();
-  for (const ManifestEntry& e : m.frames)
-    frames.push_back(
-        {{"frame", e.frame}, {"file", e.file}, {"bytes", e.bytes}, {"checksum", e.checksum}});
+  for (const ManifestEntry& e : m.frames) frames.push_back(entryJson(e, true));
   j["frames"] = std::move(frames);
+  if (m.complete) j["complete"] = entryJson(*m.complete, false);
   return j.dump(2) + "\n";
 }
 
-std::optional<Manifest> readManifest(const std::string& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) return std::nullopt;
-  const std::string text = readFile(path, 1ull << 30);
+Manifest parseManifest(const std::string& text, const std::string& label) {
   try {
     const json j = json::parse(text);
     if (j.value("fcdeform_manifest", 0) != 1) throw std::runtime_error("not a manifest");
@@ -65,57 +92,14 @@ std::optional<Manifest> readManifest(const std::string& path) {
     m.animation_name = j.at("animation").at("name").get<std::string>();
     m.animation_checksum = j.at("animation").at("checksum").get<std::string>();
     m.options = j.at("options").get<std::map<std::string, std::string>>();
-    for (const json& e : j.at("frames"))
-      m.frames.push_back({e.at("frame").get<int>(), e.at("file").get<std::string>(),
-                          e.at("bytes").get<std::uint64_t>(), e.at("checksum").get<std::string>()});
+    for (const json& e : j.at("frames")) m.frames.push_back(entryFrom(e, true));
+    if (j.contains("complete")) m.complete = entryFrom(j.at("complete"), false);
     std::sort(m.frames.begin(), m.frames.end(),
               [](const ManifestEntry& a, const ManifestEntry& b) { return a.frame < b.frame; });
     return m;
   } catch (const std::exception& e) {
-    fail(ErrorKind::DataInvalid, path, std::string("not a valid fcdeform manifest: ") + e.what());
+    fail(ErrorKind::DataInvalid, label, std::string("not a valid fcdeform manifest: ") + e.what());
   }
-}
-
-FolderLock::FolderLock(const std::string& dir)
-    : fd_(::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)) {
-  if (fd_ < 0) fail(ErrorKind::CannotCreate, dir, std::strerror(errno));
-  while (::flock(fd_, LOCK_EX) != 0) {
-    if (errno != EINTR) {
-      const int err = errno;
-      ::close(fd_);
-      fail(ErrorKind::IoError, dir, std::string("cannot lock: ") + std::strerror(err));
-    }
-  }
-}
-
-FolderLock::~FolderLock() {
-  ::close(fd_);
-}
-
-std::optional<Manifest> readManifestOrNone(const std::string& path) {
-  try {
-    return readManifest(path);
-  } catch (const Error&) {
-    return std::nullopt;
-  }
-}
-
-Manifest mergedManifest(const std::optional<Manifest>& old, const Manifest& run) {
-  auto by_frame = [](const ManifestEntry& a, const ManifestEntry& b) { return a.frame < b.frame; };
-  Manifest sorted_run = run;
-  std::sort(sorted_run.frames.begin(), sorted_run.frames.end(), by_frame);
-  Manifest merged = sorted_run;
-  if (old && old->sameJob(run))
-    for (const ManifestEntry& e : old->frames)
-      if (!sorted_run.find(e.frame)) merged.frames.push_back(e);
-  std::sort(merged.frames.begin(), merged.frames.end(), by_frame);
-  return merged;
-}
-
-void mergeManifest(const std::string& path, const Manifest& run) {
-  const std::string dir = fs::path(path).parent_path().string();
-  FolderLock lock(dir.empty() ? "." : dir);
-  writeFileAtomic(path, manifestToJson(mergedManifest(readManifestOrNone(path), run)));
 }
 
 }  // namespace fcd

@@ -1,6 +1,6 @@
-// Checks on where a run writes, made before the first frame (docs/robustness.md):
-// the output folder must be a usable folder, and every output must land directly in it,
-// never on an input, never through a symlink, never over something that is not a file.
+// Checks on what a run writes, made before the first frame (docs/robustness.md): every output
+// is a plain name in the output folder (fsys/dir.h), never an input, never over something that
+// is not a file; the frame range is bounded; every frame is finite.
 #pragma once
 
 #include <span>
@@ -12,18 +12,14 @@
 
 namespace fcd {
 
-// Throws fcd::Error (CannotCreate) when |dir| is missing, not a folder (after following a
-// symlink: a symlinked output folder is the user's choice), not writable, or on a read-only
-// file system.
-void checkOutputFolder(const std::string& dir);
+class Dir;
 
-// Throws fcd::Error for the first output in |paths| that would leave |out_dir| once resolved
-// (CannotCreate), repeat another output's name (Usage), be one of |inputs| (CannotCreate), or
-// replace something that is not a regular file or a symlink (CannotCreate); without
-// |overwrite|, also for one that exists. An existing symlink is replaced, never written
-// through (see writeFileAtomic).
-void checkOutputPaths(const std::vector<std::string>& paths, const std::string& out_dir,
-                      const std::vector<std::string>& inputs, bool overwrite);
+// Throws fcd::Error for the first name in |names| that repeats another (Usage), is one of
+// |inputs| (CannotCreate: a symlink or hard link to an input in the folder), or is taken by
+// something other than a regular file or a symlink (CannotCreate). Whether an existing file
+// may be replaced is the output target's decision.
+void checkOutputNames(const Dir& dir, const std::vector<std::string>& names,
+                      const std::vector<std::string>& inputs);
 
 // Throws fcd::Error (DataInvalid) when |range| is empty or has more than kMaxFramesPerRun
 // frames: counted before anything is written.
@@ -33,8 +29,5 @@ void checkFrameCount(const FrameRange& range);
 // normal is not finite. The limits on descriptions and meshes are meant to make this
 // unreachable; it stops a frame from being written should they miss a case.
 void checkFrameFinite(int frame, std::span<const Vec3> positions, std::span<const Vec3> normals);
-
-// Removes |files| (the outputs a failed run had written), ignoring errors.
-void removeOutputs(const std::vector<std::string>& files);
 
 }  // namespace fcd

@@ -59,6 +59,22 @@ std::string expandNamePattern(const std::string& pattern, const std::string& ste
   return expand(pattern, stem, frame, ext);
 }
 
+bool patternNamesFrame(const std::string& pattern) {
+  return pattern.find("{frame") != std::string::npos;
+}
+
+void checkNotReserved(const std::string& name, const std::string& pattern) {
+  auto ends = [&](const std::string& suffix) {
+    return name.size() >= suffix.size() &&
+           name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  if (ends(".manifest.json") || ends(".journal") || ends(".partial") ||
+      name.find(".tmp-") != std::string::npos)
+    badPattern(pattern, "'" + name +
+                            "' is a name fcdeform keeps for its manifests, journals and "
+                            "temporaries; choose another");
+}
+
 std::string defaultNamePattern(bool sequence) {
   return sequence ? "{stem}.{ext}" : "{stem}.{frame:04}.{ext}";
 }

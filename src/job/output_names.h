@@ -12,6 +12,14 @@ void checkNamePattern(const std::string& pattern);
 std::string expandNamePattern(const std::string& pattern, const std::string& stem, int frame,
                               const std::string& ext);
 
+// Whether |pattern| puts the frame number in the name.
+bool patternNamesFrame(const std::string& pattern);
+
+// Throws fcd::Error (Usage) when |name| (from |pattern|) is one that fcdeform keeps for its
+// own files: a manifest (*.manifest.json), a journal (*.journal), a shared file being filled
+// (*.partial) or a temporary (*.tmp-*).
+void checkNotReserved(const std::string& name, const std::string& pattern);
+
 // The default pattern: "{stem}.{frame:04}.{ext}" per frame, "{stem}.{ext}" for a sequence file.
 std::string defaultNamePattern(bool sequence);
 

@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "core/error.h"
-#include "io/atomic_file.h"
+#include "fsys/atomic_file.h"
 #include "io/format.h"
 
 namespace fcd {

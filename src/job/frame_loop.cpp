@@ -1,0 +1,86 @@
+#include "job/frame_loop.h"
+
+#include <algorithm>
+#include <chrono>
+#include <exception>
+#include <thread>
+
+#include "core/cancel.h"
+#include "deform/deformer.h"
+#include "deform/normals.h"
+#include "job/output_checks.h"
+
+namespace fcd {
+
+namespace {
+
+void computeFrame(const JobPlan& plan, const DeformOptions& o, const Deformer& deformer,
+                  FrameSlot& s) {
+  deformer.evaluate(s.frame, s.positions, s.jacobians);
+  if (plan.analytic)
+    transformNormals(plan.rest.normals, plan.rest.normal_vertex, s.jacobians, s.normals);
+  else if (o.normals == NormalsMode::Recompute)
+    recomputeNormals(plan.rest, s.positions, s.normals);
+  checkFrameFinite(s.frame, s.positions, s.normals);
+}
+
+}  // namespace
+
+void runFrameLoop(const JobPlan& plan, const DeformOptions& o,
+                  const std::vector<std::size_t>& todo, OutputTarget& target, Diagnostics& diag,
+                  const std::function<void(const FrameSlot&)>& on_written) {
+  // Frames run in parallel; a lone frame (or the table builds) splits its vertices instead.
+  const std::size_t cores = o.threads > 0 ? static_cast<std::size_t>(o.threads)
+                                          : std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t workers = std::max<std::size_t>(1, std::min(todo.size(), cores));
+  const Deformer deformer(plan.anim, plan.rest.positions,
+                          {.jacobians = plan.analytic,
+                           .threads = static_cast<int>(workers > 1 ? 1 : cores),
+                           .table_threads = static_cast<int>(cores)},
+                          diag);
+  std::vector<FrameSlot> slots(workers);
+  for (FrameSlot& s : slots) {
+    s.positions.resize(plan.rest.positions.size());
+    s.normals.resize(plan.rest.normals.size());
+    s.jacobians.resize(plan.analytic ? plan.rest.positions.size() : 0);
+  }
+  auto work = [&](FrameSlot& s, std::size_t index) {
+    const auto t0 = std::chrono::steady_clock::now();
+    s.index = index;
+    s.frame = plan.frames[index];
+    computeFrame(plan, o, deformer, s);
+    target.encode(s);
+    s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+
+  for (std::size_t base = 0; base < todo.size(); base += workers) {
+    throwIfCancelled(o.cancel);
+    const std::size_t n = std::min(workers, todo.size() - base);
+    std::vector<std::exception_ptr> errors(n);
+    std::vector<std::thread> threads;
+    for (std::size_t k = 1; k < n; ++k)
+      threads.emplace_back([&, k] {
+        try {
+          work(slots[k], todo[base + k]);
+        } catch (...) {
+          errors[k] = std::current_exception();
+        }
+      });
+    try {
+      work(slots[0], todo[base]);
+    } catch (...) {
+      errors[0] = std::current_exception();
+    }
+    for (std::thread& t : threads) t.join();
+    // The frames that made it are kept, whatever happened to the others.
+    std::vector<FrameSlot*> ready;
+    for (std::size_t k = 0; k < n; ++k)
+      if (!errors[k]) ready.push_back(&slots[k]);
+    if (!ready.empty()) target.publish(ready);
+    for (const FrameSlot* s : ready) on_written(*s);
+    for (const std::exception_ptr& e : errors)
+      if (e) std::rethrow_exception(e);
+  }
+}
+
+}  // namespace fcd

@@ -1,0 +1,31 @@
+#include "job/output_target.h"
+
+#include "fsys/folder_lock.h"
+#include "job/journal.h"
+#include "job/plan.h"
+#include "job/targets.h"
+
+namespace fcd {
+
+std::unique_ptr<OutputTarget> makeOutputTarget(const JobPlan& plan, const DeformOptions& o,
+                                               const Dir* dir, Diagnostics& diag) {
+  if (!dir) return makeStdoutTarget(plan, o);
+  if (plan.out->isChunkable()) return makePointCacheTarget(plan, o, *dir, diag);
+  if (plan.sequence) return makeWholeFileTarget(plan, o, *dir);
+  return makeFrameFilesTarget(plan, o, *dir);
+}
+
+FrameView frameView(const FrameSlot& s, double fps) {
+  return {s.frame, s.frame / fps, s.positions, s.normals};
+}
+
+void compactQuietly(const Dir& dir, Journal* journal) noexcept {
+  if (!journal) return;
+  try {
+    FolderLock lock(dir);
+    journal->compact();
+  } catch (...) {
+  }
+}
+
+}  // namespace fcd

@@ -1,0 +1,66 @@
+// Where a run's frames go: an interface with one implementation per kind of output, so that
+// the frame loop (frame_loop.h) reads the same for all of them.
+//
+//   per-frame files   frame_files_target.cpp   a file per frame, renamed into place
+//   standard output   stdout_target.cpp        the one frame of -o -
+//   point cache       point_cache_target.cpp   one file with a place per frame, which the
+//                                              chunks of a job fill together
+//   whole file        whole_file_target.cpp    one file written once every frame is in (glb)
+//
+// Every call but encode() is made on the run's main thread, in frame order.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/vec.h"
+#include "fsys/atomic_file.h"
+#include "io/format.h"
+
+namespace fcd {
+
+class Dir;
+struct DeformOptions;
+struct JobPlan;
+
+// One frame on its way out: computed by the frame loop, encoded by the target.
+struct FrameSlot {
+  std::size_t index = 0;  // into JobPlan::frames
+  int frame = 0;
+  std::vector<Vec3> positions, normals;
+  std::vector<Mat3> jacobians;
+  std::string bytes;                 // the frame's bytes when they are held (stdout, caches)
+  std::unique_ptr<AtomicFile> file;  // a frame file written and closed, not yet published
+  std::uint64_t size = 0;
+  std::string checksum;
+  double seconds = 0;
+};
+
+class OutputTarget {
+ public:
+  virtual ~OutputTarget() = default;
+  // Before any frame: checks what exists, records the job, and says which of the plan's
+  // frames are whole already (for --resume; verified against their checksums).
+  virtual std::vector<bool> open() = 0;
+  // On a worker thread, several at once: encodes |slot|'s frame (into a temporary file or
+  // its bytes). May throw; the frame is then not published.
+  virtual void encode(FrameSlot& slot) = 0;
+  // Makes the encoded frames part of the output and records them in the journal.
+  virtual void publish(const std::vector<FrameSlot*>& slots) = 0;
+  // After the last frame: completes the output. Returns the files it completed.
+  virtual std::vector<std::string> finish() = 0;
+  // After an error: leaves whole files and a readable manifest behind. Never throws.
+  virtual void abandon() noexcept = 0;
+};
+
+// The target for |plan|'s output; |dir| is null for standard output.
+std::unique_ptr<OutputTarget> makeOutputTarget(const JobPlan& plan, const DeformOptions& options,
+                                               const Dir* dir, Diagnostics& diag);
+
+// The view of |slot|'s frame at |fps|.
+FrameView frameView(const FrameSlot& slot, double fps);
+
+}  // namespace fcd

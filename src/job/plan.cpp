@@ -1,0 +1,186 @@
+#include "job/plan.h"
+
+#include <filesystem>
+
+#include "core/checksum.h"
+#include "core/error.h"
+#include "core/file_read.h"
+#include "core/version.h"
+#include "io/mesh_input.h"
+#include "io/mesh_limits.h"
+#include "job/frame_spec.h"
+#include "job/output_checks.h"
+#include "job/output_names.h"
+
+namespace fcd {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const FormatDescriptor& outputFormat(const DeformOptions& o, const FormatRegistry& registry) {
+  const FormatDescriptor* f = nullptr;
+  const std::string ext = extensionOf(o.name_pattern);
+  if (!o.format.empty()) {
+    f = registry.byName(o.format);
+    if (!f)
+      fail(ErrorKind::Usage, "--format " + o.format, "unknown format (see `fcdeform formats`)");
+  } else if (!ext.empty() && ext != "{ext}") {  // "{ext}": the format's own, as by default
+    f = registry.byExtension(ext);
+    if (!f)
+      fail(ErrorKind::Usage, "--name " + o.name_pattern,
+           "no writer for '." + ext + "' (see `fcdeform formats`)");
+  } else {
+    f = registry.byName("obj");
+  }
+  if (!f->canWrite())
+    fail(ErrorKind::Usage, f->name, "fcdeform cannot write " + f->name + " files");
+  return *f;
+}
+
+// Says once what the chosen format cannot carry of this mesh.
+void warnAboutLosses(const Mesh& mesh, const FormatDescriptor& f, NormalsMode normals,
+                     Diagnostics& diag) {
+  const std::string lead = f.name + " output: ";
+  if (mesh.hasTexcoords() && !f.carries.texcoords)
+    diag.warn(lead + "texture coordinates are not carried by this format");
+  if (mesh.hasNormals() && normals != NormalsMode::None && !f.carries.corner_normals) {
+    bool per_corner = mesh.normals.size() != mesh.positions.size();
+    for (size_t k = 0; !per_corner && k < mesh.normal_vertex.size(); ++k)
+      per_corner = mesh.normal_vertex[k] != static_cast<int32_t>(k);
+    if (per_corner && f.carries.vertex_normals)
+      diag.warn(lead + "face-corner normals are not carried; one normal per vertex is written");
+    else if (!f.carries.vertex_normals)
+      diag.warn(lead + "normals are not carried by this format");
+  }
+  if (!mesh.statements.empty() && !f.carries.groups)
+    diag.warn(lead + "groups, objects and materials are not carried by this format");
+  if (!mesh.colors.empty() && !f.carries.colors)
+    diag.warn(lead + "vertex colours are not carried by this format");
+  if (!f.carries.shared_vertices)
+    diag.warn(lead + "vertices are not shared between faces in this format");
+}
+
+std::string stemOf(const std::string& path) {
+  if (path == "-") return "stdin";
+  const std::string name = fs::path(path).filename().string();
+  const size_t dot = name.rfind('.');
+  return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
+}
+
+std::string normalsName(NormalsMode m) {
+  return m == NormalsMode::Analytic    ? "analytic"
+         : m == NormalsMode::Recompute ? "recompute"
+                                       : "none";
+}
+
+void readRestMesh(const DeformOptions& o, const FormatRegistry& registry, Diagnostics& diag,
+                  JobPlan& p, std::string& mesh_checksum) {
+  const FormatDescriptor& in_format = inputFormatFor(o.mesh_path, o.input_format, registry);
+  const std::string label = o.mesh_path == "-" ? "<stdin>" : o.mesh_path;
+  // The file is held in memory only while a reader builds the mesh from it
+  // (docs/robustness.md).
+  std::string file;
+  if (!o.mesh_bytes) file = readFile(o.mesh_path, meshFileLimitBytes());
+  const std::string& bytes = o.mesh_bytes ? *o.mesh_bytes : file;
+  Mesh input = in_format.read(bytes, label, diag);
+  checkMesh(input, label);
+  mesh_checksum = checksumHex(bytes);
+  p.rest = o.normals == NormalsMode::Recompute ? withVertexNormalSlots(std::move(input))
+           : o.normals == NormalsMode::None    ? withoutNormals(std::move(input))
+                                               : std::move(input);
+  p.analytic = o.normals == NormalsMode::Analytic && p.rest.hasNormals();
+}
+
+void chooseFrames(const DeformOptions& o, JobPlan& p) {
+  p.range = o.frames.value_or(p.anim.frames);
+  checkFrameCount(p.range);
+  p.all_frames = framesOf(p.range);
+  p.frames = o.chunk ? chunkFrames(p.all_frames, *o.chunk) : p.all_frames;
+  if (p.to_stdout && p.frames.size() != 1)
+    fail(ErrorKind::Usage, "-o -", "standard output takes exactly one frame (use --frames N)");
+  if (p.sequence && !p.out->isChunkable() && o.chunk && o.chunk->count > 1)
+    fail(ErrorKind::Usage, "--chunk",
+         p.out->name +
+             " needs the whole sequence at once; chunk a point cache or a per-frame "
+             "format instead");
+}
+
+void nameOutputs(const DeformOptions& o, const std::string& pattern, JobPlan& p) {
+  if (p.to_stdout) return;
+  if (p.sequence) {
+    p.names.push_back(expandNamePattern(pattern, p.stem, p.range.start, p.ext));
+  } else {
+    if (patternNamesFrame(pattern) && !p.frames.empty() && p.frames.front() < 0)
+      fail(ErrorKind::Usage, "--frames",
+           "frame " + std::to_string(p.frames.front()) +
+               " would get a file name that does not sort before frame 0's; write frames from "
+               "0 on (or a point cache, which may start anywhere)");
+    for (int f : p.frames) p.names.push_back(expandNamePattern(pattern, p.stem, f, p.ext));
+  }
+  for (const std::string& name : p.names) checkNotReserved(name, pattern);
+  if (o.manifest) {
+    p.manifest_name = manifestNameFor(p.stem, p.out->name);
+    for (const std::string& name : p.names)
+      if (name == p.manifest_name)
+        fail(ErrorKind::Usage, "--name " + pattern, "the frames would overwrite the manifest");
+  }
+}
+
+// The manifest's identity of this job: what changes the bytes, nothing a chunk changes.
+Manifest identityOf(const DeformOptions& o, const JobPlan& p, const std::string& pattern,
+                    const std::string& anim_text, const std::string& mesh_checksum) {
+  Manifest m;
+  m.tool_version = kVersion;
+  m.mesh_name = fs::path(o.mesh_path).filename().string();
+  m.mesh_checksum = mesh_checksum;
+  m.animation_name = fs::path(o.animation_path).filename().string();
+  m.animation_checksum = checksumHex(anim_text);
+  m.options = {{"format", p.out->name},
+               {"name", pattern},
+               {"normals", normalsName(o.normals)},
+               {"precision", std::to_string(o.write.precision)},
+               {"ascii", o.write.ascii ? "1" : "0"},
+               {"draco_bits", std::to_string(o.write.draco_bits)},
+               {"draco_speed", std::to_string(o.write.draco_speed)}};
+  // A frame file's bytes do not depend on the range; a sequence file's do.
+  if (p.sequence)
+    m.options["frames"] = std::to_string(p.range.start) + "-" + std::to_string(p.range.end) + "x" +
+                          std::to_string(p.range.step);
+  return m;
+}
+
+}  // namespace
+
+JobPlan planJob(const DeformOptions& o, const FormatRegistry& registry, Diagnostics& diag) {
+  JobPlan p;
+  const std::string anim_text = readFile(o.animation_path, 64ull << 20);
+  p.anim = parseAnimation(anim_text, o.animation_path);
+  p.out = &outputFormat(o, registry);
+  p.sequence = p.out->isSequence();
+  p.to_stdout = o.out_dir == "-";
+  p.stem = stemOf(o.mesh_path);
+  p.ext = p.out->extensions.front();
+  const std::string pattern =
+      o.name_pattern.empty() ? defaultNamePattern(p.sequence) : o.name_pattern;
+  checkNamePattern(pattern);
+  if (p.to_stdout) {
+    if (!o.stdout_sink) fail(ErrorKind::Usage, "-o -", "no standard output to write to");
+    if (p.sequence)
+      fail(ErrorKind::Usage, "-o -", p.out->name + " is a sequence file; write it to a folder");
+  }
+  if (p.sequence && p.out->isChunkable() && !o.manifest)
+    fail(ErrorKind::Usage, "--no-manifest",
+         p.out->name + " output keeps its progress in the manifest; it cannot be turned off");
+  std::string mesh_checksum;
+  readRestMesh(o, registry, diag, p, mesh_checksum);
+  chooseFrames(o, p);
+  nameOutputs(o, pattern, p);
+  p.identity = identityOf(o, p, pattern, anim_text, mesh_checksum);
+  p.inputs = {o.animation_path};
+  if (o.mesh_path != "-") p.inputs.push_back(o.mesh_path);
+  warnAboutLosses(p.rest, *p.out, o.normals, diag);
+  return p;
+}
+
+}  // namespace fcd

@@ -1,0 +1,35 @@
+// The first step of `fcdeform deform`: read and check everything a run needs, and name every
+// file it will write, before a byte is written.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "anim/animation.h"
+#include "job/deform_job.h"
+#include "job/manifest.h"
+#include "mesh/mesh.h"
+
+namespace fcd {
+
+struct JobPlan {
+  Animation anim;
+  Mesh rest;  // with normal slots as --normals wants them
+  bool analytic = false;  // normals transformed by the Jacobians
+  const FormatDescriptor* out = nullptr;
+  bool to_stdout = false, sequence = false;
+  std::string stem, ext;
+  FrameRange range;
+  std::vector<int> all_frames;  // the job's whole range
+  std::vector<int> frames;      // this run's part of it (a chunk)
+  // File names in the output folder: one per frame of |frames|, or the one sequence file.
+  std::vector<std::string> names;
+  Manifest identity;          // the job as its manifest records it
+  std::string manifest_name;  // empty: no manifest (--no-manifest, stdout)
+  std::vector<std::string> inputs;  // paths no output may replace
+};
+
+// Throws fcd::Error for anything wrong with the options, the description or the mesh.
+JobPlan planJob(const DeformOptions& options, const FormatRegistry& registry, Diagnostics& diag);
+
+}  // namespace fcd

@@ -1,0 +1,198 @@
+// A point cache (PC2, MDD), which the chunks of one job fill together. Every run, chunked or
+// not, writes its frames at their offsets in the hidden ".<name>.partial" beside the final
+// name. Under the folder lock a batch of frames is first claimed in the journal (frame, offset,
+// size, checksum) and then written; the run that finds every frame claimed reads the file
+// back, checks each frame against its claim, records the whole file's checksum and renames it
+// into place. So the final name only ever holds a whole, verified sequence, N chunks give the
+// bytes of one run, and a claim left by a kill is checked before it is believed.
+#include <memory>
+
+#include "core/cancel.h"
+#include "core/checksum.h"
+#include "core/error.h"
+#include "fsys/dir.h"
+#include "fsys/folder_lock.h"
+#include "fsys/shared_file.h"
+#include "fsys/stale_temporaries.h"
+#include "job/deform_job.h"
+#include "job/journal.h"
+#include "job/plan.h"
+#include "job/targets.h"
+#include "job/verify.h"
+
+namespace fcd {
+
+namespace {
+
+class PointCacheTarget final : public OutputTarget {
+ public:
+  PointCacheTarget(const JobPlan& plan, const DeformOptions& o, const Dir& dir, Diagnostics& diag)
+      : plan_(plan),
+        o_(o),
+        dir_(dir),
+        diag_(diag),
+        encoder_(plan.out->fixed_frame_encoder(o.write)),
+        journal_(dir, plan.manifest_name, journalNameFor(plan.manifest_name), plan.identity),
+        info_(plan.range.start, plan.range.end, plan.range.step, plan.anim.fps),
+        final_(plan.names.front()),
+        partial_("." + final_ + ".partial") {
+    header_ = encoder_->header(plan.rest, info_);
+    frame_bytes_ = encoder_->frameBytes(plan.rest);
+  }
+
+  std::vector<bool> open() override {
+    FolderLock lock(dir_);
+    removeStaleTemporaries(dir_);
+    bool replaced = false;
+    Manifest state = journal_.start(o_.overwrite, replaced);
+    if (replaced) dir_.remove(partial_);  // the other job's frames
+    std::vector<JournalRecord> records;
+    if (dir_.stat(final_)) {
+      if (!o_.resume && !o_.overwrite)
+        fail(ErrorKind::CannotCreate, dir_.pathOf(final_),
+             "output exists (use --overwrite or --resume)");
+      if (o_.resume && state.complete && state.complete->file == final_ &&
+          fileMatches(dir_, *state.complete, o_.cancel))
+        return std::vector<bool>(plan_.frames.size(), true);
+      // Damaged, another job's, or to be rewritten: it goes back to being filled, and its
+      // frames are checked one by one below.
+      if (!dir_.stat(partial_))
+        dir_.rename(final_, partial_);
+      else
+        dir_.remove(final_);
+    }
+    if (state.complete) {
+      records.push_back(JournalRecord::incomplete());
+      state.complete.reset();
+    }
+    bool created = false;
+    file_ = std::make_unique<SharedFile>(dir_, partial_, fileBytes(), created);
+    created_ = created;
+    if (created)  // claims about an earlier file's bytes
+      for (const ManifestEntry& e : state.frames) records.push_back(JournalRecord::drop(e.frame));
+    file_->writeAt(0, header_);  // the same bytes from every run of the job
+    std::vector<bool> done(plan_.frames.size(), false);
+    for (std::size_t i = 0; i < plan_.frames.size() && !created; ++i) {
+      const ManifestEntry* e = state.find(plan_.frames[i]);
+      if (!e || e->file != final_) continue;
+      if (!o_.resume && !o_.overwrite)
+        fail(ErrorKind::CannotCreate, dir_.pathOf(final_),
+             "frame " + std::to_string(plan_.frames[i]) +
+                 " is in the file already (use --resume to write only what is missing, or "
+                 "--overwrite)");
+      done[i] = o_.resume && frameMatches(*e);
+      if (!done[i]) records.push_back(JournalRecord::drop(plan_.frames[i]));
+    }
+    journal_.append(records);
+    return done;
+  }
+
+  void encode(FrameSlot& s) override {
+    encoder_->encode(frameView(s, plan_.anim.fps), s.bytes);
+    s.size = s.bytes.size();
+    s.checksum = checksumHex(s.bytes);
+  }
+
+  void publish(const std::vector<FrameSlot*>& slots) override {
+    FolderLock lock(dir_);
+    if (!file_->isCurrent())
+      fail(ErrorKind::IoError, dir_.pathOf(partial_),
+           "another run replaced the file being filled while this one wrote (run again with "
+           "--resume)");
+    std::vector<JournalRecord> records;
+    for (const FrameSlot* s : slots)
+      records.push_back(JournalRecord::frame({s->frame, final_, s->size, s->checksum,
+                                              offsetOf(s->frame)}));
+    journal_.append(records);  // claimed first: a kill between the two is caught by --resume
+    for (const FrameSlot* s : slots) file_->writeAt(offsetOf(s->frame), s->bytes);
+  }
+
+  std::vector<std::string> finish() override {
+    FolderLock lock(dir_);
+    std::vector<std::string> files;
+    if (file_ && file_->isCurrent() && completeIfWhole()) files.push_back(dir_.pathOf(final_));
+    journal_.compact();
+    return files;
+  }
+
+  void abandon() noexcept override {
+    try {
+      FolderLock lock(dir_);
+      // A file this run made and nobody claimed a frame of holds nothing worth keeping.
+      if (created_ && file_ && file_->isCurrent() && journal_.load().frames.empty())
+        dir_.remove(partial_);
+      journal_.compact();
+    } catch (...) {
+    }
+  }
+
+ private:
+  std::uint64_t fileBytes() const {
+    return header_.size() + static_cast<std::uint64_t>(info_.frameCount()) * frame_bytes_;
+  }
+  std::uint64_t offsetOf(int frame) const {
+    return header_.size() + static_cast<std::uint64_t>(info_.indexOf(frame)) * frame_bytes_;
+  }
+
+  bool frameMatches(const ManifestEntry& e) const {
+    if (!e.offset || *e.offset != offsetOf(e.frame) || e.bytes != frame_bytes_) return false;
+    return checksumHex(file_->readAt(*e.offset, frame_bytes_)) == e.checksum;
+  }
+
+  // When every frame of the job is claimed: checks each against its claim while summing the
+  // whole file, then records the sum and renames the file into place. Claims that fail (a
+  // chunk killed between claim and write) are dropped, for --resume to write.
+  bool completeIfWhole() {
+    const Manifest state = journal_.load();
+    for (int f : plan_.all_frames) {
+      const ManifestEntry* e = state.find(f);
+      if (!e || e->file != final_) return false;
+    }
+    Checksum whole;
+    const std::string head = file_->readAt(0, header_.size());
+    whole.update(head);
+    bool ok = head == header_;
+    std::vector<JournalRecord> drops;
+    for (int f : plan_.all_frames) {
+      throwIfCancelled(o_.cancel);
+      const std::string bytes = file_->readAt(offsetOf(f), frame_bytes_);
+      whole.update(bytes);
+      if (checksumHex(bytes) != state.find(f)->checksum) drops.push_back(JournalRecord::drop(f));
+    }
+    if (!ok) file_->writeAt(0, header_);  // every run writes it; only damage changes it
+    if (!drops.empty()) {
+      journal_.append(drops);
+      diag_.warn(dir_.pathOf(partial_) + ": " + std::to_string(drops.size()) +
+                 " frame(s) claimed by a run that was stopped are not in the file; run again "
+                 "with --resume to write them");
+      return false;
+    }
+    if (!ok) return completeIfWhole();
+    file_->sync();  // the final name only ever holds bytes that are on disk
+    journal_.append({JournalRecord::completed({0, final_, fileBytes(), whole.hex(), {}})});
+    dir_.rename(partial_, final_);
+    dir_.sync();
+    return true;
+  }
+
+  const JobPlan& plan_;
+  const DeformOptions& o_;
+  const Dir& dir_;
+  Diagnostics& diag_;
+  std::unique_ptr<FixedFrameEncoder> encoder_;
+  Journal journal_;
+  SequenceInfo info_;
+  std::string final_, partial_, header_;
+  std::size_t frame_bytes_ = 0;
+  std::unique_ptr<SharedFile> file_;
+  bool created_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<OutputTarget> makePointCacheTarget(const JobPlan& plan, const DeformOptions& o,
+                                                   const Dir& dir, Diagnostics& diag) {
+  return std::make_unique<PointCacheTarget>(plan, o, dir, diag);
+}
+
+}  // namespace fcd

@@ -1,0 +1,100 @@
+// A sequence file written once every frame is in (glb): the writer keeps the frames, and
+// finish() streams the file through a temporary, checking for signals as it goes, then claims
+// it in the journal and renames it into place. It is all or nothing: --resume keeps it only
+// when it matches its recorded checksum.
+#include <memory>
+
+#include "core/cancel.h"
+#include "core/checksum.h"
+#include "core/error.h"
+#include "fsys/dir.h"
+#include "fsys/folder_lock.h"
+#include "fsys/stale_temporaries.h"
+#include "job/deform_job.h"
+#include "job/journal.h"
+#include "job/plan.h"
+#include "job/targets.h"
+#include "job/verify.h"
+
+namespace fcd {
+
+namespace {
+
+class WholeFileTarget final : public OutputTarget {
+ public:
+  WholeFileTarget(const JobPlan& plan, const DeformOptions& o, const Dir& dir)
+      : plan_(plan), o_(o), dir_(dir), writer_(plan.out->sequence_writer(o.write)),
+        name_(plan.names.front()) {
+    if (!plan.manifest_name.empty())
+      journal_ = std::make_unique<Journal>(dir, plan.manifest_name,
+                                           journalNameFor(plan.manifest_name), plan.identity);
+  }
+
+  std::vector<bool> open() override {
+    writer_->begin(plan_.rest, SequenceInfo(plan_.range.start, plan_.range.end, plan_.range.step,
+                                            plan_.anim.fps),
+                   dir_.pathOf(name_));
+    FolderLock lock(dir_);
+    removeStaleTemporaries(dir_);
+    bool replaced = false;
+    const Manifest state = journal_ ? journal_->start(o_.overwrite, replaced) : Manifest{};
+    std::vector<bool> done(plan_.frames.size(), false);
+    if (dir_.stat(name_)) {
+      if (o_.resume && state.complete && state.complete->file == name_ &&
+          fileMatches(dir_, *state.complete, o_.cancel))
+        done.assign(done.size(), true);
+      else if (!o_.resume && !o_.overwrite)
+        fail(ErrorKind::CannotCreate, dir_.pathOf(name_),
+             "output exists (use --overwrite or --resume)");
+    }
+    return done;
+  }
+
+  void encode(FrameSlot&) override {}  // the frames are kept by publish()
+
+  void publish(const std::vector<FrameSlot*>& slots) override {
+    for (const FrameSlot* s : slots) writer_->writeFrame(frameView(*s, plan_.anim.fps));
+    frames_ += slots.size();
+  }
+
+  std::vector<std::string> finish() override {
+    if (frames_ == 0) {  // complete already
+      compactQuietly(dir_, journal_.get());
+      return {};
+    }
+    AtomicFile file(dir_, name_);
+    Checksum sum;
+    ByteSink sink([&](std::string_view piece) {
+      throwIfCancelled(o_.cancel);
+      file.write(piece);
+      sum.update(piece);
+    });
+    writer_->finish(sink);
+    file.close();
+    FolderLock lock(dir_);
+    if (journal_) journal_->append({JournalRecord::completed({0, name_, sink.size(), sum.hex(), {}})});
+    file.publish();
+    if (journal_) journal_->compact();
+    return {dir_.pathOf(name_)};
+  }
+
+  void abandon() noexcept override { compactQuietly(dir_, journal_.get()); }
+
+ private:
+  const JobPlan& plan_;
+  const DeformOptions& o_;
+  const Dir& dir_;
+  std::unique_ptr<SequenceWriter> writer_;
+  std::unique_ptr<Journal> journal_;
+  std::string name_;
+  std::size_t frames_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<OutputTarget> makeWholeFileTarget(const JobPlan& plan, const DeformOptions& o,
+                                                  const Dir& dir) {
+  return std::make_unique<WholeFileTarget>(plan, o, dir);
+}
+
+}  // namespace fcd
