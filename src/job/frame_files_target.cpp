@@ -35,8 +35,8 @@ class FrameFilesTarget final : public OutputTarget {
     {
       FolderLock lock(dir_);
       removeStaleTemporaries(dir_);
-      bool replaced = false;
-      const Manifest state = journal_ ? journal_->start(o_.overwrite, replaced) : Manifest{};
+      bool fresh = false;
+      const Manifest state = journal_ ? journal_->open(o_.overwrite, fresh) : Manifest{};
       for (std::size_t i = 0; i < plan_.frames.size(); ++i) {
         const std::string& name = plan_.names[i];
         const bool exists = dir_.stat(name).has_value();
@@ -47,6 +47,7 @@ class FrameFilesTarget final : public OutputTarget {
           fail(ErrorKind::CannotCreate, dir_.pathOf(name),
                "output exists (use --overwrite or --resume)");
       }
+      if (fresh) journal_->recordJob();
     }
     // A frame of the same job has the same bytes whoever writes it, so no lock is needed here.
     for (const auto& [i, e] : claimed) done[i] = fileMatches(dir_, e, o_.cancel);

@@ -146,36 +146,40 @@ Manifest Journal::load() const {
                  dir_.pathOf(manifest_));
 }
 
-Manifest Journal::start(bool replace, bool& replaced) {
-  replaced = false;
+Manifest Journal::open(bool replace, bool& fresh) {
+  fresh = false;
   Manifest state;
-  bool damaged = false;
   try {
     state = load();
-  } catch (const Error& e) {
+  } catch (const Error&) {
     if (!replace)
       fail(ErrorKind::CannotCreate, dir_.pathOf(manifest_),
            "is not a valid manifest, so the outputs beside it cannot be trusted (use "
            "--overwrite to replace them)");
-    damaged = true;
+    fresh = true;
+    return identity_;
   }
-  const bool none = damaged || state.tool_version.empty();
-  if (!none && !state.sameJob(identity_)) {
+  if (state.tool_version.empty()) {
+    fresh = true;
+    return identity_;
+  }
+  if (!state.sameJob(identity_)) {
     if (!replace)
       fail(ErrorKind::CannotCreate, dir_.pathOf(manifest_),
            "the folder holds another job's output: " + state.differenceFrom(identity_) +
                " (use --overwrite to replace it, or another folder)");
-    replaced = true;
-  }
-  if (none || replaced) {
-    if (fd_ >= 0) ::close(fd_);
-    fd_ = -1;
-    writeFileDurably(dir_, manifest_, manifestToJson(identity_));
-    dir_.remove(journal_);
-    dir_.sync();
+    fresh = true;
     return identity_;
   }
   return state;
+}
+
+void Journal::recordJob() {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  writeFileDurably(dir_, manifest_, manifestToJson(identity_));
+  dir_.remove(journal_);
+  dir_.sync();
 }
 
 void Journal::createJournal(const std::string& base) {

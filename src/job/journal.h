@@ -43,11 +43,13 @@ class Journal {
   // when there is none. Throws fcd::Error (DataInvalid) for a damaged manifest.
   Manifest load() const;
 
-  // Starts this run of the job: records the job before any frame when the folder has none;
-  // refuses a folder holding another job's output (CannotCreate, naming what differs) unless
-  // |replace|, which starts the job anew. Returns the state, and sets |replaced| when another
-  // job's record was dropped.
-  Manifest start(bool replace, bool& replaced);
+  // The state this run starts from. Refuses a folder holding another job's output
+  // (CannotCreate, naming what differs) or a damaged manifest, unless |replace|. Sets |fresh|
+  // when the folder holds no record of this job (none, or one to be replaced): the caller
+  // then calls recordJob() once its own checks have passed, before its first frame.
+  Manifest open(bool replace, bool& fresh);
+  // Records this job with no frames, replacing whatever record was there.
+  void recordJob();
 
   // Appends |records| and makes them durable (fdatasync). Throws fcd::Error (CannotCreate)
   // when another job took the folder over (--overwrite) since this run started.

@@ -43,14 +43,17 @@ class PointCacheTarget final : public OutputTarget {
   std::vector<bool> open() override {
     FolderLock lock(dir_);
     removeStaleTemporaries(dir_);
-    bool replaced = false;
-    Manifest state = journal_.start(o_.overwrite, replaced);
-    if (replaced) dir_.remove(partial_);  // the other job's frames
+    bool fresh = false;
+    Manifest state = journal_.open(o_.overwrite, fresh);
     std::vector<JournalRecord> records;
+    if (dir_.stat(final_) && !o_.resume && !o_.overwrite)
+      fail(ErrorKind::CannotCreate, dir_.pathOf(final_),
+           "output exists (use --overwrite or --resume)");
+    if (fresh) {
+      journal_.recordJob();
+      dir_.remove(partial_);  // no record vouches for a frame of it
+    }
     if (dir_.stat(final_)) {
-      if (!o_.resume && !o_.overwrite)
-        fail(ErrorKind::CannotCreate, dir_.pathOf(final_),
-             "output exists (use --overwrite or --resume)");
       if (o_.resume && state.complete && state.complete->file == final_ &&
           fileMatches(dir_, *state.complete, o_.cancel))
         return std::vector<bool>(plan_.frames.size(), true);

@@ -36,8 +36,8 @@ class WholeFileTarget final : public OutputTarget {
                    dir_.pathOf(name_));
     FolderLock lock(dir_);
     removeStaleTemporaries(dir_);
-    bool replaced = false;
-    const Manifest state = journal_ ? journal_->start(o_.overwrite, replaced) : Manifest{};
+    bool fresh = false;
+    const Manifest state = journal_ ? journal_->open(o_.overwrite, fresh) : Manifest{};
     std::vector<bool> done(plan_.frames.size(), false);
     if (dir_.stat(name_)) {
       if (o_.resume && state.complete && state.complete->file == name_ &&
@@ -47,6 +47,7 @@ class WholeFileTarget final : public OutputTarget {
         fail(ErrorKind::CannotCreate, dir_.pathOf(name_),
              "output exists (use --overwrite or --resume)");
     }
+    if (fresh) journal_->recordJob();
     return done;
   }
 

@@ -37,7 +37,7 @@ TEST(Cli, DeformWritesOneObjPerFrame) {
   EXPECT_NE(r.out.find("wrote 48 frames"), std::string::npos) << r.out;
   const auto names = test::listDir(out.path());
   ASSERT_EQ(names.size(), 49u);
-  EXPECT_EQ(names.back(), "cube.manifest.json");
+  EXPECT_EQ(names.back(), "cube.obj.manifest.json");
   for (int f = 1; f <= 48; ++f) {
     char want[32];
     std::snprintf(want, sizeof want, "cube.%04d.obj", f);
@@ -72,7 +72,7 @@ TEST(Cli, FramesNamePrecisionAndNormalsOptions) {
                    "3", "--normals", "none"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(test::listDir(out.path()),
-            (std::vector<std::string>{"fuze.manifest.json", "shot_3_fuze.obj", "shot_4_fuze.obj", "shot_5_fuze.obj"}));
+            (std::vector<std::string>{"fuze.obj.manifest.json", "shot_3_fuze.obj", "shot_4_fuze.obj", "shot_5_fuze.obj"}));
   const std::string text = test::readText(out / "shot_4_fuze.obj");
   EXPECT_EQ(count(text, "vn "), 0);
   EXPECT_EQ(count(text, "v "), 502);
@@ -83,14 +83,16 @@ TEST(Cli, FramesNamePrecisionAndNormalsOptions) {
   in >> v >> x;
   EXPECT_EQ(x.size() - x.find('.') - 1, 3u) << "three digits after the point: " << x;
 
-  r = runCli({"deform", testdata("anim/twist.json"), testdata("meshes/fuze.obj"), "-o", out.str(),
-              "--frames", "7", "--normals", "recompute"});
+  // Other options make another job: each goes to a folder of its own.
+  test::ScratchDir out2("cli-opt"), out3("cli-opt");
+  r = runCli({"deform", testdata("anim/twist.json"), testdata("meshes/fuze.obj"), "-o",
+              out2.str(), "--frames", "7", "--normals", "recompute"});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(count(test::readText(out / "fuze.0007.obj"), "vn "), 502) << "one per vertex";
-  r = runCli({"deform", testdata("anim/twist.json"), testdata("meshes/fuze.obj"), "-o", out.str(),
-              "--frames", "8"});
+  EXPECT_EQ(count(test::readText(out2 / "fuze.0007.obj"), "vn "), 502) << "one per vertex";
+  r = runCli({"deform", testdata("anim/twist.json"), testdata("meshes/fuze.obj"), "-o",
+              out3.str(), "--frames", "8"});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(count(test::readText(out / "fuze.0008.obj"), "vn "), 502) << "analytic, per slot";
+  EXPECT_EQ(count(test::readText(out3 / "fuze.0008.obj"), "vn "), 502) << "analytic, per slot";
 }
 
 struct BadCase {

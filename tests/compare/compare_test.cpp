@@ -6,7 +6,7 @@
 
 #include "compare/point_cache_reader.h"
 #include "core/error.h"
-#include "io/atomic_file.h"
+#include "fsys/atomic_file.h"
 #include "io/obj_format.h"
 #include "support/golden.h"
 

@@ -1,18 +1,62 @@
 #!/usr/bin/env bash
-# SIGINT and SIGTERM end a run with 130 and 143, leaving only whole frames and no temporaries;
-# a full disk (file-size limit) and an unwritable folder fail fast with 74 and 73.
+# SIGINT and SIGTERM end a run within a moment (0.2 s promised, 0.5 s allowed here) with 130 and
+# 143, at any moment, including while a long glb sequence is being encoded: only whole frames, no
+# temporaries, no final .glb of an interrupted glb run, the frames written before the signal in
+# the manifest (the journal folded into it). A full disk (file-size limit) and an unwritable
+# folder fail fast with 74 and 73; a point cache that could not get its space leaves no .partial.
 source "$(dirname "$0")/lib.sh"
+need python3 xxhsum
+# Sends SIG$1 to $2, prints the milliseconds until it ended and sets RC to its exit status.
+stop_ms() {
+  local t0 t1
+  t0=$(now_ms)
+  kill -$1 $2
+  set +e; wait $2; RC=$?; set -e
+  t1=$(now_ms)
+  echo $((t1 - t0))
+}
+
+# --- glb of 3000 frames, interrupted while frames are computed and while it is encoded.
+mkdir "$T/glb-clean"
+t0=$(now_ms)
+deform -o "$T/glb-clean" --frames 1-3000 --format glb --threads 1
+dur=$(( $(now_ms) - t0 ))
+for spec in "INT 10" "TERM 45" "INT 80"; do
+  read -r sig pct <<<"$spec"
+  d="$T/glb-$sig-$pct" && mkdir "$d"
+  "$FCD" -q deform "$ANIM" "$MESH" -o "$d" --frames 1-3000 --format glb --threads 1 2>"$T/err" &
+  pid=$!
+  at=$((dur * pct / 100))
+  sleep "$(printf '%d.%03d' $((at / 1000)) $((at % 1000)))"
+  ms=$(stop_ms $sig $pid)
+  want=130; [ $sig = TERM ] && want=143
+  [ $RC -eq $want ] || fail "glb, SIG$sig after $at ms of a $dur ms run: exit $RC, expected $want"
+  [ "$ms" -le 500 ] || fail "glb, SIG$sig after $at ms of a $dur ms run: it took $ms ms to end (at most 500)"
+  no_temporaries "$d"
+  [ ! -e "$d/spot.glb" ] || fail "glb, SIG$sig after $at ms: an interrupted glb run left spot.glb"
+  no_journal "$d"
+done
+echo "glb interrupted while computing and encoding: 130/143 within 0.5 s, no spot.glb, no temporaries"
+
+# --- OBJ frames: SIGINT, SIGTERM.
 for sig in INT TERM; do
   mkdir "$T/$sig"
   "$FCD" -q deform "$ANIM" "$MESH" -o "$T/$sig" --frames 1-5000 --threads 1 &
   pid=$!
-  for _ in $(seq 100); do [ "$(ls "$T/$sig" | wc -l)" -ge 5 ] && break; sleep 0.05; done
-  kill -$sig $pid
-  set +e; wait $pid; rc=$?; set -e
+  wait_for '[ "$(count_frames "$T/$sig")" -ge 5 ]' 10 || true
+  ms=$(stop_ms $sig $pid)
   want=130; [ $sig = TERM ] && want=143
-  [ $rc -eq $want ] || fail "SIG$sig: exit $rc, expected $want"
+  [ $RC -eq $want ] || fail "SIG$sig: exit $RC, expected $want"
+  [ "$ms" -le 500 ] || fail "SIG$sig: it took $ms ms to end (at most 500)"
   no_temporaries "$T/$sig"
-  [ -f "$T/$sig/spot.manifest.json" ] || fail "SIG$sig: frames written before the signal are not in the manifest"
+  no_journal "$T/$sig"
+  [ "$(count_frames "$T/$sig")" -ge 1 ] || fail "SIG$sig: no frame was written before the signal"
+  # Every frame present is whole and vouched for by the manifest, which names no other.
+  m="$T/$sig/spot.obj.manifest.json"
+  [ -f "$m" ] || fail "SIG$sig: no manifest spot.obj.manifest.json after the signal"
+  manifest_agrees "$T/$sig" spot.obj.manifest.json || fail "SIG$sig: the manifest disagrees with the frames"
+  [ "$(python3 -c 'import json,sys; print(len(json.load(open(sys.argv[1]))["frames"]))' "$m")" -eq "$(count_frames "$T/$sig")" ] ||
+    fail "SIG$sig: the frames written before the signal are not all in the manifest"
   # Resume finishes the job from the manifest.
   "$FCD" -q deform "$ANIM" "$MESH" -o "$T/$sig" --frames 1-60 --resume
 done
@@ -36,6 +80,8 @@ set -e
 echo "$err" | grep -q "spot.pc2" || fail "file-size limit, pc2: message does not name the file: $err"
 no_temporaries "$T/limit"
 [ ! -e "$T/limit/spot.pc2" ] || fail "file-size limit, pc2: the cache was left"
+[ ! -e "$T/limit/.spot.pc2.partial" ] || fail "file-size limit, pc2: .spot.pc2.partial was left though no frame was recorded"
+no_journal "$T/limit"
 
 # A folder that cannot be written: 73 before any work. Root ignores permission bits, so use a
 # read-only tmpfs where this process may mount one.

@@ -6,7 +6,8 @@
 #include <filesystem>
 
 #include "core/checksum.h"
-#include "io/atomic_file.h"
+#include "fsys/atomic_file.h"
+#include "fsys/dir.h"
 #include "support/golden.h"
 
 namespace fcd {
@@ -63,24 +64,29 @@ TEST(ByteSink, StreamedChecksumIsTheWholeChecksum) {
   EXPECT_EQ(checksumHex(""), "ef46db3751d8e999") << "XXH64 of nothing, as xxhsum -H1 prints it";
 }
 
-TEST(AtomicFile, NothingAppearsUntilCommitAndNothingStaysWithout) {
-  const test::ScratchDir dir("atomic_file");
-  const std::string path = dir / "out.obj";
+TEST(AtomicFile, NothingAppearsUntilPublishedAndNothingStaysWithout) {
+  const test::ScratchDir scratch("atomic_file");
+  const Dir dir(scratch.path());
+  const std::string path = scratch / "out.obj";
   {
-    AtomicFile file(path);
+    AtomicFile file(dir, "out.obj");
     file.write("half a frame");
     EXPECT_FALSE(std::filesystem::exists(path));
-    EXPECT_TRUE(std::filesystem::exists(temporaryPathFor(path)));
-  }  // destroyed without commit, as when an exception passes
-  EXPECT_TRUE(test::listDir(dir.path()).empty());
+    const std::vector<std::string> names = test::listDir(scratch.path());
+    ASSERT_EQ(names.size(), 1u);
+    EXPECT_EQ(names[0].rfind(".out.obj.tmp-", 0), 0u) << names[0];
+  }  // destroyed without publish, as when an exception passes
+  EXPECT_TRUE(test::listDir(scratch.path()).empty());
   {
-    AtomicFile file(path);
+    AtomicFile file(dir, "out.obj");
     file.write("whole ");
     file.write("frame");
-    file.commit();
+    file.close();
+    EXPECT_FALSE(std::filesystem::exists(path));  // closed is not published
+    file.publish();
   }
   EXPECT_EQ(test::readText(path), "whole frame");
-  EXPECT_EQ(test::listDir(dir.path()).size(), 1u);
+  EXPECT_EQ(test::listDir(scratch.path()).size(), 1u);
 }
 
 }  // namespace

@@ -34,18 +34,22 @@ struct GlbRun {
 };
 
 GlbRun writeAndLoad(const Mesh& mesh, const SequenceInfo& info) {
-  ScratchDir dir("glb");
   auto writer = builtinFormats().byName("glb")->sequence_writer({});
-  writer->begin(mesh, info, dir / "a.glb");
+  writer->begin(mesh, info, "a.glb");
   GlbRun run;
   for (int f = info.start; f <= info.end; f += info.step) {
     run.frames.push_back(movedPositions(mesh, f));
     writer->writeFrame({f, f / info.fps, run.frames.back(), {}});
   }
-  writer->finish();
+  std::string bytes;
+  ByteSink sink(bytes);
+  writer->finish(sink);
   tinygltf::TinyGLTF loader;
   std::string err, warn;
-  EXPECT_TRUE(loader.LoadBinaryFromFile(&run.model, &err, &warn, dir / "a.glb")) << err;
+  EXPECT_TRUE(loader.LoadBinaryFromMemory(&run.model, &err, &warn,
+                                          reinterpret_cast<const unsigned char*>(bytes.data()),
+                                          static_cast<unsigned>(bytes.size())))
+      << err;
   EXPECT_EQ(err, "");
   return run;
 }
@@ -98,10 +102,8 @@ TEST(GlbWriter, TheAnimationSwitchesTargetKOnAtFrameKsTime) {
 
 TEST(GlbWriter, ASequencePastGltfsSizeLimitIsRefusedBeforeAnyFrame) {
   const Mesh mesh = loadTestMesh("cube.obj");
-  ScratchDir dir("glbbig");
   auto writer = builtinFormats().byName("glb")->sequence_writer({});
-  EXPECT_THROW(writer->begin(mesh, {1, 40000, 1, 24}, dir / "big.glb"), Error);  // 6.4 GB of weights
-  EXPECT_TRUE(listDir(dir.path()).empty());
+  EXPECT_THROW(writer->begin(mesh, {1, 40000, 1, 24}, "big.glb"), Error);  // 6.4 GB of weights
 }
 
 // libdraco.so carries an older tinygltf exporting the same symbols; whichever library is

@@ -124,49 +124,29 @@ TEST_F(PointCacheRun, EveryKthFrameSetsTheSampleRateAndTimes) {
   }
 }
 
-// Frames go to their own place whatever order they arrive in (what chunked runs rely on), and
-// nothing but the final file is left.
-TEST(PointCacheWriter, FramesLandAtTheirOffsetsInAnyOrder) {
+// Each frame has its own place, header + k * frameBytes, whatever order frames are encoded in
+// (what chunked runs rely on): a file assembled that way reads back frame by frame.
+TEST(PointCacheEncoder, FramesHaveFixedPlacesInAnyOrder) {
   const Mesh mesh = loadTestMesh("cube.obj");
-  ScratchDir dir("pc2w");
-  const std::string path = dir / "c.pc2";
-  auto writer = builtinFormats().byName("pc2")->sequence_writer({});
-  writer->begin(mesh, {10, 16, 2, 24}, path);  // frames 10, 12, 14, 16
-  for (int f : {14, 10, 16, 12}) {
-    const std::vector<Vec3> p = movedPositions(mesh, f);
-    writer->writeFrame({f, f / 24.0, p, {}});
-  }
-  EXPECT_FALSE(std::filesystem::exists(path));  // under its temporary name until finish()
-  writer->finish();
-  EXPECT_EQ(listDir(dir.path()), std::vector<std::string>{"c.pc2"});
-  const PointCache c = readPc2(readText(path));
-  ASSERT_EQ(c.frames, 4);
-  for (int k = 0; k < 4; ++k)
-    expectFloatOf(c.positions[static_cast<size_t>(k)], movedPositions(mesh, 10 + 2 * k),
-                  10 + 2 * k);
-}
-
-TEST(PointCacheWriter, AbortLeavesNothing) {
-  const Mesh mesh = loadTestMesh("cube.obj");
-  ScratchDir dir("mddw");
+  const SequenceInfo info{10, 16, 2, 24};  // frames 10, 12, 14, 16
   for (const char* format : {"pc2", "mdd"}) {
-    auto writer = builtinFormats().byName(format)->sequence_writer({});
-    writer->begin(mesh, {1, 3, 1, 24}, dir / "c.cache");
-    writer->writeFrame({1, 1 / 24.0, mesh.positions, {}});
-    writer->abort();
-    EXPECT_TRUE(listDir(dir.path()).empty()) << format;
-  }
-}
-
-TEST(PointCacheWriter, AFolderThatCannotBeWrittenIsCannotCreate) {
-  const Mesh mesh = loadTestMesh("cube.obj");
-  auto writer = builtinFormats().byName("mdd")->sequence_writer({});
-  try {
-    writer->begin(mesh, {1, 3, 1, 24}, "/nonexistent-folder/c.mdd");
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_EQ(e.kind(), ErrorKind::CannotCreate);
-    EXPECT_EQ(e.where(), "/nonexistent-folder/c.mdd");
+    auto encoder = builtinFormats().byName(format)->fixed_frame_encoder({});
+    const std::string header = encoder->header(mesh, info);
+    const std::size_t each = encoder->frameBytes(mesh);
+    EXPECT_EQ(each, mesh.positions.size() * 12);
+    std::string file = header + std::string(4 * each, '\0');
+    std::string bytes;
+    for (int f : {14, 10, 16, 12}) {
+      const std::vector<Vec3> p = movedPositions(mesh, f);
+      encoder->encode({f, f / 24.0, p, {}}, bytes);
+      ASSERT_EQ(bytes.size(), each);
+      file.replace(header.size() + info.indexOf(f) * each, each, bytes);
+    }
+    const PointCache c = std::string(format) == "pc2" ? readPc2(file) : readMdd(file);
+    ASSERT_EQ(c.frames, 4) << format;
+    for (int k = 0; k < 4; ++k)
+      expectFloatOf(c.positions[static_cast<size_t>(k)], movedPositions(mesh, 10 + 2 * k),
+                    10 + 2 * k);
   }
 }
 

@@ -8,9 +8,9 @@
 #include "core/checksum.h"
 #include "core/error.h"
 #include "core/file_read.h"
-#include "io/atomic_file.h"
+#include "fsys/atomic_file.h"
 #include "job/frame_spec.h"
-#include "job/manifest.h"
+#include "job/journal.h"
 #include "support/golden.h"
 
 namespace fcd {
@@ -123,10 +123,9 @@ TEST(DeformJob, ResumeRewritesOnlyWhatTheManifestDoesNotVouchFor) {
   EXPECT_EQ(written, (std::vector<int>{2, 3}));
   EXPECT_EQ(skipped, (std::vector<int>{1, 4}));
   EXPECT_EQ(test::readText(out / "spot.0002.obj"), good2);
-  const auto m = readManifest(manifestPathFor(out.str(), "spot"));
-  ASSERT_TRUE(m);
-  ASSERT_EQ(m->frames.size(), 4u);
-  for (const ManifestEntry& e : m->frames)
+  const Manifest m = readJobRecord(out / "spot.obj.manifest.json");
+  ASSERT_EQ(m.frames.size(), 4u);
+  for (const ManifestEntry& e : m.frames)
     EXPECT_EQ(e.checksum, checksumHex(test::readText(out / e.file))) << e.file;
 }
 
@@ -149,7 +148,7 @@ TEST(DeformJob, CancelStopsBetweenFramesAndLeavesOnlyWholeFiles) {
   }
   const auto names = test::listDir(out.path());
   EXPECT_EQ(names, (std::vector<std::string>{"spot.0001.obj", "spot.0002.obj", "spot.0003.obj",
-                                             "spot.manifest.json"}));
+                                             "spot.obj.manifest.json"}));
 }
 
 TEST(DeformJob, OneFrameToStdoutIsTheFileBytes) {

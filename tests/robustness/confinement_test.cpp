@@ -13,7 +13,8 @@
 #include "anim/animation.h"
 #include "anim/schema.h"
 #include "core/error.h"
-#include "io/atomic_file.h"
+#include "fsys/dir.h"
+#include "job/output_names.h"
 #include "job/output_checks.h"
 #include "support/golden.h"
 
@@ -53,15 +54,30 @@ TEST(Confinement, ExistingSymlinkAtAnOutputNameIsReplacedNotFollowed) {
   EXPECT_EQ(objPositions(root / "out/cube.0002.obj").size(), 8u);
 }
 
-TEST(Confinement, SymlinkPlantedAtTheTemporaryNameIsNotWrittenThrough) {
+// Issue 11 (6): a symlink planted at .NAME.pc2.partial made the run write the cache outside
+// the folder and leave the final name a symlink to it. Every name a run creates is opened
+// relative to the folder without following symlinks.
+TEST(Confinement, SymlinksPlantedAtEveryNameARunCreatesAreNotFollowed) {
   const ScratchDir root("confine");
-  std::ofstream(root / "precious.txt") << "keep me";
-  const std::string final_path = root / "f.obj";
-  fs::create_symlink(root / "precious.txt", temporaryPathFor(final_path));
-  writeFileAtomic(final_path, "new");
-  EXPECT_EQ(readText(root / "precious.txt"), "keep me");
-  EXPECT_EQ(readText(final_path), "new");
-  EXPECT_EQ(listDir(root.path()), (std::vector<std::string>{"f.obj", "precious.txt"}));
+  fs::create_directory(root / "out");
+  for (const char* name : {"partial", "journal", "manifest"}) std::ofstream(root / name) << "keep me";
+  fs::create_symlink(root / "partial", root / "out/.cube.pc2.partial");
+  fs::create_symlink(root / "journal", root / "out/.cube.pc2.journal");
+  const CliResult r =
+      runCli({"deform", kTwist, kCube, "-o", root / "out", "--frames", "1-3", "--format", "pc2"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* name : {"partial", "journal", "manifest"})
+    EXPECT_EQ(readText(root / name), "keep me") << name;
+  EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(root / "out/cube.pc2")));
+  EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(root / "out/cube.pc2.manifest.json")));
+  EXPECT_EQ(listDir(root / "out"), (std::vector<std::string>{"cube.pc2", "cube.pc2.manifest.json"}));
+  // A symlink at the manifest's name is replaced, not written through.
+  fs::create_directory(root / "out2");
+  fs::create_symlink(root / "manifest", root / "out2/cube.obj.manifest.json");
+  const CliResult r2 = runCli({"deform", kTwist, kCube, "-o", root / "out2", "--frames", "1"});
+  ASSERT_EQ(r2.code, 0) << r2.err;
+  EXPECT_EQ(readText(root / "manifest"), "keep me");
+  EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(root / "out2/cube.obj.manifest.json")));
 }
 
 // A symlinked -o folder is the user's choice: the outputs land in the folder it names, and
@@ -72,7 +88,7 @@ TEST(Confinement, SymlinkedOutputFolderWritesIntoItsTarget) {
   fs::create_directory_symlink(root / "real", root / "link");
   const CliResult r = runCli({"deform", kTwist, kCube, "-o", root / "link", "--frames", "1-2"});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(listDir(root / "real"), (std::vector<std::string>{"cube.0001.obj", "cube.0002.obj", "cube.manifest.json"}));
+  EXPECT_EQ(listDir(root / "real"), (std::vector<std::string>{"cube.0001.obj", "cube.0002.obj", "cube.obj.manifest.json"}));
   EXPECT_EQ(listDir(root.path()), (std::vector<std::string>{"link", "real"}));
 }
 
@@ -85,20 +101,21 @@ ErrorKind kindOf(const std::function<void()>& f) {
   return ErrorKind{};
 }
 
-TEST(Confinement, EveryOutputPathMustResolveIntoTheFolder) {
+TEST(Confinement, OutputNamesMayNotRepeatReplaceAnInputOrANonFile) {
   const ScratchDir root("confine");
-  std::filesystem::create_directories(root / "out");
-  std::filesystem::create_directories(root / "elsewhere");
-  std::filesystem::create_directory_symlink(root / "elsewhere", root / "out/sub");
-  const std::string out = root / "out";
-  const auto check = [&](const std::vector<std::string>& paths) {
-    return kindOf([&] { checkOutputPaths(paths, out, {kCube}, false); });
+  fs::create_directories(root / "out/taken");
+  fs::create_hard_link(kCube, root / "out/linked.obj");
+  const Dir dir(root / "out");
+  const auto check = [&](const std::vector<std::string>& names) {
+    return kindOf([&] { checkOutputNames(dir, names, {kCube}); });
   };
-  EXPECT_EQ(check({out + "/a.obj", out + "/b.obj"}), ErrorKind{});
-  EXPECT_EQ(check({out + "/../a.obj"}), ErrorKind::CannotCreate);
-  EXPECT_EQ(check({out + "/sub/a.obj"}), ErrorKind::CannotCreate);
-  EXPECT_EQ(check({out + "/.."}), ErrorKind::CannotCreate);
-  EXPECT_EQ(check({out + "/a.obj", out + "/b.obj", out + "/a.obj"}), ErrorKind::Usage);
+  EXPECT_EQ(check({"a.obj", "b.obj"}), ErrorKind{});
+  EXPECT_EQ(check({"a.obj", "b.obj", "a.obj"}), ErrorKind::Usage);
+  EXPECT_EQ(check({"linked.obj"}), ErrorKind::CannotCreate);
+  EXPECT_EQ(check({"taken"}), ErrorKind::CannotCreate);
+  // Names come from --name, which must expand to a plain name inside the folder.
+  for (const char* pattern : {"../{frame}.obj", "sub/{frame}.obj", ".."})
+    EXPECT_EQ(kindOf([&] { checkNamePattern(pattern); }), ErrorKind::Usage) << pattern;
 }
 
 void collectKeys(const nlohmann::json& j, std::set<std::string>& keys) {
