@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <cstring>
 #include <limits>
-#include <ostream>
-#include <streambuf>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "core/error.h"
 #include "io/mesh_encoding.h"
@@ -17,6 +18,9 @@ namespace {
 
 constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
 
+// The model's JSON through tinygltf; the binary chunk is written straight from the writer's
+// arrays, piece by piece, so that a long sequence is never copied (tinygltf would copy it
+// three times) and a signal stops it within one piece.
 class GlbBuilder {
  public:
   GlbBuilder() {
@@ -26,18 +30,20 @@ class GlbBuilder {
   }
 
   // Adds |count| elements of |components| floats (or uint32 when |indices|) as one accessor
-  // in its own buffer view; min and max per component for the float accessors that need them.
+  // in its own buffer view; min and max per component for the float accessors that need them
+  // (|known_min| and |known_max| when they are known already). |data| must outlive write();
+  // null with |fill| for bytes made as they are written.
   int add(const void* data, std::size_t count, int components, bool indices, int target,
-          bool bounds, const float* known_min = nullptr, const float* known_max = nullptr) {
-    std::vector<unsigned char>& bin = model_.buffers[0].data;
+          bool bounds, const float* known_min = nullptr, const float* known_max = nullptr,
+          std::function<void(ByteSink&)> fill = {}) {
     const std::size_t bytes = count * static_cast<std::size_t>(components) * 4;
     tinygltf::BufferView view;
     view.buffer = 0;
-    view.byteOffset = bin.size();
+    view.byteOffset = size_;
     view.byteLength = bytes;
     view.target = target;
-    bin.resize(bin.size() + bytes);
-    std::memcpy(bin.data() + view.byteOffset, data, bytes);
+    pieces_.push_back({static_cast<const char*>(data), bytes, std::move(fill)});
+    size_ += bytes;
     model_.bufferViews.push_back(view);
     tinygltf::Accessor a;
     a.bufferView = static_cast<int>(model_.bufferViews.size() - 1);
@@ -62,33 +68,53 @@ class GlbBuilder {
     return static_cast<int>(model_.accessors.size() - 1);
   }
 
+  // The GLB container (glTF 2.0, section 4.4): a 12-byte header, the JSON chunk padded with
+  // spaces, the binary chunk (every piece is a multiple of 4 bytes).
+  void write(ByteSink& out) {
+    std::ostringstream text;
+    tinygltf::TinyGLTF gltf;
+    if (!gltf.WriteGltfSceneToStream(&model_, text, false, false))
+      fail(ErrorKind::IoError, "glb", "tinygltf could not write the glTF JSON");
+    // tinygltf wrote the (empty) buffer as a data URI; in a glb it is the binary chunk.
+    nlohmann::json j = nlohmann::json::parse(text.str());
+    j["buffers"] = nlohmann::json::array({{{"byteLength", size_}}});
+    std::string json = j.dump();
+    json.append((4 - json.size() % 4) % 4, ' ');
+    auto u32 = [&](std::uint64_t v) {
+      char b[4];
+      for (int i = 0; i < 4; ++i) b[i] = static_cast<char>((v >> (8 * i)) & 0xff);
+      out.append(std::string_view(b, 4));
+    };
+    out.append("glTF");
+    u32(2);
+    u32(12 + 8 + json.size() + 8 + size_);
+    u32(json.size());
+    u32(0x4E4F534A);  // "JSON"
+    out.append(json);
+    u32(size_);
+    u32(0x004E4942);  // "BIN\0"
+    for (const Piece& p : pieces_) {
+      if (p.fill) {
+        p.fill(out);
+        continue;
+      }
+      for (std::size_t at = 0; at < p.bytes; at += ByteSink::kChunk)
+        out.append(std::string_view(p.data + at, std::min(ByteSink::kChunk, p.bytes - at)));
+    }
+    out.flush();
+  }
+
   tinygltf::Model& model() { return model_; }
 
  private:
+  struct Piece {
+    const char* data;
+    std::size_t bytes;
+    std::function<void(ByteSink&)> fill;
+  };
   tinygltf::Model model_;
-};
-
-// An ostream's buffer that hands tinygltf's output straight on to a ByteSink, so that the file
-// is never whole in memory twice and the sink's drain (a signal check, a write) runs as it goes.
-class SinkBuffer final : public std::streambuf {
- public:
-  explicit SinkBuffer(ByteSink& sink) : sink_(sink) {}
-
- protected:
-  int_type overflow(int_type c) override {
-    if (c != traits_type::eof()) {
-      const char ch = static_cast<char>(c);
-      sink_.append(std::string_view(&ch, 1));
-    }
-    return traits_type::not_eof(c);
-  }
-  std::streamsize xsputn(const char* s, std::streamsize n) override {
-    sink_.append(std::string_view(s, static_cast<std::size_t>(n)));
-    return n;
-  }
-
- private:
-  ByteSink& sink_;
+  std::vector<Piece> pieces_;
+  std::uint64_t size_ = 0;
 };
 
 class GlbWriter final : public SequenceWriter {
@@ -135,19 +161,13 @@ class GlbWriter final : public SequenceWriter {
   }
 
   void finish(ByteSink& out) override {
-    const tinygltf::Model model = build();
-    SinkBuffer buffer(out);
-    std::ostream stream(&buffer);
-    stream.exceptions(std::ios::badbit);  // the sink's errors (a signal, a full disk) pass
-    tinygltf::TinyGLTF gltf;
-    if (!gltf.WriteGltfSceneToStream(&model, stream, false, true))
-      fail(ErrorKind::IoError, "glb", "tinygltf could not write the glb");
-    out.flush();
+    GlbBuilder b;
+    build(b);
+    b.write(out);
   }
 
  private:
-  tinygltf::Model build() const {
-    GlbBuilder b;
+  void build(GlbBuilder& b) {
     const std::size_t points = rest_.size() / 3, frames = info_.frameCount();
     tinygltf::Primitive prim;
     prim.mode = TINYGLTF_MODE_TRIANGLES;
@@ -164,16 +184,24 @@ class GlbWriter final : public SequenceWriter {
     mesh.primitives.push_back(prim);
     mesh.weights.assign(frames, 0.0);
     mesh.extras = tinygltf::Value(tinygltf::Value::Object{{"targetNames", tinygltf::Value(names)}});
-    // Frame k's time, and weights that are one for target k at that time, zero elsewhere.
-    std::vector<float> times(frames), weights(frames * frames, 0.0f);
-    for (std::size_t k = 0; k < frames; ++k) {
-      times[k] =
+    // Frame k's time, and weights that are one for target k at that time, zero elsewhere
+    // (made row by row as they are written: frames x frames floats).
+    times_.resize(frames);
+    for (std::size_t k = 0; k < frames; ++k)
+      times_[k] =
           static_cast<float>((info_.start + static_cast<double>(k) * info_.step) / info_.fps);
-      weights[k * frames + k] = 1.0f;
-    }
     tinygltf::AnimationSampler sampler;
-    sampler.input = b.add(times.data(), frames, 1, false, 0, true);
-    sampler.output = b.add(weights.data(), weights.size(), 1, false, 0, false);
+    sampler.input = b.add(times_.data(), frames, 1, false, 0, true);
+    sampler.output = b.add(nullptr, frames * frames, 1, false, 0, false, nullptr, nullptr,
+                           [frames](ByteSink& out) {
+                             std::string row(frames * 4, '\0');
+                             const float one = 1.0f;
+                             for (std::size_t k = 0; k < frames; ++k) {
+                               if (k > 0) std::memset(row.data() + 4 * (k - 1), 0, 4);
+                               std::memcpy(row.data() + 4 * k, &one, 4);
+                               out.append(row);
+                             }
+                           });
     sampler.interpolation = "LINEAR";
     tinygltf::AnimationChannel channel;
     channel.sampler = 0;
@@ -196,12 +224,12 @@ class GlbWriter final : public SequenceWriter {
     scene.nodes.push_back(0);
     m.scenes.push_back(scene);
     m.defaultScene = 0;
-    return m;
   }
 
   SequenceInfo info_;
   std::vector<std::uint32_t> triangles_;
   std::vector<float> rest_, deltas_;
+  std::vector<float> times_;
   std::vector<float> bounds_;  // per frame: the deltas' min x, y, z and max x, y, z
 };
 

@@ -46,9 +46,17 @@ class PointCacheTarget final : public OutputTarget {
     bool fresh = false;
     Manifest state = journal_.open(o_.overwrite, fresh);
     std::vector<JournalRecord> records;
-    if (dir_.stat(final_) && !o_.resume && !o_.overwrite)
-      fail(ErrorKind::CannotCreate, dir_.pathOf(final_),
-           "output exists (use --overwrite or --resume)");
+    if (!o_.resume && !o_.overwrite) {
+      if (dir_.stat(final_))
+        fail(ErrorKind::CannotCreate, dir_.pathOf(final_),
+             "output exists (use --overwrite or --resume)");
+      for (int f : plan_.frames)
+        if (const ManifestEntry* e = state.find(f); e && e->file == final_)
+          fail(ErrorKind::CannotCreate, dir_.pathOf(final_),
+               "frame " + std::to_string(f) +
+                   " is in the file already (use --resume to write only what is missing, or "
+                   "--overwrite)");
+    }
     if (fresh) {
       journal_.recordJob();
       dir_.remove(partial_);  // no record vouches for a frame of it
@@ -78,11 +86,6 @@ class PointCacheTarget final : public OutputTarget {
     for (std::size_t i = 0; i < plan_.frames.size() && !created; ++i) {
       const ManifestEntry* e = state.find(plan_.frames[i]);
       if (!e || e->file != final_) continue;
-      if (!o_.resume && !o_.overwrite)
-        fail(ErrorKind::CannotCreate, dir_.pathOf(final_),
-             "frame " + std::to_string(plan_.frames[i]) +
-                 " is in the file already (use --resume to write only what is missing, or "
-                 "--overwrite)");
       done[i] = o_.resume && frameMatches(*e);
       if (!done[i]) records.push_back(JournalRecord::drop(plan_.frames[i]));
     }

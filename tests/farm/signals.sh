@@ -6,14 +6,13 @@
 # folder fail fast with 74 and 73; a point cache that could not get its space leaves no .partial.
 source "$(dirname "$0")/lib.sh"
 need python3 xxhsum
-# Sends SIG$1 to $2, prints the milliseconds until it ended and sets RC to its exit status.
+# Sends SIG$1 to $2; sets RC to its exit status and MS to the milliseconds until it ended.
 stop_ms() {
-  local t0 t1
+  local t0
   t0=$(now_ms)
   kill -$1 $2
   set +e; wait $2; RC=$?; set -e
-  t1=$(now_ms)
-  echo $((t1 - t0))
+  MS=$(( $(now_ms) - t0 ))
 }
 
 # --- glb of 3000 frames, interrupted while frames are computed and while it is encoded.
@@ -28,10 +27,10 @@ for spec in "INT 10" "TERM 45" "INT 80"; do
   pid=$!
   at=$((dur * pct / 100))
   sleep "$(printf '%d.%03d' $((at / 1000)) $((at % 1000)))"
-  ms=$(stop_ms $sig $pid)
+  stop_ms $sig $pid
   want=130; [ $sig = TERM ] && want=143
   [ $RC -eq $want ] || fail "glb, SIG$sig after $at ms of a $dur ms run: exit $RC, expected $want"
-  [ "$ms" -le 500 ] || fail "glb, SIG$sig after $at ms of a $dur ms run: it took $ms ms to end (at most 500)"
+  [ "$MS" -le 500 ] || fail "glb, SIG$sig after $at ms of a $dur ms run: it took $MS ms to end (at most 500)"
   no_temporaries "$d"
   [ ! -e "$d/spot.glb" ] || fail "glb, SIG$sig after $at ms: an interrupted glb run left spot.glb"
   no_journal "$d"
@@ -44,10 +43,10 @@ for sig in INT TERM; do
   "$FCD" -q deform "$ANIM" "$MESH" -o "$T/$sig" --frames 1-5000 --threads 1 &
   pid=$!
   wait_for '[ "$(count_frames "$T/$sig")" -ge 5 ]' 10 || true
-  ms=$(stop_ms $sig $pid)
+  stop_ms $sig $pid
   want=130; [ $sig = TERM ] && want=143
   [ $RC -eq $want ] || fail "SIG$sig: exit $RC, expected $want"
-  [ "$ms" -le 500 ] || fail "SIG$sig: it took $ms ms to end (at most 500)"
+  [ "$MS" -le 500 ] || fail "SIG$sig: it took $MS ms to end (at most 500)"
   no_temporaries "$T/$sig"
   no_journal "$T/$sig"
   [ "$(count_frames "$T/$sig")" -ge 1 ] || fail "SIG$sig: no frame was written before the signal"
