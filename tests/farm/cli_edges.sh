@@ -54,7 +54,7 @@ grep -q __asan_init "$FCD" && asan=1
 t0=$(now_ms)
 set +e
 ( [ $asan -eq 1 ] || ulimit -v 4194304
-  exec timeout 60 "$FCD" deform "$ANIM" - --input-format obj -o "$T/stdin" --frames 1 </dev/zero ) >/dev/null 2>"$T/err"
+  exec timeout 20 "$FCD" deform "$ANIM" - --input-format obj -o "$T/stdin" --frames 1 </dev/zero ) >/dev/null 2>"$T/err"
 rc=$?
 set -e
 secs=$(( ($(now_ms) - t0) / 1000 ))
@@ -89,7 +89,8 @@ echo "an empty chunk: a warning, exit 0, nothing written"
 # --- 15c: the default --name given explicitly.
 mkdir "$T/dflt" "$T/expl" "$T/mix"
 deform -o "$T/dflt" --frames 1-24
-deform -o "$T/expl" --frames 1-24 --name "{stem}.{frame:04}.{ext}"
+run "$FCD" -q deform "$ANIM" "$MESH" -o "$T/expl" --frames 1-24 --name "{stem}.{frame:04}.{ext}"
+[ $RC -eq 0 ] || fail "--name '{stem}.{frame:04}.{ext}' given explicitly: exit $RC ($(cat "$T/err"))"
 diff -r "$T/dflt" "$T/expl" >/dev/null || fail "--name '{stem}.{frame:04}.{ext}' differs from the default: $(diff -rq "$T/dflt" "$T/expl" | head -3)"
 deform -o "$T/mix" --frames 1-24 --chunk 1/2
 run "$FCD" -q deform "$ANIM" "$MESH" -o "$T/mix" --frames 1-24 --chunk 2/2 --name "{stem}.{frame:04}.{ext}"
