@@ -12,6 +12,8 @@ add_executable(fcdeform_tests
   deform/combine_test.cpp
   deform/deformer_fast_path_test.cpp
   deform/deformer_test.cpp
+  fsys/dir_test.cpp
+  fsys/temp_name_test.cpp
   io/builtin_formats_test.cpp
   io/byte_sink_test.cpp
   io/draco_format_test.cpp
@@ -26,6 +28,7 @@ add_executable(fcdeform_tests
   job/deform_job_test.cpp
   job/frame_spec_test.cpp
   job/golden_test.cpp
+  job/journal_test.cpp
   job/normals_end_to_end_test.cpp
   job/output_names_test.cpp
   nurbs/basis_test.cpp

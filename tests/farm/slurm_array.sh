@@ -73,4 +73,47 @@ exec "$FCD" -q deform "$ANIM" "$MESH" -o "$T/array" --frames $RANGE --chunk \${S
 JOB
 timeout 120 sbatch --wait "$S/job.sh" >/dev/null || fail "the job array failed: $(cat "$S"/log/task-*.out 2>/dev/null)"
 diff -r "$T/whole" "$T/array" || fail "4 Slurm array tasks differ from one whole run"
+[ -z "$(ls -A "$T/array" | grep -E '\.journal$|\.tmp-')" ] || fail "journal or temporaries left by the array"
 echo "Slurm job array of 4 chunks: identical to one whole run"
+
+# One task of a longer array SIGKILLed at a random moment, then run again (as a one-task array)
+# with --resume: the folder equals one whole run. Each task writes its pid (exec keeps it).
+RANGE=1-2000
+rm -rf "$T/whole" "$T/array" && mkdir "$T/whole" "$T/array"
+"$FCD" -q deform "$ANIM" "$MESH" -o "$T/whole" --frames $RANGE --threads 1
+mkdir "$T/probe"
+t0=$(now_ms)
+"$FCD" -q deform "$ANIM" "$MESH" -o "$T/probe" --frames $RANGE --chunk 1/4 --threads 1
+dur=$(( $(now_ms) - t0 ))
+rm -rf "$T/probe"
+for extra in "" --resume; do
+  cat > "$S/job${extra}.sh" <<JOB
+#!/bin/bash
+#SBATCH --output=$S/log/kill-%a${extra}.out
+echo \$\$ > "$S/task-\${SLURM_ARRAY_TASK_ID}${extra}.pid"
+exec "$FCD" -q deform "$ANIM" "$MESH" -o "$T/array" --frames $RANGE --chunk \${SLURM_ARRAY_TASK_ID}/4 --threads 1 $extra
+JOB
+done
+victim=$((RANDOM % 4 + 1))
+lo=$(( (victim - 1) * 500 + 1 )) hi=$(( victim * 500 ))
+in_victim() { ls "$T/array" | awk -F. -v lo=$lo -v hi=$hi '/^spot\.[0-9]+\.obj$/ && $2 + 0 >= lo && $2 + 0 <= hi' | wc -l; }
+timeout 120 sbatch --array=1-4 --wait "$S/job.sh" >/dev/null 2>&1 &
+sb=$!
+wait_for '[ -s "$S/task-$victim.pid" ] && [ "$(in_victim)" -ge 1 ]' 60 || fail "task $victim of the array never started writing"
+delay=$((RANDOM % (dur / 2 + 1)))
+sleep "$(printf '%d.%03d' $((delay / 1000)) $((delay % 1000)))"
+kill -9 "$(cat "$S/task-$victim.pid")" 2>/dev/null || true
+wait $sb || true  # the array fails: one of its tasks was killed
+[ "$(in_victim)" -lt 500 ] || fail "task $victim had finished before it was killed ($delay ms after its first frame); make the range longer"
+# Only whole frames after the kill; the resumed task keeps them (same inodes).
+whole_frames "$T/array" "$T/whole" >"$T/whole.list"
+[ "$(count_frames "$T/array")" -eq "$(wc -l <"$T/whole.list")" ] || fail "a frame that is not whole after task $victim was killed"
+inodes_of "$T/array" "$T/whole.list" >"$T/inodes.before"
+timeout 120 sbatch --array=$victim --wait "$S/job--resume.sh" >/dev/null ||
+  fail "task $victim run again with --resume failed: $(cat "$S/log/kill-$victim--resume.out" 2>/dev/null)"
+[ -z "$(ls -A "$T/array" | grep -E '\.journal$|\.tmp-')" ] || fail "journal or temporaries left after the resumed task"
+inodes_of "$T/array" "$T/whole.list" >"$T/inodes.after"
+cmp -s "$T/inodes.before" "$T/inodes.after" || fail "task $victim run again with --resume rewrote frames that were whole"
+diff -r "$T/whole" "$T/array" >/dev/null ||
+  fail "task $victim killed after $delay ms and resumed: the folder differs from one whole run: $(diff -rq "$T/whole" "$T/array" | head -3)"
+echo "Slurm array task $victim SIGKILLed at a random moment ($delay ms in), resumed: identical to one whole run"
