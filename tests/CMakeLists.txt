@@ -31,6 +31,7 @@ add_executable(fcdeform_tests
   job/journal_test.cpp
   job/normals_end_to_end_test.cpp
   job/output_names_test.cpp
+  job/point_cache_target_test.cpp
   nurbs/basis_test.cpp
   nurbs/factor_curve_test.cpp
   nurbs/knots_test.cpp
