@@ -109,13 +109,16 @@ void setupDeform(CLI::App& app, Context& ctx) {
       opts.normals = args->normals == "recompute" ? NormalsMode::Recompute
                      : args->normals == "none"    ? NormalsMode::None
                                                   : NormalsMode::Analytic;
+      opts.cancel = installStopHandlers();
+      exitAtOnceOnStop(ctx.log->errorLine("interrupted by signal 2", 130),
+                       ctx.log->errorLine("interrupted by signal 15", 143));
+      opts.before_writing = writingStarts;
       if (opts.mesh_path == "-") {
         if (opts.input_format.empty())
           fail(ErrorKind::Usage, "-", "reading a mesh from stdin needs --input-format");
         opts.mesh_bytes = readStream(ctx.in, "<stdin>", meshFileLimitBytes());
       }
       if (opts.out_dir == "-") opts.stdout_sink = &ctx.out;
-      opts.cancel = installStopHandlers();
       Diagnostics diag([&ctx](const std::string& m) { printWarning(ctx, m); });
       size_t done = 0;
       const auto t0 = std::chrono::steady_clock::now();
@@ -126,11 +129,13 @@ void setupDeform(CLI::App& app, Context& ctx) {
           ctx.log->frame(f.frame, f.path, f.bytes, f.seconds, f.skipped, done, f.total);
         });
       } catch (const Error& e) {
+        writingStarts();
         if (e.kind() != ErrorKind::Interrupted) throw;
         const int sig = opts.cancel->load();
         ctx.log->error(e.what(), 128 + sig);
         return 128 + sig;
       }
+      writingStarts();  // from here on, the log prints
       ctx.log->finished(
           r.frames, r.skipped,
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());

@@ -37,13 +37,16 @@ void Log::warning(const std::string& message) {
     err_ << "fcdeform: warning: " << message << "\n";
 }
 
+std::string Log::errorLine(const std::string& message, int exit_code) const {
+  if (mode_ == LogMode::Json)
+    return "{\"event\":\"error\",\"exit_code\":" + std::to_string(exit_code) +
+           ",\"message\":" + jsonQuote(message) + "}";
+  return "fcdeform: error: " + message;
+}
+
 void Log::error(const std::string& message, int exit_code) {
   clearBar();
-  if (mode_ == LogMode::Json)
-    err_ << "{\"event\":\"error\",\"exit_code\":" << exit_code
-         << ",\"message\":" << jsonQuote(message) << "}\n";
-  else
-    err_ << "fcdeform: error: " << message << "\n";
+  err_ << errorLine(message, exit_code) << "\n";
 }
 
 void Log::frame(int frame, const std::string& path, std::size_t bytes, double seconds, bool skipped,

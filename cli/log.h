@@ -17,6 +17,8 @@ class Log {
   LogMode mode() const { return mode_; }
   void warning(const std::string& message);
   void error(const std::string& message, int exit_code);
+  // The line error() prints, without its newline.
+  std::string errorLine(const std::string& message, int exit_code) const;
   // A frame finished (or was skipped by --resume); |done| of |total| so far.
   void frame(int frame, const std::string& path, std::size_t bytes, double seconds, bool skipped,
              std::size_t done, std::size_t total);

@@ -48,11 +48,13 @@ DeformResult runDeform(const DeformOptions& o, const FormatRegistry& registry, D
   result.frames = plan.frames.size();
   result.sequence = plan.sequence;
   if (plan.frames.empty()) {
+    if (o.before_writing) o.before_writing();  // the warning is printed through the log
     diag.warn("chunk " + std::to_string(o.chunk->index) + "/" + std::to_string(o.chunk->count) +
               " of " + std::to_string(plan.all_frames.size()) +
               " frames is empty: nothing to write (use fewer chunks)");
     return result;
   }
+  if (o.before_writing) o.before_writing();
   std::optional<Dir> dir;
   if (!plan.to_stdout) {
     dir.emplace(o.out_dir);

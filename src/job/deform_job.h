@@ -39,6 +39,8 @@ struct DeformOptions {
   int threads = 0;           // 0: one per core
   // Set (by a signal handler) to stop; the run then throws ErrorKind::Interrupted.
   const std::atomic<int>* cancel = nullptr;
+  // Called once everything is read and checked, before the first file is touched.
+  std::function<void()> before_writing;
 };
 
 struct FrameWritten {

@@ -3,6 +3,7 @@
 # with --resume. The folder must equal, byte for byte, one clean run over the whole range.
 source "$(dirname "$0")/lib.sh"
 command -v parallel >/dev/null || skip "GNU parallel is not installed"
+need xxhsum
 RANGE=1-800
 mkdir "$T/whole" "$T/chunks"
 "$FCD" -q deform "$ANIM" "$MESH" -o "$T/whole" --frames $RANGE --threads 2
@@ -28,8 +29,15 @@ kill -9 $pid; wait $pid 2>/dev/null || true
 for f in "$T"/chunks/spot.*.obj; do
   cmp -s "$f" "$T/whole/$(basename "$f")" || fail "$(basename "$f") is not whole after SIGKILL"
 done
+# The resume writes only what is missing: the whole frames keep their inode.
+whole_frames "$T/chunks" "$T/whole" >"$T/whole.list"
+inodes_of "$T/chunks" "$T/whole.list" >"$T/inodes.before"
 "$FCD" -q deform "$ANIM" "$MESH" -o "$T/chunks" --frames $RANGE --chunk 3/4 --resume
+inodes_of "$T/chunks" "$T/whole.list" >"$T/inodes.after"
+cmp -s "$T/inodes.before" "$T/inodes.after" ||
+  fail "--resume of the killed chunk rewrote frames that were whole ($(diff "$T/inodes.before" "$T/inodes.after" | grep -c '^>') changed inode)"
 no_temporaries "$T/chunks"
+no_journal "$T/chunks"
 diff -r "$T/whole" "$T/chunks" || fail "folder after kill + resume differs from one whole run"
 "$FCD" compare "$T/whole" "$T/chunks" >/dev/null || fail "compare says the folders differ"
 

@@ -2,6 +2,7 @@
 # A Slurm job array of 4 tasks on a one-node Slurm started here on localhost: each task runs
 # its own --chunk, and the folder must equal one whole run. Skipped (77) where Slurm can't start.
 source "$(dirname "$0")/lib.sh"
+need xxhsum
 for c in slurmctld slurmd sbatch munged; do
   command -v $c >/dev/null || [ -x /usr/sbin/$c ] || skip "$c is not installed (Debian: slurm-wlm munge)"
 done
