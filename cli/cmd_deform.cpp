@@ -94,9 +94,11 @@ void setupDeform(CLI::App& app, Context& ctx) {
   cmd->add_option("--format", o.format, "Output format (default: the --name extension, else obj)");
   cmd->add_option("--input-format", o.input_format,
                   "Mesh format (default: from its extension; needed for stdin)");
-  cmd->add_flag("--overwrite", o.overwrite, "Replace existing output files");
+  cmd->add_flag("--overwrite", o.overwrite,
+                "Replace existing outputs, or another job's output in the folder");
   cmd->add_flag("--resume", o.resume,
-                "Skip frames the manifest shows complete (checksums verified); write the rest");
+                "Write only the frames that are not whole (the manifest's records are checked "
+                "against the files)");
   cmd->add_flag("--no-manifest", args->no_manifest, "Do not write OUT_DIR/<stem>.<format>.manifest.json");
   cmd->add_option("--threads", o.threads, "Frames computed at once (default: one per core)")
       ->check(CLI::Range(0, 1024));
