@@ -48,6 +48,7 @@ class FrameFilesTarget final : public OutputTarget {
                "output exists (use --overwrite or --resume)");
       }
       if (fresh) journal_->recordJob();
+      recorded_ = fresh;
     }
     // A frame of the same job has the same bytes whoever writes it, so no lock is needed here.
     for (const auto& [i, e] : claimed) done[i] = fileMatches(dir_, e, o_.cancel);
@@ -94,7 +95,7 @@ class FrameFilesTarget final : public OutputTarget {
     return {};
   }
 
-  void abandon() noexcept override { compactQuietly(dir_, journal_.get()); }
+  void abandon() noexcept override { compactQuietly(dir_, journal_.get(), recorded_); }
 
  private:
   const JobPlan& plan_;
@@ -102,6 +103,7 @@ class FrameFilesTarget final : public OutputTarget {
   const Dir& dir_;
   std::unique_ptr<FrameEncoder> encoder_;
   std::unique_ptr<Journal> journal_;
+  bool recorded_ = false;  // this run recorded the job
 };
 
 }  // namespace

@@ -259,6 +259,17 @@ void Journal::compact() {
   fd_ = -1;
 }
 
+void Journal::compactOrForget() {
+  const Manifest state = load();
+  if (state.tool_version.empty() || !state.sameJob(identity_)) return;
+  if (!state.frames.empty() || state.complete) return compact();
+  dir_.remove(manifest_);
+  dir_.remove(journal_);
+  dir_.sync();
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+}
+
 Manifest readJobRecord(const std::string& manifest_path) {
   const std::filesystem::path p(manifest_path);
   const Dir dir(p.parent_path().empty() ? "." : p.parent_path().string(), Dir::Access::Read);

@@ -57,6 +57,9 @@ class Journal {
 
   // Folds the journal into the manifest and removes it.
   void compact();
+  // compact(), but a record of this job that holds no frame is removed instead (a run that
+  // recorded the job and failed before its first frame leaves nothing behind).
+  void compactOrForget();
 
   const std::string& manifestName() const { return manifest_; }
 

@@ -19,11 +19,14 @@ FrameView frameView(const FrameSlot& s, double fps) {
   return {s.frame, s.frame / fps, s.positions, s.normals};
 }
 
-void compactQuietly(const Dir& dir, Journal* journal) noexcept {
+void compactQuietly(const Dir& dir, Journal* journal, bool recorded_here) noexcept {
   if (!journal) return;
   try {
     FolderLock lock(dir);
-    journal->compact();
+    if (recorded_here)
+      journal->compactOrForget();
+    else
+      journal->compact();
   } catch (...) {
   }
 }

@@ -59,6 +59,7 @@ class PointCacheTarget final : public OutputTarget {
     }
     if (fresh) {
       journal_.recordJob();
+      recorded_ = true;
       dir_.remove(partial_);  // no record vouches for a frame of it
     }
     if (dir_.stat(final_)) {
@@ -127,7 +128,10 @@ class PointCacheTarget final : public OutputTarget {
       // A file this run made and nobody claimed a frame of holds nothing worth keeping.
       if (created_ && file_ && file_->isCurrent() && journal_.load().frames.empty())
         dir_.remove(partial_);
-      journal_.compact();
+      if (recorded_)
+        journal_.compactOrForget();
+      else
+        journal_.compact();
     } catch (...) {
     }
   }
@@ -191,7 +195,7 @@ class PointCacheTarget final : public OutputTarget {
   std::string final_, partial_, header_;
   std::size_t frame_bytes_ = 0;
   std::unique_ptr<SharedFile> file_;
-  bool created_ = false;
+  bool created_ = false, recorded_ = false;
 };
 
 }  // namespace

@@ -18,7 +18,8 @@ std::unique_ptr<OutputTarget> makeWholeFileTarget(const JobPlan& plan, const Def
                                                   const Dir& dir);
 
 // Folds |journal| (may be null) into its manifest under the folder lock, on the way out of a
-// failed run; a failure (a full disk) leaves the journal, which says the same.
-void compactQuietly(const Dir& dir, Journal* journal) noexcept;
+// failed run (a record this run made that holds no frame is removed); a failure (a full disk)
+// leaves the journal, which says the same.
+void compactQuietly(const Dir& dir, Journal* journal, bool recorded_here) noexcept;
 
 }  // namespace fcd

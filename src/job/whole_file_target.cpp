@@ -48,6 +48,7 @@ class WholeFileTarget final : public OutputTarget {
              "output exists (use --overwrite or --resume)");
     }
     if (fresh) journal_->recordJob();
+    recorded_ = fresh;
     return done;
   }
 
@@ -60,7 +61,7 @@ class WholeFileTarget final : public OutputTarget {
 
   std::vector<std::string> finish() override {
     if (frames_ == 0) {  // complete already
-      compactQuietly(dir_, journal_.get());
+      compactQuietly(dir_, journal_.get(), recorded_);
       return {};
     }
     AtomicFile file(dir_, name_);
@@ -79,7 +80,7 @@ class WholeFileTarget final : public OutputTarget {
     return {dir_.pathOf(name_)};
   }
 
-  void abandon() noexcept override { compactQuietly(dir_, journal_.get()); }
+  void abandon() noexcept override { compactQuietly(dir_, journal_.get(), recorded_); }
 
  private:
   const JobPlan& plan_;
@@ -87,6 +88,7 @@ class WholeFileTarget final : public OutputTarget {
   const Dir& dir_;
   std::unique_ptr<SequenceWriter> writer_;
   std::unique_ptr<Journal> journal_;
+  bool recorded_ = false;  // this run recorded the job
   std::string name_;
   std::size_t frames_ = 0;
 };
