@@ -66,18 +66,18 @@ DeformResult runDeform(const DeformOptions& o, const FormatRegistry& registry, D
 
   const std::unique_ptr<OutputTarget> target =
       makeOutputTarget(plan, o, dir ? &*dir : nullptr, diag);
-  const std::vector<bool> done = target->open();
-  std::vector<std::size_t> todo;
-  for (std::size_t i = 0; i < plan.frames.size(); ++i) {
-    if (!done[i]) {
-      todo.push_back(i);
-      continue;
-    }
-    ++result.skipped;
-    if (on_frame) on_frame({plan.frames[i], pathOf(i), 0, 0, true, plan.frames.size()});
-  }
   std::size_t last = 0;
   try {
+    const std::vector<bool> done = target->open();
+    std::vector<std::size_t> todo;
+    for (std::size_t i = 0; i < plan.frames.size(); ++i) {
+      if (!done[i]) {
+        todo.push_back(i);
+        continue;
+      }
+      ++result.skipped;
+      if (on_frame) on_frame({plan.frames[i], pathOf(i), 0, 0, true, plan.frames.size()});
+    }
     runFrameLoop(plan, o, todo, *target, diag, [&](const FrameSlot& s) {
       noteWritten(plan, s.index, result, last);
       if (!plan.sequence && dir) result.files.push_back(pathOf(s.index));
