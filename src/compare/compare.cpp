@@ -133,22 +133,6 @@ std::map<std::string, std::string> manifestFrames(const std::string& path) {
   return files;
 }
 
-void compareFileSets(const std::map<std::string, std::string>& a,
-                     const std::map<std::string, std::string>& b, const CompareOptions& o,
-                     const FormatRegistry& registry, Diagnostics& diag, CompareReport& report) {
-  for (const auto& [name, path] : a) {
-    const auto it = b.find(name);
-    if (it == b.end()) {
-      report.missing.push_back(name + " is only in A");
-      continue;
-    }
-    report.frames.push_back(compareFrames(name, readSide(path, o, registry, diag),
-                                          readSide(it->second, o, registry, diag), o));
-  }
-  for (const auto& [name, path] : b)
-    if (!a.count(name)) report.missing.push_back(name + " is only in B");
-}
-
 void comparePointCaches(const PointCache& a, const PointCache& b, const CompareOptions& o,
                         CompareReport& report) {
   const size_t n = std::min(a.frames.size(), b.frames.size());
@@ -162,6 +146,29 @@ void comparePointCaches(const PointCache& a, const PointCache& b, const CompareO
     report.missing.push_back("sample " + std::to_string(i) + " is only in A");
   for (size_t i = n; i < b.frames.size(); ++i)
     report.missing.push_back("sample " + std::to_string(i) + " is only in B");
+}
+
+void compareFileSets(const std::map<std::string, std::string>& a,
+                     const std::map<std::string, std::string>& b, const CompareOptions& o,
+                     const FormatRegistry& registry, Diagnostics& diag, CompareReport& report) {
+  for (const auto& [name, path] : a) {
+    const auto it = b.find(name);
+    if (it == b.end()) {
+      report.missing.push_back(name + " is only in A");
+      continue;
+    }
+    const Kind kind = kindOf(path);
+    if (kind == Kind::Pc2 || kind == Kind::Mdd) {  // a manifest's point cache
+      const auto read = kind == Kind::Pc2 ? readPc2 : readMdd;
+      comparePointCaches(read(readFile(path), path), read(readFile(it->second), it->second), o,
+                         report);
+      continue;
+    }
+    report.frames.push_back(compareFrames(name, readSide(path, o, registry, diag),
+                                          readSide(it->second, o, registry, diag), o));
+  }
+  for (const auto& [name, path] : b)
+    if (!a.count(name)) report.missing.push_back(name + " is only in B");
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "core/checksum.h"
+#include "compare/compare.h"
 #include "core/error.h"
 #include "fsys/dir.h"
 #include "fsys/folder_lock.h"
@@ -192,6 +193,25 @@ TEST(PointCacheTarget, AnObjSequenceAndACacheOfOneMeshKeepApart) {
   run(obj, &written);
   EXPECT_TRUE(written.empty()) << "the PC2 run made the OBJ sequence be redone";
   EXPECT_EQ(readJobRecord(out / "spot.obj.manifest.json").frames.size(), 12u);
+}
+
+// compare reads a point cache's manifest as the cache it vouches for.
+TEST(PointCacheTarget, CompareReadsACachesManifest) {
+  ScratchDir a("pc-cmp-a"), b("pc-cmp-b");
+  run(cacheJob(a.str()));
+  DeformOptions other = cacheJob(b.str());
+  other.animation_path = testdata("anim/twist.json");
+  run(other);
+  Diagnostics diag;
+  const CompareReport same = compareInputs(a / "spot.pc2.manifest.json",
+                                           reference().dir / "spot.pc2.manifest.json", {},
+                                           builtinFormats(), diag);
+  EXPECT_EQ(same.frames.size(), 12u);
+  EXPECT_TRUE(same.within());
+  const CompareReport differ = compareInputs(a / "spot.pc2.manifest.json",
+                                             b / "spot.pc2.manifest.json", {}, builtinFormats(),
+                                             diag);
+  EXPECT_FALSE(differ.within());
 }
 
 TEST(PointCacheTarget, ARunOfOwnFramesAlreadyInTheFileIsRefused) {
