@@ -219,6 +219,44 @@ TEST(Cli, CommandLineErrorsAreTwo) {
   expectCleanFailure({{"deform", anim, cube, "-o", "OUT", "--format", "nope"}, 2, "nope"});
 }
 
+// Issue 11 (15) and (7): what the summary names, empty chunks, the documented default --name
+// given verbatim, negative frames, and names fcdeform keeps for itself.
+TEST(Cli, FarmEdgesSaySoAndNameWhatWasWritten) {
+  const std::string anim = testdata("anim/twist.json"), cube = testdata("meshes/cube.obj");
+  test::ScratchDir out("cli-edges");
+  ASSERT_EQ(runCli({"deform", anim, cube, "-o", out.str(), "--frames", "1-6"}).code, 0);
+  std::filesystem::remove(out / "cube.0003.obj");
+  std::filesystem::remove(out / "cube.0005.obj");
+  auto r = runCli({"deform", anim, cube, "-o", out.str(), "--frames", "1-6", "--resume"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, "wrote 2 frames (4 complete already) of 8 vertices to " + out.str() +
+                       ": cube.0003.obj, cube.0005.obj\n");
+  std::filesystem::remove(out / "cube.0002.obj");
+  std::filesystem::remove(out / "cube.0003.obj");
+  r = runCli({"deform", anim, cube, "-o", out.str(), "--frames", "1-6", "--resume"});
+  EXPECT_NE(r.out.find(": cube.0002.obj .. cube.0003.obj\n"), std::string::npos) << r.out;
+
+  test::ScratchDir empty("cli-edges");
+  r = runCli({"deform", anim, cube, "-o", empty.str(), "--frames", "1-24", "--chunk", "1/30"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("chunk 1/30 of 24 frames is empty"), std::string::npos) << r.err;
+  EXPECT_TRUE(test::listDir(empty.path()).empty());
+
+  r = runCli({"deform", anim, cube, "-o", empty.str(), "--frames", "2", "--name",
+              "{stem}.{frame:04}.{ext}"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(empty / "cube.0002.obj"));
+
+  expectCleanFailure({{"deform", anim, cube, "-o", "OUT", "--frames", "-3"}, 2, "--frames"});
+  test::ScratchDir negative("cli-edges");
+  r = runCli({"deform", anim, cube, "-o", negative.str(), "--frames", "-3-2", "--format", "pc2"});
+  EXPECT_EQ(r.code, 0) << "a point cache may start before frame 0: " << r.err;
+
+  for (const char* name : {"{stem}.manifest.json", "{stem}.obj.manifest.json", "x{frame}.journal",
+                           "{frame}.partial", ".a.tmp-{frame}"})
+    expectCleanFailure({{"deform", anim, cube, "-o", "OUT", "--name", name}, 2, "--name"});
+}
+
 TEST(Cli, FlatMeshWarnsOnceAndDeforms) {
   test::ScratchDir dir("cli-flat");
   const std::string mesh = dir / "quad.obj";
