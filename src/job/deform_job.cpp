@@ -2,12 +2,9 @@
 // finish the output. Each step is a file of its own (plan, output_target, frame_loop).
 #include "job/deform_job.h"
 
-#include <optional>
-
 #include "core/error.h"
 #include "fsys/dir.h"
 #include "job/frame_loop.h"
-#include "job/output_checks.h"
 #include "job/output_target.h"
 #include "job/plan.h"
 
@@ -55,17 +52,13 @@ DeformResult runDeform(const DeformOptions& o, const FormatRegistry& registry, D
     return result;
   }
   if (o.before_writing) o.before_writing();
-  std::optional<Dir> dir;
-  if (!plan.to_stdout) {
-    dir.emplace(o.out_dir);
-    checkOutputNames(*dir, plan.names, plan.inputs);
-  }
+  const Dir* dir = plan.dir.get();
   const auto pathOf = [&](std::size_t i) {
     return plan.to_stdout ? std::string("-") : dir->pathOf(plan.names[plan.sequence ? 0 : i]);
   };
 
   const std::unique_ptr<OutputTarget> target =
-      makeOutputTarget(plan, o, dir ? &*dir : nullptr, diag);
+      makeOutputTarget(plan, o, dir, diag);
   std::size_t last = 0;
   try {
     const std::vector<bool> done = target->open();

@@ -168,6 +168,8 @@ JobPlan planJob(const DeformOptions& o, const FormatRegistry& registry, Diagnost
     if (!o.stdout_sink) fail(ErrorKind::Usage, "-o -", "no standard output to write to");
     if (p.sequence)
       fail(ErrorKind::Usage, "-o -", p.out->name + " is a sequence file; write it to a folder");
+  } else {
+    p.dir = std::make_unique<Dir>(o.out_dir);  // before the mesh is read: fail fast
   }
   if (p.sequence && p.out->isChunkable() && !o.manifest)
     fail(ErrorKind::Usage, "--no-manifest",
@@ -177,8 +179,9 @@ JobPlan planJob(const DeformOptions& o, const FormatRegistry& registry, Diagnost
   chooseFrames(o, p);
   nameOutputs(o, pattern, p);
   p.identity = identityOf(o, p, pattern, anim_text, mesh_checksum);
-  p.inputs = {o.animation_path};
-  if (o.mesh_path != "-") p.inputs.push_back(o.mesh_path);
+  std::vector<std::string> inputs{o.animation_path};
+  if (o.mesh_path != "-") inputs.push_back(o.mesh_path);
+  if (p.dir) checkOutputNames(*p.dir, p.names, inputs);
   warnAboutLosses(p.rest, *p.out, o.normals, diag);
   return p;
 }

@@ -2,10 +2,12 @@
 // file it will write, before a byte is written.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "anim/animation.h"
+#include "fsys/dir.h"
 #include "job/deform_job.h"
 #include "job/manifest.h"
 #include "mesh/mesh.h"
@@ -24,9 +26,9 @@ struct JobPlan {
   std::vector<int> frames;      // this run's part of it (a chunk)
   // File names in the output folder: one per frame of |frames|, or the one sequence file.
   std::vector<std::string> names;
+  std::unique_ptr<Dir> dir;   // the output folder, opened once; null for standard output
   Manifest identity;          // the job as its manifest records it
   std::string manifest_name;  // empty: no manifest (--no-manifest, stdout)
-  std::vector<std::string> inputs;  // paths no output may replace
 };
 
 // Throws fcd::Error for anything wrong with the options, the description or the mesh.
