@@ -23,15 +23,56 @@ std::vector<int> chunkFrames(const std::vector<int>& frames, const Chunk& chunk)
 
 namespace {
 
-void noteWritten(const JobPlan& plan, std::size_t index, DeformResult& r, std::size_t& last) {
-  const std::string& file = plan.to_stdout ? std::string("-") : plan.names[plan.sequence ? 0 : index];
-  if (!r.written.empty() && last + 1 == index) {
-    r.written.back().last = plan.frames[index];
+std::string pathOf(const JobPlan& plan, std::size_t index) {
+  if (plan.to_stdout) return "-";
+  return plan.dir->pathOf(plan.names[plan.sequence ? 0 : index]);
+}
+
+DeformResult resultFor(const JobPlan& plan) {
+  DeformResult r;
+  r.vertices = plan.rest.positions.size();
+  r.faces = plan.rest.faceCount();
+  r.frames = plan.frames.size();
+  r.sequence = plan.sequence;
+  if (!plan.manifest_name.empty()) r.manifest = plan.dir->pathOf(plan.manifest_name);
+  return r;
+}
+
+void warnIfEmpty(const JobPlan& plan, const DeformOptions& o, Diagnostics& diag) {
+  if (plan.frames.empty())
+    diag.warn("chunk " + std::to_string(o.chunk->index) + "/" + std::to_string(o.chunk->count) +
+              " of " + std::to_string(plan.all_frames.size()) +
+              " frames is empty: nothing to write (use fewer chunks)");
+}
+
+// The frames that are not whole yet; the others are reported as skipped.
+std::vector<std::size_t> framesToWrite(const JobPlan& plan, const std::vector<bool>& done,
+                                       DeformResult& r, const FrameCallback& on_frame) {
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < plan.frames.size(); ++i) {
+    if (!done[i]) {
+      todo.push_back(i);
+      continue;
+    }
+    ++r.skipped;
+    if (on_frame) on_frame({plan.frames[i], pathOf(plan, i), 0, 0, true, plan.frames.size()});
+  }
+  return todo;
+}
+
+// Adds a written frame to the result, joining it to the run of frames before it.
+void noteWritten(const JobPlan& plan, const FrameSlot& s, DeformResult& r,
+                 const FrameCallback& on_frame) {
+  const std::string path = pathOf(plan, s.index);
+  if (!plan.sequence && !plan.to_stdout) r.files.push_back(path);
+  const std::string file = plan.to_stdout ? "-" : plan.names[plan.sequence ? 0 : s.index];
+  if (s.index > 0 && !r.written.empty() && r.written.back().last == plan.frames[s.index - 1]) {
+    r.written.back().last = s.frame;
     r.written.back().last_file = file;
   } else {
-    r.written.push_back({plan.frames[index], plan.frames[index], file, file});
+    r.written.push_back({s.frame, s.frame, file, file});
   }
-  last = index;
+  if (on_frame) on_frame({s.frame, path, s.size, s.seconds, false, plan.frames.size()});
 }
 
 }  // namespace
@@ -39,51 +80,21 @@ void noteWritten(const JobPlan& plan, std::size_t index, DeformResult& r, std::s
 DeformResult runDeform(const DeformOptions& o, const FormatRegistry& registry, Diagnostics& diag,
                        const FrameCallback& on_frame) {
   const JobPlan plan = planJob(o, registry, diag);
-  DeformResult result;
-  result.vertices = plan.rest.positions.size();
-  result.faces = plan.rest.faceCount();
-  result.frames = plan.frames.size();
-  result.sequence = plan.sequence;
-  if (plan.frames.empty()) {
-    if (o.before_writing) o.before_writing();  // the warning is printed through the log
-    diag.warn("chunk " + std::to_string(o.chunk->index) + "/" + std::to_string(o.chunk->count) +
-              " of " + std::to_string(plan.all_frames.size()) +
-              " frames is empty: nothing to write (use fewer chunks)");
-    return result;
-  }
+  DeformResult result = resultFor(plan);
   if (o.before_writing) o.before_writing();
-  const Dir* dir = plan.dir.get();
-  const auto pathOf = [&](std::size_t i) {
-    return plan.to_stdout ? std::string("-") : dir->pathOf(plan.names[plan.sequence ? 0 : i]);
-  };
-
-  const std::unique_ptr<OutputTarget> target =
-      makeOutputTarget(plan, o, dir, diag);
-  std::size_t last = 0;
+  warnIfEmpty(plan, o, diag);
+  if (plan.frames.empty()) return result;
+  const std::unique_ptr<OutputTarget> target = makeOutputTarget(plan, o, plan.dir.get(), diag);
   try {
-    const std::vector<bool> done = target->open();
-    std::vector<std::size_t> todo;
-    for (std::size_t i = 0; i < plan.frames.size(); ++i) {
-      if (!done[i]) {
-        todo.push_back(i);
-        continue;
-      }
-      ++result.skipped;
-      if (on_frame) on_frame({plan.frames[i], pathOf(i), 0, 0, true, plan.frames.size()});
-    }
-    runFrameLoop(plan, o, todo, *target, diag, [&](const FrameSlot& s) {
-      noteWritten(plan, s.index, result, last);
-      if (!plan.sequence && dir) result.files.push_back(pathOf(s.index));
-      if (on_frame)
-        on_frame({s.frame, pathOf(s.index), s.size, s.seconds, false, plan.frames.size()});
-    });
+    const std::vector<std::size_t> todo = framesToWrite(plan, target->open(), result, on_frame);
+    runFrameLoop(plan, o, todo, *target, diag,
+                 [&](const FrameSlot& s) { noteWritten(plan, s, result, on_frame); });
     const std::vector<std::string> completed = target->finish();
     result.files.insert(result.files.end(), completed.begin(), completed.end());
   } catch (...) {
     target->abandon();
     throw;
   }
-  if (!plan.manifest_name.empty()) result.manifest = dir->pathOf(plan.manifest_name);
   return result;
 }
 
