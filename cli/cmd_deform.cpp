@@ -53,7 +53,8 @@ std::string summaryLine(const DeformResult& r, const std::string& out_dir) {
     line << (k == 0 ? ": " : ", ") << fs::path(run.first_file).filename().string();
     if (run.last != run.first) line << " .. " << fs::path(run.last_file).filename().string();
   }
-  if (r.written.size() > kRunsShown) line << " and " << r.written.size() - kRunsShown << " more runs";
+  if (r.written.size() > kRunsShown)
+    line << " and " << r.written.size() - kRunsShown << " more runs";
   return line.str();
 }
 
@@ -99,7 +100,8 @@ void setupDeform(CLI::App& app, Context& ctx) {
   cmd->add_flag("--resume", o.resume,
                 "Write only the frames that are not whole (the manifest's records are checked "
                 "against the files)");
-  cmd->add_flag("--no-manifest", args->no_manifest, "Do not write OUT_DIR/<stem>.<format>.manifest.json");
+  cmd->add_flag("--no-manifest", args->no_manifest,
+                "Do not write OUT_DIR/<stem>.<format>.manifest.json");
   cmd->add_option("--threads", o.threads, "Frames computed at once (default: one per core)")
       ->check(CLI::Range(0, 1024));
   cmd->callback([&ctx, args] {

@@ -129,7 +129,8 @@ std::map<std::string, std::string> manifestFrames(const std::string& path) {
   std::map<std::string, std::string> files;
   for (const ManifestEntry& e : m.frames)
     files[e.file] = (fs::path(path).parent_path() / e.file).string();
-  if (m.complete) files[m.complete->file] = (fs::path(path).parent_path() / m.complete->file).string();
+  if (m.complete)
+    files[m.complete->file] = (fs::path(path).parent_path() / m.complete->file).string();
   return files;
 }
 

@@ -49,7 +49,8 @@ std::string readFile(const std::string& path, std::uint64_t max_bytes) {
   while (got < data.size()) {
     const ssize_t n = ::read(fd, data.data() + got, data.size() - got);
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0) fail(ErrorKind::InputMissing, path, std::string("read error: ") + std::strerror(errno));
+    if (n < 0)
+      fail(ErrorKind::InputMissing, path, std::string("read error: ") + std::strerror(errno));
     if (n == 0) fail(ErrorKind::InputMissing, path, "the file shrank while it was read");
     got += static_cast<size_t>(n);
   }

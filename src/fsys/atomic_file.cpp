@@ -15,8 +15,8 @@ namespace fcd {
 
 AtomicFile::AtomicFile(const Dir& dir, std::string name)
     : dir_(dir), name_(std::move(name)), tmp_(temporaryName(name_)) {
-  fd_ = ::openat(dir_.fd(), tmp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC,
-                 0644);
+  fd_ =
+      ::openat(dir_.fd(), tmp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
   if (fd_ < 0) {
     const int err = errno;
     tmp_.clear();
@@ -34,7 +34,8 @@ void AtomicFile::failed(const char* what, int err) {
   fd_ = -1;
   if (!tmp_.empty()) dir_.remove(tmp_);
   tmp_.clear();
-  fail(ErrorKind::IoError, dir_.pathOf(name_), std::string(what) + " failed: " + std::strerror(err));
+  fail(ErrorKind::IoError, dir_.pathOf(name_),
+       std::string(what) + " failed: " + std::strerror(err));
 }
 
 void AtomicFile::write(std::string_view bytes) {

@@ -14,12 +14,14 @@
 namespace fcd {
 
 Dir::Dir(const std::string& path, Access access) : path_(path) {
-  const ErrorKind missing = access == Access::Read ? ErrorKind::InputMissing : ErrorKind::CannotCreate;
+  const ErrorKind missing =
+      access == Access::Read ? ErrorKind::InputMissing : ErrorKind::CannotCreate;
   if (path.empty()) fail(missing, "-o", "no output folder given");
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0)
-    fail(missing, path, access == Access::Read ? "folder does not exist"
-                                               : "output folder does not exist (create it first)");
+    fail(missing, path,
+         access == Access::Read ? "folder does not exist"
+                                : "output folder does not exist (create it first)");
   if (!S_ISDIR(st.st_mode)) fail(missing, path, "is not a folder");
   fd_ = ::open(path.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd_ < 0) fail(missing, path, std::strerror(errno));

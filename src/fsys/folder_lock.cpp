@@ -15,7 +15,8 @@ namespace fcd {
 
 FolderLock::FolderLock(const Dir& dir)
     : fd_(::openat(dir.fd(), ".", O_RDONLY | O_DIRECTORY | O_CLOEXEC)) {
-  if (fd_ < 0) fail(ErrorKind::IoError, dir.path(), std::string("cannot lock: ") + std::strerror(errno));
+  if (fd_ < 0)
+    fail(ErrorKind::IoError, dir.path(), std::string("cannot lock: ") + std::strerror(errno));
   while (::flock(fd_, LOCK_EX) != 0) {
     if (errno != EINTR) {
       const int err = errno;

@@ -11,10 +11,10 @@ const FormatDescriptor& inputFormatFor(const std::string& path, const std::strin
   const FormatDescriptor* f = format.empty() ? registry.forPath(path) : registry.byName(format);
   if (!f)
     fail(ErrorKind::Usage, path,
-         format.empty() ? "unknown mesh format '." + extensionOf(path) + "' (see `fcdeform formats`)"
-                        : "unknown format '" + format + "' (see `fcdeform formats`)");
-  if (!f->canRead())
-    fail(ErrorKind::Usage, path, "fcdeform cannot read " + f->name + " files");
+         format.empty()
+             ? "unknown mesh format '." + extensionOf(path) + "' (see `fcdeform formats`)"
+             : "unknown format '" + format + "' (see `fcdeform formats`)");
+  if (!f->canRead()) fail(ErrorKind::Usage, path, "fcdeform cannot read " + f->name + " files");
   return *f;
 }
 

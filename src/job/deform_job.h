@@ -59,7 +59,7 @@ struct WrittenRun {
 };
 
 struct DeformResult {
-  std::vector<std::string> files;  // files completed by this run
+  std::vector<std::string> files;   // files completed by this run
   std::vector<WrittenRun> written;  // the frames written, as runs
   std::size_t vertices = 0, faces = 0, frames = 0, skipped = 0;
   bool sequence = false;  // one file for the whole sequence

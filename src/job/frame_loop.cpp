@@ -26,8 +26,8 @@ void computeFrame(const JobPlan& plan, const DeformOptions& o, const Deformer& d
 
 }  // namespace
 
-void runFrameLoop(const JobPlan& plan, const DeformOptions& o,
-                  const std::vector<std::size_t>& todo, OutputTarget& target, Diagnostics& diag,
+void runFrameLoop(const JobPlan& plan, const DeformOptions& o, const std::vector<std::size_t>& todo,
+                  OutputTarget& target, Diagnostics& diag,
                   const std::function<void(const FrameSlot&)>& on_written) {
   // Frames run in parallel; a lone frame (or the table builds) splits its vertices instead.
   const std::size_t cores = o.threads > 0 ? static_cast<std::size_t>(o.threads)

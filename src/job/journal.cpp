@@ -84,14 +84,18 @@ void apply(const std::vector<json>& lines, Manifest& m) {
         frames.erase(j.at("drop").get<int>());
       } else if (j.contains("complete")) {
         const json& c = j.at("complete");
-        m.complete = ManifestEntry{0, c.at("file").get<std::string>(),
+        m.complete = ManifestEntry{0,
+                                   c.at("file").get<std::string>(),
                                    c.at("bytes").get<std::uint64_t>(),
-                                   c.at("checksum").get<std::string>(), {}};
+                                   c.at("checksum").get<std::string>(),
+                                   {}};
       } else if (j.contains("incomplete")) {
         m.complete.reset();
       } else {
-        ManifestEntry e{j.at("frame").get<int>(), j.at("file").get<std::string>(),
-                        j.at("bytes").get<std::uint64_t>(), j.at("checksum").get<std::string>(),
+        ManifestEntry e{j.at("frame").get<int>(),
+                        j.at("file").get<std::string>(),
+                        j.at("bytes").get<std::uint64_t>(),
+                        j.at("checksum").get<std::string>(),
                         {}};
         if (j.contains("offset")) e.offset = j.at("offset").get<std::uint64_t>();
         frames[e.frame] = std::move(e);
@@ -122,7 +126,8 @@ Manifest combine(const std::optional<std::string>& manifest_text,
 std::string journalNameFor(const std::string& manifest_name) {
   std::string stem = manifest_name;
   const std::string suffix = ".manifest.json";
-  if (stem.size() > suffix.size() && stem.compare(stem.size() - suffix.size(), suffix.size(), suffix) == 0)
+  if (stem.size() > suffix.size() &&
+      stem.compare(stem.size() - suffix.size(), suffix.size(), suffix) == 0)
     stem.resize(stem.size() - suffix.size());
   return "." + stem + ".journal";
 }
@@ -204,8 +209,8 @@ void Journal::ensureCurrent() {
   if (fd_ >= 0) ::close(fd_);
   fd_ = -1;
   const std::optional<std::string> manifest_text = dir_.read(manifest_, 1ull << 30);
-  const Manifest state = manifest_text ? parseManifest(*manifest_text, dir_.pathOf(manifest_))
-                                       : Manifest{};
+  const Manifest state =
+      manifest_text ? parseManifest(*manifest_text, dir_.pathOf(manifest_)) : Manifest{};
   if (!state.sameJob(identity_))
     fail(ErrorKind::CannotCreate, dir_.pathOf(manifest_),
          "another job took the folder over while this run wrote (" +
@@ -246,7 +251,8 @@ void Journal::append(const std::vector<JournalRecord>& records) {
     done += static_cast<size_t>(n);
   }
   if (::fdatasync(fd_) != 0)
-    fail(ErrorKind::IoError, dir_.pathOf(journal_), std::string("write failed: ") + std::strerror(errno));
+    fail(ErrorKind::IoError, dir_.pathOf(journal_),
+         std::string("write failed: ") + std::strerror(errno));
 }
 
 void Journal::compact() {

@@ -16,7 +16,7 @@ namespace fcd {
 
 struct JobPlan {
   Animation anim;
-  Mesh rest;  // with normal slots as --normals wants them
+  Mesh rest;              // with normal slots as --normals wants them
   bool analytic = false;  // normals transformed by the Jacobians
   const FormatDescriptor* out = nullptr;
   bool to_stdout = false, sequence = false;

@@ -108,8 +108,8 @@ class PointCacheTarget final : public OutputTarget {
            "--resume)");
     std::vector<JournalRecord> records;
     for (const FrameSlot* s : slots)
-      records.push_back(JournalRecord::frame({s->frame, final_, s->size, s->checksum,
-                                              offsetOf(s->frame)}));
+      records.push_back(
+          JournalRecord::frame({s->frame, final_, s->size, s->checksum, offsetOf(s->frame)}));
     journal_.append(records);  // claimed first: a kill between the two is caught by --resume
     for (const FrameSlot* s : slots) file_->writeAt(offsetOf(s->frame), s->bytes);
   }

@@ -23,7 +23,10 @@ namespace {
 class WholeFileTarget final : public OutputTarget {
  public:
   WholeFileTarget(const JobPlan& plan, const DeformOptions& o, const Dir& dir)
-      : plan_(plan), o_(o), dir_(dir), writer_(plan.out->sequence_writer(o.write)),
+      : plan_(plan),
+        o_(o),
+        dir_(dir),
+        writer_(plan.out->sequence_writer(o.write)),
         name_(plan.names.front()) {
     if (!plan.manifest_name.empty())
       journal_ = std::make_unique<Journal>(dir, plan.manifest_name,
@@ -31,9 +34,10 @@ class WholeFileTarget final : public OutputTarget {
   }
 
   std::vector<bool> open() override {
-    writer_->begin(plan_.rest, SequenceInfo(plan_.range.start, plan_.range.end, plan_.range.step,
-                                            plan_.anim.fps),
-                   dir_.pathOf(name_));
+    writer_->begin(
+        plan_.rest,
+        SequenceInfo(plan_.range.start, plan_.range.end, plan_.range.step, plan_.anim.fps),
+        dir_.pathOf(name_));
     FolderLock lock(dir_);
     removeStaleTemporaries(dir_);
     bool fresh = false;
@@ -74,7 +78,8 @@ class WholeFileTarget final : public OutputTarget {
     writer_->finish(sink);
     file.close();
     FolderLock lock(dir_);
-    if (journal_) journal_->append({JournalRecord::completed({0, name_, sink.size(), sum.hex(), {}})});
+    if (journal_)
+      journal_->append({JournalRecord::completed({0, name_, sink.size(), sum.hex(), {}})});
     file.publish();
     if (journal_) journal_->compact();
     return {dir_.pathOf(name_)};

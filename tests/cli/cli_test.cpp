@@ -72,7 +72,8 @@ TEST(Cli, FramesNamePrecisionAndNormalsOptions) {
                    "3", "--normals", "none"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(test::listDir(out.path()),
-            (std::vector<std::string>{"fuze.obj.manifest.json", "shot_3_fuze.obj", "shot_4_fuze.obj", "shot_5_fuze.obj"}));
+            (std::vector<std::string>{"fuze.obj.manifest.json", "shot_3_fuze.obj",
+                                      "shot_4_fuze.obj", "shot_5_fuze.obj"}));
   const std::string text = test::readText(out / "shot_4_fuze.obj");
   EXPECT_EQ(count(text, "vn "), 0);
   EXPECT_EQ(count(text, "v "), 502);
@@ -85,12 +86,12 @@ TEST(Cli, FramesNamePrecisionAndNormalsOptions) {
 
   // Other options make another job: each goes to a folder of its own.
   test::ScratchDir out2("cli-opt"), out3("cli-opt");
-  r = runCli({"deform", testdata("anim/twist.json"), testdata("meshes/fuze.obj"), "-o",
-              out2.str(), "--frames", "7", "--normals", "recompute"});
+  r = runCli({"deform", testdata("anim/twist.json"), testdata("meshes/fuze.obj"), "-o", out2.str(),
+              "--frames", "7", "--normals", "recompute"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(count(test::readText(out2 / "fuze.0007.obj"), "vn "), 502) << "one per vertex";
-  r = runCli({"deform", testdata("anim/twist.json"), testdata("meshes/fuze.obj"), "-o",
-              out3.str(), "--frames", "8"});
+  r = runCli({"deform", testdata("anim/twist.json"), testdata("meshes/fuze.obj"), "-o", out3.str(),
+              "--frames", "8"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(count(test::readText(out3 / "fuze.0008.obj"), "vn "), 502) << "analytic, per slot";
 }
@@ -277,8 +278,8 @@ TEST(Cli, FlatMeshWarnsOnceAndDeforms) {
       {"-q", "deform", testdata("anim/taper_twist.json"), mesh, "-o", out.str(), "--frames", "47"});
   EXPECT_EQ(r.code, 0);
   EXPECT_EQ(r.err, "") << "--quiet drops warnings";
-  r = runCli({"deform", testdata("anim/taper_twist.json"), mesh, "-o", out.str(), "--frames",
-              "46", "--quiet"});
+  r = runCli({"deform", testdata("anim/taper_twist.json"), mesh, "-o", out.str(), "--frames", "46",
+              "--quiet"});
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.err, "") << "--quiet may follow the subcommand";
 }

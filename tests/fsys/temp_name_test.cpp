@@ -11,9 +11,8 @@ namespace {
 
 TEST(TempName, NamesTheTargetTheNodeThePidAndRandomBits) {
   const std::string name = temporaryName("spot.0001.obj");
-  EXPECT_EQ(name.rfind(".spot.0001.obj.tmp-" + nodeId() + "-" + std::to_string(::getpid()) + "-",
-                       0),
-            0u)
+  EXPECT_EQ(
+      name.rfind(".spot.0001.obj.tmp-" + nodeId() + "-" + std::to_string(::getpid()) + "-", 0), 0u)
       << name;
   const auto owner = parseTemporaryName(name);
   ASSERT_TRUE(owner);

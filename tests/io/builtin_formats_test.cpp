@@ -38,7 +38,8 @@ TEST(BuiltinFormats, TheNamePatternsExtensionChoosesTheWriter) {
   const CliResult r = runCli({"deform", testdata("anim/taper.json"), testdata("meshes/cube.obj"),
                               "-o", dir.str(), "--frames", "1-2", "--name", "{stem}_{frame}.ply"});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(listDir(dir.path()), (std::vector<std::string>{"cube.ply.manifest.json", "cube_1.ply", "cube_2.ply"}));
+  EXPECT_EQ(listDir(dir.path()),
+            (std::vector<std::string>{"cube.ply.manifest.json", "cube_1.ply", "cube_2.ply"}));
   EXPECT_EQ(readText(dir / "cube_1.ply").rfind("ply\nformat binary_little_endian", 0), 0u);
   const CliResult ascii =
       runCli({"deform", testdata("anim/taper.json"), testdata("meshes/cube.obj"), "-o", dir.str(),
@@ -130,7 +131,8 @@ TEST(BuiltinFormats, DracoOptionsAreChecked) {
       runCli({"deform", testdata("anim/taper.json"), testdata("meshes/cube.obj"), "-o", dir.str(),
               "--format", "draco", "--draco-bits", "11", "--draco-speed", "0", "--frames", "1"});
   EXPECT_EQ(ok.code, 0) << ok.err;
-  EXPECT_EQ(listDir(dir.path()), (std::vector<std::string>{"cube.0001.drc", "cube.draco.manifest.json"}));
+  EXPECT_EQ(listDir(dir.path()),
+            (std::vector<std::string>{"cube.0001.drc", "cube.draco.manifest.json"}));
 }
 
 }  // namespace

@@ -30,8 +30,11 @@ Manifest job(const std::string& anim_checksum = "00000000000000aa") {
 }
 
 ManifestEntry entry(int frame) {
-  return {frame, "spot." + std::to_string(frame) + ".obj", 100u + static_cast<unsigned>(frame),
-          checksumHex(std::to_string(frame)), {}};
+  return {frame,
+          "spot." + std::to_string(frame) + ".obj",
+          100u + static_cast<unsigned>(frame),
+          checksumHex(std::to_string(frame)),
+          {}};
 }
 
 struct Folder {
@@ -81,8 +84,8 @@ TEST(Journal, DropsAndCompletionAreRecordsToo) {
   bool fresh = false;
   j.open(false, fresh);
   j.recordJob();
-  j.append({JournalRecord::frame(entry(1)), JournalRecord::frame(entry(2)),
-            JournalRecord::drop(1), JournalRecord::completed({0, "spot.pc2", 9, "x", {}})});
+  j.append({JournalRecord::frame(entry(1)), JournalRecord::frame(entry(2)), JournalRecord::drop(1),
+            JournalRecord::completed({0, "spot.pc2", 9, "x", {}})});
   Manifest m = j.load();
   EXPECT_EQ(framesOf(m), (std::vector<int>{2}));
   ASSERT_TRUE(m.complete);

@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/checksum.h"
 #include "compare/compare.h"
+#include "core/checksum.h"
 #include "core/error.h"
 #include "fsys/dir.h"
 #include "fsys/folder_lock.h"
@@ -71,9 +71,9 @@ TEST(PointCacheTarget, ChunksOneAfterAnotherCompleteTheFile) {
     }
     EXPECT_EQ(readText(out / (std::string("spot.") + format)),
               std::string(format) == "pc2" ? reference().pc2 : reference().mdd);
-    EXPECT_EQ(listDir(out.path()), (std::vector<std::string>{
-                                       std::string("spot.") + format,
-                                       std::string("spot.") + format + ".manifest.json"}));
+    EXPECT_EQ(listDir(out.path()),
+              (std::vector<std::string>{std::string("spot.") + format,
+                                        std::string("spot.") + format + ".manifest.json"}));
     const Manifest m = readJobRecord(out / (std::string("spot.") + format + ".manifest.json"));
     ASSERT_TRUE(m.complete);
     EXPECT_EQ(m.complete->checksum, checksumHex(readText(out / (std::string("spot.") + format))));
@@ -203,14 +203,13 @@ TEST(PointCacheTarget, CompareReadsACachesManifest) {
   other.animation_path = testdata("anim/twist.json");
   run(other);
   Diagnostics diag;
-  const CompareReport same = compareInputs(a / "spot.pc2.manifest.json",
-                                           reference().dir / "spot.pc2.manifest.json", {},
-                                           builtinFormats(), diag);
+  const CompareReport same =
+      compareInputs(a / "spot.pc2.manifest.json", reference().dir / "spot.pc2.manifest.json", {},
+                    builtinFormats(), diag);
   EXPECT_EQ(same.frames.size(), 12u);
   EXPECT_TRUE(same.within());
-  const CompareReport differ = compareInputs(a / "spot.pc2.manifest.json",
-                                             b / "spot.pc2.manifest.json", {}, builtinFormats(),
-                                             diag);
+  const CompareReport differ = compareInputs(
+      a / "spot.pc2.manifest.json", b / "spot.pc2.manifest.json", {}, builtinFormats(), diag);
   EXPECT_FALSE(differ.within());
 }
 

@@ -14,8 +14,8 @@
 #include "anim/schema.h"
 #include "core/error.h"
 #include "fsys/dir.h"
-#include "job/output_names.h"
 #include "job/output_checks.h"
+#include "job/output_names.h"
 #include "support/golden.h"
 
 namespace fcd::test {
@@ -60,7 +60,8 @@ TEST(Confinement, ExistingSymlinkAtAnOutputNameIsReplacedNotFollowed) {
 TEST(Confinement, SymlinksPlantedAtEveryNameARunCreatesAreNotFollowed) {
   const ScratchDir root("confine");
   fs::create_directory(root / "out");
-  for (const char* name : {"partial", "journal", "manifest"}) std::ofstream(root / name) << "keep me";
+  for (const char* name : {"partial", "journal", "manifest"})
+    std::ofstream(root / name) << "keep me";
   fs::create_symlink(root / "partial", root / "out/.cube.pc2.partial");
   fs::create_symlink(root / "journal", root / "out/.cube.pc2.journal");
   const CliResult r =
@@ -70,7 +71,8 @@ TEST(Confinement, SymlinksPlantedAtEveryNameARunCreatesAreNotFollowed) {
     EXPECT_EQ(readText(root / name), "keep me") << name;
   EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(root / "out/cube.pc2")));
   EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(root / "out/cube.pc2.manifest.json")));
-  EXPECT_EQ(listDir(root / "out"), (std::vector<std::string>{"cube.pc2", "cube.pc2.manifest.json"}));
+  EXPECT_EQ(listDir(root / "out"),
+            (std::vector<std::string>{"cube.pc2", "cube.pc2.manifest.json"}));
   // A symlink at the manifest's name is replaced, not written through.
   fs::create_directory(root / "out2");
   fs::create_symlink(root / "manifest", root / "out2/cube.obj.manifest.json");
@@ -88,7 +90,8 @@ TEST(Confinement, SymlinkedOutputFolderWritesIntoItsTarget) {
   fs::create_directory_symlink(root / "real", root / "link");
   const CliResult r = runCli({"deform", kTwist, kCube, "-o", root / "link", "--frames", "1-2"});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(listDir(root / "real"), (std::vector<std::string>{"cube.0001.obj", "cube.0002.obj", "cube.obj.manifest.json"}));
+  EXPECT_EQ(listDir(root / "real"),
+            (std::vector<std::string>{"cube.0001.obj", "cube.0002.obj", "cube.obj.manifest.json"}));
   EXPECT_EQ(listDir(root.path()), (std::vector<std::string>{"link", "real"}));
 }
 
