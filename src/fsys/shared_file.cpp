@@ -32,13 +32,14 @@ SharedFile::SharedFile(const Dir& dir, std::string name, std::uint64_t size, boo
   }
   if (static_cast<std::int64_t>(st.st_size) != static_cast<std::int64_t>(size)) {
     // Cut or extended to its size; what it held stays where it was, for the caller to check.
-    if (::ftruncate(fd_, static_cast<off_t>(size)) != 0) failIo("cannot size the file", errno);
-    if (const int err = ::posix_fallocate(fd_, 0, static_cast<off_t>(size)); err != 0) {
-      if (err != EINVAL && err != EOPNOTSUPP) {
-        dir_.remove(name_);
-        failIo("cannot reserve the file's blocks", err);
-      }
-    }
+    // A file made here that cannot be sized (a full disk, a file-size limit) is removed.
+    const auto failSizing = [&](const char* what, int err) {
+      if (created) dir_.remove(name_);
+      failIo(what, err);
+    };
+    if (::ftruncate(fd_, static_cast<off_t>(size)) != 0) failSizing("cannot size the file", errno);
+    if (const int err = ::posix_fallocate(fd_, 0, static_cast<off_t>(size)); err != 0)
+      if (err != EINVAL && err != EOPNOTSUPP) failSizing("cannot reserve the file's blocks", err);
   }
   if (::fstat(fd_, &st) != 0) failIo("cannot stat the file", errno);
   ino_ = st.st_ino;

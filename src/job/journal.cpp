@@ -250,9 +250,9 @@ void Journal::append(const std::vector<JournalRecord>& records) {
            std::string("write failed: ") + std::strerror(n < 0 ? errno : ENOSPC));
     done += static_cast<size_t>(n);
   }
-  if (::fdatasync(fd_) != 0)
-    fail(ErrorKind::IoError, dir_.pathOf(journal_),
-         std::string("write failed: ") + std::strerror(errno));
+  // No fdatasync: a claim only needs to outlive the process (a kill), which write() gives; a
+  // power loss can take a claim with the frame bytes it was about, which are not synced one
+  // by one either, and --resume checks every claim against the bytes.
 }
 
 void Journal::compact() {

@@ -51,8 +51,8 @@ class Journal {
   // Records this job with no frames, replacing whatever record was there.
   void recordJob();
 
-  // Appends |records| and makes them durable (fdatasync). Throws fcd::Error (CannotCreate)
-  // when another job took the folder over (--overwrite) since this run started.
+  // Appends |records| (one write; they outlive a kill of the process). Throws fcd::Error
+  // (CannotCreate) when another job took the folder over (--overwrite) since this run started.
   void append(const std::vector<JournalRecord>& records);
 
   // Folds the journal into the manifest and removes it.

@@ -58,6 +58,7 @@ set +e
 rc=$?
 set -e
 secs=$(( ($(now_ms) - t0) / 1000 ))
+[ $rc -ne 124 ] || fail "/dev/zero as the mesh on stdin: still reading after 20 s (killed by timeout)"
 [ $rc -eq 65 ] || fail "/dev/zero as the mesh on stdin: exit $rc, expected 65 ($(head -c 300 "$T/err"))"
 grep -qi limit "$T/err" || fail "/dev/zero as the mesh on stdin: the message does not name the limit: $(head -c 300 "$T/err")"
 [ $secs -le 10 ] || fail "/dev/zero as the mesh on stdin: took $secs s"

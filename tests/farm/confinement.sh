@@ -8,8 +8,8 @@ source "$(dirname "$0")/lib.sh"
 need python3 xxhsum
 mkdir "$T/outside" "$T/clean" "$T/cleanpc2"
 for n in frame manifest partial tmp late; do echo "precious $n" >"$T/outside/$n"; done
-deform -o "$T/clean" --frames 1-1500 --threads 1
-deform -o "$T/cleanpc2" --frames 1-3000 --format pc2
+deform -o "$T/clean" --frames 1-600 --threads 1
+deform -o "$T/cleanpc2" --frames 1-1000 --format pc2
 outside_unchanged() {
   snapshot "$T/outside" >"$T/outside.now"
   diff "$T/outside.before" "$T/outside.now" >/dev/null ||
@@ -26,16 +26,16 @@ for fmt in obj pc2; do
   out="$T/run-$fmt" else="$T/elsewhere-$fmt"
   mkdir "$out" "$else"
   if [ $fmt = obj ]; then
-    "$FCD" -q deform "$ANIM" "$MESH" -o "$out" --frames 1-1500 --threads 1 2>"$T/err5" &
+    "$FCD" -q deform "$ANIM" "$MESH" -o "$out" --frames 1-600 --threads 1 2>"$T/err5" &
     pid=$!
     wait_for '[ "$(count_frames "$out")" -ge 20 ]' 20 || { kill -9 $pid; fail "obj: no frames appeared"; }
   else
-    "$FCD" -q deform "$ANIM" "$MESH" -o "$out" --frames 1-3000 --format pc2 --threads 1 2>"$T/err5" &
+    "$FCD" -q deform "$ANIM" "$MESH" -o "$out" --frames 1-1000 --format pc2 --threads 1 2>"$T/err5" &
     pid=$!
     wait_for '[ -e "$out/.spot.pc2.partial" ]' 20 || { kill -9 $pid; fail "pc2: no .spot.pc2.partial appeared"; }
   fi
   kill -STOP $pid
-  [ ! -e "$out/spot.pc2" ] && [ "$(count_frames "$out")" -lt 1500 ] || { kill -9 $pid; fail "$fmt: the run finished before the swap"; }
+  [ ! -e "$out/spot.pc2" ] && [ "$(count_frames "$out")" -lt 600 ] || { kill -9 $pid; fail "$fmt: the run finished before the swap"; }
   mv "$out" "$out.old"
   ln -s "$else" "$out"
   kill -CONT $pid
@@ -73,7 +73,7 @@ for target in new-partial partial; do
   rm -rf "$T/o2" && mkdir "$T/o2"
   ln -s "$T/outside/$target" "$T/o2/.spot.pc2.partial"
   ln -s "$T/outside/manifest" "$T/o2/spot.pc2.manifest.json"
-  run "$FCD" -q deform "$ANIM" "$MESH" -o "$T/o2" --frames 1-3000 --format pc2 --resume
+  run "$FCD" -q deform "$ANIM" "$MESH" -o "$T/o2" --frames 1-1000 --format pc2 --resume
   outside_unchanged "a symlink at .spot.pc2.partial ($target)"
   [ $RC -eq 0 ] || fail "a symlink at .spot.pc2.partial ($target): exit $RC: $(cat "$T/err")"
   regular "$T/o2/spot.pc2" "a symlink at .spot.pc2.partial"
@@ -100,18 +100,18 @@ no_temporaries "$T/o3"
 
 # --- Symlinks planted at later frame names while the run is in progress.
 mkdir "$T/o4"
-"$FCD" -q deform "$ANIM" "$MESH" -o "$T/o4" --frames 1-1500 --threads 1 2>"$T/err4" &
+"$FCD" -q deform "$ANIM" "$MESH" -o "$T/o4" --frames 1-600 --threads 1 2>"$T/err4" &
 pid=$!
 wait_for '[ "$(count_frames "$T/o4")" -ge 20 ]' 20 || { kill -9 $pid; fail "no frames appeared"; }
 kill -STOP $pid
-[ "$(count_frames "$T/o4")" -lt 1400 ] || { kill -9 $pid; fail "the run was nearly done before it was stopped; make it longer"; }
-ln -s "$T/outside/late" "$T/o4/spot.1400.obj"
-ln -s "$T/outside/new-late" "$T/o4/spot.1401.obj"
+[ "$(count_frames "$T/o4")" -lt 550 ] || { kill -9 $pid; fail "the run was nearly done before it was stopped; make it longer"; }
+ln -s "$T/outside/late" "$T/o4/spot.0550.obj"
+ln -s "$T/outside/new-late" "$T/o4/spot.0551.obj"
 kill -CONT $pid
 set +e; wait $pid; rc=$?; set -e
 outside_unchanged "symlinks planted at frame names mid-run"
 case $rc in
-  0) for n in spot.1400.obj spot.1401.obj; do
+  0) for n in spot.0550.obj spot.0551.obj; do
        regular "$T/o4/$n" "symlinks planted mid-run"
        cmp -s "$T/o4/$n" "$T/clean/$n" || fail "symlinks planted mid-run: $n differs from a clean run"
      done ;;

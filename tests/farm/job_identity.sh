@@ -32,7 +32,7 @@ refused() {
   run "$FCD" deform "$@" -o "$dir"
   [ $RC -eq 73 ] || fail "another job ($word differs): exit $RC, expected 73 ($(head -2 "$T/err"))"
   grep -qi "another job" "$T/err" || fail "another job ($word differs): the message does not say 'another job': $(cat "$T/err")"
-  grep -qi -- "$word" "$T/err" || fail "another job ($word differs): the message does not name '$word': $(cat "$T/err")"
+  grep -qiE -- "$word" "$T/err" || fail "another job ($word differs): the message does not name '$word': $(cat "$T/err")"
   snapshot "$dir" >"$T/snap.after"
   diff "$T/snap.before" "$T/snap.after" >/dev/null ||
     fail "another job ($word differs) was refused but the folder changed: $(diff "$T/snap.before" "$T/snap.after" | head -4 | tr '\n' ' ')"
@@ -54,7 +54,7 @@ import json, sys
 m = json.load(open(sys.argv[1])); m['tool_version'] = '0.0.1-older'
 open(sys.argv[1], 'w').write(json.dumps(m, indent=2) + '\n')
 PY
-refused "$T/a" version "$ANIM" "$MESH" --frames 25-48
+refused "$T/a" "version|0\.0\.1-older" "$ANIM" "$MESH" --frames 25-48
 cp "$T/manifest.a" "$T/a/$MAN"
 # --overwrite replaces the other job: B's frames, B's manifest, nothing of A vouched for.
 mkdir "$T/cleanB"
@@ -91,11 +91,16 @@ for c in 4 2 3 1; do
 done
 no_journal "$T/chunks"
 diff -r "$T/whole" "$T/chunks" >/dev/null || fail "chunks 4 2 3 1 one after another differ from one whole run: $(diff -rq "$T/whole" "$T/chunks" | head -3)"
-snapshot "$T/chunks" >"$T/snap.before"
+# (The contract says no more than the exit status here: the frames must stay the same files and
+# the manifest the same bytes.)
+snapshot "$T/chunks" | grep -v '^\./spot\.obj\.manifest\.json ' >"$T/snap.before"
+cp "$T/chunks/$MAN" "$T/manifest.chunks"
 run "$FCD" -q deform "$ANIM" "$MESH" -o "$T/chunks" --frames 1-96 --chunk 2/4
 [ $RC -eq 73 ] || fail "chunk 2/4 again without --overwrite or --resume: exit $RC, expected 73"
-snapshot "$T/chunks" >"$T/snap.after"
-diff "$T/snap.before" "$T/snap.after" >/dev/null || fail "chunk 2/4 again was refused but the folder changed"
+snapshot "$T/chunks" | grep -v '^\./spot\.obj\.manifest\.json ' >"$T/snap.after"
+diff "$T/snap.before" "$T/snap.after" >/dev/null ||
+  fail "chunk 2/4 again was refused but the folder changed: $(diff "$T/snap.before" "$T/snap.after" | grep '^[<>]' | head -4 | tr '\n' ' ')"
+cmp -s "$T/manifest.chunks" "$T/chunks/$MAN" || fail "chunk 2/4 again was refused but the manifest changed"
 echo "chunks merge in any order; a chunk again without flags: 73"
 
 # --- The OBJ frames and the PC2 of one mesh in one folder.

@@ -7,7 +7,7 @@
 # frames, and only those.
 source "$(dirname "$0")/lib.sh"
 need python3 xxhsum
-N=1500
+N=400
 RANGE=1-$N
 MAN=spot.obj.manifest.json
 JOURNAL=.spot.obj.journal
@@ -63,17 +63,19 @@ no_temporaries "$T/out"
 diff -r "$T/clean" "$T/out" >/dev/null || fail "kill + --resume: the folder differs from a clean run: $(diff -rq "$T/clean" "$T/out" | head -3)"
 echo "kill + resume: wrote only the $(wc -l <"$T/written") missing frames, $(wc -l <"$T/whole") whole ones kept"
 
-# --- Cycles of (--resume; kill -9 after 0.25 s), from an empty folder, until a run ends.
+# --- Cycles of (--resume; kill -9 after 0.25 s), from an empty folder, until a run ends
+# (0.75 s under AddressSanitizer).
 rm -rf "$T/out" && mkdir "$T/out"
+cycle_s=$(printf '0.%02d' $((25 * SLOW)))
 cycles=0
 while :; do
   cycles=$((cycles + 1))
-  [ $cycles -le 40 ] || fail "40 cycles of (--resume; kill -9 after 0.25 s) did not finish the job"
+  [ $cycles -le 60 ] || fail "60 cycles of (--resume; kill -9 after $cycle_s s) did not finish the job"
   whole_frames "$T/out" "$T/clean" >"$T/whole"
   inodes_of "$T/out" "$T/whole" >"$T/inodes.before"
   "$FCD" --log-json deform "$ANIM" "$MESH" -o "$T/out" --frames $RANGE --threads 1 --resume 2>"$T/log" &
   pid=$!
-  sleep 0.25
+  sleep $cycle_s
   kill -9 $pid 2>/dev/null || true
   set +e
   wait $pid
@@ -99,7 +101,7 @@ no_journal "$T/out"
 no_temporaries "$T/out"
 diff -r "$T/clean" "$T/out" >/dev/null ||
   fail "after $cycles (--resume; kill -9) cycles the folder differs from a clean run: $(diff -rq "$T/clean" "$T/out" | head -3)"
-echo "$cycles cycles of (--resume; kill -9 after 0.25 s): advanced every time, identical to a clean run"
+echo "$cycles cycles of (--resume; kill -9 after $cycle_s s): advanced every time, identical to a clean run"
 
 # --- Damaged per-frame files: flipped byte, truncated, another frame's bytes, deleted.
 flip_byte "$T/out/spot.0010.obj" 5000

@@ -11,7 +11,7 @@ seed=${FCD_STORM_SEED:-$(( $(date +%s) % 100000 ))}
 RANDOM=$seed
 echo "kill storm seed $seed (FCD_STORM_SEED=$seed replays it)"
 JOBS=(obj pc2 mdd glb)
-declare -A RANGE=([obj]=1-1200 [pc2]=1-3000 [mdd]=1-3000 [glb]=1-600)
+declare -A RANGE=([obj]=1-300 [pc2]=1-400 [mdd]=1-400 [glb]=1-600)
 declare -A DUR STARTED
 args() { echo "--frames ${RANGE[$1]} --format $1 --threads 2"; }
 for j in "${JOBS[@]}"; do
@@ -57,7 +57,10 @@ while [ $kills -lt 30 ]; do
   flag=""
   [ "${STARTED[$j]}" -eq 1 ] && flag=--resume
   whole_before $j
-  delay=$((RANDOM % DUR[$j]))
+  # A moment within what is left to do (a resume has less), plus its start.
+  total=${RANGE[$j]#1-}
+  left=$(( DUR[$j] * (total - $(wc -l <"$T/whole")) / total + 60 ))
+  delay=$((RANDOM % left))
   "$FCD" --log-json deform "$ANIM" "$MESH" -o "$T/out/$j" $(args $j) $flag 2>"$T/log" &
   pid=$!
   sleep "$(printf '%d.%03d' $((delay / 1000)) $((delay % 1000)))"

@@ -7,13 +7,24 @@ trap 'rm -rf "$T"' EXIT
 ANIM="$DATA/anim/taper_twist.json"
 MESH="$DATA/meshes/spot.obj"
 FRAME_BYTES=$((2930 * 12))  # one frame of spot.obj in a point cache
+# Time bounds are multiplied by SLOW: 3 for a binary built with AddressSanitizer.
+SLOW=1
+if grep -q __asan_init "$FCD" 2>/dev/null; then SLOW=3; fi
 fail() { echo "FAIL: $*" >&2; exit 1; }
 skip() { echo "SKIPPED: $*"; exit 77; }
 need() { for c; do command -v "$c" >/dev/null || skip "$c is not installed"; done; }
 # No temporaries left in a folder.
-no_temporaries() { ! ls -A "$1" | grep -q '\.tmp-' || fail "temporaries left in $1: $(ls -A "$1" | grep '\.tmp-')"; }
+no_temporaries() {
+  local left
+  left=$(ls -A "$1" | grep '\.tmp-' || true)
+  [ -z "$left" ] || fail "temporaries left in $1: $(echo $left)"
+}
 # No journal left in a folder (a run that ended folds it into the manifest).
-no_journal() { ! ls -A "$1" | grep -q '\.journal$' || fail "journal left in $1 after the run ended: $(ls -A "$1" | grep '\.journal$')"; }
+no_journal() {
+  local left
+  left=$(ls -A "$1" | grep '\.journal$' || true)
+  [ -z "$left" ] || fail "journal left in $1 after the run ended: $(echo $left)"
+}
 
 # fcdeform deform of the test mesh and description, quiet.
 deform() { "$FCD" -q deform "$ANIM" "$MESH" "$@"; }

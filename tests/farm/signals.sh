@@ -30,7 +30,7 @@ for spec in "INT 10" "TERM 45" "INT 80"; do
   stop_ms $sig $pid
   want=130; [ $sig = TERM ] && want=143
   [ $RC -eq $want ] || fail "glb, SIG$sig after $at ms of a $dur ms run: exit $RC, expected $want"
-  [ "$MS" -le 500 ] || fail "glb, SIG$sig after $at ms of a $dur ms run: it took $MS ms to end (at most 500)"
+  [ "$MS" -le $((500 * SLOW)) ] || fail "glb, SIG$sig after $at ms of a $dur ms run: it took $MS ms to end (at most $((500 * SLOW)))"
   no_temporaries "$d"
   [ ! -e "$d/spot.glb" ] || fail "glb, SIG$sig after $at ms: an interrupted glb run left spot.glb"
   no_journal "$d"
@@ -46,7 +46,7 @@ for sig in INT TERM; do
   stop_ms $sig $pid
   want=130; [ $sig = TERM ] && want=143
   [ $RC -eq $want ] || fail "SIG$sig: exit $RC, expected $want"
-  [ "$MS" -le 500 ] || fail "SIG$sig: it took $MS ms to end (at most 500)"
+  [ "$MS" -le $((500 * SLOW)) ] || fail "SIG$sig: it took $MS ms to end (at most $((500 * SLOW)))"
   no_temporaries "$T/$sig"
   no_journal "$T/$sig"
   [ "$(count_frames "$T/$sig")" -ge 1 ] || fail "SIG$sig: no frame was written before the signal"

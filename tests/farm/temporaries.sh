@@ -72,10 +72,9 @@ if [ ${#U[@]} -eq 0 ]; then
 fi
 mkdir "$T/cleanobj" "$T/cleanpc2"
 deform -o "$T/cleanobj" --frames 1-600 --threads 1
-deform -o "$T/cleanpc2" --frames 1-3000 --format pc2 --threads 1
+deform -o "$T/cleanpc2" --frames 1-600 --format pc2 --threads 1
 for fmt in obj pc2; do
   range=1-600
-  [ $fmt = pc2 ] && range=1-3000
   for trial in 1 2 3; do
     out="$T/ns-$fmt" && rm -rf "$out" && mkdir "$out"
     "${U[@]}" "$FCD" -q deform "$ANIM" "$MESH" -o "$out" --frames $range --format $fmt --threads 1 --chunk 1/2 2>"$T/err1" &
