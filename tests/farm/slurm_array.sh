@@ -82,11 +82,6 @@ echo "Slurm job array of 4 chunks: identical to one whole run"
 RANGE=1-2000
 rm -rf "$T/whole" "$T/array" && mkdir "$T/whole" "$T/array"
 "$FCD" -q deform "$ANIM" "$MESH" -o "$T/whole" --frames $RANGE --threads 1
-mkdir "$T/probe"
-t0=$(now_ms)
-"$FCD" -q deform "$ANIM" "$MESH" -o "$T/probe" --frames $RANGE --chunk 1/4 --threads 1
-dur=$(( $(now_ms) - t0 ))
-rm -rf "$T/probe"
 for extra in "" --resume; do
   cat > "$S/job${extra}.sh" <<JOB
 #!/bin/bash
@@ -101,11 +96,15 @@ in_victim() { ls "$T/array" | awk -F. -v lo=$lo -v hi=$hi '/^spot\.[0-9]+\.obj$/
 timeout 120 sbatch --array=1-4 --wait "$S/job.sh" >/dev/null 2>&1 &
 sb=$!
 wait_for '[ -s "$S/task-$victim.pid" ] && [ "$(in_victim)" -ge 1 ]' 60 || fail "task $victim of the array never started writing"
-delay=$((RANDOM % (dur / 2 + 1)))
-sleep "$(printf '%d.%03d' $((delay / 1000)) $((delay % 1000)))"
+# A random moment: once it has written a random number of its 500 frames, stopped at once
+# (SIGSTOP, so that it cannot finish between the check and the kill), then SIGKILLed.
+target=$((RANDOM % 400 + 1))
+wait_for '[ "$(in_victim)" -ge $target ] || ! kill -0 "$(cat "$S/task-$victim.pid")" 2>/dev/null' 60 || true
+kill -STOP "$(cat "$S/task-$victim.pid")" 2>/dev/null || true
+delay="$(in_victim) frames"
 kill -9 "$(cat "$S/task-$victim.pid")" 2>/dev/null || true
 wait $sb || true  # the array fails: one of its tasks was killed
-[ "$(in_victim)" -lt 500 ] || fail "task $victim had finished before it was killed ($delay ms after its first frame); make the range longer"
+[ "$(in_victim)" -lt 500 ] || fail "task $victim had finished before it was killed (after $delay); make the range longer"
 # Only whole frames after the kill; the resumed task keeps them (same inodes).
 whole_frames "$T/array" "$T/whole" >"$T/whole.list"
 [ "$(count_frames "$T/array")" -eq "$(wc -l <"$T/whole.list")" ] || fail "a frame that is not whole after task $victim was killed"
@@ -116,5 +115,5 @@ timeout 120 sbatch --array=$victim --wait "$S/job--resume.sh" >/dev/null ||
 inodes_of "$T/array" "$T/whole.list" >"$T/inodes.after"
 cmp -s "$T/inodes.before" "$T/inodes.after" || fail "task $victim run again with --resume rewrote frames that were whole"
 diff -r "$T/whole" "$T/array" >/dev/null ||
-  fail "task $victim killed after $delay ms and resumed: the folder differs from one whole run: $(diff -rq "$T/whole" "$T/array" | head -3)"
-echo "Slurm array task $victim SIGKILLed at a random moment ($delay ms in), resumed: identical to one whole run"
+  fail "task $victim killed after $delay and resumed: the folder differs from one whole run: $(diff -rq "$T/whole" "$T/array" | head -3)"
+echo "Slurm array task $victim SIGKILLed at a random moment ($delay in), resumed: identical to one whole run"
