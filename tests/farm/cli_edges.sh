@@ -47,13 +47,15 @@ echo "--threads $threads: quiet under -q, one JSON object a line under --log-jso
 
 # --- 14: a mesh from stdin is held to the mesh file limit.
 mkdir "$T/stdin"
-# Address space held to 4 GiB (so the limit is 512 MiB and a binary without one fails fast),
-# except under AddressSanitizer, which needs more address space than that.
-asan=0
-grep -q __asan_init "$FCD" && asan=1
+# Address space held to 4 GiB (so the limit is 512 MiB and a binary without one fails fast).
+# AddressSanitizer needs more address space than that, and without the cap the limit is an
+# eighth of the machine (3 GiB here, 20 s of page faults): the release build's run covers it.
+if grep -q __asan_init "$FCD"; then
+  echo "note: stdin bound not checked under AddressSanitizer (it cannot run under ulimit -v)"
+else
 t0=$(now_ms)
 set +e
-( [ $asan -eq 1 ] || ulimit -v 4194304
+( ulimit -v 4194304
   exec timeout 20 "$FCD" deform "$ANIM" - --input-format obj -o "$T/stdin" --frames 1 </dev/zero ) >/dev/null 2>"$T/err"
 rc=$?
 set -e
@@ -64,6 +66,7 @@ grep -qi limit "$T/err" || fail "/dev/zero as the mesh on stdin: the message doe
 [ $secs -le 10 ] || fail "/dev/zero as the mesh on stdin: took $secs s"
 [ -z "$(ls -A "$T/stdin")" ] || fail "/dev/zero as the mesh on stdin: wrote $(ls -A "$T/stdin" | tr '\n' ' ')"
 echo "/dev/zero on stdin: 65 naming the limit in $secs s"
+fi
 
 # --- 15a: the summary line names the files written.
 mkdir "$T/sum"

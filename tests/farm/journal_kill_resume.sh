@@ -63,10 +63,17 @@ no_temporaries "$T/out"
 diff -r "$T/clean" "$T/out" >/dev/null || fail "kill + --resume: the folder differs from a clean run: $(diff -rq "$T/clean" "$T/out" | head -3)"
 echo "kill + resume: wrote only the $(wc -l <"$T/written") missing frames, $(wc -l <"$T/whole") whole ones kept"
 
-# --- Cycles of (--resume; kill -9 after 0.25 s), from an empty folder, until a run ends
-# (0.75 s under AddressSanitizer).
-rm -rf "$T/out" && mkdir "$T/out"
-cycle_s=$(printf '0.%02d' $((25 * SLOW)))
+# --- Cycles of (--resume; kill -9 after 0.25 s), from an empty folder, until a run ends.
+# A cycle must outlast a --resume's start (reading the mesh, checking the frames on disk): on a
+# slow machine or under AddressSanitizer it is twice what a --resume of the whole clean folder
+# takes, when that is more.
+rm -rf "$T/out" "$T/noop" && cp -a "$T/clean" "$T/noop"
+t0=$(now_ms)
+"$FCD" -q deform "$ANIM" "$MESH" -o "$T/noop" --frames $RANGE --threads 1 --resume
+cycle_ms=$(( 2 * ($(now_ms) - t0) ))
+[ $cycle_ms -ge 250 ] || cycle_ms=250
+cycle_s=$(printf '%d.%03d' $((cycle_ms / 1000)) $((cycle_ms % 1000)))
+rm -rf "$T/noop" && mkdir "$T/out"
 cycles=0
 while :; do
   cycles=$((cycles + 1))
