@@ -6,7 +6,7 @@ if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libcli11-dev nlohmann-json3-dev libtinyobjloader-dev libvalijson-dev libgtest-dev
-  libxxhash-dev xxhash libtbb-dev
+  libxxhash-dev xxhash libtbb-dev python3
   libopenmesh-dev libdraco-dev draco libtinygltf-dev
   parallel slurm-wlm munge
   libcairo2-dev fonts-dejavu-core libexpat1-dev
