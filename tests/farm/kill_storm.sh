@@ -10,7 +10,7 @@ need python3 xxhsum
 seed=${FCD_STORM_SEED:-$(( $(date +%s) % 100000 ))}
 RANDOM=$seed
 echo "kill storm seed $seed (FCD_STORM_SEED=$seed replays it)"
-JOBS=(obj pc2 mdd glb)
+read -r -a JOBS <<<"${FCD_STORM_JOBS:-obj pc2 mdd glb}"
 declare -A RANGE=([obj]=1-300 [pc2]=1-400 [mdd]=1-400 [glb]=1-600)
 declare -A DUR STARTED
 args() { echo "--frames ${RANGE[$1]} --format $1 --threads 2"; }
@@ -21,7 +21,7 @@ for j in "${JOBS[@]}"; do
   DUR[$j]=$(( $(now_ms) - t0 + 20 ))
   STARTED[$j]=0
 done
-echo "clean runs (ms): obj ${DUR[obj]}, pc2 ${DUR[pc2]}, mdd ${DUR[mdd]}, glb ${DUR[glb]}"
+echo "clean runs (ms): $(for j in "${JOBS[@]}"; do printf '%s %s ' $j "${DUR[$j]}"; done)"
 
 # What is whole in a job's folder before a run, as frame numbers in $T/whole.
 whole_before() {
@@ -53,7 +53,7 @@ kills=0 rounds=0 completed=0
 while [ $kills -lt 30 ]; do
   rounds=$((rounds + 1))
   [ $rounds -le 200 ] || fail "200 rounds gave only $kills kills"
-  j=${JOBS[$((RANDOM % 4))]}
+  j=${JOBS[$((RANDOM % ${#JOBS[@]}))]}
   flag=""
   [ "${STARTED[$j]}" -eq 1 ] && flag=--resume
   whole_before $j
@@ -73,6 +73,11 @@ while [ $kills -lt 30 ]; do
   STARTED[$j]=1
   written_frames "$T/log" >"$T/written"
   again=$(comm -12 <(sort "$T/whole") <(sort "$T/written") | wc -l)
+  if [ "$again" -ne 0 ]; then
+    { echo "--- $j folder after the run:"; ls -la "$T/out/$j"; tail -c 2000 "$T/log"
+      for f in "$T/out/$j"/*.manifest.json "$T/out/$j"/.*.journal; do
+        [ -e "$f" ] && { echo "--- $f"; head -c 1500 "$f"; echo; }; done; } >&2
+  fi
   [ "$again" -eq 0 ] ||
     fail "$what: wrote $again frames that were whole before it (e.g. $(comm -12 <(sort "$T/whole") <(sort "$T/written") | sort -n | head -3 | tr '\n' ' '))"
   if [ $j = obj ]; then
