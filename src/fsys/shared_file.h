@@ -30,7 +30,6 @@ class SharedFile {
   void sync();
   // Whether |name| in the folder is still this file (another run may have replaced it).
   bool isCurrent() const;
-  ino_t inode() const { return ino_; }
 
  private:
   [[noreturn]] void failIo(const std::string& what, int err) const;

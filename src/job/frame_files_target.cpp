@@ -25,8 +25,7 @@ class FrameFilesTarget final : public OutputTarget {
   FrameFilesTarget(const JobPlan& plan, const DeformOptions& o, const Dir& dir)
       : plan_(plan), o_(o), dir_(dir), encoder_(plan.out->frame_encoder(o.write)) {
     if (!plan.manifest_name.empty())
-      journal_ = std::make_unique<Journal>(dir, plan.manifest_name,
-                                           journalNameFor(plan.manifest_name), plan.identity);
+      journal_ = std::make_unique<Journal>(dir, plan.manifest_name, plan.identity);
   }
 
   std::vector<bool> open() override {

@@ -132,11 +132,10 @@ std::string journalNameFor(const std::string& manifest_name) {
   return "." + stem + ".journal";
 }
 
-Journal::Journal(const Dir& dir, std::string manifest_name, std::string journal_name,
-                 Manifest identity)
+Journal::Journal(const Dir& dir, std::string manifest_name, Manifest identity)
     : dir_(dir),
       manifest_(std::move(manifest_name)),
-      journal_(std::move(journal_name)),
+      journal_(journalNameFor(manifest_)),
       identity_(std::move(identity)) {
   identity_.frames.clear();
   identity_.complete.reset();

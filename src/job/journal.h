@@ -33,8 +33,9 @@ struct JournalRecord {
 
 class Journal {
  public:
-  // The journal of the job |identity| (its frames are ignored) in |dir|.
-  Journal(const Dir& dir, std::string manifest_name, std::string journal_name, Manifest identity);
+  // The journal of the job |identity| (its frames are ignored) whose manifest is
+  // |manifest_name| in |dir|; the journal beside it is journalNameFor(manifest_name).
+  Journal(const Dir& dir, std::string manifest_name, Manifest identity);
   ~Journal();
   Journal(const Journal&) = delete;
   Journal& operator=(const Journal&) = delete;
@@ -60,8 +61,6 @@ class Journal {
   // compact(), but a record of this job that holds no frame is removed instead (a run that
   // recorded the job and failed before its first frame leaves nothing behind).
   void compactOrForget();
-
-  const std::string& manifestName() const { return manifest_; }
 
  private:
   void ensureCurrent();

@@ -32,7 +32,7 @@ class PointCacheTarget final : public OutputTarget {
         dir_(dir),
         diag_(diag),
         encoder_(plan.out->fixed_frame_encoder(o.write)),
-        journal_(dir, plan.manifest_name, journalNameFor(plan.manifest_name), plan.identity),
+        journal_(dir, plan.manifest_name, plan.identity),
         info_(plan.range.start, plan.range.end, plan.range.step, plan.anim.fps),
         final_(plan.names.front()),
         partial_("." + final_ + ".partial") {
@@ -128,12 +128,9 @@ class PointCacheTarget final : public OutputTarget {
       // A file this run made and nobody claimed a frame of holds nothing worth keeping.
       if (created_ && file_ && file_->isCurrent() && journal_.load().frames.empty())
         dir_.remove(partial_);
-      if (recorded_)
-        journal_.compactOrForget();
-      else
-        journal_.compact();
     } catch (...) {
     }
+    compactQuietly(dir_, &journal_, recorded_);
   }
 
  private:

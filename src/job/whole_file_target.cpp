@@ -29,8 +29,7 @@ class WholeFileTarget final : public OutputTarget {
         writer_(plan.out->sequence_writer(o.write)),
         name_(plan.names.front()) {
     if (!plan.manifest_name.empty())
-      journal_ = std::make_unique<Journal>(dir, plan.manifest_name,
-                                           journalNameFor(plan.manifest_name), plan.identity);
+      journal_ = std::make_unique<Journal>(dir, plan.manifest_name, plan.identity);
   }
 
   std::vector<bool> open() override {

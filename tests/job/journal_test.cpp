@@ -41,7 +41,7 @@ struct Folder {
   ScratchDir scratch{"journal"};
   Dir dir{scratch.str()};
   std::string manifest = "spot.obj.manifest.json", journal = ".spot.obj.journal";
-  Journal make(const Manifest& m = job()) { return Journal(dir, manifest, journal, m); }
+  Journal make(const Manifest& m = job()) { return Journal(dir, manifest, m); }
 };
 
 std::vector<int> framesOf(const Manifest& m) {

@@ -155,7 +155,7 @@ TEST(PointCacheTarget, ClaimsTheFileDoesNotHoldAreNotCompletedButResumed) {
     // Chunk 2's claims, as a killed chunk 2 would leave them: right sizes, no bytes.
     const Dir dir(out.str());
     Manifest identity = readJobRecord(out / "spot.pc2.manifest.json");
-    Journal journal(dir, "spot.pc2.manifest.json", ".spot.pc2.journal", identity);
+    Journal journal(dir, "spot.pc2.manifest.json", identity);
     const FolderLock lock(dir);
     std::vector<JournalRecord> claims;
     for (int f = 7; f <= 12; ++f)
