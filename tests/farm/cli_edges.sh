@@ -26,7 +26,24 @@ PY
 
 # --- 13: more threads than cores.
 threads=$(( $(nproc) + 1 ))
-mkdir "$T/q" "$T/j"
+mkdir "$T/q" "$T/j" "$T/big"
+# TBB splits one frame's vertices only from 8192 vertices on (and printed its "number of
+# workers is limited" warning then): a lone frame of a 100 x 100 grid.
+python3 - "$T/grid.obj" <<'PY'
+import sys
+n = 100
+with open(sys.argv[1], 'w') as f:
+    for i in range(n):
+        for j in range(n):
+            f.write('v %d %d %g\n' % (i, j, ((i * j) % 7) * 0.1))
+    for i in range(n - 1):
+        for j in range(n - 1):
+            a = i * n + j + 1
+            f.write('f %d %d %d %d\n' % (a, a + 1, a + n + 1, a + n))
+PY
+run "$FCD" -q deform "$ANIM" "$T/grid.obj" -o "$T/big" --frames 7 --threads $threads
+[ $RC -eq 0 ] || fail "one frame of 10000 vertices, --threads $threads: exit $RC"
+[ ! -s "$T/err" ] || fail "-q, one frame of 10000 vertices split over --threads $threads ($(nproc) cores): stderr is not empty: $(head -3 "$T/err")"
 run "$FCD" -q deform "$ANIM" "$MESH" -o "$T/q" --frames 1-48 --threads $threads
 [ $RC -eq 0 ] || fail "--threads $threads: exit $RC"
 [ ! -s "$T/err" ] || fail "-q with --threads $threads ($(nproc) cores): stderr is not empty: $(head -3 "$T/err")"
