@@ -1,4 +1,4 @@
-# The fcdeform program: argument parsing and messages only; the work is in fcdeform_lib.
+# The fcdeform program: argument parsing and messages only; the work is in src/.
 add_library(fcdeform_cli STATIC
   app.cpp
   cmd_compare.cpp
@@ -10,7 +10,7 @@ add_library(fcdeform_cli STATIC
   signals.cpp
 )
 target_include_directories(fcdeform_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fcdeform_cli PUBLIC fcdeform_lib CLI11::CLI11)
+target_link_libraries(fcdeform_cli PUBLIC fcd_job fcd_render fcd_compare CLI11::CLI11)
 
 add_executable(fcdeform main.cpp)
 target_link_libraries(fcdeform PRIVATE fcdeform_cli)

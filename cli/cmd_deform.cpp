@@ -9,7 +9,7 @@
 #include "core/file_read.h"
 #include "io/mesh_limits.h"
 #include "job/deform_job.h"
-#include "job/frame_spec.h"
+#include "anim/frame_spec.h"
 #include "signals.h"
 
 namespace fcd::cli {

@@ -5,7 +5,7 @@
 #include "anim/schema.h"
 #include "commands.h"
 #include "core/diagnostics.h"
-#include "deform/domain.h"
+#include "core/geometry.h"
 #include "io/mesh_input.h"
 
 namespace fcd::cli {

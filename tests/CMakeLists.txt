@@ -5,6 +5,7 @@ include(GoogleTest)
 # Unit and in-process CLI tests, mirroring src/. Test data is found through FCD_TESTDATA.
 add_executable(fcdeform_tests
   anim/animation_test.cpp
+  anim/frame_spec_test.cpp
   anim/key_blend_test.cpp
   cli/cli_test.cpp
   compare/compare_test.cpp
@@ -16,25 +17,24 @@ add_executable(fcdeform_tests
   fsys/temp_name_test.cpp
   io/builtin_formats_test.cpp
   io/byte_sink_test.cpp
-  io/draco_format_test.cpp
-  io/glb_writer_test.cpp
+  io/formats/draco_test.cpp
+  io/formats/glb_test.cpp
   io/number_format_test.cpp
-  io/obj_test.cpp
-  io/off_format_test.cpp
-  io/ply_format_test.cpp
-  io/point_cache_test.cpp
-  io/stl_format_test.cpp
+  io/formats/obj_test.cpp
+  io/formats/off_test.cpp
+  io/formats/ply_test.cpp
+  io/formats/point_cache_test.cpp
+  io/formats/stl_test.cpp
   io/stream_tokens_test.cpp
   job/deform_job_test.cpp
-  job/frame_spec_test.cpp
   job/golden_test.cpp
-  job/journal_test.cpp
   job/normals_end_to_end_test.cpp
   job/output_names_test.cpp
   job/point_cache_target_test.cpp
   nurbs/basis_test.cpp
   nurbs/factor_curve_test.cpp
   nurbs/knots_test.cpp
+  record/journal_test.cpp
   render/axes_test.cpp
   render/curve_plot_test.cpp
   render/frame_list_test.cpp
@@ -59,7 +59,7 @@ target_compile_definitions(fcdeform_tests PRIVATE
   FCD_BINARY="$<TARGET_FILE:fcdeform>")
 add_dependencies(fcdeform_tests fcdeform)  # subprocess tests run the real binary
 # The tests read fcdeform's output with the real libraries. TinyGLTF and draco come only through
-# fcdeform_lib, so that their link order here is src/'s (glb_writer_test checks it).
+# fcd_io, so that their link order here is src/'s (tests/io/formats/glb_test checks it).
 target_link_libraries(fcdeform_tests PRIVATE fcdeform_cli GTest::gtest
                       tinyobjloader::tinyobjloader_double nlohmann_json::nlohmann_json
                       OpenMeshCore EXPAT::EXPAT PkgConfig::CAIRO ${CMAKE_DL_LIBS})
@@ -110,3 +110,7 @@ add_test(NAME interop_gltf_validator
                  ${PROJECT_SOURCE_DIR}/testdata ${PROJECT_BINARY_DIR}/tools/node_modules/gltf-validator
                  ${CMAKE_CURRENT_SOURCE_DIR}/interop/validate_glb.js)
 set_tests_properties(interop_gltf_validator PROPERTIES LABELS interop SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# src/'s layers: CMake's links point down, and the include lines agree with them.
+add_test(NAME layering COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.py
+                               ${PROJECT_SOURCE_DIR})

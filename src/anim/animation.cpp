@@ -136,7 +136,7 @@ class Parser {
       if (!(a.fps > 0)) error("/frames/fps", "fps must be positive");
     }
     if (doc.contains("domain")) {
-      Domain d{vec3(doc["domain"]["min"], "/domain/min"), vec3(doc["domain"]["max"], "/domain/max")};
+      Box d{vec3(doc["domain"]["min"], "/domain/min"), vec3(doc["domain"]["max"], "/domain/max")};
       for (int i = 0; i < 3; ++i)
         if (d.max[i] < d.min[i])
           error("/domain/max/" + std::to_string(i), "domain max is below its min");

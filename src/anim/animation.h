@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "anim/target.h"
+#include "core/geometry.h"
 #include "core/vec.h"
 #include "nurbs/factor_curve.h"
 
@@ -37,15 +38,11 @@ struct Channel {
   std::vector<Key> keys;                  // frames strictly increasing, at least one
 };
 
-struct Domain {
-  Vec3 min, max;
-};
-
 struct Animation {
   std::string name;
   FrameRange frames;
   double fps = 24.0;
-  std::optional<Domain> domain;  // absent: the rest mesh's bounding box
+  std::optional<Box> domain;  // absent: the rest mesh's bounding box
   Vec3 pivot{0.5, 0.5, 0.5};     // normalised coordinates
   bool radians = false;
   std::array<int, 3> rotation_order{0, 1, 2};  // axes in the order the rotations apply

@@ -8,9 +8,10 @@
 #include "compare/point_cache_reader.h"
 #include "core/error.h"
 #include "core/file_read.h"
-#include "deform/domain.h"
+#include "core/geometry.h"
 #include "io/mesh_input.h"
-#include "job/journal.h"
+#include "record/journal.h"
+#include "fsys/path.h"
 
 namespace fcd {
 

@@ -5,21 +5,9 @@
 
 namespace fcd {
 
-Box boundingBox(std::span<const Vec3> points) {
-  if (points.empty()) return {};
-  Box b{points[0], points[0]};
-  for (const Vec3& p : points) {
-    for (int a = 0; a < 3; ++a) {
-      b.min[a] = std::min(b.min[a], p[a]);
-      b.max[a] = std::max(b.max[a], p[a]);
-    }
-  }
-  return b;
-}
-
 DomainMap makeDomainMap(const Animation& anim, const Box& rest_box, Diagnostics& diag) {
   DomainMap m;
-  const Box box = anim.domain ? Box{anim.domain->min, anim.domain->max} : rest_box;
+  const Box box = anim.domain ? *anim.domain : rest_box;
   m.origin = box.min;
   m.extent = box.max - box.min;
   for (int a = 0; a < 3; ++a) {

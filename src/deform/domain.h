@@ -2,20 +2,12 @@
 // (Jin, Bao & Peng 1996, §2). An axis of zero extent maps to 0 and has no derivative.
 #pragma once
 
-#include <span>
-
 #include "anim/animation.h"
 #include "core/diagnostics.h"
+#include "core/geometry.h"
 #include "core/vec.h"
 
 namespace fcd {
-
-struct Box {
-  Vec3 min, max;
-};
-
-// The axis-aligned bounding box of |points| (all zero when empty).
-Box boundingBox(std::span<const Vec3> points);
 
 struct DomainMap {
   Vec3 origin;               // domain min

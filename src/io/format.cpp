@@ -1,8 +1,8 @@
 #include "io/format.h"
 
 #include <algorithm>
-#include <cctype>
-#include <filesystem>
+
+#include "fsys/path.h"
 
 namespace fcd {
 
@@ -33,14 +33,6 @@ const FormatDescriptor* FormatRegistry::byExtension(const std::string& extension
 
 const FormatDescriptor* FormatRegistry::forPath(const std::string& path) const {
   return byExtension(extensionOf(path));
-}
-
-std::string extensionOf(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  if (!ext.empty() && ext[0] == '.') ext.erase(0, 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
 }
 
 }  // namespace fcd

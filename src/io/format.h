@@ -133,7 +133,4 @@ class FormatRegistry {
 // Every format fcdeform knows, in the order `fcdeform formats` lists them.
 FormatRegistry builtinFormats();
 
-// The lower-case extension of |path| without the dot ("" when none).
-std::string extensionOf(const std::string& path);
-
 }  // namespace fcd

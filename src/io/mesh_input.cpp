@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "core/file_read.h"
 #include "io/mesh_limits.h"
+#include "fsys/path.h"
 
 namespace fcd {
 

@@ -1,7 +1,7 @@
 #include "job/output_target.h"
 
 #include "fsys/folder_lock.h"
-#include "job/journal.h"
+#include "record/journal.h"
 #include "job/plan.h"
 #include "job/targets.h"
 

@@ -8,9 +8,10 @@
 #include "core/version.h"
 #include "io/mesh_input.h"
 #include "io/mesh_limits.h"
-#include "job/frame_spec.h"
+#include "anim/frame_spec.h"
 #include "job/output_checks.h"
 #include "job/output_names.h"
+#include "fsys/path.h"
 
 namespace fcd {
 

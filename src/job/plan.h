@@ -9,7 +9,7 @@
 #include "anim/animation.h"
 #include "fsys/dir.h"
 #include "job/deform_job.h"
-#include "job/manifest.h"
+#include "record/manifest.h"
 #include "mesh/mesh.h"
 
 namespace fcd {

@@ -15,7 +15,7 @@
 #include "fsys/shared_file.h"
 #include "fsys/stale_temporaries.h"
 #include "job/deform_job.h"
-#include "job/journal.h"
+#include "record/journal.h"
 #include "job/plan.h"
 #include "job/targets.h"
 #include "job/verify.h"

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "job/manifest.h"
+#include "record/manifest.h"
 
 namespace fcd {
 

@@ -11,7 +11,7 @@
 #include "fsys/folder_lock.h"
 #include "fsys/stale_temporaries.h"
 #include "job/deform_job.h"
-#include "job/journal.h"
+#include "record/journal.h"
 #include "job/plan.h"
 #include "job/targets.h"
 #include "job/verify.h"

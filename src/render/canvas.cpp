@@ -9,7 +9,7 @@
 
 #include "core/error.h"
 #include "fsys/atomic_file.h"
-#include "io/format.h"
+#include "fsys/path.h"
 
 namespace fcd {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "core/error.h"
-#include "job/frame_spec.h"
+#include "anim/frame_spec.h"
 
 namespace fcd {
 

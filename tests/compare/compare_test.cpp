@@ -7,7 +7,7 @@
 #include "compare/point_cache_reader.h"
 #include "core/error.h"
 #include "fsys/atomic_file.h"
-#include "io/obj_format.h"
+#include "io/formats/obj/obj.h"
 #include "support/golden.h"
 
 namespace fcd {

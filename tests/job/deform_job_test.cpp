@@ -9,8 +9,8 @@
 #include "core/error.h"
 #include "core/file_read.h"
 #include "fsys/atomic_file.h"
-#include "job/frame_spec.h"
-#include "job/journal.h"
+#include "anim/frame_spec.h"
+#include "record/journal.h"
 #include "support/golden.h"
 
 namespace fcd {

@@ -11,7 +11,7 @@
 #include "fsys/folder_lock.h"
 #include "io/format.h"
 #include "job/deform_job.h"
-#include "job/journal.h"
+#include "record/journal.h"
 #include "support/golden.h"
 
 namespace fcd {

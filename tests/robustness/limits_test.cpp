@@ -10,7 +10,7 @@
 #include "anim/animation.h"
 #include "core/error.h"
 #include "io/mesh_limits.h"
-#include "job/frame_spec.h"
+#include "anim/frame_spec.h"
 #include "job/output_checks.h"
 #include "support/golden.h"
 

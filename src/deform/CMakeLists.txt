@@ -1,0 +1,11 @@
+# The deformation: domain, factor curves combined, normals.
+add_library(fcd_deform STATIC
+  combine.cpp
+  deformer.cpp
+  domain.cpp
+  normals.cpp
+)
+target_include_directories(fcd_deform PUBLIC ${PROJECT_SOURCE_DIR}/src ${FCD_GENERATED_DIR})
+target_link_libraries(fcd_deform
+  PUBLIC fcd_flags fcd_anim fcd_mesh fcd_core
+  PRIVATE TBB::tbb)

@@ -1,0 +1,114 @@
+// OBJ out: positions and normals change per frame; texture coordinates, faces and grouping
+// statements are formatted once and copied into every frame.
+#include <mutex>
+#include <string>
+
+#include "io/number_format.h"
+#include "io/formats/obj/obj.h"
+
+namespace fcd {
+
+namespace {
+
+class ObjEncoder final : public FrameEncoder {
+ public:
+  explicit ObjEncoder(const WriteOptions& options) : precision_(options.precision) {}
+
+  void encode(const Mesh& rest, const FrameView& frame, ByteSink& out) const override {
+    std::call_once(once_, [&] { formatFixedParts(rest); });
+    std::string first = "# fcdeform frame " + std::to_string(frame.frame) + "\n";
+    out.append(first);
+    out.append(head_);
+    const bool colors = !rest.colors.empty();
+    // The changing lines are written straight into the sink: one bounds check per line.
+    const size_t line_max = 4 + 3 * (kFixedMax + 1) + (colors ? 3 * (kShortestMax + 1) : 0);
+    for (size_t i = 0; i < frame.positions.size(); ++i) {
+      char* p = out.reserve(line_max);
+      *p++ = 'v';
+      p = writeVec(p, frame.positions[i]);
+      if (colors) {
+        const Vec3& c = rest.colors[i];
+        for (int a = 0; a < 3; ++a) *p++ = ' ', p = writeShortest(p, c[a]);
+      }
+      *p++ = '\n';
+      out.commit(p);
+    }
+    out.append(texcoords_);
+    for (const Vec3& n : frame.normals) {
+      char* p = out.reserve(line_max);
+      *p++ = 'v';
+      *p++ = 'n';
+      p = writeVec(p, n);
+      *p++ = '\n';
+      out.commit(p);
+    }
+    out.append(faces_);
+  }
+
+ private:
+  char* writeVec(char* p, const Vec3& v) const {
+    *p++ = ' ';
+    p = writeFixed(p, v.x, precision_);
+    *p++ = ' ';
+    p = writeFixed(p, v.y, precision_);
+    *p++ = ' ';
+    return writeFixed(p, v.z, precision_);
+  }
+
+  void formatFixedParts(const Mesh& rest) const {
+    size_t s = 0;
+    for (; s < rest.statements.size() && rest.statements[s].before_face == 0; ++s)
+      head_ += rest.statements[s].text + '\n';
+    for (const Vec2& t : rest.texcoords) {
+      texcoords_ += "vt ";
+      appendShortest(texcoords_, t.x);
+      texcoords_ += ' ';
+      appendShortest(texcoords_, t.y);
+      texcoords_ += '\n';
+    }
+    for (size_t f = 0; f < rest.faceCount(); ++f) {
+      for (; s < rest.statements.size() && rest.statements[s].before_face <= f; ++s)
+        faces_ += rest.statements[s].text + '\n';
+      faces_ += 'f';
+      for (uint32_t k = rest.face_offsets[f]; k < rest.face_offsets[f + 1]; ++k) {
+        const Corner& c = rest.corners[k];
+        faces_ += ' ';
+        appendInt(faces_, c.v + 1);
+        if (c.vt >= 0 || c.vn >= 0) faces_ += '/';
+        if (c.vt >= 0) appendInt(faces_, c.vt + 1);
+        if (c.vn >= 0) {
+          faces_ += '/';
+          appendInt(faces_, c.vn + 1);
+        }
+      }
+      faces_ += '\n';
+    }
+    for (; s < rest.statements.size(); ++s) faces_ += rest.statements[s].text + '\n';
+  }
+
+  int precision_;
+  mutable std::once_flag once_;
+  mutable std::string head_, texcoords_, faces_;
+};
+
+}  // namespace
+
+FormatDescriptor objFormat() {
+  FormatDescriptor f;
+  f.name = "obj";
+  f.extensions = {"obj"};
+  f.summary = "Wavefront OBJ, one file per frame (read: tinyobjloader)";
+  f.options = {"--precision N"};
+  f.carries = {.faces = true,
+               .texcoords = true,
+               .corner_normals = true,
+               .vertex_normals = true,
+               .shared_vertices = true,
+               .groups = true,
+               .colors = true};
+  f.read = readObj;
+  f.frame_encoder = [](const WriteOptions& o) { return std::make_unique<ObjEncoder>(o); };
+  return f;
+}
+
+}  // namespace fcd

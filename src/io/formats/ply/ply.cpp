@@ -1,0 +1,117 @@
+#include "io/formats/ply/ply.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "io/byte_order.h"
+#include "io/mesh_encoding.h"
+#include "io/number_format.h"
+#include "io/formats/ply/ply_guard.h"
+
+namespace fcd {
+
+namespace {
+
+Mesh readPly(const std::string& bytes, const std::string& label, Diagnostics& diag) {
+  return readWithOpenMesh(bytes, guardPlyFile(bytes, label), label, diag);
+}
+
+std::uint8_t colorByte(double c) {
+  return static_cast<std::uint8_t>(std::lround(std::clamp(c, 0.0, 1.0) * 255));
+}
+
+class PlyEncoder final : public FrameEncoder {
+ public:
+  explicit PlyEncoder(const WriteOptions& o) : ascii_(o.ascii), precision_(o.precision) {}
+
+  void encode(const Mesh& rest, const FrameView& frame, ByteSink& sink) const override {
+    std::string out;
+    const std::vector<Vec3> normals = normalsPerVertex(rest, frame.normals);
+    const bool colors = !rest.colors.empty();
+    std::uint32_t widest = 0;
+    for (size_t f = 0; f < rest.faceCount(); ++f)
+      widest = std::max(widest, rest.face_offsets[f + 1] - rest.face_offsets[f]);
+    out += "ply\nformat ";
+    out += ascii_ ? "ascii 1.0\n" : "binary_little_endian 1.0\n";
+    out += "comment fcdeform frame " + std::to_string(frame.frame) + "\n";
+    out += "element vertex " + std::to_string(frame.positions.size()) + "\n";
+    out += "property float x\nproperty float y\nproperty float z\n";
+    if (!normals.empty()) out += "property float nx\nproperty float ny\nproperty float nz\n";
+    if (colors) out += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+    out += "element face " + std::to_string(rest.faceCount()) + "\n";
+    out += widest > 255 ? "property list int int vertex_indices\n"
+                        : "property list uchar int vertex_indices\n";
+    out += "end_header\n";
+    for (size_t i = 0; i < frame.positions.size(); ++i) {
+      vec(out, frame.positions[i]);
+      if (!normals.empty()) vec(out, normals[i]);
+      if (colors)
+        for (int k = 0; k < 3; ++k) byte(out, colorByte(rest.colors[i][k]));
+      if (ascii_) out.back() = '\n';
+    }
+    for (size_t f = 0; f < rest.faceCount(); ++f) {
+      const std::uint32_t k0 = rest.face_offsets[f], k1 = rest.face_offsets[f + 1];
+      if (ascii_) {
+        appendInt(out, static_cast<int>(k1 - k0));
+        for (std::uint32_t k = k0; k < k1; ++k) {
+          out += ' ';
+          appendInt(out, rest.corners[k].v);
+        }
+        out += '\n';
+      } else {
+        if (widest > 255)
+          appendU32(out, k1 - k0);
+        else
+          out += static_cast<char>(k1 - k0);
+        for (std::uint32_t k = k0; k < k1; ++k) appendI32(out, rest.corners[k].v);
+      }
+    }
+    sink.append(out);
+  }
+
+ private:
+  void vec(std::string& out, const Vec3& v) const {
+    for (int k = 0; k < 3; ++k) {
+      if (ascii_) {
+        appendFixed(out, v[k], precision_);
+        out += ' ';
+      } else {
+        appendF32(out, static_cast<float>(v[k]));
+      }
+    }
+  }
+  void byte(std::string& out, std::uint8_t b) const {
+    if (ascii_) {
+      appendInt(out, b);
+      out += ' ';
+    } else {
+      out += static_cast<char>(b);
+    }
+  }
+
+  bool ascii_;
+  int precision_;
+};
+
+}  // namespace
+
+FormatDescriptor plyFormat() {
+  FormatDescriptor f;
+  f.name = "ply";
+  f.extensions = {"ply"};
+  f.summary = "PLY, one file per frame: binary little-endian float32, or ASCII (read: OpenMesh)";
+  f.options = {"--ascii", "--precision N (ASCII)"};
+  f.carries = {.faces = true,
+               .texcoords = false,
+               .corner_normals = false,
+               .vertex_normals = true,
+               .shared_vertices = true,
+               .groups = false,
+               .colors = true};
+  f.read = readPly;
+  f.frame_encoder = [](const WriteOptions& o) { return std::make_unique<PlyEncoder>(o); };
+  return f;
+}
+
+}  // namespace fcd

@@ -1,0 +1,52 @@
+#include "io/point_cache_encoding.h"
+
+#include "io/byte_order.h"
+
+namespace fcd {
+
+namespace {
+
+class PointCacheEncoder final : public FixedFrameEncoder {
+ public:
+  PointCacheEncoder(PointCacheHeader header, bool big_endian)
+      : header_(std::move(header)), big_endian_(big_endian) {}
+
+  std::string header(const Mesh& rest, const SequenceInfo& info) const override {
+    return header_(rest, info);
+  }
+
+  std::size_t frameBytes(const Mesh& rest) const override { return rest.positions.size() * 12; }
+
+  void encode(const FrameView& frame, std::string& out) const override {
+    out.resize(frame.positions.size() * 12);
+    char* p = out.data();
+    for (const Vec3& v : frame.positions) {
+      writeF32(p, static_cast<float>(v.x), big_endian_);
+      writeF32(p + 4, static_cast<float>(v.y), big_endian_);
+      writeF32(p + 8, static_cast<float>(v.z), big_endian_);
+      p += 12;
+    }
+  }
+
+ private:
+  PointCacheHeader header_;
+  bool big_endian_;
+};
+
+}  // namespace
+
+std::unique_ptr<FixedFrameEncoder> makePointCacheEncoder(PointCacheHeader header, bool big_endian) {
+  return std::make_unique<PointCacheEncoder>(std::move(header), big_endian);
+}
+
+FormatCarries pointCacheCarries() {
+  return {.faces = true,
+          .texcoords = true,
+          .corner_normals = false,
+          .vertex_normals = false,
+          .shared_vertices = true,
+          .groups = true,
+          .colors = true};
+}
+
+}  // namespace fcd

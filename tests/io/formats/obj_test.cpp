@@ -1,0 +1,252 @@
+// OBJ in and out: a frame written with the rest positions re-reads, with tinyobjloader directly,
+// to exactly the input's topology (vertex order, v/vt/vn corners, groups, objects, materials,
+// smoothing groups); bad OBJ is rejected naming file:line.
+#include <gtest/gtest.h>
+#include <tiny_obj_loader.h>
+
+#include <fstream>
+
+#include "core/error.h"
+#include "io/formats/obj/obj.h"
+#include "support/golden.h"
+#include "fsys/path.h"
+
+namespace fcd {
+namespace {
+
+struct Parsed {
+  tinyobj::attrib_t attrib;
+  std::vector<tinyobj::shape_t> shapes;
+  std::vector<tinyobj::material_t> materials;
+};
+
+Parsed parseWithTinyobj(const std::string& path, const std::string& mtl_dir) {
+  tinyobj::ObjReaderConfig config;
+  config.triangulate = false;
+  config.mtl_search_path = mtl_dir;
+  tinyobj::ObjReader reader;
+  EXPECT_TRUE(reader.ParseFromFile(path, config)) << path << ": " << reader.Error();
+  return {reader.GetAttrib(), reader.GetShapes(), reader.GetMaterials()};
+}
+
+// The file's faces and grouping statements in order: its topology as text. Face corners are
+// reduced to resolved v/vt indices (relative indices made absolute; vn slots are renumbered).
+std::vector<std::string> skeleton(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  std::string line;
+  long long nv = 0, nvt = 0;
+  auto resolve = [](const std::string& t, long long count) {
+    const long long i = std::stoll(t);
+    return std::to_string(i < 0 ? count + i + 1 : i);
+  };
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const std::string key = line.substr(0, line.find_first_of(" \t"));
+    if (key == "v") ++nv;
+    if (key == "vt") ++nvt;
+    if (key == "f") {
+      std::istringstream toks(line);
+      std::string tok, norm = "f";
+      toks >> tok;
+      while (toks >> tok) {
+        const size_t a = tok.find('/');
+        norm += " " + resolve(tok.substr(0, a), nv);
+        if (a == std::string::npos) continue;
+        const size_t b = tok.find('/', a + 1);
+        const std::string vt = tok.substr(a + 1, b == std::string::npos ? b : b - a - 1);
+        norm += "/" + (vt.empty() ? "" : resolve(vt, nvt)) + (b == std::string::npos ? "" : "/n");
+      }
+      out.push_back(norm);
+    } else if (key == "g" || key == "o" || key == "s" || key == "usemtl" || key == "mtllib") {
+      out.push_back(line);
+    }
+  }
+  return out;
+}
+
+std::string writeFrame(const Mesh& mesh, const std::string& path, int precision) {
+  const auto encoder = objFormat().frame_encoder(WriteOptions{.precision = precision});
+  const std::string bytes =
+      encodeFrame(*encoder, mesh, FrameView{1, 1 / 24.0, mesh.positions, mesh.normals});
+  std::ofstream(path, std::ios::binary) << bytes;
+  return bytes;
+}
+
+void expectSameTopology(const std::string& original, const std::string& written,
+                        const std::string& mtl_dir) {
+  const Parsed a = parseWithTinyobj(original, mtl_dir), b = parseWithTinyobj(written, mtl_dir);
+  ASSERT_EQ(a.attrib.vertices.size(), b.attrib.vertices.size());
+  for (size_t i = 0; i < a.attrib.vertices.size(); ++i)
+    ASSERT_NEAR(a.attrib.vertices[i], b.attrib.vertices[i], 1e-11) << "coordinate " << i;
+  // tinyobjloader's number parser is not correctly rounded: allow it an ulp or two.
+  ASSERT_EQ(a.attrib.texcoords.size(), b.attrib.texcoords.size());
+  for (size_t i = 0; i < a.attrib.texcoords.size(); ++i)
+    ASSERT_NEAR(a.attrib.texcoords[i], b.attrib.texcoords[i], 1e-15) << "texcoord " << i;
+  ASSERT_EQ(a.attrib.colors.size(), b.attrib.colors.size());
+  ASSERT_EQ(a.shapes.size(), b.shapes.size());
+  ASSERT_EQ(a.materials.size(), b.materials.size());
+  for (size_t m = 0; m < a.materials.size(); ++m)
+    EXPECT_EQ(a.materials[m].name, b.materials[m].name);
+  for (size_t s = 0; s < a.shapes.size(); ++s) {
+    const tinyobj::mesh_t &ma = a.shapes[s].mesh, &mb = b.shapes[s].mesh;
+    EXPECT_EQ(a.shapes[s].name, b.shapes[s].name) << "shape " << s;
+    ASSERT_EQ(ma.num_face_vertices, mb.num_face_vertices) << "shape " << s;
+    EXPECT_EQ(ma.material_ids, mb.material_ids) << "shape " << s;
+    EXPECT_EQ(ma.smoothing_group_ids, mb.smoothing_group_ids) << "shape " << s;
+    ASSERT_EQ(ma.indices.size(), mb.indices.size());
+    for (size_t k = 0; k < ma.indices.size(); ++k) {
+      const tinyobj::index_t &ia = ma.indices[k], &ib = mb.indices[k];
+      ASSERT_EQ(ia.vertex_index, ib.vertex_index) << "shape " << s << " corner " << k;
+      ASSERT_EQ(ia.texcoord_index, ib.texcoord_index) << "shape " << s << " corner " << k;
+      ASSERT_EQ(ia.normal_index < 0, ib.normal_index < 0);
+      if (ia.normal_index < 0) continue;
+      for (int c = 0; c < 3; ++c)  // the same normal value at every corner
+        ASSERT_NEAR(a.attrib.normals[3 * ia.normal_index + c],
+                    b.attrib.normals[3 * ib.normal_index + c], 1e-11);
+    }
+  }
+  EXPECT_EQ(skeleton(test::readText(original)), skeleton(test::readText(written)));
+}
+
+TEST(Obj, RoundTripKeepsTopologyOfEveryTestMesh) {
+  test::ScratchDir dir("obj");
+  for (const char* name :
+       {"cube.obj", "fuze.obj", "cornell_box.obj", "octagon.obj", "spot.obj", "test_sphere.obj"}) {
+    SCOPED_TRACE(name);
+    const std::string in = test::testdata(std::string("meshes/") + name);
+    Diagnostics diag;
+    const Mesh mesh = readObj(test::readText(in), name, diag);
+    const std::string out = dir / name;
+    writeFrame(mesh, out, 12);
+    expectSameTopology(in, out, test::testdata("meshes"));
+  }
+}
+
+// Every corner form, relative indices, colours, smoothing groups on and off, CRLF, a pentagon.
+const char* kAllFeatures =
+    "# all features\r\n"
+    "mtllib cube.mtl\r\n"
+    "o first\r\n"
+    "v 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 1 1 0 0 0 1\nv 0 1 0 0.5 0.5 0.5\nv 0.5 1.5 0 1 1 1\n"
+    "v 0 0 1 0 0 0\nv 1 0 1 0 0 0\nv 1 1 1 0 0 0\n"
+    "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvt 0.5 0.25\n"
+    "vn 0 0 1\nvn 0 0 -1\nvn 1 0 0\n"
+    "g g1 shared\n"
+    "usemtl red\n"
+    "s 1\n"
+    "f 1/1/1 2/2/1 3/3/1 4/4/1\n"
+    "f 4/4 3/3 5/5\n"
+    "s off\n"
+    "f 1//2 -4//2 -5//2\n"
+    "o second\n"
+    "usemtl green\n"
+    "s 2\n"
+    "f 6 7 8\n"
+    "g g2\n"
+    "f -3/1/3 -2/2/3 -1/3/3 1/4/3 2/5/3\n";
+
+TEST(Obj, RoundTripKeepsEveryCornerFormAndGrouping) {
+  test::ScratchDir dir("obj-all");
+  const std::string in = dir / "all.obj", out = dir / "out.obj";
+  std::ofstream(in, std::ios::binary) << kAllFeatures;
+  Diagnostics diag;
+  const Mesh mesh = readObj(kAllFeatures, "all.obj", diag);
+  EXPECT_EQ(mesh.positions.size(), 8u);
+  EXPECT_EQ(mesh.faceCount(), 5u);
+  EXPECT_EQ(mesh.colors.size(), 8u);
+  EXPECT_EQ(mesh.corners[9].v, 3) << "relative index -5 after 8 vertices is vertex 4";
+  EXPECT_EQ(mesh.texcoords.size(), 5u);
+  writeFrame(mesh, out, 12);
+  expectSameTopology(in, out, test::testdata("meshes"));
+  const Parsed p = parseWithTinyobj(out, test::testdata("meshes"));
+  EXPECT_EQ(p.attrib.colors[3], 0.0);
+  EXPECT_EQ(p.attrib.colors[4], 1.0) << "vertex colours are kept";
+}
+
+TEST(Obj, NormalsAreTiedToTheirVertex) {
+  Diagnostics diag;
+  const Mesh m = readObj(kAllFeatures, "all.obj", diag);
+  // (vertex, normal) pairs in order of first use: (1,1) (2,1) (3,1) (4,1) (1,2) (4,2) (3,2)
+  // (6,3)...
+  ASSERT_EQ(m.normals.size(), m.normal_vertex.size());
+  for (size_t f = 0; f < m.faceCount(); ++f)
+    for (uint32_t k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) {
+      if (m.corners[k].vn >= 0) {
+        EXPECT_EQ(m.normal_vertex[m.corners[k].vn], m.corners[k].v);
+      }
+    }
+  EXPECT_EQ(m.normals.size(), 4u + 3u + 5u);
+  EXPECT_EQ(m.normals[4], (Vec3{0, 0, -1}));
+}
+
+TEST(Obj, PrecisionIsDigitsAfterThePoint) {
+  test::ScratchDir dir("obj-prec");
+  Diagnostics diag;
+  Mesh m = readObj("v 0.123456789 -2 1e-9\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "p.obj", diag);
+  const std::string three = writeFrame(m, dir / "a.obj", 3), none = writeFrame(m, dir / "b.obj", 0);
+  EXPECT_NE(three.find("\nv 0.123 -2.000 0.000\n"), std::string::npos) << three;
+  EXPECT_NE(none.find("\nv 0 -2 0\n"), std::string::npos) << none;
+}
+
+TEST(Obj, RegisteredByNameAndExtension) {
+  const FormatRegistry r = builtinFormats();
+  ASSERT_NE(r.byName("obj"), nullptr);
+  EXPECT_TRUE(r.byName("obj")->canRead());
+  EXPECT_FALSE(r.byName("obj")->isSequence());
+  EXPECT_EQ(r.forPath("/a/b/Mesh.OBJ"), r.byName("obj"));
+  EXPECT_EQ(r.forPath("mesh.tar.obj"), r.byName("obj"));
+  EXPECT_EQ(r.forPath("mesh"), nullptr);
+  EXPECT_EQ(r.forPath("mesh.xyz"), nullptr);
+  EXPECT_EQ(extensionOf("dir.v2/mesh"), "");
+}
+
+Error readError(const std::string& text) {
+  try {
+    Diagnostics diag;
+    readObj(text, "bad.obj", diag);
+  } catch (const Error& e) {
+    return e;
+  }
+  ADD_FAILURE() << "accepted:\n" << text;
+  return Error(ErrorKind::Usage, "", "");
+}
+
+TEST(Obj, BadFilesNameFileAndLine) {
+  const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  const std::pair<std::string, std::string> cases[] = {
+      {tri + "f 1 2 4\n", "bad.obj:4"},              // vertex index out of range
+      {tri + "f 1 2 0\n", "bad.obj:4"},              // index 0 does not exist
+      {tri + "f 1 2 -4\n", "bad.obj:4"},             // relative index before the first vertex
+      {tri + "f 1 2 3 99999999999\n", "bad.obj:4"},  // wraps in 32 bits
+      {"v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n", "bad.obj:2"},
+      {"v 0 0 0\nv 1 inf 0\nv 0 1 0\nf 1 2 3\n", "bad.obj:2"},
+      {"v 0 0 0\nv 1 0\nv 0 1 0\nf 1 2 3\n", "bad.obj:2"},
+      {tri + "vn 0 0 nan\nf 1//1 2//1 3//1\n", "bad.obj:4"},
+      {tri + "vt 0 0\nf 1/1 2/2 3/1\n", "bad.obj:5"},  // texcoord out of range
+      {tri + "f 1//1 2//1 3//1\n", "bad.obj:4"},       // normal out of range
+      {tri + "f 1 2\n", "bad.obj:4"},                  // too few corners
+      {tri + "\n\n# c\nf 1 2 x\n", "bad.obj:7"},
+      {tri + "f 1 2 3\r\nf 1 2\r\n", "bad.obj:5"},
+  };
+  for (const auto& [text, where] : cases) {
+    const Error e = readError(text);
+    EXPECT_EQ(e.kind(), ErrorKind::DataInvalid) << text;
+    EXPECT_EQ(e.where(), where) << text << " -> " << e.what();
+  }
+  const Error none = readError(tri);
+  EXPECT_EQ(none.where(), "bad.obj");
+  EXPECT_NE(std::string(none.what()).find("no faces"), std::string::npos);
+  EXPECT_EQ(readError("").where(), "bad.obj");
+}
+
+TEST(Obj, ByteOrderMarkAndLineElements) {
+  Diagnostics diag;
+  const Mesh m = readObj("\xEF\xBB\xBFv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nl 1 2\n", "b.obj", diag);
+  EXPECT_EQ(m.positions.size(), 3u) << "the first line after a BOM is kept";
+  ASSERT_EQ(diag.warnings().size(), 1u);
+  EXPECT_NE(diag.warnings()[0].find("l, p"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace fcd
