@@ -2,24 +2,29 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+
 #include "commands.h"
 #include "core/error.h"
+#include "core/exit_codes.h"
 #include "core/version.h"
 
 namespace fcd::cli {
 
 namespace {
 
-const char* kExitCodes =
-    "Exit codes:\n"
-    "  0    success (compare: within tolerance)\n"
-    "  1    compare: a difference over the tolerance\n"
-    "  2    bad command line\n"
-    "  65   invalid description or mesh data, or a limit exceeded\n"
-    "  66   input missing or unreadable\n"
-    "  73   output cannot be created, or exists (see --overwrite, --resume)\n"
-    "  74   I/O error while writing (disk full, file-size limit)\n"
-    "  130  interrupted (SIGINT); 143 terminated (SIGTERM); temporaries removed\n";
+// The exit-code table for --help's footer, from the one table.
+std::string exitCodesFooter() {
+  std::string text = "Exit codes:\n";
+  for (const ExitCodeRow& row : kExitCodes) {
+    std::string meaning(row.meaning);
+    meaning.erase(std::remove(meaning.begin(), meaning.end(), '`'), meaning.end());
+    std::string codes(row.codes);
+    codes.resize(std::max<std::size_t>(codes.size() + 1, 9), ' ');
+    text += "  " + codes + meaning + "\n";
+  }
+  return text;
+}
 
 // An error is one line on stderr, even when a library's message or a file name holds a
 // line break.
@@ -42,7 +47,8 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   CLI::App app{"fcdeform: batch mesh deformation by keyframed factor curves", "fcdeform"};
   app.set_version_flag("--version", std::string("fcdeform ") + kVersion);
   app.require_subcommand(1);
-  app.footer(kExitCodes);
+  const std::string footer = exitCodesFooter();
+  app.footer(footer);
   app.add_flag("-q,--quiet", ctx.quiet, "Print no warnings or progress");
   app.add_flag("-v,--verbose", ctx.verbose, "Print a line per frame");
   app.add_flag("--log-json", ctx.log_json,
@@ -56,7 +62,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   setupPlot(app, ctx);
   setupPreview(app, ctx);
   // -q, -v and --log-json may also follow the subcommand, where scripts tend to put them.
-  for (CLI::App* sub : app.get_subcommands({})) sub->footer(kExitCodes)->fallthrough();
+  for (CLI::App* sub : app.get_subcommands({})) sub->footer(footer)->fallthrough();
 
   std::vector<std::string> reversed(args.rbegin(), args.rend());
   try {
@@ -79,11 +85,14 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     ctx.log->error(oneLine(e.what()), code);
     return code;
   } catch (const std::bad_alloc&) {
-    ctx.log->error("out of memory", 65);
-    return exitCode(ErrorKind::DataInvalid);
+    const int code = exitCode(ErrorKind::OutOfMemory);
+    ctx.log->error("out of memory: the mesh or the frames do not fit in this machine's memory",
+                   code);
+    return code;
   } catch (const std::exception& e) {
-    ctx.log->error(oneLine(std::string("internal: ") + e.what()), 74);
-    return exitCode(ErrorKind::IoError);
+    const int code = exitCode(ErrorKind::Internal);
+    ctx.log->error(oneLine(std::string("internal error (please report it): ") + e.what()), code);
+    return code;
   }
 }
 

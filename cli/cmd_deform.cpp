@@ -1,6 +1,7 @@
 // fcdeform deform ANIM.json MESH -o OUT_DIR
 #include <chrono>
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 #include "commands.h"
@@ -21,7 +22,39 @@ struct DeformArgs {
   std::string frames, chunk;
   std::string normals = "analytic";
   bool no_manifest = false;
+  std::map<std::string, int> format_values;  // by option name, filled by CLI11
+  std::map<std::string, CLI::Option*> format_flags;
 };
+
+// A flag for every option the formats declare (io/format_option.h), with the formats it
+// applies to in its help.
+void addFormatOptions(CLI::App& cmd, const FormatRegistry& formats, DeformArgs& args) {
+  for (const FormatOption& option : formats.allOptions()) {
+    std::string users;
+    for (const std::string& f : formats.formatsWithOption(option.name))
+      users += (users.empty() ? "" : ", ") + f;
+    const std::string formats_list = " [" + users + "]";
+    int& value = args.format_values[option.name];
+    CLI::Option* flag;
+    if (option.is_switch) {
+      flag = cmd.add_flag("--" + option.name, value, option.help + formats_list);
+    } else {
+      flag = cmd.add_option("--" + option.name, value,
+                            option.help + " (default " + std::to_string(option.default_value) +
+                                ")" + formats_list)
+                 ->check(CLI::Range(option.min, option.max));
+    }
+    args.format_flags[option.name] = flag;
+  }
+}
+
+// The format options the command line gave; the rest keep the format's defaults.
+FormatOptions givenFormatOptions(const DeformArgs& args) {
+  FormatOptions given;
+  for (const auto& [name, flag] : args.format_flags)
+    if (flag->count() > 0) given.set(name, args.format_values.at(name));
+  return given;
+}
 
 Chunk parseChunk(const std::string& s) {
   Chunk c;
@@ -77,18 +110,7 @@ void setupDeform(CLI::App& app, Context& ctx) {
                   "analytic: transform the input's normals by the deformation (default); "
                   "recompute: from the deformed faces; none: write no normals")
       ->check(CLI::IsMember({"analytic", "recompute", "none"}));
-  cmd->add_option("--precision", o.write.precision,
-                  "Digits after the decimal point in text formats")
-      ->default_val(6)
-      ->check(CLI::Range(0, 17));
-  cmd->add_flag("--ascii", o.write.ascii, "PLY: write ASCII instead of binary little-endian");
-  cmd->add_option("--draco-bits", o.write.draco_bits,
-                  "Draco: position quantisation bits, 0 for none (default 14)")
-      ->default_val(14)
-      ->check(CLI::Range(0, 30));
-  cmd->add_option("--draco-speed", o.write.draco_speed, "Draco: 0 (smallest file) to 10 (fastest)")
-      ->default_val(5)
-      ->check(CLI::Range(0, 10));
+  addFormatOptions(*cmd, ctx.formats, *args);
   cmd->add_option("--name", o.name_pattern,
                   "Output file name pattern: {stem}, {frame}, {frame:04}, {ext} "
                   "(default {stem}.{frame:04}.{ext})");
@@ -110,6 +132,7 @@ void setupDeform(CLI::App& app, Context& ctx) {
       if (!args->frames.empty()) opts.frames = parseFrameSpec(args->frames);
       if (!args->chunk.empty()) opts.chunk = parseChunk(args->chunk);
       opts.manifest = !args->no_manifest;
+      opts.format_options = givenFormatOptions(*args);
       opts.normals = args->normals == "recompute" ? NormalsMode::Recompute
                      : args->normals == "none"    ? NormalsMode::None
                                                   : NormalsMode::Analytic;

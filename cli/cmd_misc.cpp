@@ -8,6 +8,8 @@
 #include "core/geometry.h"
 #include "io/mesh_input.h"
 
+#include <memory>
+
 namespace fcd::cli {
 
 void setupValidate(CLI::App& app, Context& ctx) {
@@ -63,21 +65,61 @@ void setupSchema(CLI::App& app, Context& ctx) {
   });
 }
 
+namespace {
+
+// A sequence file is read back only by `compare`.
+std::string readKind(const FormatDescriptor& f) {
+  return f.canRead() ? "yes" : f.read_sequence ? "compare" : "-";
+}
+
+std::string writeKind(const FormatDescriptor& f) {
+  return f.isChunkable() ? "sequence (chunkable)"
+         : f.isSequence() ? "sequence"
+         : f.canWrite()   ? "per frame"
+                          : "-";
+}
+
+std::string optionUsage(const FormatOption& o) {
+  return o.is_switch ? "--" + o.name
+                     : "--" + o.name + " " + std::to_string(o.min) + "-" + std::to_string(o.max) +
+                           " (default " + std::to_string(o.default_value) + ")";
+}
+
+// The table docs/formats.md holds between its formats-table markers (a test compares them).
+void printMarkdown(std::ostream& out, const FormatRegistry& formats) {
+  out << "| format | extensions | read | write | options |\n|---|---|---|---|---|\n";
+  for (const FormatDescriptor& f : formats.all()) {
+    std::string exts, opts;
+    for (const std::string& e : f.extensions) exts += (exts.empty() ? "" : ", ") + ("`." + e + "`");
+    for (const FormatOption& o : f.options)
+      opts += (opts.empty() ? "" : "<br>") + ("`" + optionUsage(o) + "`: " + o.help);
+    out << "| `" << f.name << "` | " << exts << " | " << readKind(f) << " | "
+        << writeKind(f) << " | " << (opts.empty() ? "-" : opts) << " |\n";
+  }
+}
+
+void printList(std::ostream& out, const FormatRegistry& formats) {
+  out << "format  read     write                 options\n";
+  for (const FormatDescriptor& f : formats.all()) {
+    std::string opts;
+    for (const FormatOption& o : f.options) opts += (opts.empty() ? "" : ", ") + optionUsage(o);
+    out << std::left << std::setw(8) << f.name << std::setw(9) << readKind(f)
+        << std::setw(22) << writeKind(f) << opts << "\n        " << f.summary << "\n";
+  }
+}
+
+}  // namespace
+
 void setupFormats(CLI::App& app, Context& ctx) {
   CLI::App* cmd = app.add_subcommand("formats", "List the mesh formats fcdeform reads and writes");
-  cmd->callback([&ctx] {
-    ctx.action = [&ctx] {
-      ctx.out << "format  read  write        options\n";
-      for (const FormatDescriptor& f : ctx.formats.all()) {
-        std::string opts;
-        for (const std::string& o : f.options) opts += (opts.empty() ? "" : ", ") + o;
-        ctx.out << std::left << std::setw(8) << f.name << std::setw(6)
-                << (f.canRead() ? "yes" : "-") << std::setw(13)
-                << (f.isSequence() ? "sequence"
-                    : f.canWrite() ? "per frame"
-                                   : "-")
-                << opts << "\n        " << f.summary << "\n";
-      }
+  auto markdown = std::make_shared<bool>(false);
+  cmd->add_flag("--markdown", *markdown, "Print docs/formats.md's table of formats and options");
+  cmd->callback([&ctx, markdown] {
+    ctx.action = [&ctx, markdown] {
+      if (*markdown)
+        printMarkdown(ctx.out, ctx.formats);
+      else
+        printList(ctx.out, ctx.formats);
       return 0;
     };
   });

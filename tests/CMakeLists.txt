@@ -8,6 +8,7 @@ add_executable(fcdeform_tests
   anim/frame_spec_test.cpp
   anim/key_blend_test.cpp
   cli/cli_test.cpp
+  cli/exit_codes_test.cpp
   compare/compare_test.cpp
   core/trig_test.cpp
   deform/combine_test.cpp
@@ -16,6 +17,7 @@ add_executable(fcdeform_tests
   fsys/dir_test.cpp
   fsys/temp_name_test.cpp
   io/builtin_formats_test.cpp
+  io/format_registry_test.cpp
   io/byte_sink_test.cpp
   io/formats/draco_test.cpp
   io/formats/glb_test.cpp
@@ -27,6 +29,7 @@ add_executable(fcdeform_tests
   io/formats/stl_test.cpp
   io/stream_tokens_test.cpp
   job/deform_job_test.cpp
+  job/format_identity_test.cpp
   job/golden_test.cpp
   job/normals_end_to_end_test.cpp
   job/output_names_test.cpp

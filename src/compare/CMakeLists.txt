@@ -1,7 +1,6 @@
 # Comparing meshes, frame folders, manifests and point caches.
 add_library(fcd_compare STATIC
   compare.cpp
-  point_cache_reader.cpp
 )
 target_include_directories(fcd_compare PUBLIC ${PROJECT_SOURCE_DIR}/src ${FCD_GENERATED_DIR})
 target_link_libraries(fcd_compare

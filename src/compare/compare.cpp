@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <map>
 
-#include "compare/point_cache_reader.h"
 #include "core/error.h"
 #include "core/file_read.h"
 #include "core/geometry.h"
@@ -92,18 +91,26 @@ FrameComparison compareFrames(const std::string& label, const Side& a, const Sid
   return r;
 }
 
-enum class Kind { Mesh, Folder, Manifest, Pc2, Mdd };
+enum class Kind { Mesh, Folder, Manifest, Sequence };
 
-Kind kindOf(const std::string& path) {
+// A sequence file's format (it reads back as frames), or null for a mesh.
+const FormatDescriptor* sequenceFormatOf(const std::string& path, const FormatRegistry& registry) {
+  const FormatDescriptor* f = registry.forPath(path);
+  return f && f->read_sequence ? f : nullptr;
+}
+
+Kind kindOf(const std::string& path, const FormatRegistry& registry) {
   std::error_code ec;
   const auto st = fs::status(path, ec);
   if (ec || !fs::exists(st)) fail(ErrorKind::InputMissing, path, "no such file or folder");
   if (fs::is_directory(st)) return Kind::Folder;
-  const std::string ext = extensionOf(path);
-  if (ext == "json") return Kind::Manifest;
-  if (ext == "pc2") return Kind::Pc2;
-  if (ext == "mdd") return Kind::Mdd;
+  if (extensionOf(path) == "json") return Kind::Manifest;
+  if (sequenceFormatOf(path, registry)) return Kind::Sequence;
   return Kind::Mesh;
+}
+
+FrameSequence readSequence(const std::string& path, const FormatRegistry& registry) {
+  return sequenceFormatOf(path, registry)->read_sequence(readFile(path), path);
 }
 
 Side readSide(const std::string& path, const CompareOptions& o, const FormatRegistry& registry,
@@ -135,7 +142,7 @@ std::map<std::string, std::string> manifestFrames(const std::string& path) {
   return files;
 }
 
-void comparePointCaches(const PointCache& a, const PointCache& b, const CompareOptions& o,
+void compareSequences(const FrameSequence& a, const FrameSequence& b, const CompareOptions& o,
                         CompareReport& report) {
   const size_t n = std::min(a.frames.size(), b.frames.size());
   for (size_t i = 0; i < n; ++i) {
@@ -159,11 +166,9 @@ void compareFileSets(const std::map<std::string, std::string>& a,
       report.missing.push_back(name + " is only in A");
       continue;
     }
-    const Kind kind = kindOf(path);
-    if (kind == Kind::Pc2 || kind == Kind::Mdd) {  // a manifest's point cache
-      const auto read = kind == Kind::Pc2 ? readPc2 : readMdd;
-      comparePointCaches(read(readFile(path), path), read(readFile(it->second), it->second), o,
-                         report);
+    if (kindOf(path, registry) == Kind::Sequence) {  // a manifest's point cache
+      compareSequences(readSequence(path, registry), readSequence(it->second, registry), o,
+                       report);
       continue;
     }
     report.frames.push_back(compareFrames(name, readSide(path, o, registry, diag),
@@ -179,7 +184,7 @@ CompareReport compareInputs(const std::string& a, const std::string& b, const Co
                             const FormatRegistry& registry, Diagnostics& diag) {
   if (!(o.tolerance >= 0) || !std::isfinite(o.tolerance))
     fail(ErrorKind::Usage, "--tolerance", "must be a finite number >= 0");
-  const Kind ka = kindOf(a), kb = kindOf(b);
+  const Kind ka = kindOf(a, registry), kb = kindOf(b, registry);
   if (ka != kb) fail(ErrorKind::Usage, a + " vs " + b, "compare two inputs of the same kind");
   CompareReport report;
   switch (ka) {
@@ -198,13 +203,11 @@ CompareReport compareInputs(const std::string& a, const std::string& b, const Co
       report.kind = "manifest";
       compareFileSets(manifestFrames(a), manifestFrames(b), o, registry, diag, report);
       break;
-    case Kind::Pc2:
+    case Kind::Sequence:
+      if (sequenceFormatOf(a, registry) != sequenceFormatOf(b, registry))
+        fail(ErrorKind::Usage, a + " vs " + b, "compare two sequence files of the same format");
       report.kind = "point cache";
-      comparePointCaches(readPc2(readFile(a), a), readPc2(readFile(b), b), o, report);
-      break;
-    case Kind::Mdd:
-      report.kind = "point cache";
-      comparePointCaches(readMdd(readFile(a), a), readMdd(readFile(b), b), o, report);
+      compareSequences(readSequence(a, registry), readSequence(b, registry), o, report);
       break;
   }
   return report;

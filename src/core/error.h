@@ -1,6 +1,6 @@
 // The one error type of the fcdeform library. Every failure the library can meet is an
 // fcd::Error whose kind maps one-to-one onto a process exit code; only cli/ turns it into
-// a message and an exit status.
+// a message and an exit status (core/exit_codes.h lists them all).
 #pragma once
 
 #include <stdexcept>
@@ -12,6 +12,8 @@ enum class ErrorKind {
   Usage = 2,          // bad command line or option value
   DataInvalid = 65,   // invalid description or mesh data (EX_DATAERR)
   InputMissing = 66,  // input missing or unreadable (EX_NOINPUT)
+  Internal = 70,      // a defect in fcdeform: a state that should not arise (EX_SOFTWARE)
+  OutOfMemory = 71,   // an allocation failed (EX_OSERR)
   CannotCreate = 73,  // output cannot be created (EX_CANTCREAT)
   IoError = 74,       // I/O error while writing (EX_IOERR)
   Interrupted = 130,  // stopped by a signal (the CLI exits 128 + the signal number)

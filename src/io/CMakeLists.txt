@@ -3,6 +3,7 @@ add_library(fcd_io STATIC
   builtin_formats.cpp
   byte_sink.cpp
   format.cpp
+  format_option.cpp
   formats/draco/draco.cpp
   formats/draco/draco_guard.cpp
   formats/glb/glb.cpp
@@ -19,7 +20,7 @@ add_library(fcd_io STATIC
   mesh_input.cpp
   mesh_limits.cpp
   openmesh_reader.cpp
-  point_cache_encoding.cpp
+  point_cache.cpp
   stream_tokens.cpp
 )
 target_include_directories(fcd_io PUBLIC ${PROJECT_SOURCE_DIR}/src ${FCD_GENERATED_DIR})

@@ -1,6 +1,7 @@
 #include "io/format.h"
 
 #include <algorithm>
+#include <cctype>
 
 #include "fsys/path.h"
 
@@ -29,6 +30,31 @@ const FormatDescriptor* FormatRegistry::byExtension(const std::string& extension
     if (std::find(f.extensions.begin(), f.extensions.end(), extension) != f.extensions.end())
       return &f;
   return nullptr;
+}
+
+const FormatDescriptor* FormatRegistry::find(const std::string& name) const {
+  std::string lower = name;
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (const FormatDescriptor* f = byName(lower)) return f;
+  return byExtension(lower);
+}
+
+std::vector<FormatOption> FormatRegistry::allOptions() const {
+  std::vector<FormatOption> all;
+  for (const FormatDescriptor& f : formats_)
+    for (const FormatOption& o : f.options)
+      if (std::none_of(all.begin(), all.end(), [&](const FormatOption& a) { return a.name == o.name; }))
+        all.push_back(o);
+  return all;
+}
+
+std::vector<std::string> FormatRegistry::formatsWithOption(const std::string& name) const {
+  std::vector<std::string> names;
+  for (const FormatDescriptor& f : formats_)
+    for (const FormatOption& o : f.options)
+      if (o.name == name) names.push_back(f.name);
+  return names;
 }
 
 const FormatDescriptor* FormatRegistry::forPath(const std::string& path) const {

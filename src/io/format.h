@@ -16,16 +16,10 @@
 #include "core/diagnostics.h"
 #include "core/vec.h"
 #include "io/byte_sink.h"
+#include "io/format_option.h"
 #include "mesh/mesh.h"
 
 namespace fcd {
-
-struct WriteOptions {
-  int precision = 6;  // digits after the decimal point, for text formats
-  bool ascii = false;
-  int draco_bits = 14;
-  int draco_speed = 5;
-};
 
 // One deformed frame: positions per vertex and normals per normal slot of the rest mesh.
 struct FrameView {
@@ -96,21 +90,36 @@ struct FormatCarries {
   bool colors = false;
 };
 
+// A sequence file read back: every frame's positions (point caches, for `compare`).
+struct FrameSequence {
+  std::size_t points = 0;
+  std::vector<double> times;  // per frame, in seconds
+  std::vector<std::vector<Vec3>> frames;
+};
+
 struct FormatDescriptor {
   std::string name;                     // "obj", "ply", ...
   std::vector<std::string> extensions;  // lower case, without the dot
   std::string summary;
-  std::vector<std::string> options;  // command-line options that affect it, for `formats`
+  std::vector<FormatOption> options;  // what the writer reads from the command line
   FormatCarries carries;
   // Reader: |label| names the source in errors. Null when the format cannot be read.
   std::function<Mesh(const std::string& bytes, const std::string& label, Diagnostics&)> read;
+  // Reader of a sequence file's frames (throws DataInvalid naming |label|). Null for
+  // per-frame formats.
+  std::function<FrameSequence(const std::string& bytes, const std::string& label)> read_sequence;
   // Exactly one of these is set for a writable format: a file per frame, one file for the
   // sequence written at the end, or one file for the sequence with a fixed place per frame
-  // (which chunks of one job can fill together).
-  std::function<std::unique_ptr<FrameEncoder>(const WriteOptions&)> frame_encoder;
-  std::function<std::unique_ptr<SequenceWriter>(const WriteOptions&)> sequence_writer;
-  std::function<std::unique_ptr<FixedFrameEncoder>(const WriteOptions&)> fixed_frame_encoder;
+  // (which chunks of one job can fill together). They get every option of the format
+  // (resolveOptions).
+  std::function<std::unique_ptr<FrameEncoder>(const FormatOptions&)> frame_encoder;
+  std::function<std::unique_ptr<SequenceWriter>(const FormatOptions&)> sequence_writer;
+  std::function<std::unique_ptr<FixedFrameEncoder>(const FormatOptions&)> fixed_frame_encoder;
 
+  // Every option of this format: |given|'s values, else the defaults.
+  FormatOptions resolve(const FormatOptions& given = {}) const {
+    return resolveOptions(options, given);
+  }
   bool canRead() const { return static_cast<bool>(read); }
   bool canWrite() const { return frame_encoder || sequence_writer || fixed_frame_encoder; }
   bool isSequence() const { return sequence_writer || fixed_frame_encoder; }
@@ -122,6 +131,14 @@ class FormatRegistry {
   void add(FormatDescriptor format);
   const FormatDescriptor* byName(const std::string& name) const;
   const FormatDescriptor* byExtension(const std::string& extension) const;
+  // The format a user means by |name|: its name or one of its extensions, in any case
+  // ("drc" and "DRACO" are draco). Null when none.
+  const FormatDescriptor* find(const std::string& name) const;
+  // Every option any format declares, once each, in registry order. Formats that share an
+  // option ("precision") declare it alike (a test checks).
+  std::vector<FormatOption> allOptions() const;
+  // The formats that declare the option |name|.
+  std::vector<std::string> formatsWithOption(const std::string& name) const;
   // The format for |path|'s extension, or null.
   const FormatDescriptor* forPath(const std::string& path) const;
   const std::vector<FormatDescriptor>& all() const { return formats_; }

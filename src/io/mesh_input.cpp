@@ -9,7 +9,7 @@ namespace fcd {
 
 const FormatDescriptor& inputFormatFor(const std::string& path, const std::string& format,
                                        const FormatRegistry& registry) {
-  const FormatDescriptor* f = format.empty() ? registry.forPath(path) : registry.byName(format);
+  const FormatDescriptor* f = format.empty() ? registry.forPath(path) : registry.find(format);
   if (!f)
     fail(ErrorKind::Usage, path,
          format.empty()

@@ -29,7 +29,7 @@ struct DeformOptions {
   std::optional<FrameRange> frames;  // overrides the description's range
   std::optional<Chunk> chunk;        // the part of the range this run writes
   NormalsMode normals = NormalsMode::Analytic;
-  WriteOptions write;
+  FormatOptions format_options;  // the writer options given; the rest keep their defaults
   std::string name_pattern;  // empty: defaultNamePattern()
   std::string format;        // writer; empty: the name pattern's extension, else "obj"
   std::string input_format;  // reader; empty: the mesh's extension

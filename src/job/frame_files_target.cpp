@@ -23,7 +23,7 @@ namespace {
 class FrameFilesTarget final : public OutputTarget {
  public:
   FrameFilesTarget(const JobPlan& plan, const DeformOptions& o, const Dir& dir)
-      : plan_(plan), o_(o), dir_(dir), encoder_(plan.out->frame_encoder(o.write)) {
+      : plan_(plan), o_(o), dir_(dir), encoder_(plan.out->frame_encoder(plan.options)) {
     if (!plan.manifest_name.empty())
       journal_ = std::make_unique<Journal>(dir, plan.manifest_name, plan.identity);
   }

@@ -1,5 +1,6 @@
 #include "job/plan.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "core/checksum.h"
@@ -23,7 +24,7 @@ const FormatDescriptor& outputFormat(const DeformOptions& o, const FormatRegistr
   const FormatDescriptor* f = nullptr;
   const std::string ext = extensionOf(o.name_pattern);
   if (!o.format.empty()) {
-    f = registry.byName(o.format);
+    f = registry.find(o.format);
     if (!f)
       fail(ErrorKind::Usage, "--format " + o.format, "unknown format (see `fcdeform formats`)");
   } else if (!ext.empty() && ext != "{ext}") {  // "{ext}": the format's own, as by default
@@ -37,6 +38,21 @@ const FormatDescriptor& outputFormat(const DeformOptions& o, const FormatRegistr
   if (!f->canWrite())
     fail(ErrorKind::Usage, f->name, "fcdeform cannot write " + f->name + " files");
   return *f;
+}
+
+// Every option of the output format, from the run's values; warns about a given option that
+// the format does not read.
+FormatOptions resolveFormatOptions(const DeformOptions& o, const FormatDescriptor& f,
+                                   const FormatRegistry& registry, Diagnostics& diag) {
+  for (const auto& [name, value] : o.format_options.values()) {
+    const std::vector<std::string> users = registry.formatsWithOption(name);
+    if (std::find(users.begin(), users.end(), f.name) != users.end()) continue;
+    std::string list;
+    for (const std::string& u : users) list += (list.empty() ? "" : ", ") + u;
+    diag.warn("--" + name + " applies to " + (list.empty() ? "no format" : list) + ", not " +
+              f.name + "; ignored");
+  }
+  return f.resolve(o.format_options);
 }
 
 // Says once what the chosen format cannot carry of this mesh.
@@ -139,11 +155,11 @@ Manifest identityOf(const DeformOptions& o, const JobPlan& p, const std::string&
   m.animation_checksum = checksumHex(anim_text);
   m.options = {{"format", p.out->name},
                {"name", pattern},
-               {"normals", normalsName(o.normals)},
-               {"precision", std::to_string(o.write.precision)},
-               {"ascii", o.write.ascii ? "1" : "0"},
-               {"draco_bits", std::to_string(o.write.draco_bits)},
-               {"draco_speed", std::to_string(o.write.draco_speed)}};
+               {"normals", normalsName(o.normals)}};
+  // Every option the format declares as changing its bytes, so none can be forgotten.
+  for (const FormatOption& option : p.out->options)
+    if (option.changes_bytes)
+      m.options[identityKey(option.name)] = std::to_string(p.options.get(option.name));
   // A frame file's bytes do not depend on the range; a sequence file's do.
   if (p.sequence)
     m.options["frames"] = std::to_string(p.range.start) + "-" + std::to_string(p.range.end) + "x" +
@@ -158,6 +174,7 @@ JobPlan planJob(const DeformOptions& o, const FormatRegistry& registry, Diagnost
   const std::string anim_text = readFile(o.animation_path, 64ull << 20);
   p.anim = parseAnimation(anim_text, o.animation_path);
   p.out = &outputFormat(o, registry);
+  p.options = resolveFormatOptions(o, *p.out, registry, diag);
   p.sequence = p.out->isSequence();
   p.to_stdout = o.out_dir == "-";
   p.stem = stemOf(o.mesh_path);

@@ -19,6 +19,7 @@ struct JobPlan {
   Mesh rest;              // with normal slots as --normals wants them
   bool analytic = false;  // normals transformed by the Jacobians
   const FormatDescriptor* out = nullptr;
+  FormatOptions options;  // every option of |out|: the run's values, else the defaults
   bool to_stdout = false, sequence = false;
   std::string stem, ext;
   FrameRange range;

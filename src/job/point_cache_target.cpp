@@ -31,7 +31,7 @@ class PointCacheTarget final : public OutputTarget {
         o_(o),
         dir_(dir),
         diag_(diag),
-        encoder_(plan.out->fixed_frame_encoder(o.write)),
+        encoder_(plan.out->fixed_frame_encoder(plan.options)),
         journal_(dir, plan.manifest_name, plan.identity),
         info_(plan.range.start, plan.range.end, plan.range.step, plan.anim.fps),
         final_(plan.names.front()),

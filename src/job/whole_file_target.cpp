@@ -26,7 +26,7 @@ class WholeFileTarget final : public OutputTarget {
       : plan_(plan),
         o_(o),
         dir_(dir),
-        writer_(plan.out->sequence_writer(o.write)),
+        writer_(plan.out->sequence_writer(plan.options)),
         name_(plan.names.front()) {
     if (!plan.manifest_name.empty())
       journal_ = std::make_unique<Journal>(dir, plan.manifest_name, plan.identity);

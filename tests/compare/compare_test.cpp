@@ -4,7 +4,6 @@
 
 #include <cstring>
 
-#include "compare/point_cache_reader.h"
 #include "core/error.h"
 #include "fsys/atomic_file.h"
 #include "io/formats/obj/obj.h"
@@ -19,7 +18,7 @@ using test::ScratchDir;
 void writeObj(const Mesh& mesh, const std::string& path, size_t moved, Vec3 offset) {
   std::vector<Vec3> p = mesh.positions;
   p[moved] = p[moved] + offset;
-  writeFileAtomic(path, encodeFrame(*objFormat().frame_encoder({}), mesh, {1, 0, p, mesh.normals}));
+  writeFileAtomic(path, encodeFrame(*objFormat().frame_encoder(objFormat().resolve()), mesh, {1, 0, p, mesh.normals}));
 }
 
 TEST(Compare, FindsTheFrameAndVertexOverTheTolerance) {
@@ -108,7 +107,10 @@ TEST(PointCacheReader, ReadsPc2AndMddAndRejectsSizeMismatch) {
     le32(pc2, &v);
     be32(mdd, &v);
   }
-  const PointCache a = readPc2(pc2, "a.pc2"), b = readMdd(mdd, "b.mdd");
+  const FormatRegistry formats = builtinFormats();
+  const auto readPc2 = formats.byName("pc2")->read_sequence;
+  const auto readMdd = formats.byName("mdd")->read_sequence;
+  const FrameSequence a = readPc2(pc2, "a.pc2"), b = readMdd(mdd, "b.mdd");
   ASSERT_EQ(a.frames.size(), 2u);
   ASSERT_EQ(b.frames.size(), 2u);
   EXPECT_EQ(a.frames[1][1], (Vec3{4.5, 5.0, 5.5}));

@@ -40,10 +40,10 @@ inline std::vector<Vec3> movedNormals(const Mesh& mesh) {
   return out;
 }
 
-inline std::string encodeFrame(const std::string& format, const WriteOptions& options,
+inline std::string encodeFrame(const std::string& format, const FormatOptions& options,
                                const Mesh& mesh, const FrameView& frame) {
   const FormatRegistry registry = builtinFormats();
-  return fcd::encodeFrame(*registry.byName(format)->frame_encoder(options), mesh, frame);
+  return fcd::encodeFrame(*registry.byName(format)->frame_encoder(registry.byName(format)->resolve(options)), mesh, frame);
 }
 
 inline void writeBytes(const std::string& path, const std::string& bytes) {

@@ -59,8 +59,8 @@ TEST(DracoFormat, DracoDecodesPositionsInOrderWithinHalfAStep) {
   const Mesh mesh = loadTestMesh("spot.obj");
   const std::vector<Vec3> moved = movedPositions(mesh);
   for (int bits : {8, 14, 20}) {
-    WriteOptions o;
-    o.draco_bits = bits;
+    FormatOptions o;
+    o.set("draco-bits", bits);
     size_t faces = 0;
     const std::vector<Vec3> got =
         dracoLibraryPositions(encodeFrame("draco", o, mesh, {1, 0, moved, {}}), &faces);
@@ -72,9 +72,9 @@ TEST(DracoFormat, DracoDecodesPositionsInOrderWithinHalfAStep) {
 TEST(DracoFormat, FewerBitsMakeASmallerFileAndZeroBitsIsExactFloat) {
   const Mesh mesh = loadTestMesh("spot.obj");
   const std::vector<Vec3> moved = movedPositions(mesh);
-  WriteOptions coarse, lossless;
-  coarse.draco_bits = 8;
-  lossless.draco_bits = 0;
+  FormatOptions coarse, lossless;
+  coarse.set("draco-bits", 8);
+  lossless.set("draco-bits", 0);
   const std::string small = encodeFrame("draco", coarse, mesh, {1, 0, moved, {}});
   const std::string exact = encodeFrame("draco", lossless, mesh, {1, 0, moved, {}});
   EXPECT_LT(small.size(), encodeFrame("draco", {}, mesh, {1, 0, moved, {}}).size());

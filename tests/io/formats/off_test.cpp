@@ -13,8 +13,8 @@ namespace {
 TEST(OffFormat, FrameIsReadBackByOpenMeshWithinItsPrecision) {
   const Mesh mesh = loadTestMesh("fuze.obj");
   const std::vector<Vec3> moved = movedPositions(mesh, 2);
-  WriteOptions o;
-  o.precision = 7;
+  FormatOptions o;
+  o.set("precision", 7);
   const std::string bytes = encodeFrame("off", o, mesh, {3, 0, moved, {}});
   EXPECT_EQ(bytes.rfind("OFF\n", 0), 0u);
   ScratchDir dir("off");
@@ -46,8 +46,8 @@ TEST(OffFormat, NormalsMakeANoffFileThatOpenMeshReads) {
 TEST(OffFormat, ReaderKeepsTheFileVertexOrder) {
   const Mesh mesh = loadTestMesh("cornell_box.obj");
   const std::vector<Vec3> moved = movedPositions(mesh);
-  WriteOptions o;
-  o.precision = 9;
+  FormatOptions o;
+  o.set("precision", 9);
   const std::string bytes = encodeFrame("off", o, mesh, {1, 0, moved, {}});
   Diagnostics diag;
   const Mesh back = builtinFormats().byName("off")->read(bytes, "f.off", diag);
@@ -63,8 +63,8 @@ TEST(OffFormat, ReaderKeepsTheFileVertexOrder) {
 TEST(OffFormat, VariantsReadInAnyOrder) {
   const Mesh mesh = loadTestMesh("test_sphere.obj");
   const std::vector<Vec3> moved = movedPositions(mesh), normals = movedNormals(mesh);
-  WriteOptions o;
-  o.precision = 7;
+  FormatOptions o;
+  o.set("precision", 7);
   const std::string plain = encodeFrame("off", o, mesh, {1, 0, moved, {}});
   const std::string with_normals = encodeFrame("off", o, mesh, {1, 0, moved, normals});
   const FormatRegistry registry = builtinFormats();

@@ -58,9 +58,9 @@ TEST(PlyFormat, BinaryFrameIsReadBackByOpenMeshWithPositionsInOrder) {
 TEST(PlyFormat, AsciiFrameIsReadBackByOpenMeshWithinItsPrecision) {
   const Mesh mesh = loadTestMesh("cube.obj");  // quads
   const std::vector<Vec3> moved = movedPositions(mesh);
-  WriteOptions o;
-  o.ascii = true;
-  o.precision = 5;
+  FormatOptions o;
+  o.set("ascii", 1);
+  o.set("precision", 5);
   const std::string bytes = encodeFrame("ply", o, mesh, {1, 0, moved, {}});
   EXPECT_NE(bytes.find("format ascii 1.0"), std::string::npos);
   expectOpenMeshReadsFrame(bytes, mesh, moved, 0.5e-5 + 1e-7);

@@ -154,7 +154,8 @@ int addAttribute(draco::Mesh& dm, draco::GeometryAttribute::Type type,
 
 class DracoEncoder final : public FrameEncoder {
  public:
-  explicit DracoEncoder(const WriteOptions& o) : bits_(o.draco_bits), speed_(o.draco_speed) {}
+  explicit DracoEncoder(const FormatOptions& o)
+      : bits_(o.get("draco-bits")), speed_(o.get("draco-speed")) {}
 
   void encode(const Mesh& rest, const FrameView& frame, ByteSink& sink) const override {
     std::call_once(once_, [&] { triangles_ = fanTriangles(rest); });
@@ -193,8 +194,16 @@ FormatDescriptor dracoFormat() {
   f.name = "draco";
   f.extensions = {"drc"};
   f.summary = "Google Draco, one compressed file per frame, triangles, vertex order kept";
-  f.options = {"--draco-bits N (position quantisation, 0 for none; default 14)",
-               "--draco-speed 0-10 (default 5)"};
+  f.options = {{.name = "draco-bits",
+                .default_value = 14,
+                .min = 0,
+                .max = 30,
+                .help = "Position quantisation bits, 0 for none"},
+               {.name = "draco-speed",
+                .default_value = 5,
+                .min = 0,
+                .max = 10,
+                .help = "Encoding speed: 0 (smallest file) to 10 (fastest)"}};
   f.carries = {.faces = true,
                .texcoords = false,
                .corner_normals = false,
@@ -203,7 +212,7 @@ FormatDescriptor dracoFormat() {
                .groups = false,
                .colors = false};
   f.read = readDraco;
-  f.frame_encoder = [](const WriteOptions& o) { return std::make_unique<DracoEncoder>(o); };
+  f.frame_encoder = [](const FormatOptions& o) { return std::make_unique<DracoEncoder>(o); };
   return f;
 }
 

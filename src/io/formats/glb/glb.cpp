@@ -247,7 +247,7 @@ FormatDescriptor glbFormat() {
                .shared_vertices = true,
                .groups = false,
                .colors = false};
-  f.sequence_writer = [](const WriteOptions&) { return std::make_unique<GlbWriter>(); };
+  f.sequence_writer = [](const FormatOptions&) { return std::make_unique<GlbWriter>(); };
   return f;
 }
 

@@ -3,6 +3,7 @@
 #include <mutex>
 #include <string>
 
+#include "io/common_options.h"
 #include "io/number_format.h"
 #include "io/formats/obj/obj.h"
 
@@ -12,7 +13,7 @@ namespace {
 
 class ObjEncoder final : public FrameEncoder {
  public:
-  explicit ObjEncoder(const WriteOptions& options) : precision_(options.precision) {}
+  explicit ObjEncoder(const FormatOptions& o) : precision_(o.get("precision")) {}
 
   void encode(const Mesh& rest, const FrameView& frame, ByteSink& out) const override {
     std::call_once(once_, [&] { formatFixedParts(rest); });
@@ -98,7 +99,7 @@ FormatDescriptor objFormat() {
   f.name = "obj";
   f.extensions = {"obj"};
   f.summary = "Wavefront OBJ, one file per frame (read: tinyobjloader)";
-  f.options = {"--precision N"};
+  f.options = {precisionOption()};
   f.carries = {.faces = true,
                .texcoords = true,
                .corner_normals = true,
@@ -107,7 +108,7 @@ FormatDescriptor objFormat() {
                .groups = true,
                .colors = true};
   f.read = readObj;
-  f.frame_encoder = [](const WriteOptions& o) { return std::make_unique<ObjEncoder>(o); };
+  f.frame_encoder = [](const FormatOptions& o) { return std::make_unique<ObjEncoder>(o); };
   return f;
 }
 

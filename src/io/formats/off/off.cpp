@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "io/mesh_encoding.h"
+#include "io/common_options.h"
 #include "io/number_format.h"
 #include "io/formats/off/off_guard.h"
 
@@ -15,7 +16,7 @@ Mesh readOff(const std::string& bytes, const std::string& label, Diagnostics& di
 
 class OffEncoder final : public FrameEncoder {
  public:
-  explicit OffEncoder(const WriteOptions& o) : precision_(o.precision) {}
+  explicit OffEncoder(const FormatOptions& o) : precision_(o.get("precision")) {}
 
   void encode(const Mesh& rest, const FrameView& frame, ByteSink& sink) const override {
     std::string out;
@@ -63,7 +64,7 @@ FormatDescriptor offFormat() {
   f.name = "off";
   f.extensions = {"off"};
   f.summary = "OFF, one ASCII file per frame; NOFF with vertex normals (read: OpenMesh)";
-  f.options = {"--precision N"};
+  f.options = {precisionOption()};
   f.carries = {.faces = true,
                .texcoords = false,
                .corner_normals = false,
@@ -72,7 +73,7 @@ FormatDescriptor offFormat() {
                .groups = false,
                .colors = false};
   f.read = readOff;
-  f.frame_encoder = [](const WriteOptions& o) { return std::make_unique<OffEncoder>(o); };
+  f.frame_encoder = [](const FormatOptions& o) { return std::make_unique<OffEncoder>(o); };
   return f;
 }
 

@@ -1,8 +1,11 @@
 // PC2: little-endian; "POINTCACHE2\0", int32 version 1, int32 points, float32 start frame,
 // float32 sample rate (frames between samples), int32 samples, then the frames.
+#include <cstring>
+
+#include "core/error.h"
 #include "io/byte_order.h"
 #include "io/formats/pc2/pc2.h"
-#include "io/point_cache_encoding.h"
+#include "io/point_cache.h"
 
 namespace fcd {
 
@@ -18,6 +21,23 @@ std::string pc2Header(const Mesh& rest, const SequenceInfo& info) {
   return header;
 }
 
+FrameSequence readPc2(const std::string& b, const std::string& label) {
+  if (b.size() < 32 || std::memcmp(b.data(), "POINTCACHE2\0", 12) != 0)
+    fail(ErrorKind::DataInvalid, label, "not a PC2 point cache (no POINTCACHE2 header)");
+  const auto points = static_cast<std::int32_t>(readU32(b.data() + 16));
+  const float start = readF32(b.data() + 20), rate = readF32(b.data() + 24);
+  const auto samples = static_cast<std::int32_t>(readU32(b.data() + 28));
+  if (points < 0 || samples < 0)
+    fail(ErrorKind::DataInvalid, label, "negative counts in PC2 header");
+  const auto p = static_cast<std::size_t>(points), n = static_cast<std::size_t>(samples);
+  requirePointCacheSize(b, 32 + 12ull * p * n, label);
+  FrameSequence s;
+  s.points = p;
+  for (std::size_t i = 0; i < n; ++i) s.times.push_back(start + static_cast<double>(i) * rate);
+  s.frames = readPointCacheFrames(b, 32, n, p, false);
+  return s;
+}
+
 }  // namespace
 
 FormatDescriptor pc2Format() {
@@ -26,7 +46,8 @@ FormatDescriptor pc2Format() {
   f.extensions = {"pc2"};
   f.summary = "PC2 point cache, the whole sequence in one file (float32 positions only)";
   f.carries = pointCacheCarries();
-  f.fixed_frame_encoder = [](const WriteOptions&) {
+  f.read_sequence = readPc2;
+  f.fixed_frame_encoder = [](const FormatOptions&) {
     return makePointCacheEncoder(pc2Header, false);
   };
   return f;

@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "io/byte_order.h"
 #include "io/mesh_encoding.h"
+#include "io/common_options.h"
 #include "io/number_format.h"
 #include "io/formats/ply/ply_guard.h"
 
@@ -23,7 +24,8 @@ std::uint8_t colorByte(double c) {
 
 class PlyEncoder final : public FrameEncoder {
  public:
-  explicit PlyEncoder(const WriteOptions& o) : ascii_(o.ascii), precision_(o.precision) {}
+  explicit PlyEncoder(const FormatOptions& o)
+      : ascii_(o.get("ascii") != 0), precision_(o.get("precision")) {}
 
   void encode(const Mesh& rest, const FrameView& frame, ByteSink& sink) const override {
     std::string out;
@@ -101,7 +103,10 @@ FormatDescriptor plyFormat() {
   f.name = "ply";
   f.extensions = {"ply"};
   f.summary = "PLY, one file per frame: binary little-endian float32, or ASCII (read: OpenMesh)";
-  f.options = {"--ascii", "--precision N (ASCII)"};
+  f.options = {{.name = "ascii",
+                .is_switch = true,
+                .help = "Write ASCII instead of binary little-endian"},
+               precisionOption()};
   f.carries = {.faces = true,
                .texcoords = false,
                .corner_normals = false,
@@ -110,7 +115,7 @@ FormatDescriptor plyFormat() {
                .groups = false,
                .colors = true};
   f.read = readPly;
-  f.frame_encoder = [](const WriteOptions& o) { return std::make_unique<PlyEncoder>(o); };
+  f.frame_encoder = [](const FormatOptions& o) { return std::make_unique<PlyEncoder>(o); };
   return f;
 }
 

@@ -90,7 +90,7 @@ FormatDescriptor stlFormat() {
                .groups = false,
                .colors = false};
   f.read = readStl;
-  f.frame_encoder = [](const WriteOptions&) { return std::make_unique<StlEncoder>(); };
+  f.frame_encoder = [](const FormatOptions&) { return std::make_unique<StlEncoder>(); };
   return f;
 }
 

@@ -1,5 +1,6 @@
-#include "io/point_cache_encoding.h"
+#include "io/point_cache.h"
 
+#include "core/error.h"
 #include "io/byte_order.h"
 
 namespace fcd {
@@ -37,6 +38,27 @@ class PointCacheEncoder final : public FixedFrameEncoder {
 
 std::unique_ptr<FixedFrameEncoder> makePointCacheEncoder(PointCacheHeader header, bool big_endian) {
   return std::make_unique<PointCacheEncoder>(std::move(header), big_endian);
+}
+
+std::vector<std::vector<Vec3>> readPointCacheFrames(const std::string& bytes, std::size_t at,
+                                                    std::size_t frames, std::size_t points,
+                                                    bool big_endian) {
+  std::vector<std::vector<Vec3>> out(frames, std::vector<Vec3>(points));
+  for (auto& frame : out)
+    for (Vec3& p : frame) {
+      const char* b = bytes.data() + at;
+      p = {readF32(b, big_endian), readF32(b + 4, big_endian), readF32(b + 8, big_endian)};
+      at += 12;
+    }
+  return out;
+}
+
+void requirePointCacheSize(const std::string& bytes, std::uint64_t need,
+                           const std::string& label) {
+  if (bytes.size() != need)
+    fail(ErrorKind::DataInvalid, label,
+         "point cache is " + std::to_string(bytes.size()) + " bytes, its header says " +
+             std::to_string(need));
 }
 
 FormatCarries pointCacheCarries() {
