@@ -1,5 +1,7 @@
 #include "io/mesh_encoding.h"
 
+#include <cmath>
+
 namespace fcd {
 
 std::vector<std::uint32_t> fanTriangles(const Mesh& mesh) {
@@ -21,6 +23,26 @@ bool hasVertexNormalSlots(const Mesh& mesh) {
   for (size_t k = 0; k < mesh.normal_vertex.size(); ++k)
     if (mesh.normal_vertex[k] != static_cast<int32_t>(k)) return false;
   return true;
+}
+
+bool normalsDifferAtAVertex(const Mesh& mesh) {
+  // Directions closer than this agree: normals read from text files carry about six digits.
+  constexpr double kSame = 1e-6;
+  std::vector<Vec3> first(mesh.positions.size());
+  std::vector<bool> seen(mesh.positions.size(), false);
+  for (size_t k = 0; k < mesh.normals.size() && k < mesh.normal_vertex.size(); ++k) {
+    const double len = length(mesh.normals[k]);
+    if (!(len > 0) || !std::isfinite(len)) continue;  // a zero normal has no direction to lose
+    const Vec3 n = (1 / len) * mesh.normals[k];
+    const auto v = static_cast<size_t>(mesh.normal_vertex[k]);
+    if (!seen[v]) {
+      seen[v] = true;
+      first[v] = n;
+    } else if (length(n - first[v]) > kSame) {
+      return true;
+    }
+  }
+  return false;
 }
 
 std::vector<Vec3> normalsPerVertex(const Mesh& mesh, std::span<const Vec3> slot_normals) {

@@ -20,6 +20,12 @@ std::vector<std::uint32_t> fanTriangles(const Mesh& mesh);
 // normals.
 std::vector<Vec3> normalsPerVertex(const Mesh& mesh, std::span<const Vec3> slot_normals);
 
+// Whether normalsPerVertex loses something of the mesh's normals: a vertex whose slots point in
+// directions that differ by more than rounding (a hard edge). Slots of one vertex that point
+// the same way stay so in every frame (a slot's deformed normal depends on its vertex and its
+// rest normal only, and is normalised), so the rest mesh decides.
+bool normalsDifferAtAVertex(const Mesh& mesh);
+
 // Whether the mesh's normals are exactly one slot per vertex, in vertex order.
 bool hasVertexNormalSlots(const Mesh& mesh);
 

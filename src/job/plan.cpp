@@ -2,16 +2,17 @@
 
 #include <filesystem>
 
+#include "anim/frame_spec.h"
 #include "core/checksum.h"
 #include "core/error.h"
 #include "core/file_read.h"
 #include "core/version.h"
+#include "fsys/path.h"
+#include "io/mesh_encoding.h"
 #include "io/mesh_input.h"
 #include "io/mesh_limits.h"
-#include "anim/frame_spec.h"
 #include "job/output_checks.h"
 #include "job/output_names.h"
-#include "fsys/path.h"
 
 namespace fcd {
 
@@ -46,9 +47,9 @@ void warnAboutLosses(const Mesh& mesh, const FormatDescriptor& f, NormalsMode no
   if (mesh.hasTexcoords() && !f.carries.texcoords)
     diag.warn(lead + "texture coordinates are not carried by this format");
   if (mesh.hasNormals() && normals != NormalsMode::None && !f.carries.corner_normals) {
-    bool per_corner = mesh.normals.size() != mesh.positions.size();
-    for (size_t k = 0; !per_corner && k < mesh.normal_vertex.size(); ++k)
-      per_corner = mesh.normal_vertex[k] != static_cast<int32_t>(k);
+    // Slots that differ only in their index (one normal per vertex, listed in face order)
+    // lose nothing when written one per vertex.
+    const bool per_corner = normalsDifferAtAVertex(mesh);
     if (per_corner && f.carries.vertex_normals)
       diag.warn(lead + "face-corner normals are not carried; one normal per vertex is written");
     else if (!f.carries.vertex_normals)

@@ -90,6 +90,32 @@ TEST(BuiltinFormats, WhatAFormatCannotCarryIsSaidOnce) {
   EXPECT_EQ(pc2.err.find("texture"), std::string::npos) << pc2.err;
 }
 
+// fuze.obj has one normal per vertex, listed in face order (so its slots are not in vertex
+// order): nothing is lost writing one per vertex. A cube with a normal per face is all hard
+// edges: each vertex has three.
+TEST(BuiltinFormats, CornerNormalsAreWarnedAboutOnlyWhenTheyDiffer) {
+  ScratchDir dir("corner-normals");
+  const std::string cube =
+      "v 0 2 2\nv 0 0 2\nv 2 0 2\nv 2 2 2\nv 0 2 0\nv 0 0 0\nv 2 0 0\nv 2 2 0\n"
+      "vn 0 0 1\nvn 0 0 -1\nvn 1 0 0\nvn 0 1 0\nvn -1 0 0\nvn 0 -1 0\n"
+      "f 1//1 2//1 3//1 4//1\nf 8//2 7//2 6//2 5//2\nf 4//3 3//3 7//3 8//3\n"
+      "f 5//4 1//4 4//4 8//4\nf 5//5 6//5 2//5 1//5\nf 2//6 6//6 7//6 3//6\n";
+  writeBytes(dir / "hard.obj", cube);
+  for (const char* format : {"ply", "off", "draco"}) {
+    const CliResult smooth =
+        runCli({"deform", testdata("anim/taper.json"), testdata("meshes/fuze.obj"), "-o", dir.str(),
+                "--frames", "1", "--format", format});
+    ASSERT_EQ(smooth.code, 0) << smooth.err;
+    EXPECT_EQ(smooth.err.find("normals"), std::string::npos) << format << ": " << smooth.err;
+    const CliResult hard = runCli({"deform", testdata("anim/taper.json"), dir / "hard.obj", "-o",
+                                   dir.str(), "--frames", "1", "--format", format});
+    ASSERT_EQ(hard.code, 0) << hard.err;
+    EXPECT_EQ(count(hard.err, std::string(format) + " output: face-corner normals are not carried"),
+              1u)
+        << hard.err;
+  }
+}
+
 TEST(BuiltinFormats, ABrokenInputMeshIsOneLineAndExit65) {
   ScratchDir dir("bad");
   writeBytes(dir / "cut.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n");
