@@ -28,6 +28,7 @@ add_executable(fcdeform_tests
   io/stream_tokens_test.cpp
   job/deform_job_test.cpp
   job/golden_test.cpp
+  job/material_libraries_test.cpp
   job/normals_end_to_end_test.cpp
   job/output_names_test.cpp
   job/point_cache_target_test.cpp

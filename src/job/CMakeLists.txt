@@ -3,6 +3,7 @@ add_library(fcd_job STATIC
   deform_job.cpp
   frame_files_target.cpp
   frame_loop.cpp
+  material_libraries.cpp
   output_checks.cpp
   output_names.cpp
   output_target.cpp

@@ -36,7 +36,8 @@ TEST(Cli, DeformWritesOneObjPerFrame) {
   EXPECT_EQ(r.err, "");
   EXPECT_NE(r.out.find("wrote 48 frames"), std::string::npos) << r.out;
   const auto names = test::listDir(out.path());
-  ASSERT_EQ(names.size(), 49u);
+  ASSERT_EQ(names.size(), 50u);  // 48 frames, the material library they name, the manifest
+  EXPECT_EQ(names[48], "cube.mtl");
   EXPECT_EQ(names.back(), "cube.obj.manifest.json");
   for (int f = 1; f <= 48; ++f) {
     char want[32];
@@ -59,7 +60,9 @@ TEST(Cli, EveryExampleDeformsEveryMesh) {
       const auto r = runCli({"deform", e.path().string(), testdata(std::string("meshes/") + mesh),
                              "-o", out.str(), "--frames", "1-48x16"});
       EXPECT_EQ(r.code, 0) << e.path() << " " << mesh << ": " << r.err;
-      EXPECT_EQ(test::listDir(out.path()).size(), 4u);  // and the manifest
+      // Three frames and the manifest, and cube.obj's material library (the sphere's is missing
+      // from testdata, the octagon names none).
+      EXPECT_EQ(test::listDir(out.path()).size(), std::string(mesh) == "cube.obj" ? 5u : 4u);
       EXPECT_EQ(runCli({"validate", e.path().string()}).code, 0);
     }
   }
@@ -72,7 +75,7 @@ TEST(Cli, FramesNamePrecisionAndNormalsOptions) {
                    "3", "--normals", "none"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(test::listDir(out.path()),
-            (std::vector<std::string>{"fuze.obj.manifest.json", "shot_3_fuze.obj",
+            (std::vector<std::string>{"fuze.obj.manifest.json", "fuze.obj.mtl", "shot_3_fuze.obj",
                                       "shot_4_fuze.obj", "shot_5_fuze.obj"}));
   const std::string text = test::readText(out / "shot_4_fuze.obj");
   EXPECT_EQ(count(text, "vn "), 0);
@@ -182,7 +185,8 @@ TEST(Cli, ExistingOutputIsKeptUnlessOverwrite) {
   EXPECT_EQ(test::readText(out / "cube.0002.obj"), "precious\n");
   r = runCli({"deform", anim, cube, "-o", out.str(), "--frames", "1-3", "--overwrite"});
   EXPECT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(test::listDir(out.path()).size(), 4u) << "three frames and the manifest";
+  EXPECT_EQ(test::listDir(out.path()).size(), 5u)
+      << "three frames, the material library and the manifest";
   EXPECT_NE(test::readText(out / "cube.0002.obj"), "precious\n");
 }
 

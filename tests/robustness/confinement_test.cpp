@@ -91,7 +91,8 @@ TEST(Confinement, SymlinkedOutputFolderWritesIntoItsTarget) {
   const CliResult r = runCli({"deform", kTwist, kCube, "-o", root / "link", "--frames", "1-2"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(listDir(root / "real"),
-            (std::vector<std::string>{"cube.0001.obj", "cube.0002.obj", "cube.obj.manifest.json"}));
+            (std::vector<std::string>{"cube.0001.obj", "cube.0002.obj", "cube.mtl",
+                                      "cube.obj.manifest.json"}));
   EXPECT_EQ(listDir(root.path()), (std::vector<std::string>{"link", "real"}));
 }
 
