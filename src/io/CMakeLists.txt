@@ -6,6 +6,7 @@ add_library(fcd_io STATIC
   formats/draco/draco.cpp
   formats/draco/draco_guard.cpp
   formats/glb/glb.cpp
+  formats/glb/glb_vertices.cpp
   formats/mdd/mdd.cpp
   formats/obj/obj_reader.cpp
   formats/obj/obj_writer.cpp

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The `interop` test: Blender, headless, plays fcdeform's PC2, MDD and glb on the rest mesh and
-# agrees with fcdeform's OBJ output (see blender_check.py). Exit 77 (skipped) without Blender.
+# agrees with fcdeform's OBJ output, and opens a glb of a mesh with UV seams and normals
+# (fuze.obj) with its UV map and normals (see blender_check.py). Exit 77 (skipped) without
+# Blender.
 # usage: run_blender_check.sh FCDEFORM TESTDATA_DIR BLENDER_CHECK_PY
 set -euo pipefail
 fcdeform=$1 testdata=$2 script=$3
@@ -17,15 +19,24 @@ mesh=$testdata/meshes/test_sphere.obj
 for format in obj pc2 mdd glb; do
   "$fcdeform" deform "$anim" "$mesh" -o "$work" --format "$format"
 done
-set +e
-blender -b --factory-startup --python "$script" -- "$mesh" "$work/test_sphere.pc2" \
-  "$work/test_sphere.mdd" "$work/test_sphere.glb" "$work/test_sphere.{frame}.obj" 1 24 1 24 48 \
-  >"$work/blender.log" 2>&1
-code=$?
-set -e
-grep "^blender_check" "$work/blender.log" || true
-if [ "$code" -ne 0 ] || ! grep -q "^blender_check: frame" "$work/blender.log"; then
-  echo "interop: Blender check failed (exit $code); the end of Blender's output:"
-  tail -40 "$work/blender.log"
-  exit 1
-fi
+fuze=$testdata/meshes/fuze.obj
+for format in obj glb; do
+  "$fcdeform" deform "$anim" "$fuze" -o "$work" --format "$format" --frames 1-48
+done
+run() {  # LOG ARGS...: one Blender run; its blender_check lines, or its end when it failed
+  local log=$1 code
+  shift
+  set +e
+  blender -b --factory-startup --python "$script" -- "$@" >"$log" 2>&1
+  code=$?
+  set -e
+  grep "^blender_check" "$log" || true
+  if [ "$code" -ne 0 ] || ! grep -q "^blender_check: " "$log"; then
+    echo "interop: Blender check failed (exit $code); the end of Blender's output:"
+    tail -40 "$log"
+    exit 1
+  fi
+}
+run "$work/blender.log" "$mesh" "$work/test_sphere.pc2" "$work/test_sphere.mdd" \
+  "$work/test_sphere.glb" "$work/test_sphere.{frame}.obj" 1 24 1 24 48
+run "$work/attributes.log" attributes "$fuze" "$work/fuze.glb" "$work/fuze.{frame}.obj" 24 1 24 48

@@ -7,8 +7,11 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <set>
+#include <tuple>
 
 #include "core/error.h"
+#include "deform/normals.h"
 #include "io/format_test_util.h"
 #include "io/mesh_encoding.h"
 
@@ -33,13 +36,14 @@ struct GlbRun {
   std::vector<std::vector<Vec3>> frames;
 };
 
-GlbRun writeAndLoad(const Mesh& mesh, const SequenceInfo& info) {
+GlbRun writeAndLoad(const Mesh& mesh, const SequenceInfo& info,
+                    const std::vector<Vec3>& normals = {}) {
   auto writer = builtinFormats().byName("glb")->sequence_writer({});
   writer->begin(mesh, info, "a.glb");
   GlbRun run;
   for (int f = info.start; f <= info.end; f += info.step) {
     run.frames.push_back(movedPositions(mesh, f));
-    writer->writeFrame({f, f / info.fps, run.frames.back(), {}});
+    writer->writeFrame({f, f / info.fps, run.frames.back(), normals});
   }
   std::string bytes;
   ByteSink sink(bytes);
@@ -104,6 +108,108 @@ TEST(GlbWriter, ASequencePastGltfsSizeLimitIsRefusedBeforeAnyFrame) {
   const Mesh mesh = loadTestMesh("cube.obj");
   auto writer = builtinFormats().byName("glb")->sequence_writer({});
   EXPECT_THROW(writer->begin(mesh, {1, 40000, 1, 24}, "big.glb"), Error);  // 6.4 GB of weights
+}
+
+// The mesh's corners in the order of the glb's triangle indices: fans around each face's first.
+std::vector<Corner> fanCorners(const Mesh& mesh) {
+  std::vector<Corner> out;
+  for (size_t f = 0; f < mesh.faceCount(); ++f)
+    for (uint32_t k = mesh.face_offsets[f] + 1; k + 1 < mesh.face_offsets[f + 1]; ++k)
+      out.insert(out.end(),
+                 {mesh.corners[mesh.face_offsets[f]], mesh.corners[k], mesh.corners[k + 1]});
+  return out;
+}
+
+Vec3 unit(Vec3 v) {
+  return (1 / length(v)) * v;
+}
+
+// fuze.obj has seams: 502 positions, 664 texture coordinates. Every triangle corner of the glb
+// must carry its own corner's position, texture coordinate and normal, and the morph targets
+// must rebuild the frame's normals.
+TEST(GlbWriter, TextureCoordinatesAndNormalsFollowEveryCorner) {
+  const Mesh mesh = loadTestMesh("fuze.obj");
+  ASSERT_TRUE(mesh.hasTexcoords() && mesh.hasNormals());
+  const std::vector<Vec3> moved = movedNormals(mesh);
+  const GlbRun run = writeAndLoad(mesh, {1, 3, 1, 24}, moved);
+  const tinygltf::Model& m = run.model;
+  const tinygltf::Primitive& p = m.meshes.at(0).primitives.at(0);
+  const auto positions = accessorData<float>(m, p.attributes.at("POSITION"), 3);
+  const auto normals = accessorData<float>(m, p.attributes.at("NORMAL"), 3);
+  const auto uvs = accessorData<float>(m, p.attributes.at("TEXCOORD_0"), 2);
+  const auto indices = accessorData<uint32_t>(m, p.indices, 1);
+  // One glTF vertex per position, plus one per further distinct (position, uv, normal) use.
+  std::set<std::tuple<int, int, int>> uses;
+  std::set<int> used;
+  for (const Corner& c : mesh.corners) uses.insert({c.v, c.vt, c.vn}), used.insert(c.v);
+  const size_t vertices = mesh.positions.size() + uses.size() - used.size();
+  ASSERT_EQ(positions.size(), 3 * vertices);
+  ASSERT_EQ(normals.size(), 3 * vertices);
+  ASSERT_EQ(uvs.size(), 2 * vertices);
+  const std::vector<Corner> corners = fanCorners(mesh);
+  ASSERT_EQ(indices.size(), corners.size());
+  std::vector<std::vector<float>> target_normals, target_positions;
+  for (const auto& t : p.targets) {
+    target_normals.push_back(accessorData<float>(m, t.at("NORMAL"), 3));
+    target_positions.push_back(accessorData<float>(m, t.at("POSITION"), 3));
+  }
+  ASSERT_EQ(target_normals.size(), 3u);
+  for (size_t k = 0; k < corners.size(); ++k) {
+    const Corner& c = corners[k];
+    const size_t g = indices[k];
+    ASSERT_LT(g, vertices);
+    // A position keeps its own index for its first use.
+    if (g < mesh.positions.size()) {
+      ASSERT_EQ(g, static_cast<size_t>(c.v));
+    }
+    const Vec3 pos = mesh.positions[c.v];
+    const Vec2 uv = mesh.texcoords[c.vt];
+    const Vec3 n = unit(mesh.normals[c.vn]);
+    for (int a = 0; a < 3; ++a) {
+      ASSERT_EQ(positions[3 * g + a], static_cast<float>(pos[a])) << "corner " << k;
+      ASSERT_NEAR(normals[3 * g + a], n[a], 1e-7) << "corner " << k;
+    }
+    // glTF's v runs down the image, OBJ's up.
+    ASSERT_EQ(uvs[2 * g], static_cast<float>(uv.x));
+    ASSERT_EQ(uvs[2 * g + 1], static_cast<float>(1 - uv.y));
+    for (size_t t = 0; t < 3; ++t) {
+      const Vec3 want = unit(moved[c.vn]);
+      for (int a = 0; a < 3; ++a) {
+        ASSERT_NEAR(normals[3 * g + a] + target_normals[t][3 * g + a], want[a], 2e-7);
+        ASSERT_NEAR(positions[3 * g + a] + target_positions[t][3 * g + a], run.frames[t][c.v][a],
+                    std::ldexp(std::fabs(run.frames[t][c.v][a]), -22) + 1e-7);
+      }
+    }
+  }
+  for (size_t g = 0; g < vertices; ++g)
+    EXPECT_NEAR(std::hypot(normals[3 * g], normals[3 * g + 1], normals[3 * g + 2]), 1.0, 1e-6);
+}
+
+// With --normals recompute the rest mesh's slots are zero: the glb's rest normals are the ones
+// recomputed from the rest faces, as deform/normals.h makes them.
+TEST(GlbWriter, ZeroRestNormalsAreRecomputedFromTheFaces) {
+  const Mesh mesh = withVertexNormalSlots(loadTestMesh("spot.obj"));
+  std::vector<Vec3> expected(mesh.positions.size());
+  recomputeNormals(mesh, mesh.positions, expected);
+  const GlbRun run = writeAndLoad(mesh, {1, 2, 1, 24});
+  const tinygltf::Primitive& p = run.model.meshes.at(0).primitives.at(0);
+  const auto normals = accessorData<float>(run.model, p.attributes.at("NORMAL"), 3);
+  const auto indices = accessorData<uint32_t>(run.model, p.indices, 1);
+  const std::vector<Corner> corners = fanCorners(mesh);
+  for (size_t k = 0; k < corners.size(); ++k)
+    for (int a = 0; a < 3; ++a)
+      ASSERT_NEAR(normals[3 * indices[k] + a], expected[corners[k].v][a], 1e-7) << k;
+  // Frames without normals keep the rest's: every target normal is zero.
+  for (const auto& t : p.targets)
+    for (float d : accessorData<float>(run.model, t.at("NORMAL"), 3)) ASSERT_EQ(d, 0.0f);
+}
+
+TEST(GlbWriter, AMeshWithoutTextureCoordinatesOrNormalsHasNeither) {
+  const GlbRun run = writeAndLoad(loadTestMesh("cube.obj"), {1, 2, 1, 24});
+  const tinygltf::Primitive& p = run.model.meshes.at(0).primitives.at(0);
+  EXPECT_EQ(p.attributes.size(), 1u);
+  EXPECT_EQ(p.targets.at(0).size(), 1u);
+  EXPECT_EQ(run.model.accessors.size(), 2u + 2u + 2u);  // rest, indices, targets, animation
 }
 
 // libdraco.so carries an older tinygltf exporting the same symbols; whichever library is

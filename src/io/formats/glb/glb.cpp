@@ -1,14 +1,16 @@
 #include "io/formats/glb/glb.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <functional>
 #include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "core/error.h"
-#include "io/mesh_encoding.h"
+#include "io/formats/glb/glb_vertices.h"
 
 #include <tiny_gltf.h>
 
@@ -49,7 +51,9 @@ class GlbBuilder {
     a.bufferView = static_cast<int>(model_.bufferViews.size() - 1);
     a.componentType =
         indices ? TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT : TINYGLTF_COMPONENT_TYPE_FLOAT;
-    a.type = components == 3 ? TINYGLTF_TYPE_VEC3 : TINYGLTF_TYPE_SCALAR;
+    a.type = components == 3   ? TINYGLTF_TYPE_VEC3
+             : components == 2 ? TINYGLTF_TYPE_VEC2
+                               : TINYGLTF_TYPE_SCALAR;
     a.count = count;
     if (bounds && known_min) {
       a.minValues.assign(known_min, known_min + components);
@@ -121,21 +125,42 @@ class GlbWriter final : public SequenceWriter {
  public:
   void begin(const Mesh& rest, const SequenceInfo& info, const std::string& label) override {
     info_ = info;
-    triangles_ = fanTriangles(rest);
+    vertices_ = glbVertices(rest);
+    const std::size_t points = vertices_.size();
+    has_normals_ = rest.hasNormals();
+    slots_ = rest.normals.size();
     // glb chunk lengths are uint32: refuse before the first frame rather than at the end.
     const double frames = static_cast<double>(info.frameCount());
-    const double bytes = 12.0 * rest.positions.size() * (frames + 1) + 4.0 * triangles_.size() +
-                         4.0 * frames * (frames + 1);
+    const double per_vertex =
+        12.0 * (has_normals_ ? 2 : 1) * (frames + 1) + (rest.hasTexcoords() ? 8.0 : 0.0);
+    const double bytes = per_vertex * static_cast<double>(points) +
+                         4.0 * vertices_.triangles.size() + 4.0 * frames * (frames + 1);
     if (bytes > 4.0e9)
       fail(ErrorKind::Usage, label,
            "a glb of " + std::to_string(info.frameCount()) + " frames of " +
-               std::to_string(rest.positions.size()) +
+               std::to_string(points) +
                " vertices would pass glTF's 4 GB limit (split the frame range)");
     rest_.clear();
-    for (const Vec3& p : rest.positions)
+    for (const std::uint32_t v : vertices_.position) {
+      const Vec3& p = rest.positions[v];
       rest_.insert(rest_.end(),
                    {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)});
+    }
+    // glTF's texture coordinates start at the image's top left, OBJ's at its bottom left.
+    texcoords_.clear();
+    if (rest.hasTexcoords())
+      for (const std::int32_t t : vertices_.texcoord) {
+        const Vec2 uv = t >= 0 ? rest.texcoords[static_cast<std::size_t>(t)] : Vec2{0, 1};
+        texcoords_.insert(texcoords_.end(),
+                          {static_cast<float>(uv.x), static_cast<float>(1 - uv.y)});
+      }
+    rest_normals_.clear();
+    if (has_normals_)
+      for (const Vec3& n : glbRestNormals(rest, vertices_))
+        rest_normals_.insert(rest_normals_.end(), {static_cast<float>(n.x), static_cast<float>(n.y),
+                                                   static_cast<float>(n.z)});
     deltas_.assign(info.frameCount() * rest_.size(), 0.0f);
+    normal_deltas_.assign(info.frameCount() * rest_normals_.size(), 0.0f);
     bounds_.assign(info.frameCount() * 6, 0.0f);
   }
 
@@ -148,18 +173,19 @@ class GlbWriter final : public SequenceWriter {
       lo[c] = std::numeric_limits<float>::infinity();
       hi[c] = -std::numeric_limits<float>::infinity();
     }
-    for (std::size_t i = 0; i < frame.positions.size(); ++i) {
+    for (std::size_t i = 0; i < vertices_.size(); ++i) {
+      const Vec3& p = frame.positions[vertices_.position[i]];
       // The difference of the float32 values, so that rest + delta is the float32 position.
-      d[3 * i] = static_cast<float>(frame.positions[i].x) - rest_[3 * i];
-      d[3 * i + 1] = static_cast<float>(frame.positions[i].y) - rest_[3 * i + 1];
-      d[3 * i + 2] = static_cast<float>(frame.positions[i].z) - rest_[3 * i + 2];
+      d[3 * i] = static_cast<float>(p.x) - rest_[3 * i];
+      d[3 * i + 1] = static_cast<float>(p.y) - rest_[3 * i + 1];
+      d[3 * i + 2] = static_cast<float>(p.z) - rest_[3 * i + 2];
       for (int c = 0; c < 3; ++c) {
         lo[c] = std::min(lo[c], d[3 * i + c]);
         hi[c] = std::max(hi[c], d[3 * i + c]);
       }
     }
+    if (has_normals_ && frame.normals.size() == slots_) writeNormals(frame, k);
   }
-
   void finish(ByteSink& out) override {
     GlbBuilder b;
     build(b);
@@ -167,18 +193,48 @@ class GlbWriter final : public SequenceWriter {
   }
 
  private:
+  // Target normals are the frame's unit normal minus the rest normal, as float32 values, so
+  // that rest + delta is the float32 unit normal; a vertex without a slot, or a normal that
+  // cannot be made unit, keeps the rest normal.
+  void writeNormals(const FrameView& frame, std::size_t k) {
+    float* d = normal_deltas_.data() + k * rest_normals_.size();
+    for (std::size_t i = 0; i < vertices_.size(); ++i) {
+      const std::int32_t slot = vertices_.normal[i];
+      if (slot < 0) continue;
+      const Vec3 n = frame.normals[static_cast<std::size_t>(slot)];
+      const double len = length(n);
+      if (!(len > 0) || !std::isfinite(len)) continue;
+      const Vec3 u = (1 / len) * n;
+      d[3 * i] = static_cast<float>(u.x) - rest_normals_[3 * i];
+      d[3 * i + 1] = static_cast<float>(u.y) - rest_normals_[3 * i + 1];
+      d[3 * i + 2] = static_cast<float>(u.z) - rest_normals_[3 * i + 2];
+    }
+  }
+
   void build(GlbBuilder& b) {
-    const std::size_t points = rest_.size() / 3, frames = info_.frameCount();
+    const std::size_t points = vertices_.size(), frames = info_.frameCount();
+    const std::vector<std::uint32_t>& triangles = vertices_.triangles;
     tinygltf::Primitive prim;
     prim.mode = TINYGLTF_MODE_TRIANGLES;
     prim.attributes["POSITION"] = b.add(rest_.data(), points, 3, false, kArrayBuffer, true);
-    prim.indices = b.add(triangles_.data(), triangles_.size(), 1, true, kElementArrayBuffer, false);
+    prim.indices = b.add(triangles.data(), triangles.size(), 1, true, kElementArrayBuffer, false);
+    // After the indices, so that a mesh without either keeps the accessors it had.
+    if (!rest_normals_.empty())
+      prim.attributes["NORMAL"] =
+          b.add(rest_normals_.data(), points, 3, false, kArrayBuffer, false);
+    if (!texcoords_.empty())
+      prim.attributes["TEXCOORD_0"] =
+          b.add(texcoords_.data(), points, 2, false, kArrayBuffer, false);
     tinygltf::Mesh mesh;
     std::vector<tinygltf::Value> names;
     for (std::size_t k = 0; k < frames; ++k) {
       const int acc = b.add(deltas_.data() + k * rest_.size(), points, 3, false, kArrayBuffer, true,
                             bounds_.data() + 6 * k, bounds_.data() + 6 * k + 3);
-      prim.targets.push_back({{"POSITION", acc}});
+      std::map<std::string, int> target{{"POSITION", acc}};
+      if (!rest_normals_.empty())
+        target["NORMAL"] = b.add(normal_deltas_.data() + k * rest_normals_.size(), points, 3, false,
+                                 kArrayBuffer, false);
+      prim.targets.push_back(target);
       names.emplace_back("frame " + std::to_string(info_.start + static_cast<int>(k) * info_.step));
     }
     mesh.primitives.push_back(prim);
@@ -227,8 +283,12 @@ class GlbWriter final : public SequenceWriter {
   }
 
   SequenceInfo info_;
-  std::vector<std::uint32_t> triangles_;
+  GlbVertices vertices_;
+  bool has_normals_ = false;
+  std::size_t slots_ = 0;
   std::vector<float> rest_, deltas_;
+  std::vector<float> texcoords_;                     // per glTF vertex, or empty
+  std::vector<float> rest_normals_, normal_deltas_;  // per glTF vertex, or empty
   std::vector<float> times_;
   std::vector<float> bounds_;  // per frame: the deltas' min x, y, z and max x, y, z
 };
@@ -241,9 +301,9 @@ FormatDescriptor glbFormat() {
   f.extensions = {"glb"};
   f.summary = "glTF 2.0 binary, the whole sequence as morph targets with an animation (tinygltf)";
   f.carries = {.faces = true,
-               .texcoords = false,
-               .corner_normals = false,
-               .vertex_normals = false,
+               .texcoords = true,
+               .corner_normals = true,
+               .vertex_normals = true,
                .shared_vertices = true,
                .groups = false,
                .colors = false};
