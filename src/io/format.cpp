@@ -7,10 +7,10 @@
 
 namespace fcd {
 
-std::string encodeFrame(const FrameEncoder& encoder, const Mesh& rest, const FrameView& frame) {
+std::string encodeFrame(const FrameEncoder& encoder, const FrameView& frame) {
   std::string bytes;
   ByteSink sink(bytes);
-  encoder.encode(rest, frame, sink);
+  encoder.encode(frame, sink);
   sink.flush();
   return bytes;
 }

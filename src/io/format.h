@@ -42,23 +42,25 @@ struct SequenceInfo {
   std::size_t indexOf(int frame) const { return static_cast<std::size_t>((frame - start) / step); }
 };
 
+// Encoders and writers are made for one rest mesh, which outlives them, and one set of
+// options; what they derive from the rest mesh they derive when they are made.
 class FrameEncoder {
  public:
   virtual ~FrameEncoder() = default;
-  // Puts the encoded file for |frame| of |rest| into |out|. One encoder serves every frame of
-  // a run and may encode several at once, from different threads.
-  virtual void encode(const Mesh& rest, const FrameView& frame, ByteSink& out) const = 0;
+  // Puts the encoded file for |frame| into |out|. One encoder serves every frame of a run and
+  // may encode several at once, from different threads.
+  virtual void encode(const FrameView& frame, ByteSink& out) const = 0;
 };
 
 // The encoded file for |frame| as one string.
-std::string encodeFrame(const FrameEncoder& encoder, const Mesh& rest, const FrameView& frame);
+std::string encodeFrame(const FrameEncoder& encoder, const FrameView& frame);
 
 // A whole-sequence format that needs every frame before it can write its file (glTF).
 class SequenceWriter {
  public:
   virtual ~SequenceWriter() = default;
   // Checks that the sequence fits the format (throws fcd::Error naming |label|) and prepares.
-  virtual void begin(const Mesh& rest, const SequenceInfo& info, const std::string& label) = 0;
+  virtual void begin(const SequenceInfo& info, const std::string& label) = 0;
   // Frames arrive in increasing order.
   virtual void writeFrame(const FrameView& frame) = 0;
   // Puts the whole file into |out|, in pieces: the job's sink may stop it (a signal).
@@ -72,9 +74,9 @@ class FixedFrameEncoder {
  public:
   virtual ~FixedFrameEncoder() = default;
   // The bytes before the first frame.
-  virtual std::string header(const Mesh& rest, const SequenceInfo& info) const = 0;
+  virtual std::string header(const SequenceInfo& info) const = 0;
   // Each frame's size; frame k lies at header + k * frameBytes.
-  virtual std::size_t frameBytes(const Mesh& rest) const = 0;
+  virtual std::size_t frameBytes() const = 0;
   // The bytes of |frame| into |out| (resized). May run on several threads at once.
   virtual void encode(const FrameView& frame, std::string& out) const = 0;
 };
@@ -112,9 +114,12 @@ struct FormatDescriptor {
   // sequence written at the end, or one file for the sequence with a fixed place per frame
   // (which chunks of one job can fill together). They get every option of the format
   // (resolveOptions).
-  std::function<std::unique_ptr<FrameEncoder>(const FormatOptions&)> frame_encoder;
-  std::function<std::unique_ptr<SequenceWriter>(const FormatOptions&)> sequence_writer;
-  std::function<std::unique_ptr<FixedFrameEncoder>(const FormatOptions&)> fixed_frame_encoder;
+  std::function<std::unique_ptr<FrameEncoder>(const Mesh& rest, const FormatOptions&)>
+      frame_encoder;
+  std::function<std::unique_ptr<SequenceWriter>(const Mesh& rest, const FormatOptions&)>
+      sequence_writer;
+  std::function<std::unique_ptr<FixedFrameEncoder>(const Mesh& rest, const FormatOptions&)>
+      fixed_frame_encoder;
 
   // Every option of this format: |given|'s values, else the defaults.
   FormatOptions resolve(const FormatOptions& given = {}) const {

@@ -9,14 +9,12 @@ namespace {
 
 class PointCacheEncoder final : public FixedFrameEncoder {
  public:
-  PointCacheEncoder(PointCacheHeader header, bool big_endian)
-      : header_(std::move(header)), big_endian_(big_endian) {}
+  PointCacheEncoder(std::size_t points, PointCacheHeader header, bool big_endian)
+      : points_(points), header_(std::move(header)), big_endian_(big_endian) {}
 
-  std::string header(const Mesh& rest, const SequenceInfo& info) const override {
-    return header_(rest, info);
-  }
+  std::string header(const SequenceInfo& info) const override { return header_(points_, info); }
 
-  std::size_t frameBytes(const Mesh& rest) const override { return rest.positions.size() * 12; }
+  std::size_t frameBytes() const override { return points_ * 12; }
 
   void encode(const FrameView& frame, std::string& out) const override {
     out.resize(frame.positions.size() * 12);
@@ -30,14 +28,16 @@ class PointCacheEncoder final : public FixedFrameEncoder {
   }
 
  private:
+  std::size_t points_;
   PointCacheHeader header_;
   bool big_endian_;
 };
 
 }  // namespace
 
-std::unique_ptr<FixedFrameEncoder> makePointCacheEncoder(PointCacheHeader header, bool big_endian) {
-  return std::make_unique<PointCacheEncoder>(std::move(header), big_endian);
+std::unique_ptr<FixedFrameEncoder> makePointCacheEncoder(const Mesh& rest, PointCacheHeader header,
+                                                         bool big_endian) {
+  return std::make_unique<PointCacheEncoder>(rest.positions.size(), std::move(header), big_endian);
 }
 
 std::vector<std::vector<Vec3>> readPointCacheFrames(const std::string& bytes, std::size_t at,

@@ -11,10 +11,11 @@
 
 namespace fcd {
 
-// |header| gives the bytes before the first frame for |rest| and the sequence; |big_endian|
-// is the byte order of every number in the file.
-using PointCacheHeader = std::function<std::string(const Mesh& rest, const SequenceInfo& info)>;
-std::unique_ptr<FixedFrameEncoder> makePointCacheEncoder(PointCacheHeader header, bool big_endian);
+// |header| gives the bytes before the first frame for a sequence of frames of |points|
+// points; |big_endian| is the byte order of every number in the file.
+using PointCacheHeader = std::function<std::string(std::size_t points, const SequenceInfo& info)>;
+std::unique_ptr<FixedFrameEncoder> makePointCacheEncoder(const Mesh& rest, PointCacheHeader header,
+                                                         bool big_endian);
 
 // The |frames| x |points| float32 positions from |at| on in |bytes|, which the caller has
 // checked are there.

@@ -23,7 +23,7 @@ namespace {
 class FrameFilesTarget final : public OutputTarget {
  public:
   FrameFilesTarget(const JobPlan& plan, const DeformOptions& o, const Dir& dir)
-      : plan_(plan), o_(o), dir_(dir), encoder_(plan.out->frame_encoder(plan.options)) {
+      : plan_(plan), o_(o), dir_(dir), encoder_(plan.out->frame_encoder(plan.rest, plan.options)) {
     if (!plan.manifest_name.empty())
       journal_ = std::make_unique<Journal>(dir, plan.manifest_name, plan.identity);
   }
@@ -63,7 +63,7 @@ class FrameFilesTarget final : public OutputTarget {
       s.file->write(piece);
       sum.update(piece);
     });
-    encoder_->encode(plan_.rest, frameView(s, plan_.anim.fps), sink);
+    encoder_->encode(frameView(s, plan_.anim.fps), sink);
     sink.flush();
     s.file->close();
     s.size = sink.size();

@@ -31,13 +31,13 @@ class PointCacheTarget final : public OutputTarget {
         o_(o),
         dir_(dir),
         diag_(diag),
-        encoder_(plan.out->fixed_frame_encoder(plan.options)),
+        encoder_(plan.out->fixed_frame_encoder(plan.rest, plan.options)),
         journal_(dir, plan.manifest_name, plan.identity),
         info_(plan.range.start, plan.range.end, plan.range.step, plan.anim.fps),
         final_(plan.names.front()),
         partial_("." + final_ + ".partial") {
-    header_ = encoder_->header(plan.rest, info_);
-    frame_bytes_ = encoder_->frameBytes(plan.rest);
+    header_ = encoder_->header(info_);
+    frame_bytes_ = encoder_->frameBytes();
   }
 
   std::vector<bool> open() override {

@@ -13,12 +13,12 @@ namespace {
 class StdoutTarget final : public OutputTarget {
  public:
   StdoutTarget(const JobPlan& plan, const DeformOptions& o)
-      : plan_(plan), out_(*o.stdout_sink), encoder_(plan.out->frame_encoder(plan.options)) {}
+      : plan_(plan), out_(*o.stdout_sink), encoder_(plan.out->frame_encoder(plan.rest, plan.options)) {}
 
   std::vector<bool> open() override { return std::vector<bool>(plan_.frames.size(), false); }
 
   void encode(FrameSlot& s) override {
-    s.bytes = encodeFrame(*encoder_, plan_.rest, frameView(s, plan_.anim.fps));
+    s.bytes = encodeFrame(*encoder_, frameView(s, plan_.anim.fps));
     s.size = s.bytes.size();
   }
 

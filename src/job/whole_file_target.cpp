@@ -26,7 +26,7 @@ class WholeFileTarget final : public OutputTarget {
       : plan_(plan),
         o_(o),
         dir_(dir),
-        writer_(plan.out->sequence_writer(plan.options)),
+        writer_(plan.out->sequence_writer(plan.rest, plan.options)),
         name_(plan.names.front()) {
     if (!plan.manifest_name.empty())
       journal_ = std::make_unique<Journal>(dir, plan.manifest_name, plan.identity);
@@ -34,7 +34,6 @@ class WholeFileTarget final : public OutputTarget {
 
   std::vector<bool> open() override {
     writer_->begin(
-        plan_.rest,
         SequenceInfo(plan_.range.start, plan_.range.end, plan_.range.step, plan_.anim.fps),
         dir_.pathOf(name_));
     FolderLock lock(dir_);

@@ -43,7 +43,8 @@ inline std::vector<Vec3> movedNormals(const Mesh& mesh) {
 inline std::string encodeFrame(const std::string& format, const FormatOptions& options,
                                const Mesh& mesh, const FrameView& frame) {
   const FormatRegistry registry = builtinFormats();
-  return fcd::encodeFrame(*registry.byName(format)->frame_encoder(registry.byName(format)->resolve(options)), mesh, frame);
+  const FormatDescriptor& f = *registry.byName(format);
+  return fcd::encodeFrame(*f.frame_encoder(mesh, f.resolve(options)), frame);
 }
 
 inline void writeBytes(const std::string& path, const std::string& bytes) {

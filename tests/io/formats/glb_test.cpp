@@ -38,8 +38,8 @@ struct GlbRun {
 
 GlbRun writeAndLoad(const Mesh& mesh, const SequenceInfo& info,
                     const std::vector<Vec3>& normals = {}) {
-  auto writer = builtinFormats().byName("glb")->sequence_writer({});
-  writer->begin(mesh, info, "a.glb");
+  auto writer = builtinFormats().byName("glb")->sequence_writer(mesh, {});
+  writer->begin(info, "a.glb");
   GlbRun run;
   for (int f = info.start; f <= info.end; f += info.step) {
     run.frames.push_back(movedPositions(mesh, f));
@@ -106,8 +106,8 @@ TEST(GlbWriter, TheAnimationSwitchesTargetKOnAtFrameKsTime) {
 
 TEST(GlbWriter, ASequencePastGltfsSizeLimitIsRefusedBeforeAnyFrame) {
   const Mesh mesh = loadTestMesh("cube.obj");
-  auto writer = builtinFormats().byName("glb")->sequence_writer({});
-  EXPECT_THROW(writer->begin(mesh, {1, 40000, 1, 24}, "big.glb"), Error);  // 6.4 GB of weights
+  auto writer = builtinFormats().byName("glb")->sequence_writer(mesh, {});
+  EXPECT_THROW(writer->begin({1, 40000, 1, 24}, "big.glb"), Error);  // 6.4 GB of weights
 }
 
 // The mesh's corners in the order of the glb's triangle indices: fans around each face's first.

@@ -66,9 +66,10 @@ std::vector<std::string> skeleton(const std::string& text) {
 }
 
 std::string writeFrame(const Mesh& mesh, const std::string& path, int precision) {
-  const auto encoder = objFormat().frame_encoder(objFormat().resolve({{"precision", precision}}));
+  const auto encoder =
+      objFormat().frame_encoder(mesh, objFormat().resolve({{"precision", precision}}));
   const std::string bytes =
-      encodeFrame(*encoder, mesh, FrameView{1, 1 / 24.0, mesh.positions, mesh.normals});
+      encodeFrame(*encoder, FrameView{1, 1 / 24.0, mesh.positions, mesh.normals});
   std::ofstream(path, std::ios::binary) << bytes;
   return bytes;
 }

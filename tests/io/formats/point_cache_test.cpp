@@ -131,9 +131,9 @@ TEST(PointCacheEncoder, FramesHaveFixedPlacesInAnyOrder) {
   const Mesh mesh = loadTestMesh("cube.obj");
   const SequenceInfo info{10, 16, 2, 24};  // frames 10, 12, 14, 16
   for (const char* format : {"pc2", "mdd"}) {
-    auto encoder = builtinFormats().byName(format)->fixed_frame_encoder({});
-    const std::string header = encoder->header(mesh, info);
-    const std::size_t each = encoder->frameBytes(mesh);
+    auto encoder = builtinFormats().byName(format)->fixed_frame_encoder(mesh, {});
+    const std::string header = encoder->header(info);
+    const std::size_t each = encoder->frameBytes();
     EXPECT_EQ(each, mesh.positions.size() * 12);
     std::string file = header + std::string(4 * each, '\0');
     std::string bytes;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <mutex>
 
 #include "core/error.h"
 #include "io/formats/draco/draco_guard.h"
@@ -154,18 +153,20 @@ int addAttribute(draco::Mesh& dm, draco::GeometryAttribute::Type type,
 
 class DracoEncoder final : public FrameEncoder {
  public:
-  explicit DracoEncoder(const FormatOptions& o)
-      : bits_(o.get("draco-bits")), speed_(o.get("draco-speed")) {}
+  DracoEncoder(const Mesh& rest, const FormatOptions& o)
+      : rest_(rest),
+        triangles_(fanTriangles(rest)),
+        bits_(o.get("draco-bits")),
+        speed_(o.get("draco-speed")) {}
 
-  void encode(const Mesh& rest, const FrameView& frame, ByteSink& sink) const override {
-    std::call_once(once_, [&] { triangles_ = fanTriangles(rest); });
+  void encode(const FrameView& frame, ByteSink& sink) const override {
     draco::Mesh dm;
     dm.set_num_points(static_cast<uint32_t>(frame.positions.size()));
     for (size_t t = 0; t < triangles_.size(); t += 3)
       dm.AddFace({draco::PointIndex(triangles_[t]), draco::PointIndex(triangles_[t + 1]),
                   draco::PointIndex(triangles_[t + 2])});
     addAttribute(dm, draco::GeometryAttribute::POSITION, frame.positions);
-    const std::vector<Vec3> normals = normalsPerVertex(rest, frame.normals);
+    const std::vector<Vec3> normals = normalsPerVertex(rest_, frame.normals);
     if (!normals.empty()) addAttribute(dm, draco::GeometryAttribute::NORMAL, normals);
 
     draco::Encoder encoder;
@@ -182,9 +183,9 @@ class DracoEncoder final : public FrameEncoder {
   }
 
  private:
+  const Mesh& rest_;
+  std::vector<std::uint32_t> triangles_;  // fans of the rest mesh's faces
   int bits_, speed_;
-  mutable std::once_flag once_;
-  mutable std::vector<std::uint32_t> triangles_;
 };
 
 }  // namespace
@@ -212,7 +213,9 @@ FormatDescriptor dracoFormat() {
                .groups = false,
                .colors = false};
   f.read = readDraco;
-  f.frame_encoder = [](const FormatOptions& o) { return std::make_unique<DracoEncoder>(o); };
+  f.frame_encoder = [](const Mesh& rest, const FormatOptions& o) {
+    return std::make_unique<DracoEncoder>(rest, o);
+  };
   return f;
 }
 

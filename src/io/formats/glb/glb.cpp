@@ -123,16 +123,34 @@ class GlbBuilder {
 
 class GlbWriter final : public SequenceWriter {
  public:
-  void begin(const Mesh& rest, const SequenceInfo& info, const std::string& label) override {
+  // The glTF vertices and the rest attributes depend on the rest mesh alone.
+  explicit GlbWriter(const Mesh& rest)
+      : vertices_(glbVertices(rest)), has_normals_(rest.hasNormals()), slots_(rest.normals.size()) {
+    for (const std::uint32_t v : vertices_.position) {
+      const Vec3& p = rest.positions[v];
+      rest_.insert(rest_.end(),
+                   {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)});
+    }
+    // glTF's texture coordinates start at the image's top left, OBJ's at its bottom left.
+    if (rest.hasTexcoords())
+      for (const std::int32_t t : vertices_.texcoord) {
+        const Vec2 uv = t >= 0 ? rest.texcoords[static_cast<std::size_t>(t)] : Vec2{0, 1};
+        texcoords_.insert(texcoords_.end(),
+                          {static_cast<float>(uv.x), static_cast<float>(1 - uv.y)});
+      }
+    if (has_normals_)
+      for (const Vec3& n : glbRestNormals(rest, vertices_))
+        rest_normals_.insert(rest_normals_.end(), {static_cast<float>(n.x), static_cast<float>(n.y),
+                                                   static_cast<float>(n.z)});
+  }
+
+  void begin(const SequenceInfo& info, const std::string& label) override {
     info_ = info;
-    vertices_ = glbVertices(rest);
     const std::size_t points = vertices_.size();
-    has_normals_ = rest.hasNormals();
-    slots_ = rest.normals.size();
     // glb chunk lengths are uint32: refuse before the first frame rather than at the end.
     const double frames = static_cast<double>(info.frameCount());
     const double per_vertex =
-        12.0 * (has_normals_ ? 2 : 1) * (frames + 1) + (rest.hasTexcoords() ? 8.0 : 0.0);
+        12.0 * (has_normals_ ? 2 : 1) * (frames + 1) + (texcoords_.empty() ? 0.0 : 8.0);
     const double bytes = per_vertex * static_cast<double>(points) +
                          4.0 * vertices_.triangles.size() + 4.0 * frames * (frames + 1);
     if (bytes > 4.0e9)
@@ -140,25 +158,6 @@ class GlbWriter final : public SequenceWriter {
            "a glb of " + std::to_string(info.frameCount()) + " frames of " +
                std::to_string(points) +
                " vertices would pass glTF's 4 GB limit (split the frame range)");
-    rest_.clear();
-    for (const std::uint32_t v : vertices_.position) {
-      const Vec3& p = rest.positions[v];
-      rest_.insert(rest_.end(),
-                   {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)});
-    }
-    // glTF's texture coordinates start at the image's top left, OBJ's at its bottom left.
-    texcoords_.clear();
-    if (rest.hasTexcoords())
-      for (const std::int32_t t : vertices_.texcoord) {
-        const Vec2 uv = t >= 0 ? rest.texcoords[static_cast<std::size_t>(t)] : Vec2{0, 1};
-        texcoords_.insert(texcoords_.end(),
-                          {static_cast<float>(uv.x), static_cast<float>(1 - uv.y)});
-      }
-    rest_normals_.clear();
-    if (has_normals_)
-      for (const Vec3& n : glbRestNormals(rest, vertices_))
-        rest_normals_.insert(rest_normals_.end(), {static_cast<float>(n.x), static_cast<float>(n.y),
-                                                   static_cast<float>(n.z)});
     deltas_.assign(info.frameCount() * rest_.size(), 0.0f);
     normal_deltas_.assign(info.frameCount() * rest_normals_.size(), 0.0f);
     bounds_.assign(info.frameCount() * 6, 0.0f);
@@ -282,10 +281,10 @@ class GlbWriter final : public SequenceWriter {
     m.defaultScene = 0;
   }
 
-  SequenceInfo info_;
   GlbVertices vertices_;
-  bool has_normals_ = false;
-  std::size_t slots_ = 0;
+  bool has_normals_;
+  std::size_t slots_;
+  SequenceInfo info_;
   std::vector<float> rest_, deltas_;
   std::vector<float> texcoords_;                     // per glTF vertex, or empty
   std::vector<float> rest_normals_, normal_deltas_;  // per glTF vertex, or empty
@@ -307,7 +306,9 @@ FormatDescriptor glbFormat() {
                .shared_vertices = true,
                .groups = false,
                .colors = false};
-  f.sequence_writer = [](const FormatOptions&) { return std::make_unique<GlbWriter>(); };
+  f.sequence_writer = [](const Mesh& rest, const FormatOptions&) {
+    return std::make_unique<GlbWriter>(rest);
+  };
   return f;
 }
 

@@ -9,11 +9,11 @@ namespace fcd {
 
 namespace {
 
-std::string mddHeader(const Mesh& rest, const SequenceInfo& info) {
+std::string mddHeader(std::size_t points, const SequenceInfo& info) {
   const std::size_t frames = info.frameCount();
   std::string header;
   appendI32(header, static_cast<std::int32_t>(frames), true);
-  appendI32(header, static_cast<std::int32_t>(rest.positions.size()), true);
+  appendI32(header, static_cast<std::int32_t>(points), true);
   for (std::size_t i = 0; i < frames; ++i)
     appendF32(header,
               static_cast<float>((info.start + static_cast<double>(i) * info.step) / info.fps),
@@ -45,8 +45,8 @@ FormatDescriptor mddFormat() {
   f.summary = "MDD point cache, the whole sequence in one file (big-endian float32 positions)";
   f.carries = pointCacheCarries();
   f.read_sequence = readMdd;
-  f.fixed_frame_encoder = [](const FormatOptions&) {
-    return makePointCacheEncoder(mddHeader, true);
+  f.fixed_frame_encoder = [](const Mesh& rest, const FormatOptions&) {
+    return makePointCacheEncoder(rest, mddHeader, true);
   };
   return f;
 }

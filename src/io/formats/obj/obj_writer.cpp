@@ -1,6 +1,5 @@
 // OBJ out: positions and normals change per frame; texture coordinates, faces and grouping
 // statements are formatted once and copied into every frame.
-#include <mutex>
 #include <string>
 
 #include "io/common_options.h"
@@ -13,14 +12,15 @@ namespace {
 
 class ObjEncoder final : public FrameEncoder {
  public:
-  explicit ObjEncoder(const FormatOptions& o) : precision_(o.get("precision")) {}
+  ObjEncoder(const Mesh& rest, const FormatOptions& o) : rest_(rest), precision_(o.get("precision")) {
+    formatFixedParts();
+  }
 
-  void encode(const Mesh& rest, const FrameView& frame, ByteSink& out) const override {
-    std::call_once(once_, [&] { formatFixedParts(rest); });
+  void encode(const FrameView& frame, ByteSink& out) const override {
     std::string first = "# fcdeform frame " + std::to_string(frame.frame) + "\n";
     out.append(first);
     out.append(head_);
-    const bool colors = !rest.colors.empty();
+    const bool colors = !rest_.colors.empty();
     // The changing lines are written straight into the sink: one bounds check per line.
     const size_t line_max = 4 + 3 * (kFixedMax + 1) + (colors ? 3 * (kShortestMax + 1) : 0);
     for (size_t i = 0; i < frame.positions.size(); ++i) {
@@ -28,7 +28,7 @@ class ObjEncoder final : public FrameEncoder {
       *p++ = 'v';
       p = writeVec(p, frame.positions[i]);
       if (colors) {
-        const Vec3& c = rest.colors[i];
+        const Vec3& c = rest_.colors[i];
         for (int a = 0; a < 3; ++a) *p++ = ' ', p = writeShortest(p, c[a]);
       }
       *p++ = '\n';
@@ -56,23 +56,23 @@ class ObjEncoder final : public FrameEncoder {
     return writeFixed(p, v.z, precision_);
   }
 
-  void formatFixedParts(const Mesh& rest) const {
+  void formatFixedParts() {
     size_t s = 0;
-    for (; s < rest.statements.size() && rest.statements[s].before_face == 0; ++s)
-      head_ += rest.statements[s].text + '\n';
-    for (const Vec2& t : rest.texcoords) {
+    for (; s < rest_.statements.size() && rest_.statements[s].before_face == 0; ++s)
+      head_ += rest_.statements[s].text + '\n';
+    for (const Vec2& t : rest_.texcoords) {
       texcoords_ += "vt ";
       appendShortest(texcoords_, t.x);
       texcoords_ += ' ';
       appendShortest(texcoords_, t.y);
       texcoords_ += '\n';
     }
-    for (size_t f = 0; f < rest.faceCount(); ++f) {
-      for (; s < rest.statements.size() && rest.statements[s].before_face <= f; ++s)
-        faces_ += rest.statements[s].text + '\n';
+    for (size_t f = 0; f < rest_.faceCount(); ++f) {
+      for (; s < rest_.statements.size() && rest_.statements[s].before_face <= f; ++s)
+        faces_ += rest_.statements[s].text + '\n';
       faces_ += 'f';
-      for (uint32_t k = rest.face_offsets[f]; k < rest.face_offsets[f + 1]; ++k) {
-        const Corner& c = rest.corners[k];
+      for (uint32_t k = rest_.face_offsets[f]; k < rest_.face_offsets[f + 1]; ++k) {
+        const Corner& c = rest_.corners[k];
         faces_ += ' ';
         appendInt(faces_, c.v + 1);
         if (c.vt >= 0 || c.vn >= 0) faces_ += '/';
@@ -84,12 +84,12 @@ class ObjEncoder final : public FrameEncoder {
       }
       faces_ += '\n';
     }
-    for (; s < rest.statements.size(); ++s) faces_ += rest.statements[s].text + '\n';
+    for (; s < rest_.statements.size(); ++s) faces_ += rest_.statements[s].text + '\n';
   }
 
+  const Mesh& rest_;
   int precision_;
-  mutable std::once_flag once_;
-  mutable std::string head_, texcoords_, faces_;
+  std::string head_, texcoords_, faces_;  // the lines every frame repeats
 };
 
 }  // namespace
@@ -108,7 +108,9 @@ FormatDescriptor objFormat() {
                .groups = true,
                .colors = true};
   f.read = readObj;
-  f.frame_encoder = [](const FormatOptions& o) { return std::make_unique<ObjEncoder>(o); };
+  f.frame_encoder = [](const Mesh& rest, const FormatOptions& o) {
+    return std::make_unique<ObjEncoder>(rest, o);
+  };
   return f;
 }
 

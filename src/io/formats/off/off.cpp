@@ -16,15 +16,15 @@ Mesh readOff(const std::string& bytes, const std::string& label, Diagnostics& di
 
 class OffEncoder final : public FrameEncoder {
  public:
-  explicit OffEncoder(const FormatOptions& o) : precision_(o.get("precision")) {}
+  OffEncoder(const Mesh& rest, const FormatOptions& o) : rest_(rest), precision_(o.get("precision")) {}
 
-  void encode(const Mesh& rest, const FrameView& frame, ByteSink& sink) const override {
+  void encode(const FrameView& frame, ByteSink& sink) const override {
     std::string out;
-    const std::vector<Vec3> normals = normalsPerVertex(rest, frame.normals);
+    const std::vector<Vec3> normals = normalsPerVertex(rest_, frame.normals);
     out += normals.empty() ? "OFF\n" : "NOFF\n";
     appendInt(out, static_cast<long long>(frame.positions.size()));
     out += ' ';
-    appendInt(out, static_cast<long long>(rest.faceCount()));
+    appendInt(out, static_cast<long long>(rest_.faceCount()));
     out += " 0\n";
     for (size_t i = 0; i < frame.positions.size(); ++i) {
       vec(out, frame.positions[i]);
@@ -34,12 +34,12 @@ class OffEncoder final : public FrameEncoder {
       }
       out += '\n';
     }
-    for (size_t f = 0; f < rest.faceCount(); ++f) {
-      const std::uint32_t k0 = rest.face_offsets[f], k1 = rest.face_offsets[f + 1];
+    for (size_t f = 0; f < rest_.faceCount(); ++f) {
+      const std::uint32_t k0 = rest_.face_offsets[f], k1 = rest_.face_offsets[f + 1];
       appendInt(out, k1 - k0);
       for (std::uint32_t k = k0; k < k1; ++k) {
         out += ' ';
-        appendInt(out, rest.corners[k].v);
+        appendInt(out, rest_.corners[k].v);
       }
       out += '\n';
     }
@@ -54,6 +54,7 @@ class OffEncoder final : public FrameEncoder {
     out += ' ';
     appendFixed(out, v.z, precision_);
   }
+  const Mesh& rest_;
   int precision_;
 };
 
@@ -73,7 +74,9 @@ FormatDescriptor offFormat() {
                .groups = false,
                .colors = false};
   f.read = readOff;
-  f.frame_encoder = [](const FormatOptions& o) { return std::make_unique<OffEncoder>(o); };
+  f.frame_encoder = [](const Mesh& rest, const FormatOptions& o) {
+    return std::make_unique<OffEncoder>(rest, o);
+  };
   return f;
 }
 

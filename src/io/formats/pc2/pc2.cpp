@@ -11,10 +11,10 @@ namespace fcd {
 
 namespace {
 
-std::string pc2Header(const Mesh& rest, const SequenceInfo& info) {
+std::string pc2Header(std::size_t points, const SequenceInfo& info) {
   std::string header("POINTCACHE2", 12);  // with its terminating zero
   appendI32(header, 1);
-  appendI32(header, static_cast<std::int32_t>(rest.positions.size()));
+  appendI32(header, static_cast<std::int32_t>(points));
   appendF32(header, static_cast<float>(info.start));
   appendF32(header, static_cast<float>(info.step));
   appendI32(header, static_cast<std::int32_t>(info.frameCount()));
@@ -47,8 +47,8 @@ FormatDescriptor pc2Format() {
   f.summary = "PC2 point cache, the whole sequence in one file (float32 positions only)";
   f.carries = pointCacheCarries();
   f.read_sequence = readPc2;
-  f.fixed_frame_encoder = [](const FormatOptions&) {
-    return makePointCacheEncoder(pc2Header, false);
+  f.fixed_frame_encoder = [](const Mesh& rest, const FormatOptions&) {
+    return makePointCacheEncoder(rest, pc2Header, false);
   };
   return f;
 }

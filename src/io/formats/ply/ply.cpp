@@ -24,16 +24,16 @@ std::uint8_t colorByte(double c) {
 
 class PlyEncoder final : public FrameEncoder {
  public:
-  explicit PlyEncoder(const FormatOptions& o)
-      : ascii_(o.get("ascii") != 0), precision_(o.get("precision")) {}
+  PlyEncoder(const Mesh& rest, const FormatOptions& o)
+      : rest_(rest), ascii_(o.get("ascii") != 0), precision_(o.get("precision")) {}
 
-  void encode(const Mesh& rest, const FrameView& frame, ByteSink& sink) const override {
+  void encode(const FrameView& frame, ByteSink& sink) const override {
     std::string out;
-    const std::vector<Vec3> normals = normalsPerVertex(rest, frame.normals);
-    const bool colors = !rest.colors.empty();
+    const std::vector<Vec3> normals = normalsPerVertex(rest_, frame.normals);
+    const bool colors = !rest_.colors.empty();
     std::uint32_t widest = 0;
-    for (size_t f = 0; f < rest.faceCount(); ++f)
-      widest = std::max(widest, rest.face_offsets[f + 1] - rest.face_offsets[f]);
+    for (size_t f = 0; f < rest_.faceCount(); ++f)
+      widest = std::max(widest, rest_.face_offsets[f + 1] - rest_.face_offsets[f]);
     out += "ply\nformat ";
     out += ascii_ ? "ascii 1.0\n" : "binary_little_endian 1.0\n";
     out += "comment fcdeform frame " + std::to_string(frame.frame) + "\n";
@@ -41,7 +41,7 @@ class PlyEncoder final : public FrameEncoder {
     out += "property float x\nproperty float y\nproperty float z\n";
     if (!normals.empty()) out += "property float nx\nproperty float ny\nproperty float nz\n";
     if (colors) out += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
-    out += "element face " + std::to_string(rest.faceCount()) + "\n";
+    out += "element face " + std::to_string(rest_.faceCount()) + "\n";
     out += widest > 255 ? "property list int int vertex_indices\n"
                         : "property list uchar int vertex_indices\n";
     out += "end_header\n";
@@ -49,16 +49,16 @@ class PlyEncoder final : public FrameEncoder {
       vec(out, frame.positions[i]);
       if (!normals.empty()) vec(out, normals[i]);
       if (colors)
-        for (int k = 0; k < 3; ++k) byte(out, colorByte(rest.colors[i][k]));
+        for (int k = 0; k < 3; ++k) byte(out, colorByte(rest_.colors[i][k]));
       if (ascii_) out.back() = '\n';
     }
-    for (size_t f = 0; f < rest.faceCount(); ++f) {
-      const std::uint32_t k0 = rest.face_offsets[f], k1 = rest.face_offsets[f + 1];
+    for (size_t f = 0; f < rest_.faceCount(); ++f) {
+      const std::uint32_t k0 = rest_.face_offsets[f], k1 = rest_.face_offsets[f + 1];
       if (ascii_) {
         appendInt(out, static_cast<int>(k1 - k0));
         for (std::uint32_t k = k0; k < k1; ++k) {
           out += ' ';
-          appendInt(out, rest.corners[k].v);
+          appendInt(out, rest_.corners[k].v);
         }
         out += '\n';
       } else {
@@ -66,7 +66,7 @@ class PlyEncoder final : public FrameEncoder {
           appendU32(out, k1 - k0);
         else
           out += static_cast<char>(k1 - k0);
-        for (std::uint32_t k = k0; k < k1; ++k) appendI32(out, rest.corners[k].v);
+        for (std::uint32_t k = k0; k < k1; ++k) appendI32(out, rest_.corners[k].v);
       }
     }
     sink.append(out);
@@ -92,6 +92,7 @@ class PlyEncoder final : public FrameEncoder {
     }
   }
 
+  const Mesh& rest_;
   bool ascii_;
   int precision_;
 };
@@ -115,7 +116,9 @@ FormatDescriptor plyFormat() {
                .groups = false,
                .colors = true};
   f.read = readPly;
-  f.frame_encoder = [](const FormatOptions& o) { return std::make_unique<PlyEncoder>(o); };
+  f.frame_encoder = [](const Mesh& rest, const FormatOptions& o) {
+    return std::make_unique<PlyEncoder>(rest, o);
+  };
   return f;
 }
 

@@ -1,6 +1,5 @@
 #include "io/formats/stl/stl.h"
 
-#include <mutex>
 
 #include "core/error.h"
 #include "io/byte_order.h"
@@ -46,9 +45,10 @@ void appendVec(std::string& out, const Vec3& v) {
 
 class StlEncoder final : public FrameEncoder {
  public:
-  void encode(const Mesh& rest, const FrameView& frame, ByteSink& sink) const override {
+  explicit StlEncoder(const Mesh& rest) : triangles_(fanTriangles(rest)) {}
+
+  void encode(const FrameView& frame, ByteSink& sink) const override {
     std::string out;
-    std::call_once(once_, [&] { triangles_ = fanTriangles(rest); });
     std::string header = "fcdeform frame " + std::to_string(frame.frame);
     header.resize(80, ' ');
     out += header;
@@ -71,8 +71,7 @@ class StlEncoder final : public FrameEncoder {
   }
 
  private:
-  mutable std::once_flag once_;
-  mutable std::vector<std::uint32_t> triangles_;
+  std::vector<std::uint32_t> triangles_;  // fans of the rest mesh's faces
 };
 
 }  // namespace
@@ -90,7 +89,9 @@ FormatDescriptor stlFormat() {
                .groups = false,
                .colors = false};
   f.read = readStl;
-  f.frame_encoder = [](const FormatOptions&) { return std::make_unique<StlEncoder>(); };
+  f.frame_encoder = [](const Mesh& rest, const FormatOptions&) {
+    return std::make_unique<StlEncoder>(rest);
+  };
   return f;
 }
 
