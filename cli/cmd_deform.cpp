@@ -4,13 +4,13 @@
 #include <map>
 #include <sstream>
 
+#include "anim/frame_spec.h"
 #include "commands.h"
 #include "core/diagnostics.h"
 #include "core/error.h"
 #include "core/file_read.h"
 #include "io/mesh_limits.h"
 #include "job/deform_job.h"
-#include "anim/frame_spec.h"
 #include "signals.h"
 
 namespace fcd::cli {

@@ -73,7 +73,7 @@ std::string readKind(const FormatDescriptor& f) {
 }
 
 std::string writeKind(const FormatDescriptor& f) {
-  return f.isChunkable() ? "sequence (chunkable)"
+  return f.isChunkable()  ? "sequence (chunkable)"
          : f.isSequence() ? "sequence"
          : f.canWrite()   ? "per frame"
                           : "-";
@@ -93,8 +93,8 @@ void printMarkdown(std::ostream& out, const FormatRegistry& formats) {
     for (const std::string& e : f.extensions) exts += (exts.empty() ? "" : ", ") + ("`." + e + "`");
     for (const FormatOption& o : f.options)
       opts += (opts.empty() ? "" : "<br>") + ("`" + optionUsage(o) + "`: " + o.help);
-    out << "| `" << f.name << "` | " << exts << " | " << readKind(f) << " | "
-        << writeKind(f) << " | " << (opts.empty() ? "-" : opts) << " |\n";
+    out << "| `" << f.name << "` | " << exts << " | " << readKind(f) << " | " << writeKind(f)
+        << " | " << (opts.empty() ? "-" : opts) << " |\n";
   }
 }
 
@@ -103,8 +103,8 @@ void printList(std::ostream& out, const FormatRegistry& formats) {
   for (const FormatDescriptor& f : formats.all()) {
     std::string opts;
     for (const FormatOption& o : f.options) opts += (opts.empty() ? "" : ", ") + optionUsage(o);
-    out << std::left << std::setw(8) << f.name << std::setw(9) << readKind(f)
-        << std::setw(22) << writeKind(f) << opts << "\n        " << f.summary << "\n";
+    out << std::left << std::setw(8) << f.name << std::setw(9) << readKind(f) << std::setw(22)
+        << writeKind(f) << opts << "\n        " << f.summary << "\n";
   }
 }
 

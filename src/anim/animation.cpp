@@ -39,8 +39,8 @@ class Parser {
                                   j.get<std::uint64_t>(), std::uint64_t{1} << 62))
                             : j.get<long long>();
     if (v < lo || v > hi)
-      error(pointer, "value " + std::to_string(v) + " is outside " + std::to_string(lo) +
-                         ".." + std::to_string(hi));
+      error(pointer, "value " + std::to_string(v) + " is outside " + std::to_string(lo) + ".." +
+                         std::to_string(hi));
     return static_cast<int>(v);
   }
 
@@ -57,7 +57,8 @@ class Parser {
                          std::to_string(kMaxControlPoints));
     std::vector<double> out;
     out.reserve(j.size());
-    for (size_t i = 0; i < j.size(); ++i) out.push_back(number(j[i], pointer + "/" + std::to_string(i)));
+    for (size_t i = 0; i < j.size(); ++i)
+      out.push_back(number(j[i], pointer + "/" + std::to_string(i)));
     return out;
   }
 
@@ -93,8 +94,7 @@ class Parser {
     c.target = *target;
     if (j.contains("name")) c.name = j["name"].get<std::string>();
     if (j.contains("interpolation"))
-      c.interpolation =
-          j["interpolation"] == "step" ? Interpolation::Step : Interpolation::Linear;
+      c.interpolation = j["interpolation"] == "step" ? Interpolation::Step : Interpolation::Linear;
     if (j.contains("amplitude")) c.amplitude = number(j["amplitude"], pointer + "/amplitude");
     if (j.contains("time_curve")) {
       c.time_curve = curve(j["time_curve"], pointer + "/time_curve");
@@ -141,7 +141,8 @@ class Parser {
         if (d.max[i] < d.min[i])
           error("/domain/max/" + std::to_string(i), "domain max is below its min");
         else if (d.max[i] > d.min[i] &&
-                 d.max[i] - d.min[i] < 1e-9 * std::max({1.0, std::fabs(d.min[i]), std::fabs(d.max[i])}))
+                 d.max[i] - d.min[i] <
+                     1e-9 * std::max({1.0, std::fabs(d.min[i]), std::fabs(d.max[i])}))
           error("/domain/max/" + std::to_string(i),
                 "domain is too thin along this axis (make it flat, min = max, or wider)");
       a.domain = d;

@@ -43,7 +43,7 @@ struct Animation {
   FrameRange frames;
   double fps = 24.0;
   std::optional<Box> domain;  // absent: the rest mesh's bounding box
-  Vec3 pivot{0.5, 0.5, 0.5};     // normalised coordinates
+  Vec3 pivot{0.5, 0.5, 0.5};  // normalised coordinates
   bool radians = false;
   std::array<int, 3> rotation_order{0, 1, 2};  // axes in the order the rotations apply
   std::vector<Channel> channels;

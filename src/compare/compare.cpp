@@ -8,9 +8,9 @@
 #include "core/error.h"
 #include "core/file_read.h"
 #include "core/geometry.h"
+#include "fsys/path.h"
 #include "io/mesh_input.h"
 #include "record/journal.h"
-#include "fsys/path.h"
 
 namespace fcd {
 
@@ -143,7 +143,7 @@ std::map<std::string, std::string> manifestFrames(const std::string& path) {
 }
 
 void compareSequences(const FrameSequence& a, const FrameSequence& b, const CompareOptions& o,
-                        CompareReport& report) {
+                      CompareReport& report) {
   const size_t n = std::min(a.frames.size(), b.frames.size());
   for (size_t i = 0; i < n; ++i) {
     Side sa, sb;
@@ -167,8 +167,7 @@ void compareFileSets(const std::map<std::string, std::string>& a,
       continue;
     }
     if (kindOf(path, registry) == Kind::Sequence) {  // a manifest's point cache
-      compareSequences(readSequence(path, registry), readSequence(it->second, registry), o,
-                       report);
+      compareSequences(readSequence(path, registry), readSequence(it->second, registry), o, report);
       continue;
     }
     report.frames.push_back(compareFrames(name, readSide(path, o, registry, diag),

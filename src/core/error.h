@@ -19,7 +19,9 @@ enum class ErrorKind {
   Interrupted = 130,  // stopped by a signal (the CLI exits 128 + the signal number)
 };
 
-inline int exitCode(ErrorKind kind) { return static_cast<int>(kind); }
+inline int exitCode(ErrorKind kind) {
+  return static_cast<int>(kind);
+}
 
 class Error : public std::runtime_error {
  public:

@@ -24,8 +24,7 @@ inline constexpr std::array<ExitCodeRow, 10> kExitCodes{{
      "output cannot be created, or exists (use `--overwrite` or `--resume`), or the folder "
      "holds another job's output"},
     {"74", "I/O error while writing (disk full, file-size limit)"},
-    {"130, 143",
-     "interrupted by SIGINT, SIGTERM: complete frames stay, temporaries are removed"},
+    {"130, 143", "interrupted by SIGINT, SIGTERM: complete frames stay, temporaries are removed"},
 }};
 
 }  // namespace fcd

@@ -53,7 +53,6 @@ class Deformer {
   Vec3 deformPoint(double frame, Vec3 p, Mat3* jacobian) const;
 
   const DomainMap& domain() const { return map_; }
-  std::size_t vertexCount() const { return rest_.size(); }
   bool usesTables() const;
   // How many key tables have been computed so far (each once unless evicted and needed again).
   std::size_t tablesBuilt() const;

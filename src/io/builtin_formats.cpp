@@ -1,12 +1,12 @@
 // The one list of formats. Adding a format is one new file and one line here.
-#include "io/formats/draco/draco.h"
 #include "io/format.h"
+#include "io/formats/draco/draco.h"
 #include "io/formats/glb/glb.h"
+#include "io/formats/mdd/mdd.h"
 #include "io/formats/obj/obj.h"
 #include "io/formats/off/off.h"
-#include "io/formats/ply/ply.h"
-#include "io/formats/mdd/mdd.h"
 #include "io/formats/pc2/pc2.h"
+#include "io/formats/ply/ply.h"
 #include "io/formats/stl/stl.h"
 
 namespace fcd {

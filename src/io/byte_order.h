@@ -29,11 +29,6 @@ inline void appendI32(std::string& out, std::int32_t v, bool big_endian = false)
 inline void appendF32(std::string& out, float v, bool big_endian = false) {
   appendU32(out, std::bit_cast<std::uint32_t>(v), big_endian);
 }
-inline void appendF64(std::string& out, double v) {  // little-endian
-  const auto u = std::bit_cast<std::uint64_t>(v);
-  appendU32(out, static_cast<std::uint32_t>(u & 0xffffffffu));
-  appendU32(out, static_cast<std::uint32_t>(u >> 32));
-}
 
 inline std::uint32_t readU32(const char* p, bool big_endian = false) {
   std::uint32_t v = 0;

@@ -44,7 +44,8 @@ std::vector<FormatOption> FormatRegistry::allOptions() const {
   std::vector<FormatOption> all;
   for (const FormatDescriptor& f : formats_)
     for (const FormatOption& o : f.options)
-      if (std::none_of(all.begin(), all.end(), [&](const FormatOption& a) { return a.name == o.name; }))
+      if (std::none_of(all.begin(), all.end(),
+                       [&](const FormatOption& a) { return a.name == o.name; }))
         all.push_back(o);
   return all;
 }

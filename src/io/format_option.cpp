@@ -12,7 +12,8 @@ int FormatOptions::get(const std::string& name) const {
   return it->second;
 }
 
-FormatOptions resolveOptions(const std::vector<FormatOption>& declared, const FormatOptions& given) {
+FormatOptions resolveOptions(const std::vector<FormatOption>& declared,
+                             const FormatOptions& given) {
   FormatOptions out;
   for (const FormatOption& o : declared) {
     const int value = given.has(o.name) ? given.get(o.name) : o.default_value;

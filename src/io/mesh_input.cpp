@@ -2,8 +2,8 @@
 
 #include "core/error.h"
 #include "core/file_read.h"
-#include "io/mesh_limits.h"
 #include "fsys/path.h"
+#include "io/mesh_limits.h"
 
 namespace fcd {
 

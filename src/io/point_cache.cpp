@@ -53,8 +53,7 @@ std::vector<std::vector<Vec3>> readPointCacheFrames(const std::string& bytes, st
   return out;
 }
 
-void requirePointCacheSize(const std::string& bytes, std::uint64_t need,
-                           const std::string& label) {
+void requirePointCacheSize(const std::string& bytes, std::uint64_t need, const std::string& label) {
   if (bytes.size() != need)
     fail(ErrorKind::DataInvalid, label,
          "point cache is " + std::to_string(bytes.size()) + " bytes, its header says " +

@@ -30,13 +30,13 @@ struct DeformOptions {
   std::optional<Chunk> chunk;        // the part of the range this run writes
   NormalsMode normals = NormalsMode::Analytic;
   FormatOptions format_options;  // the writer options given; the rest keep their defaults
-  std::string name_pattern;  // empty: defaultNamePattern()
-  std::string format;        // writer; empty: the name pattern's extension, else "obj"
-  std::string input_format;  // reader; empty: the mesh's extension
-  bool overwrite = false;    // replace existing outputs, or another job's, instead of refusing
-  bool resume = false;       // skip frames the manifest vouches for (checked); write the rest
-  bool manifest = true;      // keep OUT_DIR/<stem>.<format>.manifest.json
-  int threads = 0;           // 0: one per core
+  std::string name_pattern;      // empty: defaultNamePattern()
+  std::string format;            // writer; empty: the name pattern's extension, else "obj"
+  std::string input_format;      // reader; empty: the mesh's extension
+  bool overwrite = false;        // replace existing outputs, or another job's, instead of refusing
+  bool resume = false;           // skip frames the manifest vouches for (checked); write the rest
+  bool manifest = true;          // keep OUT_DIR/<stem>.<format>.manifest.json
+  int threads = 0;               // 0: one per core
   // Set (by a signal handler) to stop; the run then throws ErrorKind::Interrupted.
   const std::atomic<int>* cancel = nullptr;
   // Called once everything is read and checked, before the first file is touched.

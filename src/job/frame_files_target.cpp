@@ -10,11 +10,11 @@
 #include "fsys/folder_lock.h"
 #include "fsys/stale_temporaries.h"
 #include "job/deform_job.h"
-#include "record/journal.h"
 #include "job/output_target.h"
 #include "job/plan.h"
 #include "job/targets.h"
 #include "job/verify.h"
+#include "record/journal.h"
 
 namespace fcd {
 

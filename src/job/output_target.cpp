@@ -1,9 +1,9 @@
 #include "job/output_target.h"
 
 #include "fsys/folder_lock.h"
-#include "record/journal.h"
 #include "job/plan.h"
 #include "job/targets.h"
+#include "record/journal.h"
 
 namespace fcd {
 

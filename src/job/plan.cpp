@@ -154,9 +154,7 @@ Manifest identityOf(const DeformOptions& o, const JobPlan& p, const std::string&
   m.mesh_checksum = mesh_checksum;
   m.animation_name = fs::path(o.animation_path).filename().string();
   m.animation_checksum = checksumHex(anim_text);
-  m.options = {{"format", p.out->name},
-               {"name", pattern},
-               {"normals", normalsName(o.normals)}};
+  m.options = {{"format", p.out->name}, {"name", pattern}, {"normals", normalsName(o.normals)}};
   // Every option the format declares as changing its bytes, so none can be forgotten.
   for (const FormatOption& option : p.out->options)
     if (option.changes_bytes)

@@ -9,8 +9,8 @@
 #include "anim/animation.h"
 #include "fsys/dir.h"
 #include "job/deform_job.h"
-#include "record/manifest.h"
 #include "mesh/mesh.h"
+#include "record/manifest.h"
 
 namespace fcd {
 

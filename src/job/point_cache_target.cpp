@@ -15,10 +15,10 @@
 #include "fsys/shared_file.h"
 #include "fsys/stale_temporaries.h"
 #include "job/deform_job.h"
-#include "record/journal.h"
 #include "job/plan.h"
 #include "job/targets.h"
 #include "job/verify.h"
+#include "record/journal.h"
 
 namespace fcd {
 

@@ -13,7 +13,9 @@ namespace {
 class StdoutTarget final : public OutputTarget {
  public:
   StdoutTarget(const JobPlan& plan, const DeformOptions& o)
-      : plan_(plan), out_(*o.stdout_sink), encoder_(plan.out->frame_encoder(plan.rest, plan.options)) {}
+      : plan_(plan),
+        out_(*o.stdout_sink),
+        encoder_(plan.out->frame_encoder(plan.rest, plan.options)) {}
 
   std::vector<bool> open() override { return std::vector<bool>(plan_.frames.size(), false); }
 

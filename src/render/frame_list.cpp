@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/error.h"
 #include "anim/frame_spec.h"
+#include "core/error.h"
 
 namespace fcd {
 

@@ -35,9 +35,9 @@ TEST(ExitCodes, ReadmeTableIsTheOneTable) {
 }
 
 TEST(ExitCodes, EveryErrorKindIsListed) {
-  for (ErrorKind k : {ErrorKind::Usage, ErrorKind::DataInvalid, ErrorKind::InputMissing,
-                      ErrorKind::Internal, ErrorKind::OutOfMemory, ErrorKind::CannotCreate,
-                      ErrorKind::IoError})
+  for (ErrorKind k :
+       {ErrorKind::Usage, ErrorKind::DataInvalid, ErrorKind::InputMissing, ErrorKind::Internal,
+        ErrorKind::OutOfMemory, ErrorKind::CannotCreate, ErrorKind::IoError})
     EXPECT_TRUE(listed(exitCode(k))) << exitCode(k);
   for (int code : {0, 1, 130, 143}) EXPECT_TRUE(listed(code)) << code;
 }

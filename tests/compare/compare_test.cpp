@@ -18,7 +18,8 @@ using test::ScratchDir;
 void writeObj(const Mesh& mesh, const std::string& path, size_t moved, Vec3 offset) {
   std::vector<Vec3> p = mesh.positions;
   p[moved] = p[moved] + offset;
-  writeFileAtomic(path, encodeFrame(*objFormat().frame_encoder(mesh, objFormat().resolve()), {1, 0, p, mesh.normals}));
+  writeFileAtomic(path, encodeFrame(*objFormat().frame_encoder(mesh, objFormat().resolve()),
+                                    {1, 0, p, mesh.normals}));
 }
 
 TEST(Compare, FindsTheFrameAndVertexOverTheTolerance) {

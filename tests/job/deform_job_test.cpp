@@ -5,11 +5,11 @@
 #include <atomic>
 #include <sstream>
 
+#include "anim/frame_spec.h"
 #include "core/checksum.h"
 #include "core/error.h"
 #include "core/file_read.h"
 #include "fsys/atomic_file.h"
-#include "anim/frame_spec.h"
 #include "record/journal.h"
 #include "support/golden.h"
 

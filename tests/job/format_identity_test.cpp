@@ -17,15 +17,23 @@ int otherValue(const FormatOption& o) {
 }
 
 std::vector<std::string> optionArgs(const FormatOption& o, int value) {
-  if (o.is_switch) return value ? std::vector<std::string>{"--" + o.name} : std::vector<std::string>{};
+  if (o.is_switch)
+    return value ? std::vector<std::string>{"--" + o.name} : std::vector<std::string>{};
   return {"--" + o.name, std::to_string(value)};
 }
 
 CliResult deform(const std::string& format, const std::string& dir,
                  const std::vector<std::string>& extra) {
-  std::vector<std::string> args{"deform", testdata("anim/taper_twist.json"),
-                                testdata("meshes/test_sphere.obj"), "-o", dir, "--format", format,
-                                "--frames", "1-2", "-q"};
+  std::vector<std::string> args{"deform",
+                                testdata("anim/taper_twist.json"),
+                                testdata("meshes/test_sphere.obj"),
+                                "-o",
+                                dir,
+                                "--format",
+                                format,
+                                "--frames",
+                                "1-2",
+                                "-q"};
   args.insert(args.end(), extra.begin(), extra.end());
   return runCli(args);
 }
@@ -46,8 +54,8 @@ TEST(FormatIdentity, AnOptionThatChangesTheBytesIsInTheIdentity) {
       SCOPED_TRACE(f.name + " --" + o.name);
       ScratchDir base("id_" + f.name), other("id_" + f.name + "_other");
       // PLY's precision shows only in its ASCII form.
-      const std::vector<std::string> context =
-          f.name == "ply" && o.name == "precision" ? std::vector<std::string>{"--ascii"}
+      const std::vector<std::string> context = f.name == "ply" && o.name == "precision"
+                                                   ? std::vector<std::string>{"--ascii"}
                                                    : std::vector<std::string>{};
       ASSERT_EQ(deform(f.name, base.str(), context).code, 0);
       std::vector<std::string> changed = optionArgs(o, otherValue(o));
@@ -74,9 +82,17 @@ TEST(FormatIdentity, AnOptionThatChangesTheBytesIsInTheIdentity) {
 
 TEST(FormatIdentity, AnOptionOfAnotherFormatIsIgnoredWithAWarning) {
   ScratchDir dir("id_warn");
-  std::vector<std::string> args{"deform", testdata("anim/taper.json"), testdata("meshes/cube.obj"),
-                                "-o", dir.str(), "--frames", "1", "--format", "obj",
-                                "--draco-bits", "9"};
+  std::vector<std::string> args{"deform",
+                                testdata("anim/taper.json"),
+                                testdata("meshes/cube.obj"),
+                                "-o",
+                                dir.str(),
+                                "--frames",
+                                "1",
+                                "--format",
+                                "obj",
+                                "--draco-bits",
+                                "9"};
   const CliResult r = runCli(args);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("--draco-bits applies to draco, not obj; ignored"), std::string::npos)

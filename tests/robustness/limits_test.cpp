@@ -8,9 +8,9 @@
 #include <fstream>
 
 #include "anim/animation.h"
+#include "anim/frame_spec.h"
 #include "core/error.h"
 #include "io/mesh_limits.h"
-#include "anim/frame_spec.h"
 #include "job/output_checks.h"
 #include "support/golden.h"
 

@@ -223,10 +223,11 @@ TEST(DracoFormat, CountsTheFileCannotHoldAreRefusedBeforeDracoAllocates) {
   std::string v11 = std::string("DRACO") + '\1' + '\1' + '\1' + '\1' + std::string(2, '\0') + '\0' +
                     std::string(4, '\0') + std::string(8, '\7') + '\0' + std::string(4, '\7') +
                     std::string(4, '\0') + std::string(160, '\0');
-  EXPECT_EQ(dracoError(v11),
-            "d.drc: byte 12: the Draco header claims 117901063 faces, but the 160 bytes after the "
-            "counts cannot encode that many: fcdeform reads at most 128 faces per byte of Draco data "
-            "(damaged file?)");
+  EXPECT_EQ(
+      dracoError(v11),
+      "d.drc: byte 12: the Draco header claims 117901063 faces, but the 160 bytes after the "
+      "counts cannot encode that many: fcdeform reads at most 128 faces per byte of Draco data "
+      "(damaged file?)");
   // A current edgebreaker file: the face count is a varint after the vertex count.
   const Mesh cube = loadTestMesh("cube.obj");
   std::string eb = dracoLibraryEncode(cube, draco::MESH_EDGEBREAKER_ENCODING, 10, false);

@@ -7,9 +7,9 @@
 #include <fstream>
 
 #include "core/error.h"
+#include "fsys/path.h"
 #include "io/formats/obj/obj.h"
 #include "support/golden.h"
-#include "fsys/path.h"
 
 namespace fcd {
 namespace {

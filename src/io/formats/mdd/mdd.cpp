@@ -1,8 +1,8 @@
 // MDD: big-endian; int32 frames, int32 points, float32 time per frame in seconds, then the
 // frames.
+#include "io/formats/mdd/mdd.h"
 #include "core/error.h"
 #include "io/byte_order.h"
-#include "io/formats/mdd/mdd.h"
 #include "io/point_cache.h"
 
 namespace fcd {

@@ -12,8 +12,8 @@
 #include <string_view>
 
 #include "core/error.h"
-#include "io/mesh_limits.h"
 #include "io/formats/obj/obj.h"
+#include "io/mesh_limits.h"
 
 #include <tiny_obj_loader.h>
 

@@ -3,8 +3,8 @@
 #include <string>
 
 #include "io/common_options.h"
-#include "io/number_format.h"
 #include "io/formats/obj/obj.h"
+#include "io/number_format.h"
 
 namespace fcd {
 
@@ -12,7 +12,8 @@ namespace {
 
 class ObjEncoder final : public FrameEncoder {
  public:
-  ObjEncoder(const Mesh& rest, const FormatOptions& o) : rest_(rest), precision_(o.get("precision")) {
+  ObjEncoder(const Mesh& rest, const FormatOptions& o)
+      : rest_(rest), precision_(o.get("precision")) {
     formatFixedParts();
   }
 

@@ -1,10 +1,10 @@
 #include "io/formats/off/off.h"
 
 #include "core/error.h"
-#include "io/mesh_encoding.h"
 #include "io/common_options.h"
-#include "io/number_format.h"
 #include "io/formats/off/off_guard.h"
+#include "io/mesh_encoding.h"
+#include "io/number_format.h"
 
 namespace fcd {
 
@@ -16,7 +16,8 @@ Mesh readOff(const std::string& bytes, const std::string& label, Diagnostics& di
 
 class OffEncoder final : public FrameEncoder {
  public:
-  OffEncoder(const Mesh& rest, const FormatOptions& o) : rest_(rest), precision_(o.get("precision")) {}
+  OffEncoder(const Mesh& rest, const FormatOptions& o)
+      : rest_(rest), precision_(o.get("precision")) {}
 
   void encode(const FrameView& frame, ByteSink& sink) const override {
     std::string out;

@@ -5,10 +5,10 @@
 
 #include "core/error.h"
 #include "io/byte_order.h"
-#include "io/mesh_encoding.h"
 #include "io/common_options.h"
-#include "io/number_format.h"
 #include "io/formats/ply/ply_guard.h"
+#include "io/mesh_encoding.h"
+#include "io/number_format.h"
 
 namespace fcd {
 
@@ -104,10 +104,9 @@ FormatDescriptor plyFormat() {
   f.name = "ply";
   f.extensions = {"ply"};
   f.summary = "PLY, one file per frame: binary little-endian float32, or ASCII (read: OpenMesh)";
-  f.options = {{.name = "ascii",
-                .is_switch = true,
-                .help = "Write ASCII instead of binary little-endian"},
-               precisionOption()};
+  f.options = {
+      {.name = "ascii", .is_switch = true, .help = "Write ASCII instead of binary little-endian"},
+      precisionOption()};
   f.carries = {.faces = true,
                .texcoords = false,
                .corner_normals = false,

@@ -1,6 +1,5 @@
 #include "io/formats/stl/stl.h"
 
-
 #include "core/error.h"
 #include "io/byte_order.h"
 #include "io/mesh_encoding.h"
