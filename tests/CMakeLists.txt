@@ -17,6 +17,7 @@ add_executable(fcdeform_tests
   fsys/temp_name_test.cpp
   io/builtin_formats_test.cpp
   io/byte_sink_test.cpp
+  io/format_sniff_test.cpp
   io/formats/draco_test.cpp
   io/formats/glb_test.cpp
   io/number_format_test.cpp
@@ -48,6 +49,7 @@ add_executable(fcdeform_tests
   robustness/inputs_test.cpp
   robustness/limits_test.cpp
   robustness/obj_reader_holes_test.cpp
+  robustness/peer_files_test.cpp
   support/golden.cpp
   support/subprocess.cpp
   support/test_main.cpp

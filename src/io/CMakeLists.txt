@@ -3,6 +3,7 @@ add_library(fcd_io STATIC
   builtin_formats.cpp
   byte_sink.cpp
   format.cpp
+  format_sniff.cpp
   formats/draco/draco.cpp
   formats/draco/draco_guard.cpp
   formats/glb/glb.cpp

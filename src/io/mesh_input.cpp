@@ -1,11 +1,27 @@
 #include "io/mesh_input.h"
 
+#include <algorithm>
+#include <cctype>
+
 #include "core/error.h"
 #include "core/file_read.h"
-#include "io/mesh_limits.h"
 #include "fsys/path.h"
+#include "io/format_sniff.h"
+#include "io/mesh_limits.h"
 
 namespace fcd {
+
+namespace {
+
+std::string displayName(const std::string& name) {
+  if (name == "draco") return "Draco";
+  std::string upper = name;
+  std::transform(upper.begin(), upper.end(), upper.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+  return upper;
+}
+
+}  // namespace
 
 const FormatDescriptor& inputFormatFor(const std::string& path, const std::string& format,
                                        const FormatRegistry& registry) {
@@ -19,14 +35,37 @@ const FormatDescriptor& inputFormatFor(const std::string& path, const std::strin
   return *f;
 }
 
+Mesh readMesh(const std::string& bytes, const FormatDescriptor& f, const std::string& label,
+              const FormatRegistry& registry, Diagnostics& diag) {
+  // A file of another format would get the named reader's complaint about its first bytes,
+  // which says nothing of what went wrong.
+  const std::string looks = sniffMeshFormat(bytes);
+  if (const FormatDescriptor* other = looks.empty() ? nullptr : registry.byName(looks);
+      other && other->name != f.name) {
+    const std::string name = displayName(other->name);
+    const bool an = name == "OBJ" || name == "OFF" || name == "STL";  // said "an oh-bee-jay"
+    const std::string what = "read as " + displayName(f.name) + ", but it looks like " +
+                             (an ? "an " : "a ") + name + " file";
+    if (!other->canRead())
+      fail(ErrorKind::DataInvalid, label,
+           what +
+               ", which fcdeform writes but does not read (convert it to OBJ or PLY, e.g. "
+               "with Blender or assimp)");
+    fail(ErrorKind::DataInvalid, label,
+         what + "; name it ." + other->extensions.front() + " or pass --input-format " +
+             other->name);
+  }
+  Mesh mesh = f.read(bytes, label, diag);
+  checkMesh(mesh, label);
+  return mesh;
+}
+
 Mesh loadMesh(const std::string& path, const std::string& format, const FormatRegistry& registry,
               Diagnostics& diag) {
   const FormatDescriptor& f = inputFormatFor(path, format, registry);
   // The file is held in memory while a reader builds the mesh from it (docs/robustness.md).
   const std::string bytes = readFile(path, meshFileLimitBytes());
-  Mesh mesh = f.read(bytes, path, diag);
-  checkMesh(mesh, path);
-  return mesh;
+  return readMesh(bytes, f, path, registry, diag);
 }
 
 }  // namespace fcd

@@ -15,6 +15,12 @@ namespace fcd {
 Mesh loadMesh(const std::string& path, const std::string& format, const FormatRegistry& registry,
               Diagnostics& diag);
 
+// Reads |bytes| (the file |label| names) with |f| and checks the result. Throws fcd::Error
+// (DataInvalid) for a bad mesh, or for a file whose signature is another readable format's,
+// with a message that names that format.
+Mesh readMesh(const std::string& bytes, const FormatDescriptor& f, const std::string& label,
+              const FormatRegistry& registry, Diagnostics& diag);
+
 // The format a reader would use for |path| and |format|, or a Usage error.
 const FormatDescriptor& inputFormatFor(const std::string& path, const std::string& format,
                                        const FormatRegistry& registry);

@@ -84,8 +84,7 @@ void readRestMesh(const DeformOptions& o, const FormatRegistry& registry, Diagno
   std::string file;
   if (!o.mesh_bytes) file = readFile(o.mesh_path, meshFileLimitBytes());
   const std::string& bytes = o.mesh_bytes ? *o.mesh_bytes : file;
-  Mesh input = in_format.read(bytes, label, diag);
-  checkMesh(input, label);
+  Mesh input = readMesh(bytes, in_format, label, registry, diag);
   mesh_checksum = checksumHex(bytes);
   p.rest = o.normals == NormalsMode::Recompute ? withVertexNormalSlots(std::move(input))
            : o.normals == NormalsMode::None    ? withoutNormals(std::move(input))

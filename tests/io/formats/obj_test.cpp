@@ -240,6 +240,55 @@ TEST(Obj, BadFilesNameFileAndLine) {
   EXPECT_EQ(readError("").where(), "bad.obj");
 }
 
+// The OBJ spec's optional weight w (tinyobjloader's cube-vertex-w-component.obj).
+TEST(Obj, AVertexMayCarryAWeight) {
+  Diagnostics diag;
+  const Mesh m = readObj("v 0 0 0 0.1 \nv 1 0 0 1\nv 0 1 0 0.5\nf 1 2 3\n", "w.obj", diag);
+  EXPECT_EQ(m.positions, (std::vector<Vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}));
+  EXPECT_TRUE(m.colors.empty());
+  EXPECT_EQ(readError("v 0 0 0 nan\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").where(), "bad.obj:1");
+  EXPECT_NE(std::string(readError("v 0 0 0 1 1\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").what())
+                .find("a vertex needs 3 coordinates (and an optional weight, or an RGB colour)"),
+            std::string::npos);
+}
+
+// tinyobjloader reads an empty field as the next corner's number ("1// 2//": normal 2); the
+// fields are empty, so the corners have no normal or texture coordinate (trimesh's
+// polygonfaces.obj and jacked.obj).
+TEST(Obj, EmptyIndexFieldsAreAbsent) {
+  const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvn 0 0 1\n";
+  for (const char* face : {"f 1// 2// 3//", "f 1/ 2/ 3/", "f 1/1/ 2/2/ 3/3/", "f 1//1 2// 3//"}) {
+    Diagnostics diag;
+    const Mesh m = readObj(tri + face + "\nf 3 2 1\n", "e.obj", diag);
+    ASSERT_EQ(m.faceCount(), 2u) << face;
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(m.corners[k].v, k) << face;
+    const bool vt = std::string(face).find("/1/") != std::string::npos;
+    EXPECT_EQ(m.corners[1].vt, vt ? 1 : -1) << face;
+    EXPECT_EQ(m.corners[1].vn, -1) << face;
+    EXPECT_EQ(m.corners[3].v, 2) << face;
+  }
+  // Without a final newline and with CRLF lines too.
+  Diagnostics diag;
+  EXPECT_EQ(readObj(tri + "f 1/1/ 2/2/ 3/3/\r\nf 3/3/ 2/2/ 1/1/", "e.obj", diag).faceCount(), 2u);
+}
+
+// A colour is not geometry: one that is not a finite number (trimesh's nancolor.obj) is white,
+// with one warning; coordinates must still be finite.
+TEST(Obj, ColoursThatAreNotNumbersAreWhite) {
+  Diagnostics diag;
+  const Mesh m = readObj("v 0 0 0 0.5 0.5 0.5\nv 1 0 0 nan nan nan\nv 0 1 0 inf 0 0\nf 1 2 3\n",
+                         "c.obj", diag);
+  ASSERT_EQ(m.colors.size(), 3u);
+  EXPECT_EQ(m.colors[0], (Vec3{0.5, 0.5, 0.5}));
+  EXPECT_EQ(m.colors[1], (Vec3{1, 1, 1}));
+  EXPECT_EQ(m.colors[2], (Vec3{1, 1, 1}));
+  EXPECT_EQ(diag.warnings(),
+            std::vector<std::string>{
+                "c.obj:2: 2 vertex colours are not finite numbers; those vertices are white"});
+  EXPECT_EQ(readError("v 0 0 0 red 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").where(), "bad.obj:1");
+  EXPECT_EQ(readError("v nan 0 0 1 1 1\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").where(), "bad.obj:1");
+}
+
 TEST(Obj, ByteOrderMarkAndLineElements) {
   Diagnostics diag;
   const Mesh m = readObj("\xEF\xBB\xBFv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nl 1 2\n", "b.obj", diag);

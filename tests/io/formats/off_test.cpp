@@ -106,13 +106,13 @@ TEST(OffFormat, HugeCountsAreRejectedBeforeOpenMeshSeesThem) {
 
 TEST(OffFormat, HeaderChecksNameTheLine) {
   EXPECT_EQ(offError("OFF\n# a comment\n\nthree faces\n", "bad.off"),
-            "bad.off:2: a comment where the counts belong: OpenMesh's OFF reader does not skip "
-            "comments, so the counts (vertices faces edges) must be the line after OFF");
+            "bad.off:4: the OFF counts line needs three whole numbers (vertices faces edges), not "
+            "'three'");
   EXPECT_EQ(offError("OFF\n\n3 1\n0 0 0\n"),
             "t.off:4: the OFF counts line needs three whole numbers (vertices faces edges), not "
             "'0'");
-  EXPECT_EQ(offError("OFF\n3 1 0 # counts\n"),
-            "t.off:2: a comment after the counts: OpenMesh's OFF reader does not skip comments");
+  EXPECT_EQ(offError("OFF\n3 1 0 4\n"),
+            "t.off:2: the OFF counts line holds more than three numbers (vertices faces edges)");
   EXPECT_EQ(offError("PLY\n"),
             "t.off:1: not an OFF file (the first line must start with [ST][C][N]OFF)");
   EXPECT_EQ(offError("OFFICE\n"),
@@ -162,8 +162,8 @@ TEST(OffFormat, TheBodyIsReadAsOpenMeshReadsIt) {
             "t.off:6: vertex index 3 is out of range (3 vertices)");
   EXPECT_EQ(offError(head + "0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n"),
             "t.off:6: truncated OFF: face 0 has 4 corners, the file ends after 3");
-  EXPECT_EQ(offError("OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 0.5 0 0\n3 0 2 1\n"),
-            "t.off:6: face 1 needs a corner count, not '0.5' (face colours need a COFF header)");
+  // A colour may follow a face's indices in any variant (the OFF format has it so).
+  EXPECT_EQ(offError("OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 0.5 0 0\n3 0 2 1\n"), "accepted");
   EXPECT_EQ(offError("COFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 0.5 0 0\n3 0 2 1\n"), "accepted");
   // OpenMesh prints to stderr on a colour of other than 0 to 6 values.
   EXPECT_EQ(offError("COFF\n3 1 0\n0 0 0 1 2 3 4 5 6 7\n1 0 0\n0 1 0\n3 0 1 2\n"),
@@ -180,6 +180,35 @@ TEST(OffFormat, TheBodyIsReadAsOpenMeshReadsIt) {
             "t.off: truncated OFF: the header declares 1 faces, the file ends before face 0");
 }
 
+std::string binaryOff(bool big_endian, const std::string& magic = "OFF BINARY");
+
+// Comments run from '#' to the end of any line (trimesh's comments.off has them before the
+// counts and after a vertex); OpenMesh skips none, so it gets the file without them, and
+// without the face colours, which it would read as the next face.
+TEST(OffFormat, OpenMeshIsGivenTheFileWithoutCommentsAndFaceColours) {
+  const std::string file =
+      "OFF # cube\n#\n# a comment\n\n3 2 0 # counts\n0 0 0\n1 0 0 # weird\n0 1 0\n"
+      "# faces\n3 0 1 2 1.0 0.0 0.0 0.75 # red\n  3  0 2 1\n";
+  const GuardedOff g = guardOffFile(file, "c.off");
+  EXPECT_EQ(g.bytes, "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 2 1\n");
+  Diagnostics diag;
+  const Mesh m = builtinFormats().byName("off")->read(file, "c.off", diag);
+  EXPECT_EQ(m.positions, (std::vector<Vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}));
+  EXPECT_EQ(m.faceCount(), 2u);
+  EXPECT_TRUE(diag.warnings().empty());
+  // COFF keeps its vertex colours, without the comments.
+  const GuardedOff c = guardOffFile(
+      "COFF\n3 1 0\n0 0 0 255 0 0 # red\n1 0 0 0 255 0\n0 1 0 0 0 255\n"
+      "3 0 1 2 9 9 9\n",
+      "c.off");
+  EXPECT_EQ(c.bytes, "COFF\n3 1 0\n0 0 0 255 0 0\n1 0 0 0 255 0\n0 1 0 0 0 255\n3 0 1 2\n");
+  // Places in messages are the file's.
+  EXPECT_EQ(offError("OFF\n# c\n3 1 0\n0 0 0 # c\n1 0 0\n0 1 0\n# c\n3 0 1 7 # c\n"),
+            "t.off:8: vertex index 7 is out of range (3 vertices)");
+  // Binary OFF goes to OpenMesh as it is.
+  EXPECT_TRUE(guardOffFile(binaryOff(false), "b.off").bytes.empty());
+}
+
 TEST(OffFormat, AFaceWithHugelyManyCornersIsRefused) {
   // OpenMesh compares all pairs of a face's corners: 60000 corners took 1.5 s.
   std::string bytes = "OFF\n60000 1 0\n";
@@ -194,7 +223,7 @@ TEST(OffFormat, AFaceWithHugelyManyCornersIsRefused) {
 }
 
 // Binary OFF as OpenMesh 9.0 reads it: little-endian, whatever the OFF spec says.
-std::string binaryOff(bool big_endian, const std::string& magic = "OFF BINARY") {
+std::string binaryOff(bool big_endian, const std::string& magic) {
   std::string b = magic + "\n";
   for (std::uint32_t v : {3u, 1u, 0u}) appendU32(b, v, big_endian);
   for (float x : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f}) appendF32(b, x, big_endian);

@@ -215,21 +215,100 @@ TEST(PlyFormat, AVersionThatIsNotANumberIsRefused) {
             "t.ply:3: element 'vertex' has no valid count ('4294967296')");
 }
 
-TEST(PlyFormat, TheBinaryBodyStartsWhereOpenMeshStartsIt) {
-  EXPECT_EQ(plyError(binaryPly()), "accepted");
-  // OpenMesh counts 12 bytes from the end of the previous word: a comment line or trailing
-  // blanks before end_header move the body.
-  EXPECT_EQ(plyError(binaryPly("property list uchar int vertex_indices\n", "comment last\n")),
-            "t.ply:10: a comment is the last line before end_header: OpenMesh 9.0 then reads the "
-            "binary data from the wrong byte (move the comment up)");
-  EXPECT_EQ(plyError(binaryPly("property list uchar int vertex_indices  \n")),
-            "t.ply:9: end_header must be a line of its own, right after the previous header line "
-            "and without trailing blanks: OpenMesh 9.0 finds the binary data by counting bytes "
-            "from there");
-  std::string crlf = binaryPly();
-  for (std::size_t k = crlf.find("\nend_header\n") + 12; k-- > 0;)
-    if (crlf[k] == '\n') crlf.insert(k, "\r");
-  EXPECT_EQ(plyError(crlf), "accepted");
+// What OpenMesh is given for |bytes|, read back through the PLY reader.
+Mesh readPly(const std::string& bytes, Diagnostics& diag) {
+  return builtinFormats().byName("ply")->read(bytes, "t.ply", diag);
+}
+
+// |bytes| with its header's line ends (up to end_header's) replaced by |end|.
+std::string withHeaderLineEnds(std::string bytes, const std::string& end) {
+  const std::size_t header = bytes.find("end_header\n") + 11;
+  std::string out;
+  for (std::size_t k = 0; k < header; ++k) out += bytes[k] == '\n' ? end : std::string(1, bytes[k]);
+  return out + bytes.substr(header);
+}
+
+// OpenMesh counts 12 bytes from the end of the word before end_header to find a binary body: a
+// comment line, trailing blanks or a bare-CR line end there moved it. It is given a minimal
+// header now, so any header layout reads right.
+TEST(PlyFormat, TheBinaryBodyStartsAfterTheEndHeaderLine) {
+  const std::vector<Vec3> want = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  const std::string layouts[] = {
+      binaryPly(),
+      binaryPly("property list uchar int vertex_indices\n", "comment last\n"),
+      binaryPly("property list uchar int vertex_indices  \n"),
+      withHeaderLineEnds(binaryPly(), "\r\n"),
+      withHeaderLineEnds(binaryPly("property list uchar int vertex_indices \t\n"), "\r\n"),
+      withHeaderLineEnds(binaryPly(), "\r"),
+      "\n\n" + binaryPly().substr(0, 4) + "\n" + binaryPly().substr(4),  // blank lines: no
+  };
+  for (std::size_t i = 0; i + 1 < std::size(layouts); ++i) {
+    EXPECT_EQ(plyError(layouts[i]), "accepted") << i;
+    Diagnostics diag;
+    const Mesh m = readPly(layouts[i], diag);
+    EXPECT_EQ(m.positions, want) << i;
+    ASSERT_EQ(m.faceCount(), 1u) << i;
+    EXPECT_TRUE(diag.warnings().empty()) << i;
+  }
+  EXPECT_EQ(plyError(layouts[std::size(layouts) - 1]),
+            "t.ply:1: not a PLY file (it does not start with a 'ply' line)");
+  // A bare-CR header ends at its CR even when the body's first byte is an LF (0x0a).
+  std::string cr = withHeaderLineEnds(binaryPly(), "\r");
+  const std::size_t body = cr.find("end_header\r") + 11;
+  cr[body] = '\n';  // x of vertex 0: 0x0000000a, a tiny denormal
+  Diagnostics diag;
+  const Mesh m = readPly(cr, diag);
+  EXPECT_GT(m.positions[0].x, 0);
+  EXPECT_LT(m.positions[0].x, 1e-40);
+  EXPECT_EQ(m.positions[2], (Vec3{0, 1, 0}));
+  EXPECT_EQ(plyError(binaryPly("property list uchar int vertex_indices\n", "end_header x\n")),
+            "t.ply:9: end_header must be a line of its own");
+}
+
+// OpenMesh gets the vertex element with what it reads and the face element with only its
+// vertex_indices; other properties and elements are dropped wherever they are.
+TEST(PlyFormat, OpenMeshIsGivenAMinimalPly) {
+  const std::string head = "ply\nformat ascii 1.0\ncomment c\nelement vertex 3\n" + kXyz +
+                           "property float quality\nproperty list uchar int tags\n"
+                           "property uchar red\nproperty uchar green\nproperty uchar blue\n"
+                           "element material 1\nproperty float shine\n"
+                           "element face 1\nproperty uchar flags\n"
+                           "property list int uint vertex_index\nproperty list uchar float uv\n"
+                           "element extra 1\nproperty float e\nend_header\n";
+  const std::string body =
+      "0 0 0 0.5 2 7 8 255 0 0\n1 0 0 1 0 0 255 0\n0 1 0 2 1 9 0 0 255\n0.9\n"
+      "3 3 0 1 2 2 0.5 0.5\nnot read\n";
+  const GuardedPly g = guardPlyFile(head + body, "t.ply");
+  EXPECT_EQ(g.bytes, "ply\nformat ascii 1.0\nelement vertex 3\n" + kXyz +
+                         "property uchar red\nproperty uchar green\nproperty uchar blue\n"
+                         "element face 1\nproperty list int uint vertex_indices\nend_header\n"
+                         "0 0 0 255 0 0\n1 0 0 0 255 0\n0 1 0 0 0 255\n3 0 1 2\n");
+  EXPECT_EQ(*g.input.vertices, 3u);
+  EXPECT_EQ(*g.input.faces, 1u);
+  Diagnostics diag;
+  const Mesh m = readPly(head + body, diag);
+  ASSERT_EQ(m.colors.size(), 3u);
+  EXPECT_EQ(m.colors[1], (Vec3{0, 1, 0}));
+  EXPECT_EQ(m.positions[1], (Vec3{1, 0, 0}));
+  // Binary: the same, with the list count written as int.
+  std::string b = "ply\nformat binary_big_endian 1.0\nelement vertex 3\n" + kXyz +
+                  "property list uchar short tags\nelement face 1\nproperty uchar flags\n"
+                  "property list uint16 int vertex_indices\nelement extra 2\nproperty short e\n"
+                  "end_header\n";
+  for (float x : {0.f, 0.f, 0.f}) appendF32(b, x, true);
+  b += std::string("\x01\x00\x07", 3);  // tags: one short
+  for (float x : {1.f, 0.f, 0.f}) appendF32(b, x, true);
+  b += '\0';
+  for (float x : {0.f, 1.f, 0.f}) appendF32(b, x, true);
+  b += '\0';
+  b += std::string("\x05\x00\x03", 3);  // flags, count
+  for (std::uint32_t i : {0u, 1u, 2u}) appendU32(b, i, true);
+  b += std::string(4, '\0');
+  Diagnostics bdiag;
+  const Mesh bm = readPly(b, bdiag);
+  EXPECT_EQ(bm.positions, (std::vector<Vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}));
+  ASSERT_EQ(bm.faceCount(), 1u);
+  EXPECT_TRUE(bdiag.warnings().empty());
 }
 
 TEST(PlyFormat, TheBinaryBodyIsScannedRecordByRecord) {
@@ -249,28 +328,48 @@ TEST(PlyFormat, TheBinaryBodyIsScannedRecordByRecord) {
   EXPECT_EQ(plyError(b), "t.ply: byte " + std::to_string(b.size() - 16) +
                              ": face 0 claims a list of -1 entries, more than the rest of the "
                              "file holds (damaged file?)");
-  EXPECT_EQ(plyError(binaryPly() + "x"),
-            "t.ply: byte " + std::to_string(binaryPly().size()) +
-                ": 1 bytes follow the last element the header declares (damaged file?)");
+  // Bytes after the last element are ignored, with a warning (OpenMesh's own test file
+  // cube-minimal-extra-elements-binary.ply has some).
+  Diagnostics diag;
+  EXPECT_EQ(readPly(binaryPly() + "xyz", diag).faceCount(), 1u);
+  EXPECT_EQ(diag.warnings(),
+            std::vector<std::string>{"t.ply: byte " + std::to_string(binaryPly().size()) +
+                                     ": 3 bytes follow the last element the header declares; "
+                                     "they are ignored"});
+  // Lists in other elements are walked too.
+  b = binaryPly("property list uchar int vertex_indices\n",
+                "element extra 1\nproperty list uchar double d\n");
+  EXPECT_EQ(plyError(b + "\x02" + std::string(16, '\0')), "accepted");
+  EXPECT_EQ(plyError(b + "\x03" + std::string(16, '\0')),
+            "t.ply: byte " + std::to_string(b.size()) +
+                ": extra 0 claims a list of 3 entries, more than the rest of the file holds "
+                "(damaged file?)");
 }
 
 TEST(PlyFormat, PropertiesOpenMeshMisreadsAreRefused) {
+  // What OpenMesh does not get cannot be misread: lists anywhere, face properties before
+  // vertex_indices, any integer list count.
   const std::string head = "ply\nformat binary_little_endian 1.0\nelement vertex 3\n";
   EXPECT_EQ(plyError(head + "property int x\nproperty float y\nproperty float z\nend_header\n"),
             "t.ply:4: property 'x' of element 'vertex' must be float or double for OpenMesh 9.0, "
             "not 'int'");
   EXPECT_EQ(plyError(head + kXyz + "property double red\nend_header\n"),
             "t.ply:7: colour property 'red' of element 'vertex' is a double, which OpenMesh 9.0 "
-            "misreads (use uchar or float)");
-  EXPECT_EQ(plyError(head + kXyz + "property list uchar float extra\nend_header\n"),
-            "t.ply:7: list property 'extra' of element 'vertex': OpenMesh 9.0 reads only the "
-            "faces' vertex_indices list and misreads the records that hold another");
-  EXPECT_EQ(plyError(binaryPly("property uchar flags\nproperty list uchar int vertex_indices\n")),
-            "t.ply:8: the face element must start with a 'vertex_indices' list: OpenMesh 9.0 "
-            "drops properties before it and misreads the faces");
-  EXPECT_EQ(plyError(binaryPly("property list uint int vertex_indices\n")),
-            "t.ply:8: OpenMesh 9.0 reads list counts of type uchar, uint8, uint16 or int, not "
-            "'uint'");
+            "misreads (convert it to uchar or float, e.g. with MeshLab or trimesh)");
+  EXPECT_EQ(plyError(head + kXyz + "property list uchar float extra\nend_header\n" +
+                     std::string(39, '\0')),
+            "accepted");
+  std::string flags = binaryPly("property uchar flags\nproperty list uchar int vertex_indices\n");
+  flags.insert(flags.size() - 13, 1, '\x09');
+  EXPECT_EQ(plyError(flags), "accepted");
+  std::string uint_count = binaryPly("property list uint int vertex_indices\n");
+  uint_count.insert(uint_count.size() - 12, 3, '\0');
+  EXPECT_EQ(plyError(uint_count), "accepted");
+  EXPECT_EQ(plyError(binaryPly("property list float int vertex_indices\n")),
+            "t.ply:8: the count type of list 'vertex_indices' must be an integer type, not "
+            "'float'");
+  EXPECT_EQ(plyError(binaryPly("property uchar flags\n")),
+            "t.ply:7: the face element has no 'vertex_indices' list");
   EXPECT_EQ(plyError(head + "property float x\nproperty float y\nend_header\n"),
             "t.ply:3: the vertex element needs the properties x, y and z, once each");
 }

@@ -1,9 +1,12 @@
 // OBJ through tinyobjloader, checked against an independent scan of the same text.
 // tinyobjloader 2.0.0rc10 reports success where it should not (indices past the arrays,
 // wrapped huge indices, nan read as 0, a line lost after a byte-order mark), so the scan reads
-// first and refuses, with the line, any number that is not finite and any index out of range;
-// then every count and index tinyobjloader streams through its callbacks must match the scan.
-// Its callbacks do not carry vertex colours: those come from the scan.
+// first and refuses, with the line, any coordinate that is not finite and any index out of
+// range; then every count and index tinyobjloader streams through its callbacks must match the
+// scan. Its callbacks do not carry vertex colours: those come from the scan, and a colour that
+// is not a finite number (trimesh's nancolor.obj) is white, with a warning: colours are not
+// geometry. tinyobjloader reads an empty index field ("1//", "2/2/") as the next corner's
+// number (atoi skips the blank), so such face lines reach it with the empty fields removed.
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -33,6 +36,14 @@ struct ObjScan {
   std::size_t positions = 0, texcoords = 0, normals = 0;
   std::vector<Vec3> colors;  // per position once any vertex has one; white where none is given
   std::size_t dropped_elements = 0;  // l and p statements
+  std::size_t bad_colors = 0;        // vertices whose colour is not finite
+  std::size_t first_bad_color_line = 0;
+  // Face lines to give tinyobjloader rewritten: where they are in the text, and what instead.
+  struct Edit {
+    std::size_t pos, length;
+    std::string text;
+  };
+  std::vector<Edit> face_edits;
 };
 
 class Scanner {
@@ -50,6 +61,7 @@ class Scanner {
       size_t end = text_.find('\n', pos);
       if (end == std::string_view::npos) end = text_.size();
       ++line_;
+      const size_t start = pos;
       std::string_view line = text_.substr(pos, end - pos);
       pos = end + 1;
       if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
@@ -57,12 +69,15 @@ class Scanner {
       if (tok_.empty() || tok_[0][0] == '#') continue;
       const std::string_view key = tok_[0];
       if (key == "v") {
-        if (tok_.size() != 4 && tok_.size() != 7)
-          error("a vertex needs 3 coordinates (or 3 and an RGB colour)");
-        numbers(1);
+        if (tok_.size() != 4 && tok_.size() != 5 && tok_.size() != 7)
+          error("a vertex needs 3 coordinates (and an optional weight, or an RGB colour)");
+        for (size_t i = 1; i < (tok_.size() == 5 ? 5u : 4u); ++i) number(i);  // x y z [w]
         if (tok_.size() == 7) {
           s.colors.resize(s.positions, Vec3{1, 1, 1});
-          s.colors.push_back({number(4), number(5), number(6)});
+          const Vec3 c{colorValue(4), colorValue(5), colorValue(6)};
+          const bool finite = std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z);
+          if (!finite && s.bad_colors++ == 0) s.first_bad_color_line = line_;
+          s.colors.push_back(finite ? c : Vec3{1, 1, 1});
         }
         ++s.positions;
       } else if (key == "vt") {
@@ -75,8 +90,13 @@ class Scanner {
         ++s.normals;
       } else if (key == "f") {
         if (tok_.size() < 4) error("a face needs at least 3 corners");
-        for (size_t i = 1; i < tok_.size(); ++i) s.corners.push_back(corner(tok_[i], s));
+        bool empty_field = false;
+        for (size_t i = 1; i < tok_.size(); ++i) {
+          s.corners.push_back(corner(tok_[i], s));
+          empty_field = empty_field || tok_[i].back() == '/';
+        }
         s.face_offsets.push_back(static_cast<std::uint32_t>(s.corners.size()));
+        if (empty_field) s.face_edits.push_back({start, line.size(), withoutEmptyFields()});
       } else if (key == "o" || key == "g" || key == "s" || key == "usemtl" || key == "mtllib") {
         s.statements.push_back(
             {static_cast<std::uint32_t>(s.face_offsets.size() - 1), std::string(line)});
@@ -113,6 +133,36 @@ class Scanner {
 
   void numbers(size_t from) const {
     for (size_t i = from; i < tok_.size(); ++i) number(i);
+  }
+
+  // A colour component: a number, finite or not ("nan" reads as NaN).
+  double colorValue(size_t i) const {
+    double v = 0;
+    const auto t = tok_[i];
+    const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+    if (r.ec != std::errc() || r.ptr != t.data() + t.size())
+      error("'" + std::string(t) + "' is not a number");
+    return v;
+  }
+
+  // The current face line with its corners' empty index fields left out: "1//" is "1",
+  // "2/2/" is "2/2", "3//4" stays.
+  std::string withoutEmptyFields() const {
+    std::string out = "f";
+    for (size_t i = 1; i < tok_.size(); ++i) {
+      const std::string_view t = tok_[i];
+      const size_t a = t.find('/');
+      const size_t b = a == t.npos ? t.npos : t.find('/', a + 1);
+      const std::string_view v = t.substr(0, a);
+      const std::string_view vt =
+          a == t.npos ? std::string_view() : t.substr(a + 1, b == t.npos ? t.npos : b - a - 1);
+      const std::string_view vn = b == t.npos ? std::string_view() : t.substr(b + 1);
+      out += ' ';
+      out += v;
+      if (!vt.empty()) out += "/" + std::string(vt);
+      if (!vn.empty()) out += (vt.empty() ? "//" : "/") + std::string(vn);
+    }
+    return out;
   }
 
   std::int32_t index(std::string_view t, std::size_t count, const char* what) const {
@@ -235,7 +285,19 @@ Mesh readObj(const std::string& bytes, const std::string& label, Diagnostics& di
     ++r.texcoords;
   };
   cb.index_cb = [](void* u, tinyobj::index_t* ix, int n) { static_cast<Reading*>(u)->face(ix, n); };
-  MemoryBuffer buffer(text);
+  // The text with the face lines rewritten where tinyobjloader would misread them.
+  std::string edited;
+  if (!scan.face_edits.empty()) {
+    edited.reserve(text.size());
+    std::size_t from = 0;
+    for (const ObjScan::Edit& e : scan.face_edits) {
+      edited.append(text.substr(from, e.pos - from));
+      edited += e.text;
+      from = e.pos + e.length;
+    }
+    edited.append(text.substr(from));
+  }
+  MemoryBuffer buffer(scan.face_edits.empty() ? text : std::string_view(edited));
   std::istream in(&buffer);
   std::string warn, err;
   // No material reader: a mesh never makes fcdeform open another file.
@@ -254,6 +316,10 @@ Mesh readObj(const std::string& bytes, const std::string& label, Diagnostics& di
   mesh.corners = std::move(scan.corners);
   mesh.face_offsets = std::move(scan.face_offsets);
   mesh.statements = std::move(scan.statements);
+  if (scan.bad_colors > 0)
+    diag.warn(label + ":" + std::to_string(scan.first_bad_color_line) + ": " +
+              std::to_string(scan.bad_colors) +
+              " vertex colours are not finite numbers; those vertices are white");
   if (scan.dropped_elements > 0)
     diag.warn(label + ": " + std::to_string(scan.dropped_elements) +
               " line/point elements (l, p) are not deformed and are left out of the output");

@@ -10,7 +10,9 @@ namespace fcd {
 namespace {
 
 Mesh readOff(const std::string& bytes, const std::string& label, Diagnostics& diag) {
-  return readWithOpenMesh(bytes, guardOffFile(bytes, label), label, diag);
+  const GuardedOff guarded = guardOffFile(bytes, label);
+  return readWithOpenMesh(guarded.bytes.empty() ? bytes : guarded.bytes, guarded.input, label,
+                          diag);
 }
 
 class OffEncoder final : public FrameEncoder {

@@ -13,6 +13,12 @@ namespace fcd {
 
 namespace {
 
+std::string_view trimmed(std::string_view s) {
+  while (!s.empty() && isStreamSpace(s.front())) s.remove_prefix(1);
+  while (!s.empty() && isStreamSpace(s.back())) s.remove_suffix(1);
+  return s;
+}
+
 // What OpenMesh 9.0's OFF reader reads from the first line (its can_u_read): [ST][C][N]OFF,
 // then, after any one character, BINARY; nothing else on the line counts.
 struct OffMagic {
@@ -68,8 +74,9 @@ void checkColorRest(std::string_view rest, bool texcoords, const std::string& wh
 // line (it skips no comments), each vertex is 3 numbers (6 with normals) and then the rest of
 // its line, each face a corner count and as many indices (and the rest of its line for COFF).
 void checkAsciiOff(const std::string& bytes, std::size_t body, const OffMagic& m,
-                   const std::string& label, OpenMeshInput& input) {
+                   std::string_view magic, const std::string& label, GuardedOff& g) {
   TokenCursor in(bytes, body, 2);
+  std::string& out = g.bytes;
   const auto at = [&](int line) { return label + ":" + std::to_string(line); };
   std::uint32_t counts[3] = {};
   int counts_line = 0;
@@ -79,10 +86,6 @@ void checkAsciiOff(const std::string& bytes, std::size_t body, const OffMagic& m
     if (t.empty())
       fail(ErrorKind::DataInvalid, at(in.line()),
            "the OFF header has no vertex, face and edge counts");
-    if (t[0] == '#')
-      fail(ErrorKind::DataInvalid, at(in.line()),
-           "a comment where the counts belong: OpenMesh's OFF reader does not skip comments, so "
-           "the counts (vertices faces edges) must be the line after OFF");
     const std::optional<std::uint32_t> v = streamUnsigned(t);
     if (!v || in.line() != counts_line)
       fail(
@@ -93,15 +96,21 @@ void checkAsciiOff(const std::string& bytes, std::size_t body, const OffMagic& m
   if (const std::string_view rest = in.restOfLine();
       rest.find_first_not_of(" \t\r") != std::string_view::npos)
     fail(ErrorKind::DataInvalid, at(counts_line),
-         rest.find('#') != std::string_view::npos
-             ? "a comment after the counts: OpenMesh's OFF reader does not skip comments"
-             : "the OFF counts line holds more than three numbers (vertices faces edges)");
+         "the OFF counts line holds more than three numbers (vertices faces edges)");
   const std::uint64_t vertices = counts[0], faces = counts[1];
   // Each vertex needs at least "\nx y z" after what comes before it, each face "\n3 a b c".
   const std::uint64_t left = bytes.size() - in.pos();
   checkElementCount(vertices, 6, left, "vertices", at(counts_line));
   checkElementCount(faces, 8, left - 6 * vertices, "faces", at(counts_line));
 
+  out.reserve(bytes.size());
+  out.append(magic);
+  out += "\n" + std::to_string(counts[0]) + " " + std::to_string(counts[1]) + " " +
+         std::to_string(counts[2]) + "\n";
+  const auto keep = [&](std::string_view t, bool first) {
+    if (!first) out += ' ';
+    out += t;
+  };
   const int per_vertex = m.normals ? 6 : 3;
   for (std::uint64_t i = 0; i < vertices; ++i) {
     for (int k = 0; k < per_vertex; ++k) {
@@ -113,8 +122,14 @@ void checkAsciiOff(const std::string& bytes, std::size_t body, const OffMagic& m
       if (!streamFloat(t))
         fail(ErrorKind::DataInvalid, at(in.line()),
              quoted(t) + " is not a number OpenMesh can read (it reads OFF as float32)");
+      keep(t, k == 0);
     }
-    if (m.colors) checkColorRest(in.restOfLine(), m.texcoords, at(in.line()));
+    // OpenMesh reads colours and texture coordinates from the rest of the line, and skips it
+    // in the other variants.
+    const std::string_view rest = trimmed(in.restOfLine());
+    if (m.colors) checkColorRest(rest, m.texcoords, at(in.line()));
+    if ((m.colors || m.texcoords) && !rest.empty()) keep(rest, false);
+    out += '\n';
     in.skipLine();
   }
   FaceCornerPairs pairs;
@@ -127,10 +142,9 @@ void checkAsciiOff(const std::string& bytes, std::size_t body, const OffMagic& m
     const std::optional<std::uint32_t> corners = streamUnsigned(t);
     if (!corners)
       fail(ErrorKind::DataInvalid, at(in.line()),
-           "face " + std::to_string(f) + " needs a corner count, not " + quoted(t) +
-               (m.colors || t[0] == '-' || !streamFloat(t) ? ""
-                                                           : " (face colours need a COFF header)"));
+           "face " + std::to_string(f) + " needs a corner count, not " + quoted(t));
     const int line = in.line();
+    keep(t, true);
     pairs.add(*corners, f, static_cast<std::uint64_t>(line));
     for (std::uint32_t k = 0; k < *corners; ++k) {
       const std::string_view i = in.next();
@@ -144,15 +158,17 @@ void checkAsciiOff(const std::string& bytes, std::size_t body, const OffMagic& m
         fail(ErrorKind::DataInvalid, at(in.line()),
              "vertex index " + std::to_string(*index) + " is out of range (" +
                  std::to_string(vertices) + " vertices)");
+      keep(i, false);
     }
-    if (m.colors) {
-      checkColorRest(in.restOfLine(), false, at(in.line()));
-      in.skipLine();
-    }
+    // The rest of the line is the face's colour (any variant may give one): not geometry,
+    // and left out.
+    if (m.colors) checkColorRest(in.restOfLine(), false, at(in.line()));
+    in.skipLine();
+    out += '\n';
   }
   pairs.check(label, true);
-  input.vertices = vertices;
-  input.faces = faces;
+  g.input.vertices = vertices;
+  g.input.faces = faces;
 }
 
 // Binary OFF as OpenMesh 9.0 reads it: after the first line, 32-bit counts and records in the
@@ -211,7 +227,7 @@ void checkBinaryOff(const std::string& bytes, std::size_t body, const OffMagic& 
 
 }  // namespace
 
-OpenMeshInput guardOffFile(const std::string& bytes, const std::string& label) {
+GuardedOff guardOffFile(const std::string& bytes, const std::string& label) {
   if (bytes.empty()) fail(ErrorKind::DataInvalid, label + ":1", "empty file");
   const std::size_t nl = bytes.find('\n');
   const std::string_view first =
@@ -220,12 +236,21 @@ OpenMeshInput guardOffFile(const std::string& bytes, const std::string& label) {
   if (nl == std::string::npos)
     fail(ErrorKind::DataInvalid, label + ":1",
          "the OFF file ends with its first line: the counts and the mesh are missing");
-  OpenMeshInput input{".off", m.binary, true, std::nullopt, std::nullopt};
-  if (m.binary)
-    checkBinaryOff(bytes, nl + 1, m, label, input);
-  else
-    checkAsciiOff(bytes, nl + 1, m, label, input);
-  return input;
+  GuardedOff g;
+  g.input = {".off", m.binary, true, std::nullopt, std::nullopt};
+  if (m.binary) {
+    checkBinaryOff(bytes, nl + 1, m, label, g.input);
+    return g;
+  }
+  // Comments run from '#' to the end of the line anywhere in the body; blanked (same length,
+  // so that the places in messages hold) before the words are read.
+  std::string text = bytes;
+  for (std::size_t k = nl + 1; k < text.size(); ++k)
+    if (text[k] == '#')
+      for (; k < text.size() && text[k] != '\n' && text[k] != '\r'; ++k) text[k] = ' ';
+  const std::size_t magic_end = first.find_first_of(" \t\r");
+  checkAsciiOff(text, nl + 1, m, first.substr(0, magic_end), label, g);
+  return g;
 }
 
 }  // namespace fcd

@@ -2,9 +2,13 @@
 //
 // That reader trusts the file: it takes counts it cannot parse as uninitialised numbers, and a
 // "-1" as 4294967295, then reserves gigabytes or reads on past the end of the file (a face
-// count of "-1" is four billion indices); it skips no comments, ignores counts on the first
-// line, and reads binary OFF little-endian. guardOffFile reads the whole file as that reader
-// will and refuses whatever it would misread, naming the line (or the byte in binary OFF).
+// count of "-1" is four billion indices); it skips no comments, reads a face's colour as the
+// next face, ignores counts on the first line, and reads binary OFF little-endian.
+// guardOffFile reads the whole file as the OFF format has it (comments from '#' to the end of
+// a line anywhere, a colour after a face's indices in any variant) and refuses whatever is
+// damaged or OpenMesh would misread, naming the line (or the byte in binary OFF). An ASCII
+// file is then rewritten for OpenMesh without comments and face colours, its numbers copied
+// unchanged.
 #pragma once
 
 #include <string>
@@ -13,8 +17,12 @@
 
 namespace fcd {
 
-// Returns what readWithOpenMesh needs, with the declared counts. Throws fcd::Error
-// (DataInvalid) naming |label| and the place.
-OpenMeshInput guardOffFile(const std::string& bytes, const std::string& label);
+struct GuardedOff {
+  OpenMeshInput input;  // what readWithOpenMesh needs, with the declared counts
+  std::string bytes;    // the ASCII OFF to give OpenMesh; empty: the file itself (binary OFF)
+};
+
+// Throws fcd::Error (DataInvalid) naming |label| and the place.
+GuardedOff guardOffFile(const std::string& bytes, const std::string& label);
 
 }  // namespace fcd

@@ -14,7 +14,9 @@ namespace fcd {
 namespace {
 
 Mesh readPly(const std::string& bytes, const std::string& label, Diagnostics& diag) {
-  return readWithOpenMesh(bytes, guardPlyFile(bytes, label), label, diag);
+  const GuardedPly guarded = guardPlyFile(bytes, label);
+  for (const std::string& w : guarded.warnings) diag.warn(w);
+  return readWithOpenMesh(guarded.bytes, guarded.input, label, diag);
 }
 
 std::uint8_t colorByte(double c) {

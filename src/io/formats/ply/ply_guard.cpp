@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "io/byte_order.h"
 #include "io/mesh_limits.h"
 #include "io/stream_tokens.h"
 
@@ -31,12 +32,12 @@ ScalarType scalarType(std::string_view t) {
   return {};
 }
 
-// How OpenMesh 9.0 reads a property's value.
+// How OpenMesh 9.0 reads a property fcdeform keeps.
 enum class Role {
-  kFloat,    // x y z nx ny nz u v s t: read as float, so the type must be float or double
-  kColor,    // red green blue alpha (diffuse_*): float if the type is float32, else an integer
+  kFloat,    // vertex x y z nx ny nz u v s t: read as float, so the type must be float or double
+  kColor,    // vertex red green blue alpha diffuse_*: float if the type is float32, else an int
   kIndices,  // the face's vertex_indices list
-  kOther,    // skipped: a word in ASCII, its size in binary
+  kDropped,  // not given to OpenMesh
 };
 
 struct PlyProperty {
@@ -44,7 +45,7 @@ struct PlyProperty {
   ScalarType type;  // a scalar's type, a list's entry type
   bool list = false;
   ScalarType count_type;  // a list's count type
-  Role role = Role::kOther;
+  Role role = Role::kDropped;
   bool color_as_float = false;
   int line = 0;
 };
@@ -59,8 +60,8 @@ struct PlyElement {
 struct PlyHeader {
   std::string format;
   std::vector<PlyElement> elements;
-  std::size_t body = 0;  // where OpenMesh starts reading the body
-  int body_line = 0;     // the line of end_header (ASCII)
+  std::size_t body = 0;  // the first byte after the end_header line
+  int body_line = 0;     // the line of end_header
 };
 
 bool isFloatName(std::string_view n) {
@@ -68,157 +69,172 @@ bool isFloatName(std::string_view n) {
          n == "v" || n == "s" || n == "t";
 }
 
-bool isColorName(std::string_view n, bool vertex) {
-  if (n == "red" || n == "green" || n == "blue" || n == "alpha") return true;
-  return vertex && (n == "diffuse_red" || n == "diffuse_green" || n == "diffuse_blue");
+bool isColorName(std::string_view n) {
+  return n == "red" || n == "green" || n == "blue" || n == "alpha" || n == "diffuse_red" ||
+         n == "diffuse_green" || n == "diffuse_blue";
 }
 
-// The header as OpenMesh 9.0's can_u_read reads it: the first line, then one word at a time
-// (a "comment" takes the rest of its line; words it does not know are skipped one by one).
+// The header's lines. Writers end them in LF, CRLF (Windows tools) or a bare CR (Rhino 6), the
+// first line tells which: in a bare-CR header a CR is a whole line end, even when the binary
+// body right after end_header starts with an LF byte.
+class HeaderLines {
+ public:
+  explicit HeaderLines(std::string_view bytes) : bytes_(bytes) {}
+
+  // The next line without its end; false at the end of the bytes.
+  bool next(std::string_view& line) {
+    if (pos_ >= bytes_.size()) return false;
+    const std::size_t end = bytes_.find_first_of("\r\n", pos_);
+    ++number_;
+    if (end == std::string_view::npos) {
+      line = bytes_.substr(pos_);
+      pos_ = bytes_.size();
+      return true;
+    }
+    line = bytes_.substr(pos_, end - pos_);
+    if (number_ == 1) bare_cr_ = bytes_[end] == '\r' && bytes_.substr(end, 2) != "\r\n";
+    const bool crlf = !bare_cr_ && bytes_.substr(end, 2) == "\r\n";
+    pos_ = end + (crlf ? 2 : 1);
+    return true;
+  }
+  int number() const { return number_; }
+  std::size_t pos() const { return pos_; }  // just after the last line's end
+
+ private:
+  std::string_view bytes_;
+  std::size_t pos_ = 0;
+  int number_ = 0;
+  bool bare_cr_ = false;
+};
+
+std::vector<std::string_view> wordsOf(std::string_view line) {
+  std::vector<std::string_view> words;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && isStreamSpace(line[i])) ++i;
+    std::size_t j = i;
+    while (j < line.size() && !isStreamSpace(line[j])) ++j;
+    if (j > i) words.push_back(line.substr(i, j - i));
+    i = j;
+  }
+  return words;
+}
+
 PlyHeader parseHeader(const std::string& bytes, const std::string& label) {
   const auto bad = [&](int line, const std::string& why) {
     fail(ErrorKind::DataInvalid, label + ":" + std::to_string(line), why);
   };
-  const std::size_t nl = bytes.find('\n');
-  std::string_view first = std::string_view(bytes).substr(0, nl);
-  while (!first.empty() && isStreamSpace(first.back())) first.remove_suffix(1);
-  while (!first.empty() && isStreamSpace(first.front())) first.remove_prefix(1);
-  if (first != "ply" && first != "PLY")
+  HeaderLines lines(bytes);
+  std::string_view line;
+  lines.next(line);
+  if (const std::vector<std::string_view> w = wordsOf(line);
+      w.size() != 1 || (w[0] != "ply" && w[0] != "PLY"))
     bad(1, "not a PLY file (it does not start with a 'ply' line)");
-  if (nl == std::string::npos) bad(1, "the PLY header has no end_header line (truncated file?)");
+  const auto noEnd = [&] { bad(1, "the PLY header has no end_header line (truncated file?)"); };
+  // The header must be text: a NUL or a stray binary byte means a damaged or a different file.
+  const auto text = [&](std::string_view l) {
+    for (const char ch : l)
+      if (const auto c = static_cast<unsigned char>(ch); (c < 32 && c != '\t') || c >= 127)
+        bad(lines.number(), "the PLY header holds a byte that is not text");
+  };
 
   PlyHeader h;
-  TokenCursor in(bytes, nl + 1, 2);
-  const std::string_view keyword = in.next();
-  const int format_line = in.line();
-  h.format = std::string(in.next());
-  const std::string_view version = in.next();
-  if (keyword != "format" || in.line() != format_line)
+  std::vector<std::string_view> w;
+  do {  // the format line, after any blank lines
+    if (!lines.next(line)) noEnd();
+    w = wordsOf(line);
+  } while (w.empty());
+  const int format_line = lines.number();
+  text(line);
+  if (w.size() < 3 || w[0] != "format")
     bad(format_line,
         "the PLY header's second line must be 'format <ascii|binary_little_endian|"
         "binary_big_endian> 1.0'");
+  h.format = std::string(w[1]);
   if (h.format != "ascii" && h.format != "binary_little_endian" && h.format != "binary_big_endian")
     bad(format_line, "unknown PLY format " + quoted(h.format));
-  if (!streamFloat(version))  // OpenMesh reads it as a float and loops forever if it cannot
-    bad(format_line, "the PLY format version must be a number such as 1.0, not " + quoted(version));
+  if (!streamFloat(w[2]))
+    bad(format_line, "the PLY format version must be a number such as 1.0, not " + quoted(w[2]));
 
-  bool comment_last = false;
-  std::size_t before = 0;  // where the stream stood before the word just read
   for (;;) {
-    before = in.pos();
-    const std::string_view word = in.next();
-    const int line = in.line();
-    if (word.empty()) bad(1, "the PLY header has no end_header line (truncated file?)");
+    if (!lines.next(line)) noEnd();
+    const int n = lines.number();
+    w = wordsOf(line);
+    if (w.empty() || w[0] == "comment" || w[0] == "obj_info") {
+      text(line);
+      continue;
+    }
+    text(line);
+    const std::string_view word = w[0];
+    const auto at = [&](std::size_t k) { return k < w.size() ? w[k] : std::string_view(); };
     if (word == "end_header") {
-      h.body_line = line;
+      if (w.size() > 1) bad(n, "end_header must be a line of its own");
+      h.body_line = n;
+      h.body = lines.pos();
       break;
     }
-    comment_last = word == "comment";
-    if (word == "comment") {
-      in.skipLine();
-    } else if (word == "element") {
+    if (word == "element") {
       PlyElement e;
-      e.name = std::string(in.next());
-      const std::string_view count = in.next();
-      e.line = line;
-      const std::optional<std::uint32_t> n = streamUnsigned(count);
-      if (!n || in.line() != line)
-        bad(line, "element " + quoted(e.name) + " has no valid count (" + quoted(count) + ")");
-      e.count = *n;
+      e.name = std::string(at(1));
+      e.line = n;
+      const std::optional<std::uint32_t> count = streamUnsigned(at(2));
+      if (!count || w.size() != 3)
+        bad(n, "element " + quoted(e.name) + " has no valid count (" + quoted(at(2)) + ")");
+      e.count = *count;
       h.elements.push_back(e);
     } else if (word == "property") {
-      if (h.elements.empty()) bad(line, "a property before any element");
+      if (h.elements.empty()) bad(n, "a property before any element");
       PlyProperty p;
-      p.line = line;
-      const std::string_view kind = in.next();
-      if (kind == "list") {
-        const std::string_view count_type = in.next(), entry_type = in.next();
-        p.name = std::string(in.next());
+      p.line = n;
+      if (at(1) == "list") {
         p.list = true;
-        p.count_type = scalarType(count_type);
-        p.type = scalarType(entry_type);
-        p.type_name = std::string(entry_type);
-        if (!p.count_type.size || !p.type.size || in.line() != line)
-          bad(line,
+        p.count_type = scalarType(at(2));
+        p.type = scalarType(at(3));
+        p.type_name = std::string(at(3));
+        p.name = std::string(at(4));
+        if (!p.count_type.size || !p.type.size || w.size() != 5)
+          bad(n,
               "unknown list type (a property list needs a count type, an entry type and "
               "a name)");
-        if (count_type != "uchar" && count_type != "uint8" && count_type != "uint16" &&
-            count_type != "int")
-          bad(line, "OpenMesh 9.0 reads list counts of type uchar, uint8, uint16 or int, not " +
-                        quoted(count_type));
+        if (p.count_type.is_float)
+          bad(n, "the count type of list " + quoted(p.name) + " must be an integer type, not " +
+                     quoted(at(2)));
       } else {
-        p.type = scalarType(kind);
-        p.type_name = std::string(kind);
-        p.name = std::string(in.next());
-        if (!p.type.size || in.line() != line) bad(line, "unknown property type " + quoted(kind));
+        p.type = scalarType(at(1));
+        p.type_name = std::string(at(1));
+        p.name = std::string(at(2));
+        if (!p.type.size || w.size() != 3) bad(n, "unknown property type " + quoted(at(1)));
       }
       h.elements.back().properties.push_back(p);
     }
-    // Any other word is skipped, as OpenMesh skips it ("obj_info ..." included).
-  }
-  // The header must be text: OpenMesh reads it as words, and a NUL or a stray binary byte
-  // means a damaged or a different file.
-  int line = 1;
-  for (std::size_t k = 0; k < in.pos(); ++k) {
-    const auto c = static_cast<unsigned char>(bytes[k]);
-    if (c == '\n') ++line;
-    if ((c < 32 && c != '\n' && c != '\r' && c != '\t') || c >= 127)
-      bad(line, "the PLY header holds a byte that is not text");
-  }
-  if (h.format == "ascii") {
-    h.body = in.pos();
-    return h;
-  }
-  // OpenMesh starts a binary body 12 bytes (14 after "\r\n") past where the stream stood
-  // before it read end_header: right only if end_header is a line of its own right after the
-  // previous word's line.
-  const std::string_view tail = std::string_view(bytes).substr(before, 14);
-  const bool crlf = tail.substr(0, 2) == "\r\n";
-  h.body = before + (crlf ? 14 : 12);
-  if (tail.substr(0, crlf ? 14 : 12) != (crlf ? "\r\nend_header\r\n" : "\nend_header\n")) {
-    if (comment_last)
-      bad(h.body_line,
-          "a comment is the last line before end_header: OpenMesh 9.0 then reads "
-          "the binary data from the wrong byte (move the comment up)");
-    bad(h.body_line,
-        "end_header must be a line of its own, right after the previous header "
-        "line and without trailing blanks: OpenMesh 9.0 finds the binary data by "
-        "counting bytes from there");
+    // Any other line is skipped, as OpenMesh skips words it does not know.
   }
   return h;
 }
 
-// The rules for what OpenMesh 9.0 reads correctly, and the roles of the properties.
+// Which properties OpenMesh will get, and the rules for reading them right.
 void checkElements(PlyHeader& h, const std::string& label, OpenMeshInput& input) {
   const auto bad = [&](int line, const std::string& why) {
     fail(ErrorKind::DataInvalid, label + ":" + std::to_string(line), why);
   };
-  bool seen_face = false;
   for (PlyElement& e : h.elements) {
     const bool vertex = e.name == "vertex", face = e.name == "face";
     if (vertex && input.vertices) bad(e.line, "more than one vertex element");
-    if (face && seen_face) bad(e.line, "more than one face element");
+    if (face && input.faces) bad(e.line, "more than one face element");
     if (face && !input.vertices) bad(e.line, "the face element comes before the vertex element");
     if (e.count > 0 && e.properties.empty())
       bad(e.line, "element " + quoted(e.name) + " has " + std::to_string(e.count) +
                       " records but no properties");
     int xyz[3] = {0, 0, 0};
-    for (std::size_t k = 0; k < e.properties.size(); ++k) {
-      PlyProperty& p = e.properties[k];
+    bool indices = false;
+    for (PlyProperty& p : e.properties) {
       const std::string what = "property " + quoted(p.name) + " of element " + quoted(e.name);
-      if (face && k == 0 && !(p.list && (p.name == "vertex_indices" || p.name == "vertex_index")))
-        bad(p.line,
-            "the face element must start with a 'vertex_indices' list: OpenMesh 9.0 "
-            "drops properties before it and misreads the faces");
-      if (p.list && !(face && k == 0) && !seen_face)
-        bad(p.line, "list " + what +
-                        ": OpenMesh 9.0 reads only the faces' vertex_indices list "
-                        "and misreads the records that hold another");
-      if (face && k == 0) {
+      if (face && !indices && p.list && (p.name == "vertex_indices" || p.name == "vertex_index")) {
         if (p.type.is_float)
           bad(p.line, "the vertex_indices list must hold integers, not " + quoted(p.type_name));
         p.role = Role::kIndices;
-      } else if (vertex && isFloatName(p.name)) {
+        indices = true;
+      } else if (vertex && !p.list && isFloatName(p.name)) {
         if (!p.type.is_float)
           bad(p.line,
               what + " must be float or double for OpenMesh 9.0, not " + quoted(p.type_name));
@@ -226,11 +242,11 @@ void checkElements(PlyHeader& h, const std::string& label, OpenMeshInput& input)
         if (p.name == "x") ++xyz[0];
         if (p.name == "y") ++xyz[1];
         if (p.name == "z") ++xyz[2];
-      } else if ((vertex || face) && isColorName(p.name, vertex)) {
+      } else if (vertex && !p.list && isColorName(p.name)) {
         if (p.type.is_float && p.type.size == 8)
           bad(p.line, "colour " + what +
-                          " is a double, which OpenMesh 9.0 misreads (use uchar "
-                          "or float)");
+                          " is a double, which OpenMesh 9.0 misreads (convert it to uchar or "
+                          "float, e.g. with MeshLab or trimesh)");
         p.role = Role::kColor;
         p.color_as_float = p.type.is_float;
       }
@@ -241,15 +257,27 @@ void checkElements(PlyHeader& h, const std::string& label, OpenMeshInput& input)
       input.vertices = e.count;
     }
     if (face) {
-      if (e.properties.empty())
-        bad(e.line,
-            "the face element must start with a 'vertex_indices' list: OpenMesh 9.0 "
-            "drops properties before it and misreads the faces");
+      if (!indices) bad(e.line, "the face element has no 'vertex_indices' list");
       input.faces = e.count;
-      seen_face = true;
     }
   }
   if (!input.vertices) bad(1, "the PLY header declares no vertex element");
+}
+
+// The minimal header: the kept vertex properties in file order, then the face indices with an
+// int count (every integer count type reads into it).
+std::string minimalHeader(const PlyHeader& h) {
+  std::string out = "ply\nformat " + h.format + " 1.0\n";
+  for (const PlyElement& e : h.elements) {
+    if (e.name != "vertex" && e.name != "face") continue;
+    out += "element " + e.name + " " + std::to_string(e.count) + "\n";
+    for (const PlyProperty& p : e.properties) {
+      if (p.role == Role::kIndices) out += "property list int " + p.type_name + " vertex_indices\n";
+      if (p.role == Role::kFloat || p.role == Role::kColor)
+        out += "property " + p.type_name + " " + p.name + "\n";
+    }
+  }
+  return out + "end_header\n";
 }
 
 std::int64_t readInteger(const char* p, const ScalarType& t, bool big_endian) {
@@ -263,13 +291,14 @@ std::int64_t readInteger(const char* p, const ScalarType& t, bool big_endian) {
   return static_cast<std::int64_t>(u);
 }
 
-// A binary body, element by element up to the faces (where OpenMesh stops), then the rest for
-// its size: the body must end where the file ends.
-void checkBinaryBody(const std::string& bytes, const PlyHeader& h, const std::string& label,
-                     const OpenMeshInput& input) {
+// A binary body, record by record, copying what OpenMesh gets into |out|. The body must hold
+// every element the header declares; bytes after them are reported in |g|'s warnings.
+void walkBinaryBody(const std::string& bytes, const PlyHeader& h, const std::string& label,
+                    GuardedPly& g) {
   const bool big = h.format == "binary_big_endian";
   const auto at = [&](std::size_t offset) { return label + ": byte " + std::to_string(offset); };
-  const std::uint64_t vertices = *input.vertices;
+  const std::uint64_t vertices = *g.input.vertices;
+  std::string& out = g.bytes;
   std::size_t p = h.body;
   FaceCornerPairs pairs;
   for (const PlyElement& e : h.elements) {
@@ -280,26 +309,26 @@ void checkBinaryBody(const std::string& bytes, const PlyHeader& h, const std::st
       record += q.list ? q.count_type.size : q.type.size;
     }
     checkElementCount(e.count, record, bytes.size() - p, e.name + " elements", at(p));
-    if (!lists) {  // fixed-size records
+    const bool vertex = e.name == "vertex", face = e.name == "face";
+    if (!lists && !vertex) {  // fixed-size records nobody reads
       p += static_cast<std::size_t>(e.count * record);
       continue;
     }
-    const bool face = e.name == "face";
     for (std::uint64_t i = 0; i < e.count; ++i) {
       const std::size_t start = p;
+      const auto truncated = [&] {
+        fail(ErrorKind::DataInvalid, at(start),
+             "truncated PLY: the file ends in " + e.name + " " + std::to_string(i) + " of " +
+                 std::to_string(e.count));
+      };
       for (const PlyProperty& q : e.properties) {
         if (!q.list) {
-          if (bytes.size() - p < q.type.size)
-            fail(ErrorKind::DataInvalid, at(start),
-                 "truncated PLY: the file ends in " + e.name + " " + std::to_string(i) + " of " +
-                     std::to_string(e.count));
+          if (bytes.size() - p < q.type.size) truncated();
+          if (q.role != Role::kDropped) out.append(bytes, p, q.type.size);
           p += q.type.size;
           continue;
         }
-        if (bytes.size() - p < q.count_type.size)
-          fail(ErrorKind::DataInvalid, at(start),
-               "truncated PLY: the file ends in " + e.name + " " + std::to_string(i) + " of " +
-                   std::to_string(e.count));
+        if (bytes.size() - p < q.count_type.size) truncated();
         const std::int64_t n = readInteger(&bytes[p], q.count_type, big);
         if (n < 0 ||
             static_cast<std::uint64_t>(n) > (bytes.size() - p - q.count_type.size) / q.type.size)
@@ -307,69 +336,80 @@ void checkBinaryBody(const std::string& bytes, const PlyHeader& h, const std::st
                e.name + " " + std::to_string(i) + " claims a list of " + std::to_string(n) +
                    " entries, more than the rest of the file holds (damaged file?)");
         p += q.count_type.size;
+        const std::size_t length = static_cast<std::size_t>(n) * q.type.size;
         if (face && q.role == Role::kIndices) {
           pairs.add(static_cast<std::uint64_t>(n), i, start);
-          for (std::int64_t k = 0; k < n; ++k, p += q.type.size) {
-            const std::int64_t index = readInteger(&bytes[p], q.type, big);
+          for (std::size_t k = p; k < p + length; k += q.type.size) {
+            const std::int64_t index = readInteger(&bytes[k], q.type, big);
             if (index < 0 || static_cast<std::uint64_t>(index) >= vertices)
-              fail(ErrorKind::DataInvalid, at(p),
+              fail(ErrorKind::DataInvalid, at(k),
                    "face " + std::to_string(i) + ": vertex index " + std::to_string(index) +
                        " is out of range (" + std::to_string(vertices) + " vertices)");
           }
-        } else {
-          p += static_cast<std::size_t>(n) * q.type.size;
+          appendI32(out, static_cast<std::int32_t>(n), big);
+          out.append(bytes, p, length);
         }
+        p += length;
       }
     }
   }
   pairs.check(label, false);
   if (p != bytes.size())
-    fail(ErrorKind::DataInvalid, at(p),
-         std::to_string(bytes.size() - p) +
-             " bytes follow the last element the header declares (damaged file?)");
+    g.warnings.push_back(at(p) + ": " + std::to_string(bytes.size() - p) +
+                         " bytes follow the last element the header declares; they are ignored");
 }
 
-// An ASCII body as OpenMesh reads it: one word per property, whatever the lines; coordinates
-// and float colours as floats, other colours as ints, list counts and indices as unsigned.
-void checkAsciiBody(const std::string& bytes, const PlyHeader& h, const std::string& label,
-                    const OpenMeshInput& input) {
-  TokenCursor in(bytes, h.body, h.body_line);
+// An ASCII body as OpenMesh reads it: one word per value, whatever the lines; coordinates and
+// float colours as floats, other colours as ints, list counts and indices as unsigned. The kept
+// words go to |out| unchanged, a record a line. Reading stops once the vertices and faces are
+// read, as OpenMesh stops.
+void walkAsciiBody(std::string_view body, const PlyHeader& h, const std::string& label,
+                   GuardedPly& g) {
+  TokenCursor in(body, 0, h.body_line + 1);
   const auto at = [&](int line) { return label + ":" + std::to_string(line); };
-  const std::uint64_t vertices = *input.vertices;
+  const std::uint64_t vertices = *g.input.vertices;
+  std::string& out = g.bytes;
   FaceCornerPairs pairs;
+  bool vertices_read = false, faces_read = !g.input.faces;
   for (const PlyElement& e : h.elements) {
-    const bool face = e.name == "face";
+    if (vertices_read && faces_read) break;
+    const bool vertex = e.name == "vertex", face = e.name == "face";
     // Each element needs a word per property and a separator: two bytes at the least.
-    checkElementCount(e.count, 2 * e.properties.size(), bytes.size() - in.pos() + 1,
+    checkElementCount(e.count, 2 * e.properties.size(), body.size() - in.pos() + 1,
                       e.name + " elements", at(in.line()));
     for (std::uint64_t i = 0; i < e.count; ++i) {
-      for (const PlyProperty& q : e.properties) {
+      const auto word = [&] {
         const std::string_view t = in.next();
-        const auto truncated = [&] {
+        if (t.empty())
           fail(ErrorKind::DataInvalid, label,
                "truncated PLY: the header declares " + std::to_string(e.count) + " " + e.name +
                    " elements, the file ends in " + e.name + " " + std::to_string(i));
-        };
-        if (t.empty()) truncated();
-        if (q.role == Role::kFloat || (q.role == Role::kColor && q.color_as_float)) {
-          if (!streamFloat(t))
-            fail(ErrorKind::DataInvalid, at(in.line()),
-                 quoted(t) + " is not a number OpenMesh can read (it reads " + q.name +
-                     " as float32)");
-        } else if (q.role == Role::kColor) {
-          if (!streamInt(t))
-            fail(ErrorKind::DataInvalid, at(in.line()),
-                 "colour " + q.name + " must be a whole number, not " + quoted(t));
-        } else if (q.role == Role::kIndices) {
+        return t;
+      };
+      bool first = true;
+      const auto keep = [&](std::string_view t) {
+        if (!first) out += ' ';
+        out += t;
+        first = false;
+      };
+      for (const PlyProperty& q : e.properties) {
+        const std::string_view t = word();
+        if (q.list) {
           const std::optional<std::uint32_t> n = streamUnsigned(t);
           if (!n)
             fail(ErrorKind::DataInvalid, at(in.line()),
-                 "face " + std::to_string(i) + " needs a corner count, not " + quoted(t));
+                 q.role == Role::kIndices
+                     ? "face " + std::to_string(i) + " needs a corner count, not " + quoted(t)
+                     : e.name + " " + std::to_string(i) + ": list " + quoted(q.name) +
+                           " needs an entry count, not " + quoted(t));
           const int line = in.line();
-          pairs.add(*n, i, static_cast<std::uint64_t>(line));
+          if (q.role == Role::kIndices) {
+            pairs.add(*n, i, static_cast<std::uint64_t>(line));
+            keep(t);
+          }
           for (std::uint32_t k = 0; k < *n; ++k) {
-            const std::string_view v = in.next();
-            if (v.empty()) truncated();
+            const std::string_view v = word();
+            if (q.role != Role::kIndices) continue;
             const std::optional<std::uint32_t> index = streamUnsigned(v);
             if (!index)
               fail(ErrorKind::DataInvalid, at(in.line()), "bad vertex index " + quoted(v));
@@ -377,22 +417,37 @@ void checkAsciiBody(const std::string& bytes, const PlyHeader& h, const std::str
               fail(ErrorKind::DataInvalid, at(in.line()),
                    "vertex index " + std::to_string(*index) + " is out of range (" +
                        std::to_string(vertices) + " vertices)");
+            keep(v);
           }
+          continue;
         }
-        // Other properties are read as words: any word will do.
+        if (q.role == Role::kFloat || (q.role == Role::kColor && q.color_as_float)) {
+          if (!streamFloat(t))
+            fail(ErrorKind::DataInvalid, at(in.line()),
+                 quoted(t) + " is not a number OpenMesh can read (it reads " + q.name +
+                     " as float32)");
+        } else if (q.role == Role::kColor && !streamInt(t)) {
+          fail(ErrorKind::DataInvalid, at(in.line()),
+               "colour " + q.name + " must be a whole number, not " + quoted(t));
+        }
+        if (q.role != Role::kDropped) keep(t);
+        // Dropped properties are read as words: any word will do.
       }
+      if (vertex || face) out += '\n';
     }
-    if (face) break;  // OpenMesh reads no further
+    vertices_read = vertices_read || vertex;
+    faces_read = faces_read || face;
   }
   pairs.check(label, true);
 }
 
 }  // namespace
 
-OpenMeshInput guardPlyFile(const std::string& bytes, const std::string& label) {
+GuardedPly guardPlyFile(const std::string& bytes, const std::string& label) {
   PlyHeader h = parseHeader(bytes, label);
-  OpenMeshInput input{".ply", h.format != "ascii", true, std::nullopt, std::nullopt};
-  checkElements(h, label, input);
+  GuardedPly g;
+  g.input = {".ply", h.format != "ascii", true, std::nullopt, std::nullopt};
+  checkElements(h, label, g.input);
   // The smallest body the header allows: each element its binary size (lists empty), or two
   // characters per ASCII word.
   const std::size_t available = bytes.size() - std::min(h.body, bytes.size());
@@ -400,19 +455,31 @@ OpenMeshInput guardPlyFile(const std::string& bytes, const std::string& label) {
   for (const PlyElement& e : h.elements) {
     std::uint64_t least = 0;
     for (const PlyProperty& q : e.properties)
-      least += input.binary ? (q.list ? q.count_type.size : q.type.size) : 2;
+      least += g.input.binary ? (q.list ? q.count_type.size : q.type.size) : 2;
     needed += static_cast<long double>(e.count) * static_cast<long double>(least);
   }
   if (needed > static_cast<long double>(available) || h.body > bytes.size())
     fail(ErrorKind::DataInvalid, label,
-         "truncated PLY: the header declares " + std::to_string(*input.vertices) +
-             " vertices and " + std::to_string(input.faces.value_or(0)) + " faces, but only " +
+         "truncated PLY: the header declares " + std::to_string(*g.input.vertices) +
+             " vertices and " + std::to_string(g.input.faces.value_or(0)) + " faces, but only " +
              std::to_string(available) + " bytes follow it");
-  if (input.binary)
-    checkBinaryBody(bytes, h, label, input);
-  else
-    checkAsciiBody(bytes, h, label, input);
-  return input;
+  g.bytes = minimalHeader(h);
+  g.bytes.reserve(g.bytes.size() + available + 3 * std::size_t{g.input.faces.value_or(0)});
+  if (g.input.binary) {
+    walkBinaryBody(bytes, h, label, g);
+    return g;
+  }
+  // A text body in a bare-CR file: CR ends its lines too (same length, so the places hold).
+  std::string_view body = std::string_view(bytes).substr(h.body);
+  std::string lf;
+  if (body.find('\r') != std::string_view::npos) {
+    lf = std::string(body);
+    for (std::size_t k = 0; k < lf.size(); ++k)
+      if (lf[k] == '\r' && (k + 1 == lf.size() || lf[k + 1] != '\n')) lf[k] = '\n';
+    body = lf;
+  }
+  walkAsciiBody(body, h, label, g);
+  return g;
 }
 
 }  // namespace fcd

@@ -4,20 +4,33 @@
 // number, a count past 2^32 - 1, the end of the file before end_header) makes it loop forever;
 // in the body, a damaged list count makes it read billions of indices past the end of the
 // file; it finds a binary body by counting 12 bytes from the end of the line before
-// end_header, so a comment or trailing blanks there shift every record; and some property
-// types it misreads (integer coordinates, double colours, lists other than vertex_indices),
-// printing to stderr. guardPlyFile reads the header and the whole body as that reader will
-// and refuses whatever it would misread, naming the line (text) or byte offset (binary).
+// end_header, so a comment, trailing blanks or a bare-CR line end there shift every record;
+// it misreads lists other than the faces' vertex_indices, properties before that list, and
+// elements other than vertex and face; and some property types it misreads (integer
+// coordinates, double colours), printing to stderr.
+//
+// So OpenMesh never sees the file itself. guardPlyFile reads the header (lines ending in LF,
+// CRLF or a bare CR, comments anywhere) and the whole body, refuses, naming the line (text) or
+// byte offset (binary), what is damaged or what OpenMesh would misread among what it keeps, and
+// writes a minimal PLY in the file's own encoding: the vertex element with the properties
+// OpenMesh reads (coordinates, normals, texture coordinates, colours) and the face element with
+// only vertex_indices, values copied unchanged. Other properties and elements are dropped.
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "io/openmesh_reader.h"
 
 namespace fcd {
 
-// Returns what readWithOpenMesh needs, with the declared counts. Throws fcd::Error
-// (DataInvalid) naming |label| and the place.
-OpenMeshInput guardPlyFile(const std::string& bytes, const std::string& label);
+struct GuardedPly {
+  OpenMeshInput input;                // what readWithOpenMesh needs, with the declared counts
+  std::string bytes;                  // the minimal PLY to give OpenMesh
+  std::vector<std::string> warnings;  // for Diagnostics: what was ignored that may matter
+};
+
+// Throws fcd::Error (DataInvalid) naming |label| and the place.
+GuardedPly guardPlyFile(const std::string& bytes, const std::string& label);
 
 }  // namespace fcd
