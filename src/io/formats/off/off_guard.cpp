@@ -244,12 +244,16 @@ GuardedOff guardOffFile(const std::string& bytes, const std::string& label) {
   }
   // Comments run from '#' to the end of the line anywhere in the body; blanked (same length,
   // so that the places in messages hold) before the words are read.
-  std::string text = bytes;
-  for (std::size_t k = nl + 1; k < text.size(); ++k)
-    if (text[k] == '#')
-      for (; k < text.size() && text[k] != '\n' && text[k] != '\r'; ++k) text[k] = ' ';
+  std::string blanked;
+  if (bytes.find('#', nl + 1) != std::string::npos) {
+    blanked = bytes;
+    for (std::size_t k = nl + 1; k < blanked.size(); ++k)
+      if (blanked[k] == '#')
+        for (; k < blanked.size() && blanked[k] != '\n' && blanked[k] != '\r'; ++k)
+          blanked[k] = ' ';
+  }
   const std::size_t magic_end = first.find_first_of(" \t\r");
-  checkAsciiOff(text, nl + 1, m, first.substr(0, magic_end), label, g);
+  checkAsciiOff(blanked.empty() ? bytes : blanked, nl + 1, m, first.substr(0, magic_end), label, g);
   return g;
 }
 

@@ -464,7 +464,7 @@ GuardedPly guardPlyFile(const std::string& bytes, const std::string& label) {
              " vertices and " + std::to_string(g.input.faces.value_or(0)) + " faces, but only " +
              std::to_string(available) + " bytes follow it");
   g.bytes = minimalHeader(h);
-  g.bytes.reserve(g.bytes.size() + available + 3 * std::size_t{g.input.faces.value_or(0)});
+  g.bytes.reserve(g.bytes.size() + available);
   if (g.input.binary) {
     walkBinaryBody(bytes, h, label, g);
     return g;
