@@ -19,6 +19,7 @@ add_executable(fcdeform_tests
   io/builtin_formats_test.cpp
   io/format_registry_test.cpp
   io/byte_sink_test.cpp
+  io/format_sniff_test.cpp
   io/formats/draco_test.cpp
   io/formats/glb_test.cpp
   io/number_format_test.cpp
@@ -52,6 +53,7 @@ add_executable(fcdeform_tests
   robustness/inputs_test.cpp
   robustness/limits_test.cpp
   robustness/obj_reader_holes_test.cpp
+  robustness/peer_files_test.cpp
   support/golden.cpp
   support/subprocess.cpp
   support/test_main.cpp
