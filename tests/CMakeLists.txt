@@ -19,7 +19,7 @@ add_executable(fcdeform_tests
   io/builtin_formats_test.cpp
   io/format_registry_test.cpp
   io/byte_sink_test.cpp
-  io/format_sniff_test.cpp
+  io/signature_test.cpp
   io/formats/draco_test.cpp
   io/formats/glb_test.cpp
   io/number_format_test.cpp

@@ -4,7 +4,7 @@ add_library(fcd_io STATIC
   byte_sink.cpp
   format.cpp
   format_option.cpp
-  format_sniff.cpp
+  signature.cpp
   formats/draco/draco.cpp
   formats/draco/draco_guard.cpp
   formats/glb/glb.cpp

@@ -58,6 +58,13 @@ std::vector<std::string> FormatRegistry::formatsWithOption(const std::string& na
   return names;
 }
 
+const FormatDescriptor* FormatRegistry::recognise(std::string_view bytes) const {
+  for (const bool guesses : {false, true})
+    for (const FormatDescriptor& f : formats_)
+      if (f.looks_like && f.looks_like_is_a_guess == guesses && f.looks_like(bytes)) return &f;
+  return nullptr;
+}
+
 const FormatDescriptor* FormatRegistry::forPath(const std::string& path) const {
   return byExtension(extensionOf(path));
 }

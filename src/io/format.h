@@ -102,9 +102,15 @@ struct FrameSequence {
 struct FormatDescriptor {
   std::string name;                     // "obj", "ply", ...
   std::vector<std::string> extensions;  // lower case, without the dot
+  std::string title;                    // as prose names it: "OBJ", "Draco"
   std::string summary;
   std::vector<FormatOption> options;  // what the writer reads from the command line
   FormatCarries carries;
+  // Whether |bytes| carry this format's signature (io/signature.h), so that a file named for
+  // another format is told what it looks like. A format without a signature of its own (OBJ)
+  // sets |looks_like_is_a_guess|: its test is tried after every other format's.
+  std::function<bool(std::string_view bytes)> looks_like;
+  bool looks_like_is_a_guess = false;
   // Reader: |label| names the source in errors. Null when the format cannot be read.
   std::function<Mesh(const std::string& bytes, const std::string& label, Diagnostics&)> read;
   // Reader of a sequence file's frames (throws DataInvalid naming |label|). Null for
@@ -144,6 +150,8 @@ class FormatRegistry {
   std::vector<FormatOption> allOptions() const;
   // The formats that declare the option |name|.
   std::vector<std::string> formatsWithOption(const std::string& name) const;
+  // The format whose signature |bytes| carry, or null when none is clear.
+  const FormatDescriptor* recognise(std::string_view bytes) const;
   // The format for |path|'s extension, or null.
   const FormatDescriptor* forPath(const std::string& path) const;
   const std::vector<FormatDescriptor>& all() const { return formats_; }

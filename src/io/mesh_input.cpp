@@ -6,22 +6,9 @@
 #include "core/error.h"
 #include "core/file_read.h"
 #include "fsys/path.h"
-#include "io/format_sniff.h"
 #include "io/mesh_limits.h"
 
 namespace fcd {
-
-namespace {
-
-std::string displayName(const std::string& name) {
-  if (name == "draco") return "Draco";
-  std::string upper = name;
-  std::transform(upper.begin(), upper.end(), upper.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
-  return upper;
-}
-
-}  // namespace
 
 const FormatDescriptor& inputFormatFor(const std::string& path, const std::string& format,
                                        const FormatRegistry& registry) {
@@ -39,13 +26,12 @@ Mesh readMesh(const std::string& bytes, const FormatDescriptor& f, const std::st
               const FormatRegistry& registry, Diagnostics& diag) {
   // A file of another format would get the named reader's complaint about its first bytes,
   // which says nothing of what went wrong.
-  const std::string looks = sniffMeshFormat(bytes);
-  if (const FormatDescriptor* other = looks.empty() ? nullptr : registry.byName(looks);
-      other && other->name != f.name) {
-    const std::string name = displayName(other->name);
+  const FormatDescriptor* other = registry.recognise(bytes);
+  if (other && other != &f) {
+    const std::string& name = other->title;
     const bool an = name == "OBJ" || name == "OFF" || name == "STL";  // said "an oh-bee-jay"
-    const std::string what = "read as " + displayName(f.name) + ", but it looks like " +
-                             (an ? "an " : "a ") + name + " file";
+    const std::string what =
+        "read as " + f.title + ", but it looks like " + (an ? "an " : "a ") + name + " file";
     if (!other->canRead())
       fail(ErrorKind::DataInvalid, label,
            what +

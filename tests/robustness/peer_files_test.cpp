@@ -153,6 +153,8 @@ TEST(MisnamedMesh, SaysWhatTheFileLooksLike) {
        "looks like a Draco file; name it .drc or pass --input-format draco"},
       {"glTF" + std::string("\x02\0\0\0\x14\0\0\0", 8) + std::string(8, '\0'), "scene.off",
        "looks like a GLB file, which fcdeform writes but does not read"},
+      {std::string("POINTCACHE2\0", 12) + std::string(20, '\0'), "cache.obj",
+       "looks like a PC2 file, which fcdeform writes but does not read"},
   };
   for (const auto& c : cases) {
     int code = 0;

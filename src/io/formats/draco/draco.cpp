@@ -194,6 +194,8 @@ FormatDescriptor dracoFormat() {
   FormatDescriptor f;
   f.name = "draco";
   f.extensions = {"drc"};
+  f.title = "Draco";
+  f.looks_like = [](std::string_view bytes) { return bytes.substr(0, 5) == "DRACO"; };
   f.summary = "Google Draco, one compressed file per frame, triangles, vertex order kept";
   f.options = {{.name = "draco-bits",
                 .default_value = 14,

@@ -298,6 +298,8 @@ FormatDescriptor glbFormat() {
   FormatDescriptor f;
   f.name = "glb";
   f.extensions = {"glb"};
+  f.title = "GLB";
+  f.looks_like = [](std::string_view bytes) { return bytes.substr(0, 4) == "glTF"; };
   f.summary = "glTF 2.0 binary, the whole sequence as morph targets with an animation (tinygltf)";
   f.carries = {.faces = true,
                .texcoords = true,

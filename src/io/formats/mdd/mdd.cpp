@@ -42,6 +42,7 @@ FormatDescriptor mddFormat() {
   FormatDescriptor f;
   f.name = "mdd";
   f.extensions = {"mdd"};
+  f.title = "MDD";
   f.summary = "MDD point cache, the whole sequence in one file (big-endian float32 positions)";
   f.carries = pointCacheCarries();
   f.read_sequence = readMdd;

@@ -7,6 +7,8 @@
 // is not a finite number (trimesh's nancolor.obj) is white, with a warning: colours are not
 // geometry. tinyobjloader reads an empty index field ("1//", "2/2/") as the next corner's
 // number (atoi skips the blank), so such face lines reach it with the empty fields removed.
+#include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -255,6 +257,28 @@ struct Reading {
 };
 
 }  // namespace
+
+bool looksLikeObj(std::string_view bytes) {
+  std::size_t pos = bytes.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
+  const std::size_t limit = std::min<std::size_t>(bytes.size(), 1 << 16);
+  while (pos < limit) {
+    std::size_t end = bytes.find_first_of("\r\n", pos);
+    if (end == std::string_view::npos) end = bytes.size();
+    std::string_view line = bytes.substr(pos, end - pos);
+    pos = end + 1;
+    while (!line.empty() && (line.front() == ' ' || line.front() == '\t')) line.remove_prefix(1);
+    if (line.empty() || line.front() == '#') continue;
+    for (const char c : line)
+      if (static_cast<unsigned char>(c) < 32 && c != '\t') return false;  // not text
+    const std::string_view key = line.substr(0, line.find_first_of(" \t"));
+    static constexpr std::array<std::string_view, 11> kKeywords = {
+        "v", "vt", "vn", "f", "o", "g", "s", "usemtl", "mtllib", "l", "p"};
+    for (const std::string_view k : kKeywords)
+      if (key == k && line.size() > key.size()) return true;
+    return false;
+  }
+  return false;
+}
 
 Mesh readObj(const std::string& bytes, const std::string& label, Diagnostics& diag) {
   // tinyobjloader drops the line after a UTF-8 byte-order mark: skip it first.

@@ -99,6 +99,9 @@ FormatDescriptor objFormat() {
   FormatDescriptor f;
   f.name = "obj";
   f.extensions = {"obj"};
+  f.title = "OBJ";
+  f.looks_like = looksLikeObj;
+  f.looks_like_is_a_guess = true;
   f.summary = "Wavefront OBJ, one file per frame (read: tinyobjloader)";
   f.options = {precisionOption()};
   f.carries = {.faces = true,

@@ -5,6 +5,7 @@
 #include "io/formats/off/off_guard.h"
 #include "io/mesh_encoding.h"
 #include "io/number_format.h"
+#include "io/signature.h"
 
 namespace fcd {
 
@@ -61,12 +62,25 @@ class OffEncoder final : public FrameEncoder {
   int precision_;
 };
 
+// [ST][C][N][4][n]OFF, then the end of the line or a blank (OFF BINARY, OFF 8 6 0).
+bool looksLikeOff(std::string_view bytes) {
+  const std::string_view line = firstLine(bytes);
+  std::size_t p = 0;
+  if (line.substr(p, 2) == "ST") p += 2;
+  for (const char c : {'C', 'N', '4', 'n'})
+    if (line.substr(p, 1) == std::string_view(&c, 1)) ++p;
+  if (line.substr(p, 3) != "OFF") return false;
+  return p + 3 == line.size() || line[p + 3] == ' ' || line[p + 3] == '\t';
+}
+
 }  // namespace
 
 FormatDescriptor offFormat() {
   FormatDescriptor f;
   f.name = "off";
   f.extensions = {"off"};
+  f.title = "OFF";
+  f.looks_like = looksLikeOff;
   f.summary = "OFF, one ASCII file per frame; NOFF with vertex normals (read: OpenMesh)";
   f.options = {precisionOption()};
   f.carries = {.faces = true,

@@ -44,6 +44,10 @@ FormatDescriptor pc2Format() {
   FormatDescriptor f;
   f.name = "pc2";
   f.extensions = {"pc2"};
+  f.title = "PC2";
+  f.looks_like = [](std::string_view bytes) {
+    return bytes.substr(0, 12) == std::string_view("POINTCACHE2\0", 12);
+  };
   f.summary = "PC2 point cache, the whole sequence in one file (float32 positions only)";
   f.carries = pointCacheCarries();
   f.read_sequence = readPc2;

@@ -9,6 +9,7 @@
 #include "io/formats/ply/ply_guard.h"
 #include "io/mesh_encoding.h"
 #include "io/number_format.h"
+#include "io/signature.h"
 
 namespace fcd {
 
@@ -99,12 +100,21 @@ class PlyEncoder final : public FrameEncoder {
   int precision_;
 };
 
+// "ply" alone on the first line.
+bool looksLikePly(std::string_view bytes) {
+  std::string_view word = firstLine(bytes);
+  while (!word.empty() && (word.back() == ' ' || word.back() == '\t')) word.remove_suffix(1);
+  return (word == "ply" || word == "PLY") && firstLineEnds(bytes);
+}
+
 }  // namespace
 
 FormatDescriptor plyFormat() {
   FormatDescriptor f;
   f.name = "ply";
   f.extensions = {"ply"};
+  f.title = "PLY";
+  f.looks_like = looksLikePly;
   f.summary = "PLY, one file per frame: binary little-endian float32, or ASCII (read: OpenMesh)";
   f.options = {
       {.name = "ascii", .is_switch = true, .help = "Write ASCII instead of binary little-endian"},

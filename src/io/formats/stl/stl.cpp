@@ -73,12 +73,22 @@ class StlEncoder final : public FrameEncoder {
   std::vector<std::uint32_t> triangles_;  // fans of the rest mesh's faces
 };
 
+// ASCII STL starts with "solid"; binary STL has no magic word but a size of 84 bytes plus 50
+// a triangle.
+bool looksLikeStl(std::string_view bytes) {
+  if (bytes.substr(0, 5) == "solid") return true;
+  if (bytes.size() < 84) return false;
+  return 84 + 50 * static_cast<std::uint64_t>(readU32(bytes.data() + 80)) == bytes.size();
+}
+
 }  // namespace
 
 FormatDescriptor stlFormat() {
   FormatDescriptor f;
   f.name = "stl";
   f.extensions = {"stl"};
+  f.title = "STL";
+  f.looks_like = looksLikeStl;
   f.summary = "binary STL, one file per frame, triangles only (read: OpenMesh, welded)";
   f.carries = {.faces = true,
                .texcoords = false,

@@ -1,6 +1,7 @@
-#include "io/format_sniff.h"
-
+// The signatures the formats declare: a file's first bytes say which format it is.
 #include <gtest/gtest.h>
+
+#include "io/format.h"
 
 #include "io/byte_order.h"
 #include "support/golden.h"
@@ -8,7 +9,14 @@
 namespace fcd::test {
 namespace {
 
-TEST(FormatSniff, MagicWordsNameTheFormat) {
+// The name of the format whose signature |bytes| carry, or "".
+std::string sniffMeshFormat(std::string_view bytes) {
+  static const FormatRegistry registry = builtinFormats();
+  const FormatDescriptor* f = registry.recognise(bytes);
+  return f ? f->name : "";
+}
+
+TEST(Signature, MagicWordsNameTheFormat) {
   EXPECT_EQ(sniffMeshFormat("ply\nformat ascii 1.0\n"), "ply");
   EXPECT_EQ(sniffMeshFormat("ply\r\nformat ascii 1.0\r\n"), "ply");
   EXPECT_EQ(sniffMeshFormat("ply\rformat binary_little_endian 1.0\r"), "ply");
@@ -24,7 +32,7 @@ TEST(FormatSniff, MagicWordsNameTheFormat) {
   EXPECT_EQ(sniffMeshFormat(readText(testdata("meshes/test_pos_color.ply"))), "ply");
 }
 
-TEST(FormatSniff, ObjIsATextWhoseFirstStatementIsAnObjKeyword) {
+TEST(Signature, ObjIsATextWhoseFirstStatementIsAnObjKeyword) {
   EXPECT_EQ(sniffMeshFormat("# made by hand\n\nv 0 0 0\n"), "obj");
   EXPECT_EQ(sniffMeshFormat("mtllib cube.mtl\nv 0 0 0\n"), "obj");
   EXPECT_EQ(sniffMeshFormat("\xEF\xBB\xBFv 0 0 0\n"), "obj");
@@ -36,7 +44,7 @@ TEST(FormatSniff, ObjIsATextWhoseFirstStatementIsAnObjKeyword) {
   EXPECT_EQ(sniffMeshFormat(std::string("v\0\0\0 1 2", 9)), "");
 }
 
-TEST(FormatSniff, BinaryStlIsKnownByItsSize) {
+TEST(Signature, BinaryStlIsKnownByItsSize) {
   std::string stl(80, ' ');
   appendU32(stl, 2);
   EXPECT_EQ(sniffMeshFormat(stl + std::string(100, '\0')), "stl");
