@@ -44,6 +44,15 @@ def main(root):
                 reach(d, seen)
         return seen
 
+    # Pictures are the one layer that draws: nothing else, and no fuzzer or benchmark, links cairo.
+    for cmake in sorted(pathlib.Path(root).glob("**/CMakeLists.txt")):
+        rel = cmake.relative_to(root)
+        if rel.parts[0].startswith("build") or rel.parts[0] == "tests" and len(rel.parts) == 2:
+            continue  # build trees; the test program itself reads pictures back
+        if "CAIRO" in cmake.read_text() and rel != pathlib.Path("src/render/CMakeLists.txt") \
+                and rel != pathlib.Path("CMakeLists.txt"):
+            errors.append("%s links cairo; only src/render may" % rel)
+
     include = re.compile(r'^\s*#\s*include\s+"(\w+)/', re.M)
     for f in folders:
         allowed = reach(f) | {f}
