@@ -41,8 +41,8 @@ const FormatDescriptor& outputFormat(const DeformOptions& o, const FormatRegistr
   return *f;
 }
 
-// Every option of the output format, from the run's values; warns about a given option that
-// the format does not read.
+// Every option of the output format, from the run's values. A given option that the format
+// does not read is a Usage error naming the formats that do: the user meant something else.
 FormatOptions resolveFormatOptions(const DeformOptions& o, const FormatDescriptor& f,
                                    const FormatRegistry& registry, Diagnostics& diag) {
   for (const auto& [name, value] : o.format_options.values()) {
@@ -50,8 +50,9 @@ FormatOptions resolveFormatOptions(const DeformOptions& o, const FormatDescripto
     if (std::find(users.begin(), users.end(), f.name) != users.end()) continue;
     std::string list;
     for (const std::string& u : users) list += (list.empty() ? "" : ", ") + u;
-    diag.warn("--" + name + " applies to " + (list.empty() ? "no format" : list) + ", not " +
-              f.name + "; ignored");
+    fail(ErrorKind::Usage, "--" + name,
+         "applies to " + (list.empty() ? "no format" : list) + ", not " + f.name +
+             " (drop it, or choose one of those with --format)");
   }
   return f.resolve(o.format_options);
 }

@@ -80,7 +80,7 @@ TEST(FormatIdentity, AnOptionThatChangesTheBytesIsInTheIdentity) {
   EXPECT_GE(checked, 5);  // obj, off, ply x2, draco x2 declare options today
 }
 
-TEST(FormatIdentity, AnOptionOfAnotherFormatIsIgnoredWithAWarning) {
+TEST(FormatIdentity, AnOptionOfAnotherFormatIsAnErrorNamingItsFormats) {
   ScratchDir dir("id_warn");
   std::vector<std::string> args{"deform",
                                 testdata("anim/taper.json"),
@@ -94,9 +94,14 @@ TEST(FormatIdentity, AnOptionOfAnotherFormatIsIgnoredWithAWarning) {
                                 "--draco-bits",
                                 "9"};
   const CliResult r = runCli(args);
-  ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.err.find("--draco-bits applies to draco, not obj; ignored"), std::string::npos)
-      << r.err;
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("--draco-bits: applies to draco, not obj"), std::string::npos) << r.err;
+  EXPECT_TRUE(listDir(dir.path()).empty());
+  args.resize(args.size() - 2);
+  args.push_back("--ascii");
+  const CliResult ascii = runCli(args);
+  EXPECT_EQ(ascii.code, 2) << ascii.err;
+  EXPECT_NE(ascii.err.find("--ascii: applies to ply, not obj"), std::string::npos) << ascii.err;
 }
 
 TEST(FormatIdentity, FormatMayBeNamedByItsExtensionInAnyCase) {
