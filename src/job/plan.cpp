@@ -44,7 +44,7 @@ const FormatDescriptor& outputFormat(const DeformOptions& o, const FormatRegistr
 // Every option of the output format, from the run's values. A given option that the format
 // does not read is a Usage error naming the formats that do: the user meant something else.
 FormatOptions resolveFormatOptions(const DeformOptions& o, const FormatDescriptor& f,
-                                   const FormatRegistry& registry, Diagnostics& diag) {
+                                   const FormatRegistry& registry) {
   for (const auto& [name, value] : o.format_options.values()) {
     const std::vector<std::string> users = registry.formatsWithOption(name);
     if (std::find(users.begin(), users.end(), f.name) != users.end()) continue;
@@ -173,7 +173,7 @@ JobPlan planJob(const DeformOptions& o, const FormatRegistry& registry, Diagnost
   const std::string anim_text = readFile(o.animation_path, 64ull << 20);
   p.anim = parseAnimation(anim_text, o.animation_path);
   p.out = &outputFormat(o, registry);
-  p.options = resolveFormatOptions(o, *p.out, registry, diag);
+  p.options = resolveFormatOptions(o, *p.out, registry);
   p.sequence = p.out->isSequence();
   p.to_stdout = o.out_dir == "-";
   p.stem = stemOf(o.mesh_path);
