@@ -81,6 +81,13 @@ class FixedFrameEncoder {
   virtual void encode(const FrameView& frame, std::string& out) const = 0;
 };
 
+// The factory of an encoder or writer class made from the rest mesh and the options, for a
+// descriptor: `f.frame_encoder = encoderFor<ObjEncoder>;`.
+template <typename Encoder>
+std::unique_ptr<Encoder> encoderFor(const Mesh& rest, const FormatOptions& options) {
+  return std::make_unique<Encoder>(rest, options);
+}
+
 // What a format can carry of a mesh; used to warn once when something is lost.
 struct FormatCarries {
   bool faces = true;

@@ -66,9 +66,17 @@ void expectFloatOf(const std::vector<Vec3>& cached, const std::vector<Vec3>& exa
 class PointCacheRun : public ::testing::Test {
  protected:
   void run(const std::string& format, const std::string& frames) {
-    const CliResult r =
-        runCli({"deform", testdata("anim/taper_twist.json"), testdata("meshes/test_sphere.obj"),
-                "-o", dir_.str(), "--format", format, "--frames", frames, "--precision", "9"});
+    std::vector<std::string> args{"deform",
+                                  testdata("anim/taper_twist.json"),
+                                  testdata("meshes/test_sphere.obj"),
+                                  "-o",
+                                  dir_.str(),
+                                  "--format",
+                                  format,
+                                  "--frames",
+                                  frames};
+    if (format == "obj") args.insert(args.end(), {"--precision", "9"});  // the reference
+    const CliResult r = runCli(args);
     ASSERT_EQ(r.code, 0) << r.err;
   }
   std::vector<Vec3> objFrame(int f) {

@@ -215,9 +215,7 @@ FormatDescriptor dracoFormat() {
                .groups = false,
                .colors = false};
   f.read = readDraco;
-  f.frame_encoder = [](const Mesh& rest, const FormatOptions& o) {
-    return std::make_unique<DracoEncoder>(rest, o);
-  };
+  f.frame_encoder = encoderFor<DracoEncoder>;
   return f;
 }
 

@@ -124,7 +124,7 @@ class GlbBuilder {
 class GlbWriter final : public SequenceWriter {
  public:
   // The glTF vertices and the rest attributes depend on the rest mesh alone.
-  explicit GlbWriter(const Mesh& rest)
+  GlbWriter(const Mesh& rest, const FormatOptions&)
       : vertices_(glbVertices(rest)), has_normals_(rest.hasNormals()), slots_(rest.normals.size()) {
     for (const std::uint32_t v : vertices_.position) {
       const Vec3& p = rest.positions[v];
@@ -308,9 +308,7 @@ FormatDescriptor glbFormat() {
                .shared_vertices = true,
                .groups = false,
                .colors = false};
-  f.sequence_writer = [](const Mesh& rest, const FormatOptions&) {
-    return std::make_unique<GlbWriter>(rest);
-  };
+  f.sequence_writer = encoderFor<GlbWriter>;
   return f;
 }
 

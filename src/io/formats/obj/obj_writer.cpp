@@ -112,9 +112,7 @@ FormatDescriptor objFormat() {
                .groups = true,
                .colors = true};
   f.read = readObj;
-  f.frame_encoder = [](const Mesh& rest, const FormatOptions& o) {
-    return std::make_unique<ObjEncoder>(rest, o);
-  };
+  f.frame_encoder = encoderFor<ObjEncoder>;
   return f;
 }
 

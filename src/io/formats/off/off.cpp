@@ -91,9 +91,7 @@ FormatDescriptor offFormat() {
                .groups = false,
                .colors = false};
   f.read = readOff;
-  f.frame_encoder = [](const Mesh& rest, const FormatOptions& o) {
-    return std::make_unique<OffEncoder>(rest, o);
-  };
+  f.frame_encoder = encoderFor<OffEncoder>;
   return f;
 }
 

@@ -127,9 +127,7 @@ FormatDescriptor plyFormat() {
                .groups = false,
                .colors = true};
   f.read = readPly;
-  f.frame_encoder = [](const Mesh& rest, const FormatOptions& o) {
-    return std::make_unique<PlyEncoder>(rest, o);
-  };
+  f.frame_encoder = encoderFor<PlyEncoder>;
   return f;
 }
 

@@ -44,7 +44,7 @@ void appendVec(std::string& out, const Vec3& v) {
 
 class StlEncoder final : public FrameEncoder {
  public:
-  explicit StlEncoder(const Mesh& rest) : triangles_(fanTriangles(rest)) {}
+  StlEncoder(const Mesh& rest, const FormatOptions&) : triangles_(fanTriangles(rest)) {}
 
   void encode(const FrameView& frame, ByteSink& sink) const override {
     std::string out;
@@ -98,9 +98,7 @@ FormatDescriptor stlFormat() {
                .groups = false,
                .colors = false};
   f.read = readStl;
-  f.frame_encoder = [](const Mesh& rest, const FormatOptions&) {
-    return std::make_unique<StlEncoder>(rest);
-  };
+  f.frame_encoder = encoderFor<StlEncoder>;
   return f;
 }
 
