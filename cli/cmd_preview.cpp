@@ -1,4 +1,5 @@
 // fcdeform preview ANIM.json MESH -o sheet.png [--frames 1,12,24,48] [--view ...] [--size WxH]
+//                  [--show-domain] [--threads N]
 #include "anim/animation.h"
 #include "commands.h"
 #include "core/diagnostics.h"
@@ -13,7 +14,8 @@ namespace {
 
 struct PreviewArgs {
   std::string animation, mesh, output, frames, size, view = "front", input_format;
-  bool overwrite = false;
+  bool overwrite = false, show_domain = false;
+  int threads = 0;
 };
 
 }  // namespace
@@ -34,6 +36,11 @@ void setupPreview(CLI::App& app, Context& ctx) {
                   "Picture size WIDTHxHEIGHT in pixels (default: 400x400 per frame)");
   cmd->add_option("--input-format", args->input_format,
                   "Mesh format (default: from its extension)");
+  cmd->add_flag("--show-domain", args->show_domain,
+                "Also draw the normalised domain: its box, its pivot and the axes u, v, w");
+  cmd->add_option("--threads", args->threads,
+                  "Cells drawn at once (default: one per core); the picture is the same")
+      ->check(CLI::Range(0, 1024));
   cmd->add_flag("--overwrite", args->overwrite, "Replace an existing picture");
   cmd->callback([&ctx, args] {
     ctx.action = [&ctx, args] {
@@ -42,6 +49,8 @@ void setupPreview(CLI::App& app, Context& ctx) {
       if (!args->frames.empty()) options.frames = parseFrameList(args->frames, kMaxPreviewFrames);
       if (!args->size.empty()) parsePictureSize(args->size, options.width, options.height);
       options.view = *parseView(args->view);
+      options.show_domain = args->show_domain;
+      options.threads = args->threads;
       Diagnostics diag([&ctx](const std::string& m) { printWarning(ctx, m); });
       const Animation anim = loadAnimation(args->animation);
       const Mesh mesh = loadMesh(args->mesh, args->input_format, ctx.formats, diag);

@@ -5,6 +5,7 @@
 
 #include <charconv>
 #include <filesystem>
+#include <map>
 #include <memory>
 
 #include "core/error.h"
@@ -31,6 +32,36 @@ struct SurfaceDeleter {
 struct ContextDeleter {
   void operator()(cairo_t* c) const { cairo_destroy(c); }
 };
+
+// cairo names an SVG's surfaces and images after process-wide counters ("surface184"), so the
+// same picture drawn twice in one process would differ. Renumbers each "surfaceN" and "imageN"
+// id (after `id="` or `#`) in order of first appearance, which depends only on the picture.
+std::string stableSvgIds(const std::string& svg) {
+  std::string out;
+  out.reserve(svg.size());
+  std::map<std::string, std::string> renamed;
+  int next = 1;
+  size_t i = 0;
+  while (i < svg.size()) {
+    const bool after_mark = i > 0 && (svg[i - 1] == '"' || svg[i - 1] == '#');
+    size_t name_len = 0;
+    if (after_mark && svg.compare(i, 7, "surface") == 0) name_len = 7;
+    if (after_mark && svg.compare(i, 5, "image") == 0) name_len = 5;
+    size_t end = i + name_len;
+    while (name_len > 0 && end < svg.size() && svg[end] >= '0' && svg[end] <= '9') ++end;
+    if (name_len == 0 || end == i + name_len) {
+      out += svg[i++];
+      continue;
+    }
+    const std::string id = svg.substr(i, end - i);
+    auto it = renamed.find(id);
+    if (it == renamed.end())
+      it = renamed.emplace(id, svg.substr(i, name_len) + std::to_string(next++)).first;
+    out += it->second;
+    i = end;
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -87,6 +118,7 @@ std::string renderPicture(PictureFormat format, int width, int height,
     cairo_surface_finish(surface.get());  // vector surfaces write their stream here
     check(cairo_surface_status(surface.get()), "cannot encode the picture");
   }
+  if (format == PictureFormat::Svg) return stableSvgIds(bytes);
   return bytes;
 }
 
@@ -124,6 +156,40 @@ void useFont(cairo_t* cr, double size, bool bold) {
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
                          bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, size);
+}
+
+TextMeasure::TextMeasure()
+    : surface_(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1)), cr_(cairo_create(surface_)) {
+  check(cairo_status(cr_), "cannot measure text");
+}
+
+TextMeasure::~TextMeasure() {
+  cairo_destroy(cr_);
+  cairo_surface_destroy(surface_);
+}
+
+Rect TextMeasure::box(const std::string& text, double size, bool bold, double x, double y,
+                      double ax, double ay) const {
+  useFont(cr_, size, bold);
+  cairo_text_extents_t e;
+  cairo_text_extents(cr_, text.c_str(), &e);
+  return {x - ax * e.width, y - ay * e.height, e.width, e.height};
+}
+
+double TextMeasure::width(const std::string& text, double size, bool bold) const {
+  return box(text, size, bold, 0, 0, 0, 0).w;
+}
+
+std::string TextMeasure::fit(std::string text, double width_limit, double size, bool bold) const {
+  if (width(text, size, bold) <= width_limit) return text;
+  while (!text.empty()) {
+    // Drop one whole UTF-8 character: its continuation bytes, then its lead byte.
+    while (!text.empty() && (static_cast<unsigned char>(text.back()) & 0xC0) == 0x80)
+      text.pop_back();
+    if (!text.empty()) text.pop_back();
+    if (width(text + "...", size, bold) <= width_limit) break;
+  }
+  return text + "...";
 }
 
 }  // namespace fcd

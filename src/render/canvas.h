@@ -50,4 +50,35 @@ void drawText(cairo_t* cr, double x, double y, const std::string& text, double a
 // Selects the sans-serif face at |size| pixels, |bold| or not.
 void useFont(cairo_t* cr, double size, bool bold = false);
 
+// A rectangle in pixels from the picture's top left.
+struct Rect {
+  double x = 0, y = 0, w = 0, h = 0;
+  double right() const { return x + w; }
+  double bottom() const { return y + h; }
+  // Whether this rectangle lies within |outer| (edges may touch).
+  bool inside(const Rect& outer) const {
+    return x >= outer.x && y >= outer.y && right() <= outer.right() && bottom() <= outer.bottom();
+  }
+};
+
+// Measures text as drawText draws it, without a picture: layouts use it to make room for
+// labels before anything is drawn. Throws fcd::Error (IoError) when cairo fails.
+class TextMeasure {
+ public:
+  TextMeasure();
+  ~TextMeasure();
+  TextMeasure(const TextMeasure&) = delete;
+  TextMeasure& operator=(const TextMeasure&) = delete;
+  // The ink box of |text| at |size| pixels drawn by drawText at (x, y) with anchors ax, ay.
+  Rect box(const std::string& text, double size, bool bold, double x, double y, double ax,
+           double ay) const;
+  double width(const std::string& text, double size, bool bold = false) const;
+  // |text| shortened with "..." so that its ink is at most |width| pixels wide.
+  std::string fit(std::string text, double width, double size, bool bold = false) const;
+
+ private:
+  cairo_surface_t* surface_;
+  cairo_t* cr_;
+};
+
 }  // namespace fcd

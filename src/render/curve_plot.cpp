@@ -14,10 +14,15 @@ namespace fcd {
 namespace {
 
 constexpr int kSamples = 600;  // per curve across [0, 1], plus its breakpoints
-constexpr double kMarginLeft = 70, kMarginRight = 118, kMarginTop = 44, kMarginBottom = 48;
+constexpr double kMarginTop = 44, kMarginBottom = 48;
+constexpr double kMinMarginLeft = 56, kMinMarginRight = 24;
+constexpr double kLegendGap = 12;  // between the plot area and its legend
+constexpr double kCellPad = 4;     // kept clear at a cell's edges
+constexpr double kRow = 16;        // legend line pitch
+constexpr double kTickFont = 11, kLabelFont = 12, kTitleFont = 15, kLegendFont = 11;
+constexpr double kBarWidth = 12;
 constexpr Rgb kInk{0.15, 0.15, 0.17};
 constexpr Rgb kGrid{1, 1, 1};
-constexpr size_t kMaxLegendKeys = 8;
 
 struct Polyline {
   std::vector<Vec2> points;
@@ -44,10 +49,10 @@ std::vector<double> sampleCoordinates(const std::vector<const FactorCurve*>& cur
   return s;
 }
 
-Polyline keyPolyline(const FactorCurve& curve) {
+Polyline keyPolyline(const FactorCurve& curve, double scale) {
   Polyline p;
   for (const double s : sampleCoordinates({&curve}))
-    p.points.push_back({s, curve.evaluate(s).value});
+    p.points.push_back({s, scale * curve.evaluate(s).value});
   return p;
 }
 
@@ -58,8 +63,8 @@ Polyline blendPolyline(const Channel& ch, const KeyBlend& blend) {
   return p;
 }
 
-// The control points as (coordinate, value): Greville abscissae for the values form.
-std::vector<Vec2> controlPoints(const FactorCurve& c) {
+// The control points as (coordinate, value × scale): Greville abscissae for the values form.
+std::vector<Vec2> controlPoints(const FactorCurve& c, double scale) {
   std::vector<Vec2> out;
   const std::vector<double>& f = c.values();
   for (size_t i = 0; i < f.size(); ++i) {
@@ -72,7 +77,7 @@ std::vector<Vec2> controlPoints(const FactorCurve& c) {
       for (int j = 1; j <= c.degree(); ++j) s += c.knots()[i + j];
       s /= c.degree();
     }
-    out.push_back({s, f[i]});
+    out.push_back({s, scale * f[i]});
   }
   return out;
 }
@@ -81,36 +86,82 @@ double neutralValue(const Target& t) {
   return t.op == Op::Scale ? 1.0 : 0.0;
 }
 
-// Where |frame| sits from the first key to the last (over the frame range for a single key),
-// for its colour.
-double keyPosition(const Animation& anim, const Channel& ch, double frame) {
-  double a = ch.keys.front().frame, b = ch.keys.back().frame;
+// The frames the key colours run between: the first key's to the last's, or the description's
+// range for a single key.
+void colorRange(const Animation& anim, const Channel& ch, double& a, double& b) {
+  a = ch.keys.front().frame;
+  b = ch.keys.back().frame;
   if (!(b > a)) {
     a = anim.frames.start;
     b = anim.frames.end;
   }
+}
+
+// Where |frame| sits from the first key to the last, for its colour.
+double keyPosition(const Animation& anim, const Channel& ch, double frame) {
+  double a = 0, b = 0;
+  colorRange(anim, ch, a, b);
   return b > a ? std::clamp((frame - a) / (b - a), 0.0, 1.0) : 0.0;
 }
 
-std::string frameLabel(double frame) {
+std::string frameText(double frame) {
   char buf[48];
-  std::snprintf(buf, sizeof buf, "frame %g", frame);
+  std::snprintf(buf, sizeof buf, "%.12g", frame);  // 1234567, not 1.23457e+06
   return buf;
+}
+
+std::string frameLabel(double frame) {
+  return "frame " + frameText(frame);
 }
 
 // Everything one panel draws, in data coordinates.
 struct PanelData {
-  std::vector<Polyline> keys;
+  std::vector<Polyline> keys;  // Keys: one per key. TimeCurve: f(t) alone
   std::vector<std::vector<Vec2>> controls;
-  std::vector<Polyline> blends;
+  std::vector<Polyline> blends;  // Keys: one per --frames. TimeCurve: one point per --frames
   std::vector<Rgb> key_colors, blend_colors;
 };
 
-PanelData panelData(const Animation& anim, const Channel& ch, const std::vector<int>& frames) {
+// The frames a time-curve panel spans: the description's range and every --frames.
+void timeRange(const Animation& anim, const std::vector<int>& frames, double& lo, double& hi) {
+  lo = anim.frames.start;
+  hi = anim.frames.end;
+  for (const int f : frames) {
+    lo = std::min(lo, static_cast<double>(f));
+    hi = std::max(hi, static_cast<double>(f));
+  }
+}
+
+PanelData timePanelData(const Animation& anim, const Channel& ch, const std::vector<int>& frames) {
+  PanelData d;
+  double lo = 0, hi = 0;
+  timeRange(anim, frames, lo, hi);
+  const FactorCurve& tc = *ch.time_curve;
+  std::vector<double> t;
+  for (int i = 0; i <= kSamples; ++i) t.push_back(lo + (hi - lo) * i / kSamples);
+  std::vector<double> breaks;
+  addBreakpoints(tc, breaks);
+  const double span = static_cast<double>(anim.frames.end) - anim.frames.start;
+  for (const double b : breaks) t.push_back(tc.isPointsForm() ? b : anim.frames.start + b * span);
+  std::erase_if(t, [&](double x) { return !(x >= lo && x <= hi); });
+  std::sort(t.begin(), t.end());
+  t.erase(std::unique(t.begin(), t.end()), t.end());
+  Polyline line;
+  for (const double f : t) line.points.push_back({f, timeFactor(ch, f, anim.frames)});
+  d.keys.push_back(std::move(line));
+  d.key_colors.push_back(kInk);
+  for (const int f : frames) {
+    d.blends.push_back(Polyline{{{static_cast<double>(f), timeFactor(ch, f, anim.frames)}}});
+    d.blend_colors.push_back(keyColor(keyPosition(anim, ch, f)));
+  }
+  return d;
+}
+
+PanelData keyPanelData(const Animation& anim, const Channel& ch, const std::vector<int>& frames) {
   PanelData d;
   for (const Key& k : ch.keys) {
-    d.keys.push_back(keyPolyline(k.curve));
-    d.controls.push_back(controlPoints(k.curve));
+    d.keys.push_back(keyPolyline(k.curve, ch.amplitude));
+    d.controls.push_back(controlPoints(k.curve, ch.amplitude));
     d.key_colors.push_back(keyColor(keyPosition(anim, ch, k.frame)));
   }
   for (const int f : frames) {
@@ -120,8 +171,15 @@ PanelData panelData(const Animation& anim, const Channel& ch, const std::vector<
   return d;
 }
 
-Ticks factorTicks(const Target& target, const PanelData& d) {
-  double lo = neutralValue(target), hi = lo;
+PanelData panelData(const Animation& anim, const PanelLayout& p, const std::vector<int>& frames) {
+  const Channel& ch = anim.channels[p.channel];
+  return p.kind == PanelKind::Keys ? keyPanelData(anim, ch, frames)
+                                   : timePanelData(anim, ch, frames);
+}
+
+// The vertical range: the data and the neutral value (0 or 1; both for a time curve).
+Ticks factorTicks(const PanelData& d, double neutral_lo, double neutral_hi) {
+  double lo = neutral_lo, hi = neutral_hi;
   const auto extend = [&](const Vec2& p) {
     if (!std::isfinite(p.y)) return;
     lo = std::min(lo, p.y);
@@ -136,7 +194,9 @@ Ticks factorTicks(const Target& target, const PanelData& d) {
   return niceTicks(lo - pad, hi + pad, 5);
 }
 
-std::string verticalLabel(const Animation& anim, const Target& t) {
+std::string verticalLabel(const Animation& anim, const PanelLayout& p) {
+  if (p.kind == PanelKind::TimeCurve) return "time factor f(t)";
+  const Target& t = anim.channels[p.channel].target;
   const std::string axis(1, "xyz"[t.axis]);
   switch (t.op) {
     case Op::Translate:
@@ -149,43 +209,135 @@ std::string verticalLabel(const Animation& anim, const Target& t) {
   return "";
 }
 
-std::string horizontalLabel(const Target& t) {
+std::string horizontalLabel(const Animation& anim, const PanelLayout& p) {
+  if (p.kind == PanelKind::TimeCurve) return "frame";
+  const Target& t = anim.channels[p.channel].target;
   return std::string(1, "uvw"[t.coord]) + ": normalised " + "xyz"[t.coord] + " coordinate";
 }
 
-std::string panelTitle(const Channel& ch) {
+std::string panelTitle(const Channel& ch, PanelKind kind) {
   std::string title = ch.target.name();
   if (!ch.name.empty()) title += "  " + ch.name;
+  if (kind == PanelKind::TimeCurve) title += ": time curve";
   return title;
 }
 
-std::string panelNote(const Channel& ch) {
+std::string panelNote(const Channel& ch, PanelKind kind) {
+  if (kind == PanelKind::TimeCurve) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "value = %g \u00d7 keys \u00d7 f(t)", ch.amplitude);
+    return buf;
+  }
   std::string note;
   if (ch.amplitude != 1.0) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "keys \u00d7 amplitude %g", ch.amplitude);
     note = buf;
   }
-  if (ch.time_curve) note += std::string(note.empty() ? "keys" : ",") + " \u00d7 time curve";
+  if (ch.time_curve) note += std::string(note.empty() ? "" : ", ") + "f(t): next panel";
   if (ch.interpolation == Interpolation::Step)
     note += std::string(note.empty() ? "" : ", ") + "step";
   return note;
 }
 
-// |text| shortened with "..." to at most |width| pixels in the current font.
-std::string fitText(cairo_t* cr, std::string text, double width) {
-  cairo_text_extents_t e;
-  cairo_text_extents(cr, text.c_str(), &e);
-  if (e.x_advance <= width) return text;
-  while (!text.empty()) {
-    // Drop one whole UTF-8 character: its continuation bytes, then its lead byte.
-    while (!text.empty() && (static_cast<unsigned char>(text.back()) & 0xC0) == 0x80)
-      text.pop_back();
-    if (!text.empty()) text.pop_back();
-    cairo_text_extents(cr, (text + "...").c_str(), &e);
-    if (e.x_advance <= width) break;
+Rect unite(const Rect& a, const Rect& b) {
+  if (a.w <= 0 && a.h <= 0) return b;
+  const double x0 = std::min(a.x, b.x), y0 = std::min(a.y, b.y);
+  return {x0, y0, std::max(a.right(), b.right()) - x0, std::max(a.bottom(), b.bottom()) - y0};
+}
+
+// The legend's content before it is placed: its entries and style.
+struct LegendPlan {
+  LegendStyle style = LegendStyle::List;
+  std::vector<LegendEntry> entries;
+  double width = 0;  // of everything it draws
+};
+
+constexpr double kMarkWidth = 20, kMarkText = 26;  // a mark's length; text starts this far in
+
+LegendPlan planLegend(const Animation& anim, const PanelLayout& p, const PanelData& d,
+                      const std::vector<int>& frames, double available_h, const TextMeasure& m) {
+  const Channel& ch = anim.channels[p.channel];
+  LegendPlan plan;
+  if (p.kind == PanelKind::TimeCurve) {
+    plan.entries.push_back({LegendEntry::Line, kInk, "f(t)", 0});
+    if (!frames.empty()) plan.entries.push_back({LegendEntry::Dot, kInk, "at --frames", 0});
+  } else {
+    for (size_t k = 0; k < ch.keys.size(); ++k)
+      plan.entries.push_back(
+          {LegendEntry::Line, d.key_colors[k], frameLabel(ch.keys[k].frame) + " key", 0});
+    for (size_t i = 0; i < frames.size(); ++i)
+      plan.entries.push_back({LegendEntry::Dashed, d.blend_colors[i], frameLabel(frames[i]), 0});
+    const double list_h = kRow * static_cast<double>(plan.entries.size());
+    if (ch.keys.size() > kMaxListedKeys || list_h > available_h) {
+      plan.style = LegendStyle::ColorBar;
+      plan.entries.clear();
+      plan.entries.push_back({LegendEntry::Line, kInk, "key", 0});
+      if (!frames.empty()) plan.entries.push_back({LegendEntry::Dashed, kInk, "blend", 0});
+    }
   }
-  return text + "...";
+  for (const LegendEntry& e : plan.entries)
+    plan.width = std::max(plan.width, kMarkText + m.width(e.text, kLegendFont));
+  if (plan.style == LegendStyle::ColorBar) {
+    double a = 0, b = 0;
+    colorRange(anim, ch, a, b);
+    double labels =
+        std::max(m.width(frameText(a), kLegendFont), m.width(frameText(b), kLegendFont));
+    const Ticks t = niceTicks(a, b, 4);
+    for (const double v : t.values) labels = std::max(labels, m.width(frameText(v), kLegendFont));
+    plan.width =
+        std::max({plan.width, 4 + kBarWidth + 4 + labels, m.width("key frame", kLegendFont)});
+  }
+  return plan;
+}
+
+// Places |plan| with its top left at (x, y), within |bottom|.
+LegendLayout placeLegend(const Animation& anim, const PanelLayout& p, const LegendPlan& plan,
+                         double x, double y, double bottom, const TextMeasure& m) {
+  LegendLayout l;
+  l.style = plan.style;
+  l.entries = plan.entries;
+  const auto addEntry = [&](LegendEntry& e, double centre) {
+    e.y = centre;
+    const Rect mark{x, centre - 3, kMarkWidth, 6};
+    l.box = unite(l.box, mark);
+    l.box = unite(l.box, m.box(e.text, kLegendFont, false, x + kMarkText, centre, 0, 0.5));
+  };
+  if (plan.style == LegendStyle::List) {
+    double row = y + kRow / 2;
+    for (LegendEntry& e : l.entries) {
+      addEntry(e, row);
+      row += kRow;
+    }
+    return l;
+  }
+  const Channel& ch = anim.channels[p.channel];
+  colorRange(anim, ch, l.frame_lo, l.frame_hi);
+  l.caption = "key frame";
+  l.box = m.box(l.caption, kLegendFont, false, x, y, 0, 0);
+  const double entries_h = kRow * static_cast<double>(l.entries.size());
+  const double bar_top = y + kRow + 2;
+  const double bar_bottom = std::min(p.y + p.h, bottom - entries_h - 4);
+  l.bar = {x + 4, bar_top, kBarWidth, std::max(4.0, bar_bottom - bar_top)};
+  l.box = unite(l.box, {l.bar.x - 4, l.bar.y, l.bar.w + 4, l.bar.h});  // key ticks at its left
+  // The ends, and nice frames between them that keep clear of the labels already there.
+  l.bar_labels = {l.frame_lo};
+  if (l.frame_hi > l.frame_lo) l.bar_labels.push_back(l.frame_hi);
+  const Ticks t = niceTicks(l.frame_lo, l.frame_hi, std::max(1, static_cast<int>(l.bar.h / 40)));
+  for (const double v : t.values) {
+    bool clear = true;
+    for (const double u : l.bar_labels) clear = clear && std::abs(l.barY(v) - l.barY(u)) >= 14;
+    if (clear) l.bar_labels.push_back(v);
+  }
+  for (const double v : l.bar_labels)
+    l.box =
+        unite(l.box, m.box(frameText(v), kLegendFont, false, l.bar.right() + 4, l.barY(v), 0, 0.5));
+  double row = l.bar.bottom() + 4 + kRow / 2;
+  for (LegendEntry& e : l.entries) {
+    addEntry(e, row);
+    row += kRow;
+  }
+  return l;
 }
 
 void linePath(cairo_t* cr, const PanelLayout& p, const std::vector<Vec2>& points) {
@@ -221,8 +373,6 @@ void drawControls(cairo_t* cr, const PanelLayout& p, const std::vector<Vec2>& cp
   cairo_set_line_width(cr, 1);
   linePath(cr, p, cps);
   cairo_stroke(cr);
-  double w_max = 1;
-  for (const double w : weights) w_max = std::max(w_max, w);
   for (size_t i = 0; i < cps.size(); ++i) {
     const double w = weights.empty() ? 1.0 : weights[i];
     const double r = std::clamp(3.0 * std::sqrt(w), 1.5, 9.0);  // area proportional to weight
@@ -233,32 +383,42 @@ void drawControls(cairo_t* cr, const PanelLayout& p, const std::vector<Vec2>& cp
   cairo_fill(cr);
 }
 
-void drawCurves(cairo_t* cr, const PanelLayout& p, const Channel& ch, const PanelData& d,
-                const std::vector<int>& frames) {
+void drawCurves(cairo_t* cr, const Animation& anim, const PanelLayout& p, const PanelData& d) {
   cairo_save(cr);
   cairo_rectangle(cr, p.x, p.y, p.w, p.h);
   cairo_clip(cr);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  for (size_t k = 0; k < ch.keys.size(); ++k)
-    drawControls(cr, p, d.controls[k], ch.keys[k].curve.weights(), d.key_colors[k]);
+  if (p.kind == PanelKind::Keys) {
+    const Channel& ch = anim.channels[p.channel];
+    for (size_t k = 0; k < d.keys.size(); ++k)
+      drawControls(cr, p, d.controls[k], ch.keys[k].curve.weights(), d.key_colors[k]);
+  }
   cairo_set_line_width(cr, 2);
-  for (size_t k = 0; k < ch.keys.size(); ++k) {
+  for (size_t k = 0; k < d.keys.size(); ++k) {
     setColor(cr, d.key_colors[k]);
     linePath(cr, p, d.keys[k].points);
     cairo_stroke(cr);
   }
-  const double dash[] = {6, 4};
-  cairo_set_dash(cr, dash, 2, 0);
-  cairo_set_line_width(cr, 2);
-  for (size_t i = 0; i < frames.size(); ++i) {
-    setColor(cr, d.blend_colors[i]);
-    linePath(cr, p, d.blends[i].points);
-    cairo_stroke(cr);
+  if (p.kind == PanelKind::TimeCurve) {
+    for (size_t i = 0; i < d.blends.size(); ++i) {
+      const Vec2 q = d.blends[i].points.front();
+      cairo_arc(cr, p.xAt(q.x), p.yAt(q.y), 4, 0, 2 * std::numbers::pi);
+      setColor(cr, d.blend_colors[i]);
+      cairo_fill(cr);
+    }
+  } else {
+    const double dash[] = {6, 4};
+    cairo_set_dash(cr, dash, 2, 0);
+    for (size_t i = 0; i < d.blends.size(); ++i) {
+      setColor(cr, d.blend_colors[i]);
+      linePath(cr, p, d.blends[i].points);
+      cairo_stroke(cr);
+    }
   }
   cairo_restore(cr);
 }
 
-void drawAxes(cairo_t* cr, const Animation& anim, const PanelLayout& p, const Channel& ch) {
+void drawAxes(cairo_t* cr, const PanelLayout& p) {
   setColor(cr, kInk);
   cairo_set_line_width(cr, 1);
   cairo_rectangle(cr, p.x, p.y, p.w, p.h);
@@ -271,66 +431,69 @@ void drawAxes(cairo_t* cr, const Animation& anim, const PanelLayout& p, const Ch
     cairo_line_to(cr, p.xAt(v), p.y + p.h + 5);
   }
   cairo_stroke(cr);
-  useFont(cr, 11);
+  useFont(cr, kTickFont);
   for (const double v : p.f_ticks.values)
     drawText(cr, p.x - 8, p.yAt(v), tickLabel(v, p.f_ticks.step), 1, 0.5);
   for (const double v : p.s_ticks.values)
     drawText(cr, p.xAt(v), p.y + p.h + 8, tickLabel(v, p.s_ticks.step), 0.5, 0);
-  useFont(cr, 12);
-  drawText(cr, p.x + p.w / 2, p.y + p.h + 26, horizontalLabel(ch.target), 0.5, 0);
+  useFont(cr, kLabelFont);
+  drawText(cr, p.x + p.w / 2, p.y + p.h + 26, p.h_label, 0.5, 0);
   cairo_save(cr);
-  cairo_translate(cr, p.x - kMarginLeft + 8, p.y + p.h / 2);
+  cairo_translate(cr, p.v_label_box.x, p.y + p.h / 2);
   cairo_rotate(cr, -std::numbers::pi / 2);
-  drawText(cr, 0, 0, verticalLabel(anim, ch.target), 0.5, 0);
+  drawText(cr, 0, 0, p.v_label, 0.5, 0);
   cairo_restore(cr);
-  useFont(cr, 15, true);
-  drawText(cr, p.x, p.y - 26, fitText(cr, panelTitle(ch), p.w + kMarginRight - 12), 0, 0.5);
-  const std::string note = panelNote(ch);
-  useFont(cr, 11);
-  if (!note.empty()) drawText(cr, p.x + p.w, p.y - 8, note, 1, 1);
+  useFont(cr, kTitleFont, true);
+  drawText(cr, p.title_box.x, p.y - 26, p.title, 0, 0.5);
+  useFont(cr, kTickFont);
+  if (!p.note.empty()) drawText(cr, p.x + p.w, p.y - 8, p.note, 1, 1);
 }
 
-// Legend entries: every key when there are few, else the first and last few.
-std::vector<size_t> legendKeys(size_t n) {
-  std::vector<size_t> out;
-  for (size_t i = 0; i < n; ++i)
-    if (n <= kMaxLegendKeys || i < kMaxLegendKeys / 2 || i + kMaxLegendKeys / 2 > n - 1)
-      out.push_back(i);
-  return out;
-}
-
-void legendEntry(cairo_t* cr, double x, double y, Rgb color, bool dashed, const std::string& text) {
-  setColor(cr, color);
+void drawMark(cairo_t* cr, const LegendEntry& e, double x) {
+  setColor(cr, e.color);
+  if (e.mark == LegendEntry::Dot) {
+    cairo_arc(cr, x + kMarkWidth / 2, e.y, 3, 0, 2 * std::numbers::pi);
+    cairo_fill(cr);
+    return;
+  }
   cairo_set_line_width(cr, 2);
   const double dash[] = {4, 3};
-  cairo_set_dash(cr, dash, dashed ? 2 : 0, 0);
-  cairo_move_to(cr, x, y);
-  cairo_line_to(cr, x + 20, y);
+  cairo_set_dash(cr, dash, e.mark == LegendEntry::Dashed ? 2 : 0, 0);
+  cairo_move_to(cr, x, e.y);
+  cairo_line_to(cr, x + kMarkWidth, e.y);
   cairo_stroke(cr);
   cairo_set_dash(cr, dash, 0, 0);
-  setColor(cr, kInk);
-  drawText(cr, x + 26, y, text, 0, 0.5);
 }
 
-void drawLegend(cairo_t* cr, const PanelLayout& p, const Channel& ch, const PanelData& d,
-                const std::vector<int>& frames) {
-  useFont(cr, 11);
-  const double x = p.x + p.w + 12;
-  double y = p.y + 8;
-  const std::vector<size_t> shown = legendKeys(ch.keys.size());
-  for (size_t i = 0; i < shown.size(); ++i) {
-    if (i > 0 && shown[i] != shown[i - 1] + 1) {
-      drawText(cr, x + 26, y, "...", 0, 0.5);
-      y += 16;
-    }
-    const Key& k = ch.keys[shown[i]];
-    legendEntry(cr, x, y, d.key_colors[shown[i]], false, frameLabel(k.frame) + " key");
-    y += 16;
+void drawLegend(cairo_t* cr, const Animation& anim, const PanelLayout& p) {
+  const LegendLayout& l = p.legend;
+  const double x = p.x + p.w + kLegendGap;
+  useFont(cr, kLegendFont);
+  for (const LegendEntry& e : l.entries) {
+    drawMark(cr, e, x);
+    setColor(cr, kInk);
+    drawText(cr, x + kMarkText, e.y, e.text, 0, 0.5);
   }
-  for (size_t i = 0; i < frames.size() && y < p.y + p.h; ++i) {
-    legendEntry(cr, x, y, d.blend_colors[i], true, frameLabel(frames[i]));
-    y += 16;
+  if (l.style != LegendStyle::ColorBar) return;
+  setColor(cr, kInk);
+  drawText(cr, x, l.bar.y - kRow - 2, l.caption, 0, 0);
+  // The bar: one band per pixel row, so that every format shows the same colours.
+  const int rows = std::max(1, static_cast<int>(std::ceil(l.bar.h)));
+  for (int i = 0; i < rows; ++i) {
+    const double y0 = l.bar.y + l.bar.h * i / rows, y1 = l.bar.y + l.bar.h * (i + 1) / rows;
+    setColor(cr, keyColor(1.0 - (i + 0.5) / rows));
+    cairo_rectangle(cr, l.bar.x, y0, l.bar.w, y1 - y0);
+    cairo_fill(cr);
   }
+  setColor(cr, kInk);
+  cairo_set_line_width(cr, 1);
+  for (const Key& k : anim.channels[p.channel].keys) {
+    cairo_move_to(cr, l.bar.x - 4, l.barY(k.frame));
+    cairo_line_to(cr, l.bar.x, l.barY(k.frame));
+  }
+  cairo_stroke(cr);
+  for (const double v : l.bar_labels)
+    drawText(cr, l.bar.right() + 4, l.barY(v), frameText(v), 0, 0.5);
 }
 
 }  // namespace
@@ -343,7 +506,7 @@ Rgb keyColor(double t) {
                                    {0.881, 0.392, 0.383},
                                    {0.973, 0.580, 0.254}};
   constexpr int kLast = static_cast<int>(std::size(kStops)) - 1;
-  t = std::clamp(t, 0.0, 1.0) * kLast;
+  t = std::clamp(std::isnan(t) ? 0.0 : t, 0.0, 1.0) * kLast;
   const int i = std::min(static_cast<int>(t), kLast - 1);
   const double u = t - i;
   const Rgb a = kStops[i], b = kStops[i + 1];
@@ -351,30 +514,89 @@ Rgb keyColor(double t) {
 }
 
 PlotLayout layoutCurvePlot(const Animation& anim, const PlotOptions& options) {
-  const int n = static_cast<int>(anim.channels.size());
-  if (n == 0) fail(ErrorKind::DataInvalid, "", "the description has no channels to plot");
-  const int cols = std::min(n, kPlotColumns), rows = (n + cols - 1) / cols;
+  if (anim.channels.empty())
+    fail(ErrorKind::DataInvalid, "", "the description has no channels to plot");
   PlotLayout layout;
+  for (size_t c = 0; c < anim.channels.size(); ++c) {
+    PanelLayout p;
+    p.channel = c;
+    p.value_scale = anim.channels[c].amplitude;
+    layout.panels.push_back(p);
+    if (anim.channels[c].time_curve) {
+      p.kind = PanelKind::TimeCurve;
+      p.value_scale = 1;
+      layout.panels.push_back(p);
+    }
+  }
+  const int n = static_cast<int>(layout.panels.size());
+  const int cols = std::min(n, kPlotColumns), rows = (n + cols - 1) / cols;
   layout.width = options.width > 0 ? options.width : cols * kPlotPanelWidth;
   layout.height = options.height > 0 ? options.height : rows * kPlotPanelHeight;
   const double cell_w = static_cast<double>(layout.width) / cols;
   const double cell_h = static_cast<double>(layout.height) / rows;
-  const double w = std::floor(cell_w - kMarginLeft - kMarginRight);
+  const TextMeasure m;
+
+  // The axes and their labels, which do not depend on where the panel goes.
+  std::vector<PanelData> data;
+  double tick_w = 0, v_label_h = 0;
+  for (PanelLayout& p : layout.panels) {
+    data.push_back(panelData(anim, p, options.frames));
+    if (p.kind == PanelKind::Keys) {
+      p.s_ticks = niceTicks(0, 1, 5);
+      const double neutral = neutralValue(anim.channels[p.channel].target);
+      p.f_ticks = factorTicks(data.back(), neutral, neutral);
+    } else {
+      double lo = 0, hi = 0;
+      timeRange(anim, options.frames, lo, hi);
+      p.s_ticks = niceTicks(lo, hi, 5);
+      p.f_ticks = factorTicks(data.back(), 0, 1);
+    }
+    for (const double v : p.f_ticks.values)
+      tick_w = std::max(tick_w, m.width(tickLabel(v, p.f_ticks.step), kTickFont));
+    p.v_label = verticalLabel(anim, p);
+    p.h_label = horizontalLabel(anim, p);
+    v_label_h = std::max(v_label_h, m.box(p.v_label, kLabelFont, false, 0, 0, 0, 0).h);
+  }
+  // Room left of the plot areas for the vertical label and the tick labels; below them for the
+  // tick labels and the horizontal label (fixed: one line each).
+  const double margin_left = std::max(kMinMarginLeft, 8 + v_label_h + 8 + tick_w + 8);
   const double h = std::floor(cell_h - kMarginTop - kMarginBottom);
+  // Room right of them for the widest legend: measured, so that none is cut off.
+  const double legend_room = cell_h - kMarginTop - kCellPad;
+  std::vector<LegendPlan> plans;
+  double legend_w = 0;
+  for (size_t i = 0; i < layout.panels.size(); ++i) {
+    plans.push_back(planLegend(anim, layout.panels[i], data[i], options.frames, legend_room, m));
+    legend_w = std::max(legend_w, plans.back().width);
+  }
+  const double margin_right = std::max(kMinMarginRight, kLegendGap + legend_w + 8);
+  const double w = std::floor(cell_w - margin_left - margin_right);
   if (w < 40 || h < 40)
     fail(ErrorKind::Usage, "--size",
-         "too small for " + std::to_string(n) + " panels (at least " + std::to_string(cols * 230) +
-             "x" + std::to_string(rows * 135) + ")");
+         "too small for " + std::to_string(n) + " panels with their labels and legends (at least " +
+             std::to_string(cols * static_cast<int>(std::ceil(margin_left + margin_right + 40))) +
+             "x" + std::to_string(rows * static_cast<int>(kMarginTop + kMarginBottom + 40)) + ")");
+
   for (int i = 0; i < n; ++i) {
-    PanelLayout p;
-    p.x = std::floor((i % cols) * cell_w + kMarginLeft);
-    p.y = std::floor((i / cols) * cell_h + kMarginTop);
+    PanelLayout& p = layout.panels[static_cast<size_t>(i)];
+    const Channel& ch = anim.channels[p.channel];
+    p.cell = {std::floor((i % cols) * cell_w), std::floor((i / cols) * cell_h), std::floor(cell_w),
+              std::floor(cell_h)};
+    p.x = p.cell.x + margin_left;
+    p.y = p.cell.y + kMarginTop;
     p.w = w;
     p.h = h;
-    p.s_ticks = niceTicks(0, 1, 5);
-    p.f_ticks =
-        factorTicks(anim.channels[i].target, panelData(anim, anim.channels[i], options.frames));
-    layout.panels.push_back(p);
+    const double inner_right = p.cell.right() - kCellPad;
+    p.title = m.fit(panelTitle(ch, p.kind), inner_right - p.x, kTitleFont, true);
+    p.title_box = m.box(p.title, kTitleFont, true, p.x, p.y - 26, 0, 0.5);
+    p.note = m.fit(panelNote(ch, p.kind), p.w, kTickFont);
+    if (!p.note.empty()) p.note_box = m.box(p.note, kTickFont, false, p.x + p.w, p.y - 8, 1, 1);
+    p.v_label = m.fit(p.v_label, p.h + kMarginBottom / 2, kLabelFont);
+    const double v_w = m.width(p.v_label, kLabelFont);
+    p.v_label_box = {p.cell.x + 8, p.y + p.h / 2 - v_w / 2, v_label_h, v_w};
+    p.h_label = m.fit(p.h_label, p.w, kLabelFont);
+    p.legend = placeLegend(anim, p, plans[static_cast<size_t>(i)], p.x + p.w + kLegendGap, p.y,
+                           p.cell.bottom() - kCellPad, m);
   }
   return layout;
 }
@@ -385,14 +607,12 @@ std::string renderCurvePlot(const Animation& anim, const PlotOptions& options,
   return renderPicture(format, layout.width, layout.height, [&](cairo_t* cr) {
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_paint(cr);
-    for (size_t i = 0; i < anim.channels.size(); ++i) {
-      const Channel& ch = anim.channels[i];
-      const PanelLayout& p = layout.panels[i];
-      const PanelData d = panelData(anim, ch, options.frames);
+    for (const PanelLayout& p : layout.panels) {
+      const PanelData d = panelData(anim, p, options.frames);
       drawBackground(cr, p);
-      drawCurves(cr, p, ch, d, options.frames);
-      drawAxes(cr, anim, p, ch);
-      drawLegend(cr, p, ch, d, options.frames);
+      drawCurves(cr, anim, p, d);
+      drawAxes(cr, p);
+      drawLegend(cr, anim, p);
     }
   });
 }

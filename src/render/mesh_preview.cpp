@@ -6,12 +6,14 @@
 #include <exception>
 #include <limits>
 #include <memory>
+#include <numbers>
 #include <string>
 #include <system_error>
 #include <thread>
 
 #include "core/error.h"
 #include "deform/deformer.h"
+#include "deform/domain.h"
 #include "render/frame_list.h"
 
 namespace fcd {
@@ -44,11 +46,14 @@ ViewPositions project(std::span<const Vec3> positions, const ViewBasis& basis,
   return v;
 }
 
-// Runs job(i) for every i in [0, n) on up to one thread per core (at most 8), each taking the
-// next i as it finishes: frames and cells are independent of each other.
+// Runs job(i) for every i in [0, n) on |thread_count| threads (0: one per core, at most 8),
+// each taking the next i as it finishes: frames and cells are independent of each other, and
+// every job writes only its own slot, so the result does not depend on the count.
 template <typename Job>
-void inParallel(size_t n, const Job& job) {
-  const size_t threads = std::clamp<size_t>(std::thread::hardware_concurrency(), 1, 8);
+void inParallel(size_t n, int thread_count, const Job& job) {
+  const size_t threads = thread_count > 0
+                             ? static_cast<size_t>(thread_count)
+                             : std::clamp<size_t>(std::thread::hardware_concurrency(), 1, 8);
   std::atomic<size_t> next{0};
   std::vector<std::exception_ptr> errors(std::min(threads, n));
   const auto work = [&](size_t slot) {
@@ -74,12 +79,14 @@ void inParallel(size_t n, const Job& job) {
 }
 
 // The rest pose first, then each frame, evaluated by the kernel `deform` uses.
+// |domain| receives the deformer's normalised domain.
 std::vector<ViewPositions> evaluateFrames(const Animation& anim, const Mesh& rest,
                                           const std::vector<int>& frames, const ViewBasis& basis,
-                                          Diagnostics& diag) {
+                                          int threads, Diagnostics& diag, DomainMap& domain) {
   const Deformer deformer(anim, rest.positions, DeformerOptions{}, diag);
+  domain = deformer.domain();
   std::vector<ViewPositions> out(frames.size() + 1);
-  inParallel(out.size(), [&](size_t i) {
+  inParallel(out.size(), threads, [&](size_t i) {
     if (i == 0) {
       out[0] = project(rest.positions, basis, "the rest pose");
       return;
@@ -253,26 +260,175 @@ SurfacePtr renderCell(const Mesh& mesh, const std::vector<ViewPositions>& frames
 
 // Each cell is drawn on its own surface.
 std::vector<SurfacePtr> renderCells(const Mesh& mesh, const std::vector<ViewPositions>& frames,
-                                    const PreviewLayout& layout) {
+                                    const PreviewLayout& layout, int threads) {
   const size_t n = layout.cells.size();
   std::vector<SurfacePtr> out;
   for (size_t i = 0; i < n; ++i) out.emplace_back(nullptr, &cairo_surface_destroy);
-  inParallel(n, [&](size_t i) { out[i] = renderCell(mesh, frames, layout, i); });
+  inParallel(n, threads, [&](size_t i) { out[i] = renderCell(mesh, frames, layout, i); });
   return out;
 }
 
 void drawLabels(cairo_t* cr, const PreviewLayout& layout) {
-  useFont(cr, 15);
   setColor(cr, kInk);
+  for (const PreviewLabel& l : layout.labels) {
+    useFont(cr, l.size);
+    drawText(cr, l.box.x, l.box.y, l.text, 0, 0);
+  }
+}
+
+// The 8 corners of the box [lo, hi], corner k taking hi on axis a when bit a of k is set.
+std::array<Vec3, 8> boxCorners(Vec3 lo, Vec3 hi) {
+  std::array<Vec3, 8> c;
+  for (int k = 0; k < 8; ++k)
+    c[static_cast<size_t>(k)] = {k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z};
+  return c;
+}
+
+// A label at |p| (its centre), kept inside |area|, in the current colour with a white halo so
+// that it reads over the mesh.
+void drawLabelInside(cairo_t* cr, Vec2 p, const std::string& text, const Rect& area) {
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, text.c_str(), &e);
+  const double x = std::clamp(p.x - e.width / 2, area.x + 2, area.right() - 2 - e.width);
+  const double y = std::clamp(p.y - e.height / 2, area.y + 2, area.bottom() - 2 - e.height);
+  cairo_pattern_t* color = cairo_pattern_reference(cairo_get_source(cr));
+  cairo_move_to(cr, x - e.x_bearing, y - e.y_bearing);
+  cairo_text_path(cr, text.c_str());
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_set_line_width(cr, 3);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  cairo_stroke_preserve(cr);
+  cairo_set_source(cr, color);
+  cairo_fill(cr);
+  cairo_pattern_destroy(color);
+}
+
+// The domain box, the axes u, v, w from its minimum corner and the pivot, over each cell.
+void drawDomain(cairo_t* cr, const PreviewLayout& layout) {
+  const std::array<Vec3, 8> corners = boxCorners(layout.domain_min, layout.domain_max);
+  const Vec3 extent = layout.domain_max - layout.domain_min;
   for (size_t i = 0; i < layout.cells.size(); ++i) {
     const PreviewCell& c = layout.cells[i];
-    std::string text = "frame " + std::to_string(c.frame);
-    if (i == 0) text += "   (grey: rest pose)";
-    drawText(cr, c.x + c.w / 2, c.y + c.h + kPreviewLabelHeight / 2, text, 0.5, 0.5);
+    const Rect area{c.x, c.y, c.w, c.h};
+    cairo_save(cr);
+    cairo_rectangle(cr, c.x, c.y, c.w, c.h);
+    cairo_clip(cr);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_SQUARE);
+    // The box: the 12 edges joining corners that differ on one axis.
+    setColor(cr, kDomainBoxColor);
+    cairo_set_line_width(cr, 2);
+    for (int k = 0; k < 8; ++k) {
+      for (int a = 0; a < 3; ++a) {
+        if (k & (1 << a)) continue;
+        const Vec2 p = layout.toPixel(i, corners[static_cast<size_t>(k)]);
+        const Vec2 q = layout.toPixel(i, corners[static_cast<size_t>(k | (1 << a))]);
+        cairo_move_to(cr, p.x, p.y);
+        cairo_line_to(cr, q.x, q.y);
+      }
+    }
+    cairo_stroke(cr);
+    // The axes: from the minimum corner (u = v = w = 0) along each box edge to coordinate 1.
+    const Vec2 o = layout.toPixel(i, layout.domain_min);
+    useFont(cr, 13, true);
+    for (int a = 0; a < 3; ++a) {
+      if (!(extent[a] > 0)) continue;
+      Vec3 end = layout.domain_min;
+      end[a] = layout.domain_max[a];
+      const Vec2 q = layout.toPixel(i, end);
+      const double dx = q.x - o.x, dy = q.y - o.y, len = std::hypot(dx, dy);
+      const std::string name(1, "uvw"[a]);
+      setColor(cr, kDomainAxisColor[a]);
+      if (len < 6) {
+        // The axis points along the line of sight: a dot (toward the viewer) or a cross.
+        const Vec3 axis{a == 0 ? 1.0 : 0.0, a == 1 ? 1.0 : 0.0, a == 2 ? 1.0 : 0.0};
+        const bool toward = dot(axis, layout.basis.toward) > 0;
+        cairo_set_line_width(cr, 1.5);
+        cairo_arc(cr, o.x, o.y, 6, 0, 2 * std::numbers::pi);
+        cairo_stroke(cr);
+        if (toward) {
+          cairo_arc(cr, o.x, o.y, 2, 0, 2 * std::numbers::pi);
+          cairo_fill(cr);
+        } else {
+          cairo_move_to(cr, o.x - 4, o.y - 4);
+          cairo_line_to(cr, o.x + 4, o.y + 4);
+          cairo_move_to(cr, o.x + 4, o.y - 4);
+          cairo_line_to(cr, o.x - 4, o.y + 4);
+          cairo_stroke(cr);
+        }
+        drawLabelInside(cr, {o.x - 14, o.y + 14}, name + (toward ? " (toward you)" : " (away)"),
+                        area);
+        continue;
+      }
+      const double ux = dx / len, uy = dy / len;
+      cairo_set_line_width(cr, 3);
+      cairo_move_to(cr, o.x, o.y);
+      cairo_line_to(cr, q.x, q.y);
+      cairo_stroke(cr);
+      // The arrowhead at coordinate 1.
+      cairo_move_to(cr, q.x + 9 * ux, q.y + 9 * uy);
+      cairo_line_to(cr, q.x - 3 * ux + 5 * uy, q.y - 3 * uy - 5 * ux);
+      cairo_line_to(cr, q.x - 3 * ux - 5 * uy, q.y - 3 * uy + 5 * ux);
+      cairo_close_path(cr);
+      cairo_fill(cr);
+      drawLabelInside(cr, {q.x + 20 * ux, q.y + 20 * uy}, name, area);
+    }
+    // The pivot: a ringed dot.
+    const Vec2 pv = layout.toPixel(i, layout.pivot);
+    cairo_arc(cr, pv.x, pv.y, 5, 0, 2 * std::numbers::pi);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_fill_preserve(cr);
+    setColor(cr, kDomainBoxColor);
+    cairo_set_line_width(cr, 2);
+    cairo_stroke(cr);
+    cairo_arc(cr, pv.x, pv.y, 2, 0, 2 * std::numbers::pi);
+    cairo_fill(cr);
+    useFont(cr, 11);
+    drawLabelInside(cr, {pv.x + 26, pv.y - 10}, "pivot", area);
+    cairo_restore(cr);
   }
 }
 
 }  // namespace
+
+std::vector<PreviewLabel> layoutPreviewLabels(const std::vector<PreviewCell>& cells) {
+  const TextMeasure m;
+  std::vector<PreviewLabel> out;
+  for (size_t i = 0; i < cells.size(); ++i) {
+    const PreviewCell& c = cells[i];
+    const Rect bounds = c.bounds();
+    const double room = c.w - 8;
+    const std::string plain = "frame " + std::to_string(c.frame);
+    std::vector<std::string> texts;
+    if (i == 0) texts.push_back(plain + "   (grey: rest pose)");
+    texts.push_back(plain);
+    PreviewLabel l;
+    l.text.clear();
+    // The longest text at the largest size that fits; else the plain text shortened.
+    for (const std::string& t : texts) {
+      for (double size = kPreviewLabelFont; size >= kPreviewLabelMinFont && l.text.empty();
+           size -= 1) {
+        if (m.width(t, size) <= room) {
+          l.text = t;
+          l.size = size;
+        }
+      }
+      if (!l.text.empty()) break;
+    }
+    if (l.text.empty()) {
+      l.size = kPreviewLabelMinFont;
+      l.text = m.fit(plain, room, l.size);
+    }
+    l.box =
+        m.box(l.text, l.size, false, c.x + c.w / 2, c.y + c.h + kPreviewLabelHeight / 2, 0.5, 0.5);
+    // Nothing fits (a cell a few pixels wide): no label rather than one over the neighbours.
+    if (!l.box.inside(bounds)) {
+      l.text.clear();
+      l.box = {c.x + c.w / 2, c.y + c.h + kPreviewLabelHeight / 2, 0, 0};
+    }
+    out.push_back(l);
+  }
+  return out;
+}
 
 Vec2 PreviewLayout::toPixel(size_t cell, Vec3 p) const {
   const Vec3 q = basis.apply(p);
@@ -291,10 +447,23 @@ std::string renderPreview(const Animation& anim, const Mesh& rest, const Preview
   layout.width = options.width;
   layout.height = options.height;
   layout.cells = layoutCells(frames, layout.width, layout.height);
+  layout.labels = layoutPreviewLabels(layout.cells);
   layout.basis = viewBasis(options.view);
-  const std::vector<ViewPositions> views = evaluateFrames(anim, rest, frames, layout.basis, diag);
+  DomainMap domain;
+  std::vector<ViewPositions> views =
+      evaluateFrames(anim, rest, frames, layout.basis, options.threads, diag, domain);
+  if (options.show_domain) {
+    layout.show_domain = true;
+    layout.domain_min = domain.origin;
+    layout.domain_max = domain.origin + domain.extent;
+    layout.pivot = domain.pivot;
+    // The box fits the cells too.
+    const std::array<Vec3, 8> corners = boxCorners(layout.domain_min, layout.domain_max);
+    views.push_back(project(corners, layout.basis, "the domain"));
+  }
   fitView(views, layout);
-  const std::vector<SurfacePtr> cells = renderCells(rest, views, layout);
+  if (options.show_domain) views.pop_back();
+  const std::vector<SurfacePtr> cells = renderCells(rest, views, layout, options.threads);
   std::string bytes = renderPicture(format, layout.width, layout.height, [&](cairo_t* cr) {
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_paint(cr);
@@ -302,6 +471,7 @@ std::string renderPreview(const Animation& anim, const Mesh& rest, const Preview
       cairo_set_source_surface(cr, cells[i].get(), layout.cells[i].x, layout.cells[i].y);
       cairo_paint(cr);
     }
+    if (layout.show_domain) drawDomain(cr, layout);
     drawLabels(cr, layout);
   });
   if (layout_out) *layout_out = layout;

@@ -1,6 +1,9 @@
 // `fcdeform preview`: a contact sheet of the deformed mesh at a few frames. Every cell uses
 // the same camera and scale (fitted to the union of all the frames and the rest pose), the
-// rest pose is drawn faintly behind the first cell, and the frame number sits under each cell.
+// rest pose is drawn faintly behind the first cell, and the frame number sits under each cell,
+// inside it (shrunk or shortened to fit). With show_domain each cell also shows the
+// deformation's normalised domain: its box, its pivot and the axes u, v, w from the domain's
+// minimum corner, so that what the coordinates mean on this mesh can be seen.
 // The frames come from fcd::Deformer, the kernel `deform` writes with, and are drawn with
 // cairo: each face a filled polygon, flat-shaded with a fixed light, painted back to front.
 #pragma once
@@ -20,6 +23,8 @@ struct PreviewOptions {
   std::vector<int> frames;  // empty: kPreviewDefaultFrames spread over the range
   View view = View::Front;
   int width = 0, height = 0;  // pixels; 0: kPreviewCellSize square per cell
+  bool show_domain = false;   // draw the domain box, pivot and u, v, w axes
+  int threads = 0;            // cells drawn at once; 0: one per core (at most 8)
 };
 
 inline constexpr int kPreviewCellSize = 400;
@@ -34,14 +39,38 @@ inline constexpr double kPreviewRestAlpha = 0.3;
 struct PreviewCell {
   int frame = 0;
   double x = 0, y = 0, w = 0, h = 0;  // the drawing area, above the label strip
+  // The whole cell: the drawing area and its label strip.
+  Rect bounds() const { return {x, y, w, h + kPreviewLabelHeight}; }
 };
+
+// A cell's label as drawn: its text (possibly shortened), font size and ink box.
+struct PreviewLabel {
+  std::string text;
+  double size = 15;
+  Rect box;
+};
+
+// Largest and smallest label font sizes tried, in pixels.
+inline constexpr double kPreviewLabelFont = 15, kPreviewLabelMinFont = 8;
+
+// The labels of |cells| (the first also names the grey rest pose while there is room): each
+// centred in its cell's label strip and inside the cell, shrunk and then shortened to fit.
+std::vector<PreviewLabel> layoutPreviewLabels(const std::vector<PreviewCell>& cells);
+
+// The domain overlay's colours: the box and pivot, then the u, v and w axes.
+inline constexpr Rgb kDomainBoxColor{0.90, 0.45, 0.00};
+inline constexpr Rgb kDomainAxisColor[3] = {
+    {0.85, 0.10, 0.10}, {0.10, 0.60, 0.10}, {0.10, 0.25, 0.90}};
 
 struct PreviewLayout {
   int width = 0, height = 0;
   std::vector<PreviewCell> cells;  // one per frame, in order
   ViewBasis basis;
-  double scale = 1;  // pixels per world unit
-  Vec2 center;       // the view-plane point drawn at each cell's centre
+  double scale = 1;                  // pixels per world unit
+  Vec2 center;                       // the view-plane point drawn at each cell's centre
+  std::vector<PreviewLabel> labels;  // one per cell
+  bool show_domain = false;
+  Vec3 domain_min, domain_max, pivot;  // world coordinates (filled with show_domain)
   // Where world point |p| lands in cell |cell|, in pixels from the picture's top left.
   Vec2 toPixel(size_t cell, Vec3 p) const;
 };

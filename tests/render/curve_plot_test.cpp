@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "anim/animation.h"
 #include "core/error.h"
@@ -216,6 +217,216 @@ TEST(CurvePlot, RefusesNothingToPlotAndTooSmallSizes) {
     FAIL();
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), ErrorKind::Usage);
+  }
+}
+
+// A channel with |n| keys, frames 1, 2, ..., each a constant curve of value k.
+std::string keysText(int n, double first_frame = 1) {
+  std::string keys;
+  for (int k = 0; k < n; ++k) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  R"(%s{"frame": %.17g, "curve": {"degree": 1, "values": [%d, %d]}})", k ? "," : "",
+                  first_frame + k, k, k);
+    keys += buf;
+  }
+  return keys;
+}
+
+void expectInside(const Rect& r, const Rect& outer, const std::string& what) {
+  EXPECT_TRUE(r.inside(outer)) << what << " (" << r.x << ", " << r.y << ", " << r.w << " x " << r.h
+                               << ") is not inside (" << outer.x << ", " << outer.y << ", "
+                               << outer.w << " x " << outer.h << ")";
+}
+
+// Every label and legend of every panel lies inside the panel's cell, which lies inside the
+// picture; the legend sits right of the plot area; and the picture's last columns are blank
+// (nothing drawn runs off its right edge).
+void expectEverythingInside(const Animation& anim, const PlotOptions& options) {
+  const PlotLayout layout = layoutCurvePlot(anim, options);
+  const Rect canvas{0, 0, static_cast<double>(layout.width), static_cast<double>(layout.height)};
+  for (size_t i = 0; i < layout.panels.size(); ++i) {
+    const PanelLayout& p = layout.panels[i];
+    SCOPED_TRACE("panel " + std::to_string(i));
+    expectInside(p.cell, canvas, "cell");
+    expectInside({p.x, p.y, p.w, p.h}, p.cell, "plot area");
+    expectInside(p.legend.box, p.cell, "legend");
+    expectInside(p.title_box, p.cell, "title");
+    expectInside(p.v_label_box, p.cell, "vertical label");
+    if (!p.note.empty()) expectInside(p.note_box, p.cell, "note");
+    EXPECT_GE(p.legend.box.x, p.x + p.w) << "the legend is right of the plot area";
+    EXPECT_FALSE(p.legend.entries.empty());
+  }
+  const Image img = test::readPng(renderCurvePlot(anim, options, PictureFormat::Png));
+  ASSERT_EQ(img.width, layout.width);
+  for (int y = 0; y < img.height; ++y)
+    for (int x = img.width - 2; x < img.width; ++x)
+      ASSERT_EQ(img.at(x, y).r + img.at(x, y).g + img.at(x, y).b, 3 * 255) << x << ", " << y;
+}
+
+TEST(CurvePlot, LegendsAndLabelsStayInsideThePicture) {
+  {
+    SCOPED_TRACE("long frame numbers in the legend");
+    const Animation anim = oneChannel("Tx(u)", keysText(4, 123456789.25));
+    expectEverythingInside(anim, PlotOptions{});
+    PlotOptions small;
+    small.width = 420;
+    small.height = 240;
+    expectEverythingInside(anim, small);
+  }
+  {
+    SCOPED_TRACE("a long channel name");
+    const Animation anim = parseAnimation(
+        R"js({"version": 1, "frames": {"start": 1, "end": 11}, "channels": [
+        {"target": "Ry(w)", "name": ")js" +
+            std::string(300, 'n') + R"js(", "amplitude": 2.5, "keys": [)js" + keysText(3) + "]}]}",
+        "long.json");
+    expectEverythingInside(anim, PlotOptions{});
+  }
+  {
+    SCOPED_TRACE("many keys: a colour bar");
+    const Animation anim = oneChannel("Sx(w)", keysText(40, 1000000));
+    PlotOptions options;
+    options.frames = {1000005, 1000020};
+    expectEverythingInside(anim, options);
+  }
+  {
+    SCOPED_TRACE("few keys, many --frames");
+    const Animation anim = oneChannel("Sx(w)", keysText(3));
+    PlotOptions options;
+    for (int f = 1; f <= 16; ++f) options.frames.push_back(f);
+    expectEverythingInside(anim, options);
+    EXPECT_EQ(layoutCurvePlot(anim, options).panels[0].legend.style, LegendStyle::ColorBar)
+        << "19 lines do not fit the panel's height";
+  }
+  {
+    SCOPED_TRACE("the example, three panels in a narrow picture");
+    const Animation anim = loadAnimation(test::testdata("anim/taper_twist.json"));
+    PlotOptions options;
+    options.width = 1000;
+    options.height = 300;
+    options.frames = {12, 24, 36};
+    expectEverythingInside(anim, options);
+  }
+}
+
+// The right margin grows with the legend's text: a longer frame label, a narrower plot area.
+TEST(CurvePlot, RightMarginIsMeasuredFromTheLegend) {
+  const PlotLayout short_names = layoutCurvePlot(oneChannel("Tx(u)", keysText(2)), PlotOptions{});
+  const PlotLayout long_names =
+      layoutCurvePlot(oneChannel("Tx(u)", keysText(2, 123456789.25)), PlotOptions{});
+  const PanelLayout& a = short_names.panels[0];
+  const PanelLayout& b = long_names.panels[0];
+  EXPECT_LT(b.w, a.w);
+  EXPECT_GT(b.legend.box.w, a.legend.box.w + 30);
+  EXPECT_NEAR(a.cell.right() - a.legend.box.right(), b.cell.right() - b.legend.box.right(), 1.0);
+}
+
+// Key curves are drawn in the channel's unit with the amplitude applied: a constant key of
+// value c in a channel of amplitude a is the horizontal line at a * c on the vertical axis.
+TEST(CurvePlot, KeyCurvesAreScaledByTheAmplitude) {
+  const double a = 30, c = 2;
+  const Animation anim = parseAnimation(
+      R"js({"version": 1, "frames": {"start": 1, "end": 11}, "channels": [
+      {"target": "Rz(w)", "amplitude": 30, "keys": [
+        {"frame": 1, "curve": {"degree": 1, "values": [2, 2]}}]}]})js",
+      "amp.json");
+  const PlotLayout layout = layoutCurvePlot(anim, PlotOptions{});
+  const PanelLayout& p = layout.panels[0];
+  EXPECT_EQ(p.value_scale, a);
+  EXPECT_EQ(p.v_label, "rotation about z (degrees)");
+  EXPECT_GE(p.f_ticks.hi, a * c);
+  EXPECT_LE(p.f_ticks.hi, 1.2 * a * c) << "the axis spans the scaled curve, not 0..2";
+  const Image img = test::readPng(renderCurvePlot(anim, PlotOptions{}, PictureFormat::Png));
+  std::vector<double> rows;
+  for (int x = static_cast<int>(p.x) + 10; x < static_cast<int>(p.x + p.w) - 10; x += 7)
+    rows.push_back(rowOf(img, x, static_cast<int>(p.y), static_cast<int>(p.y + p.h), keyColor(0)));
+  EXPECT_NEAR(median(rows), p.yAt(a * c), 1.0);
+  EXPECT_GT(std::abs(p.yAt(a * c) - p.yAt(c)), 50) << "the unscaled value is far from it";
+}
+
+// A time curve gets its own panel against the frame: f(t) of a degree-1 values curve [0, 1]
+// is the straight line from (start, 0) to (end, 1); at the middle frame it is at 0.5.
+TEST(CurvePlot, TimeCurveHasItsOwnPanel) {
+  const Animation anim = parseAnimation(
+      R"js({"version": 1, "frames": {"start": 1, "end": 21}, "channels": [
+      {"target": "Tx(u)", "amplitude": 4, "time_curve": {"degree": 1, "values": [0, 1]},
+       "keys": [{"frame": 1, "curve": {"degree": 1, "values": [1, 1]}}]},
+      {"target": "Ty(u)", "keys": [{"frame": 1, "curve": {"degree": 1, "values": [1, 1]}}]}]})js",
+      "time.json");
+  PlotOptions options;
+  options.frames = {6};
+  const PlotLayout layout = layoutCurvePlot(anim, options);
+  ASSERT_EQ(layout.panels.size(), 3u);
+  EXPECT_EQ(layout.panels[0].kind, PanelKind::Keys);
+  EXPECT_EQ(layout.panels[1].kind, PanelKind::TimeCurve);
+  EXPECT_EQ(layout.panels[1].channel, 0u);
+  EXPECT_EQ(layout.panels[2].kind, PanelKind::Keys);
+  EXPECT_EQ(layout.panels[2].channel, 1u);
+  const PanelLayout& t = layout.panels[1];
+  EXPECT_EQ(t.s_ticks.lo, 1);
+  EXPECT_EQ(t.s_ticks.hi, 21);
+  EXPECT_EQ(t.h_label, "frame");
+  EXPECT_LE(t.f_ticks.lo, 0);
+  EXPECT_GE(t.f_ticks.hi, 1);
+  const Image img = test::readPng(renderCurvePlot(anim, options, PictureFormat::Png));
+  // The line is drawn in the ink colour, which nothing else inside a plot area uses.
+  const Rgb ink{0.15, 0.15, 0.17};
+  for (const double frame : {3.0, 11.0, 17.0}) {
+    const int x = static_cast<int>(std::lround(t.xAt(frame)));
+    EXPECT_NEAR(rowOf(img, x, static_cast<int>(t.y) + 2, static_cast<int>(t.y + t.h) - 2, ink, 30),
+                t.yAt((frame - 1) / 20), 1.0)
+        << "frame " << frame;
+  }
+  // The key panel shows amplitude x key (4), and the blend at frame 6 is 4 * 1 * f(6) = 1.
+  const PanelLayout& k = layout.panels[0];
+  EXPECT_NEAR(rowOf(img, static_cast<int>(k.x + k.w / 2), static_cast<int>(k.y),
+                    static_cast<int>(k.y + k.h), keyColor(0)),
+              k.yAt(4), 1.0);
+}
+
+// More than kMaxListedKeys keys: the key colours run along one colour map by frame, shown by a
+// colour bar from the first key's frame (bottom, keyColor(0)) to the last's (top, keyColor(1)).
+TEST(CurvePlot, ManyKeysGetAColourBar) {
+  const Animation few = oneChannel("Tx(u)", keysText(static_cast<int>(kMaxListedKeys)));
+  const LegendLayout& list = layoutCurvePlot(few, PlotOptions{}).panels[0].legend;
+  EXPECT_EQ(list.style, LegendStyle::List);
+  EXPECT_EQ(list.entries.size(), kMaxListedKeys);
+
+  const Animation many = oneChannel("Tx(u)", keysText(12, 5));  // frames 5..16
+  const PlotLayout layout = layoutCurvePlot(many, PlotOptions{});
+  const LegendLayout& bar = layout.panels[0].legend;
+  ASSERT_EQ(bar.style, LegendStyle::ColorBar);
+  EXPECT_EQ(bar.frame_lo, 5);
+  EXPECT_EQ(bar.frame_hi, 16);
+  EXPECT_DOUBLE_EQ(bar.barY(5), bar.bar.bottom());
+  EXPECT_DOUBLE_EQ(bar.barY(16), bar.bar.y);
+  EXPECT_LE(bar.entries.size(), 2u) << "no line per key";
+  EXPECT_NE(std::find(bar.bar_labels.begin(), bar.bar_labels.end(), 5.0), bar.bar_labels.end());
+  EXPECT_NE(std::find(bar.bar_labels.begin(), bar.bar_labels.end(), 16.0), bar.bar_labels.end());
+  EXPECT_GT(bar.bar.h, 100);
+  const Image img = test::readPng(renderCurvePlot(many, PlotOptions{}, PictureFormat::Png));
+  const int x = static_cast<int>(bar.bar.x + bar.bar.w / 2);
+  EXPECT_TRUE(near(img.at(x, static_cast<int>(bar.bar.bottom()) - 1), keyColor(0), 6));
+  EXPECT_TRUE(near(img.at(x, static_cast<int>(bar.bar.y) + 1), keyColor(1), 6));
+  EXPECT_TRUE(near(img.at(x, static_cast<int>(bar.bar.y + bar.bar.h / 2)), keyColor(0.5), 6));
+  // The seventh key (frame 11, value 6) has the colour of its place on the bar.
+  const PanelLayout& p = layout.panels[0];
+  EXPECT_NEAR(rowOf(img, static_cast<int>(p.x + p.w / 2), static_cast<int>(p.y),
+                    static_cast<int>(p.y + p.h), keyColor(6.0 / 11), 6),
+              p.yAt(6), 1.5);
+}
+
+// The same input makes the same bytes, in every format (the pictures are golden-file material).
+TEST(CurvePlot, SameInputSameBytes) {
+  const Animation anim = loadAnimation(test::testdata("anim/taper_twist.json"));
+  PlotOptions options;
+  options.frames = {12, 24, 36};
+  for (const PictureFormat f : {PictureFormat::Png, PictureFormat::Svg, PictureFormat::Pdf}) {
+    const std::string a = renderCurvePlot(anim, options, f);
+    const std::string b = renderCurvePlot(anim, options, f);
+    EXPECT_FALSE(a.empty());
+    EXPECT_TRUE(a == b) << "format " << static_cast<int>(f);
   }
 }
 

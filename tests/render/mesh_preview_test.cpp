@@ -186,6 +186,175 @@ TEST(MeshPreview, RefusesTooManyFramesAndTooSmallSizes) {
   }
 }
 
+bool nearColor(const Pixel& p, Rgb c, int tolerance) {
+  return std::abs(p.r - static_cast<int>(std::lround(c.r * 255))) <= tolerance &&
+         std::abs(p.g - static_cast<int>(std::lround(c.g * 255))) <= tolerance &&
+         std::abs(p.b - static_cast<int>(std::lround(c.b * 255))) <= tolerance;
+}
+
+// Whether a pixel within |radius| of (x, y) has colour |c|.
+bool colorNear(const Image& img, Vec2 at, Rgb c, int radius = 1, int tolerance = 40) {
+  const int x0 = static_cast<int>(std::lround(at.x)), y0 = static_cast<int>(std::lround(at.y));
+  for (int y = y0 - radius; y <= y0 + radius; ++y)
+    for (int x = x0 - radius; x <= x0 + radius; ++x)
+      if (x >= 0 && y >= 0 && x < img.width && y < img.height &&
+          nearColor(img.at(x, y), c, tolerance))
+        return true;
+  return false;
+}
+
+// Labels sit inside their cells however narrow the cells are: shrunk, then shortened; the
+// dark pixels of each label strip are those of its label's box.
+TEST(MeshPreview, LabelsStayInsideTheirCells) {
+  const Animation anim = loadAnimation(test::testdata("anim/taper_twist.json"));
+  const Mesh cube = loadTestMesh("cube.obj");
+  struct Case {
+    int width, height, frames;
+  };
+  for (const Case& k : {Case{1600, 400, 4}, Case{600, 200, 6}, Case{300, 120, 6}, Case{800, 300, 8},
+                        Case{1000, 400, 24}}) {
+    SCOPED_TRACE(std::to_string(k.width) + "x" + std::to_string(k.height) + ", " +
+                 std::to_string(k.frames) + " frames");
+    PreviewOptions options;
+    options.width = k.width;
+    options.height = k.height;
+    for (int f = 1; f <= k.frames; ++f) options.frames.push_back(f * 2);
+    Diagnostics diag;
+    PreviewLayout layout;
+    const Image img =
+        test::readPng(renderPreview(anim, cube, options, PictureFormat::Png, diag, &layout));
+    ASSERT_EQ(layout.labels.size(), layout.cells.size());
+    for (size_t i = 0; i < layout.cells.size(); ++i) {
+      const PreviewCell& c = layout.cells[i];
+      const PreviewLabel& l = layout.labels[i];
+      SCOPED_TRACE("cell " + std::to_string(i) + ": '" + l.text + "'");
+      EXPECT_TRUE(l.box.inside(c.bounds()));
+      EXPECT_FALSE(l.text.empty());
+      EXPECT_LE(l.size, kPreviewLabelFont);
+      EXPECT_GE(l.size, kPreviewLabelMinFont);
+      int box[4];
+      ASSERT_TRUE(test::pixelBounds(
+          img, static_cast<int>(c.x), static_cast<int>(c.y + c.h), static_cast<int>(c.x + c.w),
+          static_cast<int>(c.y + c.h + kPreviewLabelHeight),
+          [](const Pixel& p) { return p.r < 160; }, box));
+      EXPECT_GE(box[0], std::floor(l.box.x) - 1);
+      EXPECT_LE(box[2], std::ceil(l.box.right()) + 1);
+      EXPECT_GE(box[1], std::floor(l.box.y) - 1);
+      EXPECT_LE(box[3], std::ceil(l.box.bottom()) + 1);
+    }
+    if (layout.cells[0].w >= 300) {
+      EXPECT_NE(layout.labels[0].text.find("rest pose"), std::string::npos);
+      EXPECT_EQ(layout.labels[0].size, kPreviewLabelFont);
+    }
+  }
+}
+
+// A description whose domain is not the mesh's box, with its pivot off centre: the overlay
+// draws that domain. Cube.obj spans [-1, 1] on each axis; nothing moves.
+const char* kDomainAnim = R"js({"version": 1, "frames": {"start": 1, "end": 2},
+    "domain": {"min": [-1.5, -1, -2], "max": [1, 2, 1]}, "pivot": [0.25, 0.5, 0.5],
+    "channels": [{"target": "Tx(u)", "keys": [
+      {"frame": 1, "curve": {"degree": 1, "values": [0, 0]}}]}]})js";
+
+TEST(MeshPreview, ShowDomainDrawsTheBoxPivotAndAxes) {
+  const Animation anim = parseAnimation(kDomainAnim, "domain.json");
+  const Mesh cube = loadTestMesh("cube.obj");
+  for (const View view : {View::Front, View::Iso, View::Top}) {
+    SCOPED_TRACE(viewName(view));
+    PreviewOptions options;
+    options.frames = {1, 2};
+    options.view = view;
+    options.show_domain = true;
+    Diagnostics diag;
+    PreviewLayout layout;
+    const Image img =
+        test::readPng(renderPreview(anim, cube, options, PictureFormat::Png, diag, &layout));
+    ASSERT_TRUE(layout.show_domain);
+    EXPECT_EQ(layout.domain_min, (Vec3{-1.5, -1, -2}));
+    EXPECT_EQ(layout.domain_max, (Vec3{1, 2, 1}));
+    EXPECT_NEAR(layout.pivot.x, -1.5 + 0.25 * 2.5, 1e-12);
+    EXPECT_NEAR(layout.pivot.y, 0.5, 1e-12);
+    EXPECT_NEAR(layout.pivot.z, -0.5, 1e-12);
+    for (size_t cell = 0; cell < layout.cells.size(); ++cell) {
+      SCOPED_TRACE("cell " + std::to_string(cell));
+      // The box fits the cell (the view is fitted to it too).
+      const PreviewCell& c = layout.cells[cell];
+      for (const Vec3 corner : {layout.domain_min, layout.domain_max}) {
+        const Vec2 q = layout.toPixel(cell, corner);
+        EXPECT_GE(q.x, c.x);
+        EXPECT_LE(q.x, c.x + c.w);
+        EXPECT_GE(q.y, c.y);
+        EXPECT_LE(q.y, c.y + c.h);
+      }
+      // The outermost corner of the projected box away from the axes (which are drawn over
+      // the box's edges) is drawn where the projection puts it, in the box's colour; a few
+      // pixels further out from the box's centre there is no box.
+      std::vector<Vec2> axis_points = {layout.toPixel(cell, layout.domain_min)};
+      for (int a = 0; a < 3; ++a) {
+        Vec3 end = layout.domain_min;
+        end[a] = layout.domain_max[a];
+        axis_points.push_back(layout.toPixel(cell, end));
+      }
+      const Vec2 mid = layout.toPixel(cell, 0.5 * (layout.domain_min + layout.domain_max));
+      Vec2 far = mid;
+      for (const int k : {3, 5, 6, 7}) {
+        const Vec3 corner{k & 1 ? layout.domain_max.x : layout.domain_min.x,
+                          k & 2 ? layout.domain_max.y : layout.domain_min.y,
+                          k & 4 ? layout.domain_max.z : layout.domain_min.z};
+        const Vec2 q = layout.toPixel(cell, corner);
+        bool clear = true;
+        for (const Vec2& a : axis_points) clear = clear && std::hypot(q.x - a.x, q.y - a.y) > 12;
+        if (clear &&
+            std::hypot(q.x - mid.x, q.y - mid.y) > std::hypot(far.x - mid.x, far.y - mid.y))
+          far = q;
+      }
+      ASSERT_GT(std::hypot(far.x - mid.x, far.y - mid.y), 50);
+      EXPECT_TRUE(colorNear(img, far, kDomainBoxColor));
+      const double dx = far.x - mid.x, dy = far.y - mid.y, len = std::hypot(dx, dy);
+      EXPECT_FALSE(
+          colorNear(img, {far.x + 5 * dx / len, far.y + 5 * dy / len}, kDomainBoxColor, 0, 60));
+      // The pivot's centre dot.
+      EXPECT_TRUE(colorNear(img, layout.toPixel(cell, layout.pivot), kDomainBoxColor, 0));
+      // Each axis that is not along the line of sight, in its colour halfway along its edge.
+      for (int a = 0; a < 3; ++a) {
+        Vec3 end = layout.domain_min;
+        end[a] = layout.domain_max[a];
+        const Vec2 o = layout.toPixel(cell, layout.domain_min), e = layout.toPixel(cell, end);
+        if (std::hypot(e.x - o.x, e.y - o.y) < 6) continue;
+        EXPECT_TRUE(colorNear(img, {0.5 * (o.x + e.x), 0.5 * (o.y + e.y)}, kDomainAxisColor[a]))
+            << "uvw"[a];
+      }
+    }
+    // Without --show-domain nothing has the box's colour.
+    options.show_domain = false;
+    const Image plain = test::readPng(renderPreview(anim, cube, options, PictureFormat::Png, diag));
+    int box[4];
+    EXPECT_FALSE(test::pixelBounds(
+        plain, 0, 0, plain.width, plain.height,
+        [](const Pixel& p) { return nearColor(p, kDomainBoxColor, 30); }, box));
+  }
+}
+
+// The same input makes the same bytes, whatever the number of threads drawing the cells.
+TEST(MeshPreview, SameInputSameBytesWithAnyThreadCount) {
+  const Animation anim = loadAnimation(test::testdata("anim/taper_twist.json"));
+  const Mesh spot = loadTestMesh("spot.obj");
+  for (const PictureFormat f : {PictureFormat::Png, PictureFormat::Svg}) {
+    std::string first;
+    for (const int threads : {1, 1, 3, 8, 0}) {
+      PreviewOptions options;
+      options.frames = {1, 12, 24, 36, 48};
+      options.view = View::Iso;
+      options.show_domain = true;
+      options.threads = threads;
+      Diagnostics diag;
+      const std::string bytes = renderPreview(anim, spot, options, f, diag);
+      if (first.empty()) first = bytes;
+      EXPECT_TRUE(bytes == first) << "threads " << threads << ", format " << static_cast<int>(f);
+    }
+  }
+}
+
 TEST(MeshPreview, RefusesPositionsTooLargeToDraw) {
   // Each factor is within the description limits (1e15); their product (1e45) is not drawable.
   const Animation anim = parseAnimation(R"js({"version": 1, "frames": {"start": 1, "end": 2},

@@ -48,6 +48,30 @@ TEST(PictureCli, PreviewWritesThePngOfTheRequestedSize) {
   EXPECT_EQ(test::listDir(dir.path()), (std::vector<std::string>{"sheet.png"}));
 }
 
+// Golden-file material: two runs make the same bytes (preview with any --threads).
+TEST(PictureCli, RunsAreRepeatable) {
+  test::ScratchDir dir("repeat");
+  for (const std::string name : {"a.svg", "b.svg", "a.png", "b.png"}) {
+    const auto r = runCli({"plot", kAnim, "-o", dir / name, "--frames", "12,24,36"});
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
+  EXPECT_EQ(test::readText(dir / "a.svg"), test::readText(dir / "b.svg"));
+  EXPECT_EQ(test::readText(dir / "a.png"), test::readText(dir / "b.png"));
+  for (const std::string threads : {"1", "2", "0"}) {
+    const auto r =
+        runCli({"preview", kAnim, kMesh, "-o", dir / ("sheet" + threads + ".png"), "--frames",
+                "1,24,48", "--view", "iso", "--show-domain", "--threads", threads});
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
+  EXPECT_EQ(test::readText(dir / "sheet1.png"), test::readText(dir / "sheet2.png"));
+  EXPECT_EQ(test::readText(dir / "sheet1.png"), test::readText(dir / "sheet0.png"));
+  const auto plain = runCli(
+      {"preview", kAnim, kMesh, "-o", dir / "plain.png", "--frames", "1,24,48", "--view", "iso"});
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  EXPECT_NE(test::readText(dir / "plain.png"), test::readText(dir / "sheet1.png"))
+      << "--show-domain draws something";
+}
+
 struct BadRun {
   std::vector<std::string> args;
   int code;
@@ -68,6 +92,7 @@ TEST(PictureCli, BadRunsFailCleanly) {
       {{"preview", kAnim, dir / "missing.obj", "-o", out}, 66, "missing.obj"},
       {{"preview", kAnim, kMesh, "-o", out, "--size", "0x400"}, 2, "--size"},
       {{"preview", kAnim, kMesh, "-o", dir / "sheet.tiff"}, 2, "sheet.tiff"},
+      {{"preview", kAnim, kMesh, "-o", out, "--threads", "-1"}, 2, "--threads"},
   };
   for (const BadRun& run : runs) {
     const auto r = runCli(run.args);
@@ -75,8 +100,8 @@ TEST(PictureCli, BadRunsFailCleanly) {
     for (const auto& a : run.args) cmd += a + " ";
     SCOPED_TRACE(cmd);
     EXPECT_EQ(r.code, run.code) << r.err;
-    // CLI11's own parse errors (--view) add a "Run with --help" line.
-    const bool cli11 = run.names == "--view";
+    // CLI11's own parse errors (--view, --threads) add a "Run with --help" line.
+    const bool cli11 = run.names == "--view" || run.names == "--threads";
     EXPECT_TRUE(cli11 || oneLine(r.err)) << r.err;
     EXPECT_NE(r.err.find(run.names), std::string::npos) << r.err;
     EXPECT_TRUE(test::listDir(dir.path()).empty());
