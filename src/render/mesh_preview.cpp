@@ -355,8 +355,12 @@ void drawDomain(cairo_t* cr, const PreviewLayout& layout) {
           cairo_line_to(cr, o.x - 4, o.y + 4);
           cairo_stroke(cr);
         }
-        drawLabelInside(cr, {o.x - 14, o.y + 14}, name + (toward ? " (toward you)" : " (away)"),
-                        area);
+        // Said in words where there is room; the dot or cross alone in a narrow cell.
+        std::string label = name + (toward ? " (toward you)" : " (away)");
+        cairo_text_extents_t e;
+        cairo_text_extents(cr, label.c_str(), &e);
+        if (e.width > 0.4 * c.w) label = name;
+        drawLabelInside(cr, {o.x - 14, o.y + 14}, label, area);
         continue;
       }
       const double ux = dx / len, uy = dy / len;
@@ -383,6 +387,7 @@ void drawDomain(cairo_t* cr, const PreviewLayout& layout) {
     cairo_arc(cr, pv.x, pv.y, 2, 0, 2 * std::numbers::pi);
     cairo_fill(cr);
     useFont(cr, 11);
+    setColor(cr, kInk);
     drawLabelInside(cr, {pv.x + 26, pv.y - 10}, "pivot", area);
     cairo_restore(cr);
   }
