@@ -102,6 +102,9 @@ std::string renderPicture(PictureFormat format, int width, int height,
       break;
     case PictureFormat::Pdf:
       surface.reset(cairo_pdf_surface_create_for_stream(appendBytes, &bytes, width, height));
+      // No creation date (cairo writes the current time by default), so that the same
+      // picture is the same bytes; the entry is optional in PDF.
+      cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATE_DATE, "");
       break;
   }
   check(cairo_surface_status(surface.get()), "cannot create the picture");

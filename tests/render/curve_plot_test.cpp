@@ -106,6 +106,8 @@ TEST(CurvePlot, PdfIsAPdf) {
   const std::string pdf = renderCurvePlot(anim, PlotOptions{}, PictureFormat::Pdf);
   EXPECT_EQ(pdf.substr(0, 5), "%PDF-");
   EXPECT_NE(pdf.find("%%EOF"), std::string::npos);
+  // No creation date: a run a second later makes the same bytes.
+  EXPECT_EQ(pdf.find("/CreationDate"), std::string::npos);
 }
 
 // A constant translation of 3 is a horizontal line on the tick mark labelled 3: ticks 0..3
