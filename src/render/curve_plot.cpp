@@ -21,6 +21,7 @@ constexpr double kCellPad = 4;     // kept clear at a cell's edges
 constexpr double kRow = 16;        // legend line pitch
 constexpr double kTickFont = 11, kLabelFont = 12, kTitleFont = 15, kLegendFont = 11;
 constexpr double kBarWidth = 12;
+constexpr int kBarTicks = 4;  // intervals of the frames labelled beside a colour bar
 constexpr Rgb kInk{0.15, 0.15, 0.17};
 constexpr Rgb kGrid{1, 1, 1};
 
@@ -283,7 +284,7 @@ LegendPlan planLegend(const Animation& anim, const PanelLayout& p, const PanelDa
     colorRange(anim, ch, a, b);
     double labels =
         std::max(m.width(frameText(a), kLegendFont), m.width(frameText(b), kLegendFont));
-    const Ticks t = niceTicks(a, b, 4);
+    const Ticks t = niceTicks(a, b, kBarTicks);
     for (const double v : t.values) labels = std::max(labels, m.width(frameText(v), kLegendFont));
     plan.width =
         std::max({plan.width, 4 + kBarWidth + 4 + labels, m.width("key frame", kLegendFont)});
@@ -323,7 +324,7 @@ LegendLayout placeLegend(const Animation& anim, const PanelLayout& p, const Lege
   // The ends, and nice frames between them that keep clear of the labels already there.
   l.bar_labels = {l.frame_lo};
   if (l.frame_hi > l.frame_lo) l.bar_labels.push_back(l.frame_hi);
-  const Ticks t = niceTicks(l.frame_lo, l.frame_hi, std::max(1, static_cast<int>(l.bar.h / 40)));
+  const Ticks t = niceTicks(l.frame_lo, l.frame_hi, kBarTicks);  // as planLegend measured
   for (const double v : t.values) {
     bool clear = true;
     for (const double u : l.bar_labels) clear = clear && std::abs(l.barY(v) - l.barY(u)) >= 14;
@@ -488,6 +489,7 @@ void drawLegend(cairo_t* cr, const Animation& anim, const PanelLayout& p) {
   setColor(cr, kInk);
   cairo_set_line_width(cr, 1);
   for (const Key& k : anim.channels[p.channel].keys) {
+    if (!(k.frame >= l.frame_lo && k.frame <= l.frame_hi)) continue;  // a lone key off the range
     cairo_move_to(cr, l.bar.x - 4, l.barY(k.frame));
     cairo_line_to(cr, l.bar.x, l.barY(k.frame));
   }

@@ -302,6 +302,13 @@ TEST(CurvePlot, LegendsAndLabelsStayInsideThePicture) {
         << "19 lines do not fit the panel's height";
   }
   {
+    SCOPED_TRACE("one key outside the frame range, many --frames");
+    const Animation anim = oneChannel("Tz(v)", keysText(1, 100));
+    PlotOptions options;
+    for (int f = 1; f <= 16; ++f) options.frames.push_back(f * 3);
+    expectEverythingInside(anim, options);
+  }
+  {
     SCOPED_TRACE("the example, three panels in a narrow picture");
     const Animation anim = loadAnimation(test::testdata("anim/taper_twist.json"));
     PlotOptions options;
