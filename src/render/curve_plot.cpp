@@ -158,11 +158,13 @@ PanelData timePanelData(const Animation& anim, const Channel& ch, const std::vec
   return d;
 }
 
-PanelData keyPanelData(const Animation& anim, const Channel& ch, const std::vector<int>& frames) {
+// |scale|: PanelLayout::value_scale, the channel's amplitude.
+PanelData keyPanelData(const Animation& anim, const Channel& ch, const std::vector<int>& frames,
+                       double scale) {
   PanelData d;
   for (const Key& k : ch.keys) {
-    d.keys.push_back(keyPolyline(k.curve, ch.amplitude));
-    d.controls.push_back(controlPoints(k.curve, ch.amplitude));
+    d.keys.push_back(keyPolyline(k.curve, scale));
+    d.controls.push_back(controlPoints(k.curve, scale));
     d.key_colors.push_back(keyColor(keyPosition(anim, ch, k.frame)));
   }
   for (const int f : frames) {
@@ -174,7 +176,7 @@ PanelData keyPanelData(const Animation& anim, const Channel& ch, const std::vect
 
 PanelData panelData(const Animation& anim, const PanelLayout& p, const std::vector<int>& frames) {
   const Channel& ch = anim.channels[p.channel];
-  return p.kind == PanelKind::Keys ? keyPanelData(anim, ch, frames)
+  return p.kind == PanelKind::Keys ? keyPanelData(anim, ch, frames, p.value_scale)
                                    : timePanelData(anim, ch, frames);
 }
 
