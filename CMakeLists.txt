@@ -54,6 +54,7 @@ endif()
 
 add_subdirectory(src)
 add_subdirectory(cli)
+add_subdirectory(packaging)  # install rules, man page, completions, cpack -G DEB
 if(FCD_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

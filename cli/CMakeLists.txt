@@ -2,6 +2,7 @@
 add_library(fcdeform_cli STATIC
   app.cpp
   cmd_compare.cpp
+  cmd_completions.cpp
   cmd_deform.cpp
   cmd_misc.cpp
   cmd_plot.cpp

@@ -61,6 +61,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   setupFormats(app, ctx);
   setupPlot(app, ctx);
   setupPreview(app, ctx);
+  setupCompletions(app, ctx);  // hidden; cmd_completions.cpp
   // -q, -v and --log-json may also follow the subcommand, where scripts tend to put them.
   for (CLI::App* sub : app.get_subcommands({})) sub->footer(footer)->fallthrough();
 

@@ -31,6 +31,7 @@ void setupSchema(CLI::App& app, Context& ctx);
 void setupFormats(CLI::App& app, Context& ctx);
 void setupPlot(CLI::App& app, Context& ctx);
 void setupPreview(CLI::App& app, Context& ctx);
+void setupCompletions(CLI::App& app, Context& ctx);
 
 // Prints a warning line (or JSON event) unless --quiet.
 void printWarning(const Context& ctx, const std::string& message);

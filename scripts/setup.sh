@@ -11,7 +11,11 @@ PACKAGES=(
   parallel slurm-wlm munge
   libcairo2-dev fonts-dejavu-core libexpat1-dev
   clang libclang-rt-14-dev
+  help2man gzip dpkg-dev file zsh
 )
+# help2man makes the man page at build time (a build without it just has none); dpkg-dev's
+# dpkg-shlibdeps and file let `cpack -G DEB` work out the .deb's Depends; zsh checks the zsh
+# completion script (packaging/, tests/package/).
 # Only the interop tests need these, and Blender is large: `setup.sh --interop` (what
 # scripts/test.sh runs) adds Blender with the NumPy its glTF importer needs, and npm for the
 # Khronos glTF validator.

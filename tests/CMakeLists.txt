@@ -117,6 +117,13 @@ add_test(NAME interop_gltf_validator
                  ${CMAKE_CURRENT_SOURCE_DIR}/interop/validate_glb.js)
 set_tests_properties(interop_gltf_validator PROPERTIES LABELS interop SKIP_RETURN_CODE 77 TIMEOUT 120)
 
+# The shell completions the build makes for the package offer what --help lists (packaging/).
+if(TARGET fcdeform_install_files)
+  add_test(NAME package.completions
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/completions_test.sh $<TARGET_FILE:fcdeform>
+                   ${PROJECT_BINARY_DIR}/packaging)
+endif()
+
 # src/'s layers: CMake's links point down, and the include lines agree with them.
 add_test(NAME layering COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.py
                                ${PROJECT_SOURCE_DIR})
