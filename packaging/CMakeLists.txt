@@ -67,7 +67,6 @@ add_custom_target(fcdeform_install_files ALL DEPENDS ${outputs})
 set(CPACK_PACKAGE_NAME fcdeform)
 set(CPACK_PACKAGE_VENDOR "fcdeform developers")
 set(CPACK_PACKAGE_CONTACT "fcdeform maintainers <maintainers@fcdeform.invalid>")
-set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "batch mesh deformer driven by keyframed factor curves")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)
 set(CPACK_GENERATOR DEB)
@@ -77,8 +76,10 @@ set(CPACK_DEBIAN_PACKAGE_MAINTAINER "fcdeform maintainers (placeholder) <maintai
 set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "https://fcdeform.invalid/")
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
+# The first line is the synopsis. (Setting CPACK_PACKAGE_DESCRIPTION_SUMMARY instead makes
+# CMake 3.25's CPack put it in twice.)
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
-    "${CPACK_PACKAGE_DESCRIPTION_SUMMARY}
+    "batch mesh deformer driven by keyframed factor curves
 fcdeform reads a JSON description of keyframed factor curves (Jin, Bao and Peng,
 1996) and a mesh, and writes the deformed mesh at every frame: an OBJ, PLY, OFF,
 STL or Draco sequence, or one PC2, MDD or glTF binary file for the shot. Built for
