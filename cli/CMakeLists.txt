@@ -6,8 +6,10 @@ add_library(fcdeform_cli STATIC
   cmd_misc.cpp
   cmd_plot.cpp
   cmd_preview.cpp
+  description_input.cpp
   log.cpp
   signals.cpp
+  suggest.cpp
 )
 target_include_directories(fcdeform_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fcdeform_cli PUBLIC fcd_job fcd_render fcd_compare CLI11::CLI11)

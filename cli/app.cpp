@@ -8,15 +8,18 @@
 #include "core/error.h"
 #include "core/exit_codes.h"
 #include "core/version.h"
+#include "suggest.h"
 
 namespace fcd::cli {
 
 namespace {
 
-// The exit-code table for --help's footer, from the one table.
-std::string exitCodesFooter() {
+// The exit-code table for --help's footer, from the one table: the rows that apply to
+// |command| ("" for the program's own --help, which lists them all).
+std::string exitCodesFooter(std::string_view command) {
   std::string text = "Exit codes:\n";
   for (const ExitCodeRow& row : kExitCodes) {
+    if (!command.empty() && !row.appliesTo(command)) continue;
     std::string meaning(row.meaning);
     meaning.erase(std::remove(meaning.begin(), meaning.end(), '`'), meaning.end());
     std::string codes(row.codes);
@@ -34,6 +37,20 @@ std::string oneLine(std::string text) {
   return text;
 }
 
+// CLI11's message ("--output is required", then "Run with --help for more information.") as
+// one line that names the subcommand and where its options are listed.
+std::string parseErrorLine(CLI::App& app, const CLI::ParseError& e,
+                           const std::vector<std::string>& args) {
+  CLI::App* sub = chosenSubcommand(app, args);
+  if (sub && dynamic_cast<const CLI::ExtrasError*>(&e))
+    if (const auto message = unknownOptionMessage(app, *sub, args)) return *message;
+  std::string what = e.what();
+  what = what.substr(0, what.find('\n'));
+  const std::string command = sub ? "fcdeform " + sub->get_name() : std::string("fcdeform");
+  return (sub ? sub->get_name() : std::string("fcdeform")) + ": " + what + "; see '" + command +
+         " --help'";
+}
+
 }  // namespace
 
 void printWarning(const Context& ctx, const std::string& message) {
@@ -47,8 +64,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   CLI::App app{"fcdeform: batch mesh deformation by keyframed factor curves", "fcdeform"};
   app.set_version_flag("--version", std::string("fcdeform ") + kVersion);
   app.require_subcommand(1);
-  const std::string footer = exitCodesFooter();
-  app.footer(footer);
+  app.footer(exitCodesFooter(""));
   app.add_flag("-q,--quiet", ctx.quiet, "Print no warnings or progress");
   app.add_flag("-v,--verbose", ctx.verbose, "Print a line per frame");
   app.add_flag("--log-json", ctx.log_json,
@@ -62,15 +78,26 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   setupPlot(app, ctx);
   setupPreview(app, ctx);
   // -q, -v and --log-json may also follow the subcommand, where scripts tend to put them.
-  for (CLI::App* sub : app.get_subcommands({})) sub->footer(footer)->fallthrough();
+  for (CLI::App* sub : app.get_subcommands({}))
+    sub->footer(exitCodesFooter(sub->get_name()))->fallthrough();
 
+  // A misspelt subcommand is named before CLI11 reads the rest as stray arguments.
+  if (const auto message = unknownCommandMessage(app, args)) {
+    err << "fcdeform: error: " << oneLine(*message) << "\n";
+    return 2;
+  }
   std::vector<std::string> reversed(args.rbegin(), args.rend());
   try {
     app.parse(reversed);
   } catch (const CLI::ParseError& e) {
-    // CLI11's own codes (100-127) never leave the program: help and version are 0, the rest 2.
-    const int code = app.exit(e, out, err);
-    return code == 0 ? 0 : 2;
+    // CLI11's own codes (100-127) never leave the program: help and version are 0, the rest 2
+    // with one line in fcdeform's own form.
+    if (e.get_exit_code() == 0) {
+      app.exit(e, out, err);
+      return 0;
+    }
+    err << "fcdeform: error: " << oneLine(parseErrorLine(app, e, args)) << "\n";
+    return 2;
   }
   const LogMode mode = ctx.log_json  ? LogMode::Json
                        : ctx.quiet   ? LogMode::Quiet

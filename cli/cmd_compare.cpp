@@ -79,10 +79,9 @@ void setupCompare(CLI::App& app, Context& ctx) {
     ctx.action = [&ctx, args] {
       Diagnostics diag([&ctx](const std::string& m) { printWarning(ctx, m); });
       const CompareReport r = compareInputs(args->a, args->b, args->options, ctx.formats, diag);
-      if (args->json)
-        printJson(ctx.out, r);
-      else
-        printText(ctx.out, r);
+      // -q: nothing but errors; the exit code is the answer.
+      if (!ctx.quiet && args->json) printJson(ctx.out, r);
+      if (!ctx.quiet && !args->json) printText(ctx.out, r);
       return r.within() ? 0 : 1;
     };
   });

@@ -4,6 +4,7 @@
 #include <map>
 #include <sstream>
 
+#include "anim/animation.h"
 #include "anim/frame_spec.h"
 #include "commands.h"
 #include "core/diagnostics.h"
@@ -97,7 +98,8 @@ void setupDeform(CLI::App& app, Context& ctx) {
   auto args = std::make_shared<DeformArgs>();
   DeformOptions& o = args->options;
   CLI::App* cmd = app.add_subcommand("deform", "Write the deformed mesh at every frame");
-  cmd->add_option("animation", o.animation_path, "Animation description (JSON)")->required();
+  cmd->add_option("animation", o.animation_path, "Animation description (JSON); - reads stdin")
+      ->required();
   cmd->add_option("mesh", o.mesh_path, "Rest mesh (see `fcdeform formats`); - reads stdin")
       ->required();
   cmd->add_option("-o,--output", o.out_dir,
@@ -140,6 +142,12 @@ void setupDeform(CLI::App& app, Context& ctx) {
       exitAtOnceOnStop(ctx.log->errorLine("interrupted by signal 2", 130),
                        ctx.log->errorLine("interrupted by signal 15", 143));
       opts.before_writing = writingStarts;
+      if (opts.animation_path == "-") {
+        if (opts.mesh_path == "-")
+          fail(ErrorKind::Usage, "-",
+               "standard input can hold the description or the mesh, not both");
+        opts.animation_bytes = readStream(ctx.in, kStdinLabel, kMaxDescriptionBytes);
+      }
       if (opts.mesh_path == "-") {
         if (opts.input_format.empty())
           fail(ErrorKind::Usage, "-", "reading a mesh from stdin needs --input-format");
@@ -166,8 +174,9 @@ void setupDeform(CLI::App& app, Context& ctx) {
       ctx.log->finished(
           r.frames, r.skipped,
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-      if (ctx.log->mode() == LogMode::Normal && opts.out_dir != "-")
-        ctx.out << summaryLine(r, opts.out_dir) << "\n";
+      const bool summary =
+          ctx.log->mode() == LogMode::Normal || ctx.log->mode() == LogMode::Verbose;
+      if (summary && opts.out_dir != "-") ctx.out << summaryLine(r, opts.out_dir) << "\n";
       return 0;
     };
   });

@@ -6,6 +6,7 @@
 #include "commands.h"
 #include "core/diagnostics.h"
 #include "core/geometry.h"
+#include "description_input.h"
 #include "io/mesh_input.h"
 
 #include <memory>
@@ -15,10 +16,10 @@ namespace fcd::cli {
 void setupValidate(CLI::App& app, Context& ctx) {
   auto path = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand("validate", "Check an animation description without a mesh");
-  cmd->add_option("animation", *path, "Animation description (JSON)")->required();
+  cmd->add_option("animation", *path, "Animation description (JSON); - reads stdin")->required();
   cmd->callback([&ctx, path] {
     ctx.action = [&ctx, path] {
-      const Animation a = loadAnimation(*path);
+      const Animation a = loadDescription(*path, ctx.in);
       size_t keys = 0;
       for (const Channel& c : a.channels) keys += c.keys.size();
       ctx.out << *path << ": ok: " << a.channels.size() << " channels, " << keys << " keys, frames "

@@ -1,6 +1,8 @@
 // fcdeform plot ANIM.json -o curves.svg|.png|.pdf [--frames 1,12,24] [--size WxH]
 #include "anim/animation.h"
 #include "commands.h"
+#include "core/error.h"
+#include "description_input.h"
 #include "render/canvas.h"
 #include "render/curve_plot.h"
 #include "render/frame_list.h"
@@ -22,7 +24,8 @@ constexpr size_t kMaxPlotFrames = 16;
 void setupPlot(CLI::App& app, Context& ctx) {
   auto args = std::make_shared<PlotArgs>();
   CLI::App* cmd = app.add_subcommand("plot", "Draw every channel's key curves (SVG, PNG or PDF)");
-  cmd->add_option("animation", args->animation, "Animation description (JSON)")->required();
+  cmd->add_option("animation", args->animation, "Animation description (JSON); - reads stdin")
+      ->required();
   cmd->add_option("-o,--output", args->output, "Picture file: .svg, .png or .pdf")->required();
   cmd->add_option("--frames", args->frames,
                   "Also draw the blended curves at these frames, dashed: 1,12,24 (items may be "
@@ -37,7 +40,10 @@ void setupPlot(CLI::App& app, Context& ctx) {
       const PictureFormat format = pictureFormatFor(args->output);
       if (!args->frames.empty()) options.frames = parseFrameList(args->frames, kMaxPlotFrames);
       if (!args->size.empty()) parsePictureSize(args->size, options.width, options.height);
-      const Animation anim = loadAnimation(args->animation);
+      const Animation anim = loadDescription(args->animation, ctx.in);
+      if (anim.channels.empty())
+        fail(ErrorKind::DataInvalid, args->animation == "-" ? kStdinLabel : args->animation,
+             "the description has no channels to plot; add one to \"channels\"");
       checkPictureOutput(args->output, args->overwrite, {args->animation});
       writePicture(args->output, renderCurvePlot(anim, options, format));
       if (!ctx.quiet)

@@ -2,6 +2,7 @@
 #include "anim/animation.h"
 #include "commands.h"
 #include "core/diagnostics.h"
+#include "description_input.h"
 #include "io/mesh_input.h"
 #include "render/canvas.h"
 #include "render/frame_list.h"
@@ -22,7 +23,8 @@ void setupPreview(CLI::App& app, Context& ctx) {
   auto args = std::make_shared<PreviewArgs>();
   CLI::App* cmd =
       app.add_subcommand("preview", "Draw the deformed mesh at a few frames side by side (PNG)");
-  cmd->add_option("animation", args->animation, "Animation description (JSON)")->required();
+  cmd->add_option("animation", args->animation, "Animation description (JSON); - reads stdin")
+      ->required();
   cmd->add_option("mesh", args->mesh, "Rest mesh (see `fcdeform formats`)")->required();
   cmd->add_option("-o,--output", args->output, "Picture file: .png (or .svg, .pdf)")->required();
   cmd->add_option("--frames", args->frames,
@@ -43,7 +45,7 @@ void setupPreview(CLI::App& app, Context& ctx) {
       if (!args->size.empty()) parsePictureSize(args->size, options.width, options.height);
       options.view = *parseView(args->view);
       Diagnostics diag([&ctx](const std::string& m) { printWarning(ctx, m); });
-      const Animation anim = loadAnimation(args->animation);
+      const Animation anim = loadDescription(args->animation, ctx.in);
       const Mesh mesh = loadMesh(args->mesh, args->input_format, ctx.formats, diag);
       checkPictureOutput(args->output, args->overwrite, {args->animation, args->mesh});
       writePicture(args->output, renderPreview(anim, mesh, options, format, diag));

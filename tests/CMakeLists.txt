@@ -7,9 +7,13 @@ add_executable(fcdeform_tests
   anim/animation_test.cpp
   anim/frame_spec_test.cpp
   anim/key_blend_test.cpp
+  anim/schema_messages_test.cpp
   cli/cli_test.cpp
   cli/exit_codes_test.cpp
+  cli/log_events_test.cpp
+  cli/messages_test.cpp
   compare/compare_test.cpp
+  core/nearest_test.cpp
   core/trig_test.cpp
   deform/combine_test.cpp
   deform/deformer_fast_path_test.cpp
@@ -68,7 +72,7 @@ add_dependencies(fcdeform_tests fcdeform)  # subprocess tests run the real binar
 # fcd_io, so that their link order here is src/'s (tests/io/formats/glb_test checks it).
 target_link_libraries(fcdeform_tests PRIVATE fcdeform_cli GTest::gtest
                       tinyobjloader::tinyobjloader_double nlohmann_json::nlohmann_json
-                      OpenMeshCore EXPAT::EXPAT PkgConfig::CAIRO ${CMAKE_DL_LIBS})
+                      OpenMeshCore EXPAT::EXPAT PkgConfig::CAIRO valijson ${CMAKE_DL_LIBS})
 target_include_directories(fcdeform_tests PRIVATE
   $<TARGET_PROPERTY:TinyGLTF::TinyGLTF,INTERFACE_INCLUDE_DIRECTORIES>
   $<TARGET_PROPERTY:draco::draco,INTERFACE_INCLUDE_DIRECTORIES>)

@@ -2,8 +2,10 @@
 add_library(fcd_anim STATIC
   animation.cpp
   frame_spec.cpp
+  json_hints.cpp
   key_blend.cpp
   schema.cpp
+  schema_messages.cpp
 )
 target_include_directories(fcd_anim PUBLIC ${PROJECT_SOURCE_DIR}/src ${FCD_GENERATED_DIR})
 target_link_libraries(fcd_anim

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "anim/json_hints.h"
 #include "anim/schema.h"
 #include "core/error.h"
 #include "core/file_read.h"
@@ -191,12 +192,14 @@ Animation parseAnimation(std::string_view text, const std::string& file) {
     doc = json::parse(text.begin(), text.end());
   } catch (const json::parse_error& e) {
     // nlohmann's byte is one past the offending character.
-    const auto [line, col] = lineAndColumn(text, e.byte > 0 ? e.byte - 1 : 0);
+    const size_t at = e.byte > 0 ? e.byte - 1 : 0;
+    const auto [line, col] = lineAndColumn(text, at);
     std::string what = e.what();
     const auto colon = what.find("syntax error");
     if (colon != std::string::npos) what = what.substr(colon);
+    const std::string hint = jsonSyntaxHint(text, at, file);
     fail(ErrorKind::DataInvalid, file + ":" + std::to_string(line) + ":" + std::to_string(col),
-         "invalid JSON: " + what);
+         "invalid JSON: " + (hint.empty() ? what : hint));
   } catch (const json::exception& e) {
     // out_of_range 406: a number beyond double ("1e400"); nlohmann gives no position, so the
     // quoted token is looked up in the text.
@@ -219,7 +222,7 @@ Animation parseAnimation(std::string_view text, const std::string& file) {
 }
 
 Animation loadAnimation(const std::string& path) {
-  return parseAnimation(readFile(path, 64ull << 20), path);
+  return parseAnimation(readFile(path, kMaxDescriptionBytes), path);
 }
 
 }  // namespace fcd

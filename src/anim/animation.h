@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -57,6 +58,10 @@ inline constexpr int kMaxFrameNumber = 1 << 30;  // |frame| in frames.start/end,
 // Every number in a description has a magnitude of at most kMaxMagnitude, so that products
 // of a few of them (amplitude * value * time factor * coordinate) stay far from overflow.
 inline constexpr double kMaxMagnitude = 1e15;
+// A description file (or standard input) larger than this is refused unread.
+inline constexpr std::uint64_t kMaxDescriptionBytes = 64ull << 20;
+// The label of a description read from standard input, in messages.
+inline constexpr const char* kStdinLabel = "<stdin>";
 
 // Parses and checks a description: JSON syntax (errors "file:line:col: ..."), the JSON Schema,
 // then the semantics (errors "file: /json/pointer: ..."). |file| labels the messages.

@@ -7,6 +7,7 @@
 #include <valijson/schema_parser.hpp>
 #include <valijson/validator.hpp>
 
+#include "anim/schema_messages.h"
 #include "anim/schema_text.h"  // generated: kAnimationSchema
 #include "core/error.h"
 
@@ -19,10 +20,15 @@ const std::string& animationSchemaText() {
 
 namespace {
 
+const nlohmann::json& schemaDocument() {
+  static const nlohmann::json doc = nlohmann::json::parse(animationSchemaText());
+  return doc;
+}
+
 const valijson::Schema& compiledSchema() {
   static const std::unique_ptr<valijson::Schema> schema = [] {
     auto s = std::make_unique<valijson::Schema>();
-    const nlohmann::json doc = nlohmann::json::parse(animationSchemaText());
+    const nlohmann::json& doc = schemaDocument();
     valijson::SchemaParser parser(valijson::SchemaParser::kDraft7);
     valijson::adapters::NlohmannJsonAdapter adapter(doc);
     parser.populateSchema(adapter, *s);
@@ -31,9 +37,9 @@ const valijson::Schema& compiledSchema() {
   return *schema;
 }
 
-// valijson's context is {"<root>", "[channels]", "[0]", ...}: make it a JSON pointer.
-std::string pointerOf(const std::vector<std::string>& context) {
-  std::string pointer;
+// valijson's context is {"<root>", "[channels]", "[0]", ...}: make it JSON pointer tokens.
+std::vector<std::string> tokensOf(const std::vector<std::string>& context) {
+  std::vector<std::string> tokens;
   for (const std::string& part : context) {
     if (part == "<root>") continue;
     std::string token = part;
@@ -41,8 +47,14 @@ std::string pointerOf(const std::vector<std::string>& context) {
       token = token.substr(1, token.size() - 2);
     if (token.size() >= 2 && token.front() == '"' && token.back() == '"')
       token = token.substr(1, token.size() - 2);
-    pointer += "/" + token;
+    tokens.push_back(token);
   }
+  return tokens;
+}
+
+std::string pointerOf(const std::vector<std::string>& tokens) {
+  std::string pointer;
+  for (const std::string& token : tokens) pointer += "/" + token;
   return pointer.empty() ? "/" : pointer;
 }
 
@@ -60,7 +72,9 @@ void validateAgainstSchema(const nlohmann::json& doc, const std::string& file) {
     if (!have || error.context.size() > best.context.size()) best = error;
     have = true;
   }
-  fail(ErrorKind::DataInvalid, file + ": " + pointerOf(best.context), best.description);
+  const std::vector<std::string> tokens = tokensOf(best.context);
+  fail(ErrorKind::DataInvalid, file + ": " + pointerOf(tokens),
+       schemaMessage(schemaDocument(), doc, tokens, best.description));
 }
 
 }  // namespace fcd

@@ -3,6 +3,7 @@ add_library(fcd_core STATIC
   checksum.cpp
   file_read.cpp
   geometry.cpp
+  nearest.cpp
 )
 target_include_directories(fcd_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${FCD_GENERATED_DIR})
 target_link_libraries(fcd_core

@@ -21,10 +21,11 @@ struct Chunk {
 };
 
 struct DeformOptions {
-  std::string animation_path;
-  std::string mesh_path;                  // "-" with mesh_bytes for standard input
-  std::optional<std::string> mesh_bytes;  // the mesh's bytes when they do not come from a file
-  std::string out_dir;                    // "-" writes the single frame to |stdout_sink|
+  std::string animation_path;                  // "-" with animation_bytes for standard input
+  std::optional<std::string> animation_bytes;  // the description, when it comes from no file
+  std::string mesh_path;                       // "-" with mesh_bytes for standard input
+  std::optional<std::string> mesh_bytes;       // the mesh's bytes when they do not come from a file
+  std::string out_dir;                         // "-" writes the single frame to |stdout_sink|
   std::ostream* stdout_sink = nullptr;
   std::optional<FrameRange> frames;  // overrides the description's range
   std::optional<Chunk> chunk;        // the part of the range this run writes

@@ -170,8 +170,9 @@ Manifest identityOf(const DeformOptions& o, const JobPlan& p, const std::string&
 
 JobPlan planJob(const DeformOptions& o, const FormatRegistry& registry, Diagnostics& diag) {
   JobPlan p;
-  const std::string anim_text = readFile(o.animation_path, 64ull << 20);
-  p.anim = parseAnimation(anim_text, o.animation_path);
+  const std::string anim_text =
+      o.animation_bytes ? *o.animation_bytes : readFile(o.animation_path, kMaxDescriptionBytes);
+  p.anim = parseAnimation(anim_text, o.animation_bytes ? kStdinLabel : o.animation_path);
   p.out = &outputFormat(o, registry);
   p.options = resolveFormatOptions(o, *p.out, registry);
   p.sequence = p.out->isSequence();
@@ -196,7 +197,8 @@ JobPlan planJob(const DeformOptions& o, const FormatRegistry& registry, Diagnost
   chooseFrames(o, p);
   nameOutputs(o, pattern, p);
   p.identity = identityOf(o, p, pattern, anim_text, mesh_checksum);
-  std::vector<std::string> inputs{o.animation_path};
+  std::vector<std::string> inputs;
+  if (!o.animation_bytes) inputs.push_back(o.animation_path);
   if (o.mesh_path != "-") inputs.push_back(o.mesh_path);
   if (p.dir) checkOutputNames(*p.dir, p.names, inputs);
   warnAboutLosses(p.rest, *p.out, o.normals, diag);

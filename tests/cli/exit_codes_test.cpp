@@ -1,5 +1,5 @@
 // One table of exit codes (core/exit_codes.h): README.md shows it, --help prints it, and every
-// ErrorKind's code is in it.
+// ErrorKind's code is in it; each subcommand's --help prints the rows that apply to it.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -43,7 +43,7 @@ TEST(ExitCodes, EveryErrorKindIsListed) {
 }
 
 TEST(ExitCodes, HelpPrintsEveryRow) {
-  for (const char* command : {"--help", "deform --help", "compare --help"}) {
+  for (const char* command : {"--help"}) {
     std::vector<std::string> args;
     std::istringstream words(command);
     for (std::string w; words >> w;) args.push_back(w);
@@ -56,6 +56,23 @@ TEST(ExitCodes, HelpPrintsEveryRow) {
       EXPECT_NE(r.out.find(meaning.substr(0, 30)), std::string::npos) << command << row.meaning;
     }
   }
+}
+
+// A subcommand lists the codes it can return, not all of them.
+TEST(ExitCodes, SubcommandHelpListsOnlyItsRows) {
+  for (const char* command :
+       {"deform", "compare", "validate", "info", "schema", "formats", "plot", "preview"}) {
+    const auto r = runCli({command, "--help"});
+    ASSERT_EQ(r.code, 0) << command;
+    const std::string footer = r.out.substr(r.out.find("Exit codes:"));
+    for (const ExitCodeRow& row : kExitCodes) {
+      const bool shown = footer.find("\n  " + std::string(row.codes) + " ") != std::string::npos;
+      EXPECT_EQ(shown, row.appliesTo(command)) << command << " --help, exit " << row.codes;
+    }
+  }
+  const auto r = runCli({"validate", "--help"});
+  EXPECT_EQ(r.out.find("\n  73 "), std::string::npos) << "validate writes nothing";
+  EXPECT_EQ(r.out.find("\n  1 "), std::string::npos) << "only compare returns 1";
 }
 
 }  // namespace
