@@ -3,6 +3,7 @@
 #include "anim/animation.h"
 #include "commands.h"
 #include "core/diagnostics.h"
+#include "description_input.h"
 #include "io/mesh_input.h"
 #include "render/canvas.h"
 #include "render/frame_list.h"
@@ -24,7 +25,8 @@ void setupPreview(CLI::App& app, Context& ctx) {
   auto args = std::make_shared<PreviewArgs>();
   CLI::App* cmd =
       app.add_subcommand("preview", "Draw the deformed mesh at a few frames side by side (PNG)");
-  cmd->add_option("animation", args->animation, "Animation description (JSON)")->required();
+  cmd->add_option("animation", args->animation, "Animation description (JSON); - reads stdin")
+      ->required();
   cmd->add_option("mesh", args->mesh, "Rest mesh (see `fcdeform formats`)")->required();
   cmd->add_option("-o,--output", args->output, "Picture file: .png (or .svg, .pdf)")->required();
   cmd->add_option("--frames", args->frames,
@@ -52,7 +54,7 @@ void setupPreview(CLI::App& app, Context& ctx) {
       options.show_domain = args->show_domain;
       options.threads = args->threads;
       Diagnostics diag([&ctx](const std::string& m) { printWarning(ctx, m); });
-      const Animation anim = loadAnimation(args->animation);
+      const Animation anim = loadDescription(args->animation, ctx.in);
       const Mesh mesh = loadMesh(args->mesh, args->input_format, ctx.formats, diag);
       checkPictureOutput(args->output, args->overwrite, {args->animation, args->mesh});
       writePicture(args->output, renderPreview(anim, mesh, options, format, diag));
