@@ -23,7 +23,8 @@ std::string exitCodesFooter(std::string_view command) {
     std::string meaning(row.meaning);
     meaning.erase(std::remove(meaning.begin(), meaning.end(), '`'), meaning.end());
     std::string codes(row.codes);
-    codes.resize(std::max<std::size_t>(codes.size() + 1, 9), ' ');
+    codes.resize(std::max<std::size_t>(codes.size() + 2, 10),
+                 ' ');  // two blanks at least, for help2man
     text += "  " + codes + meaning + "\n";
   }
   return text;

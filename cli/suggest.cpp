@@ -48,7 +48,7 @@ std::optional<std::string> unknownCommandMessage(CLI::App& app,
     std::vector<std::string> names;
     for (CLI::App* sub : app.get_subcommands({})) {
       if (sub->get_name() == arg) return std::nullopt;
-      names.push_back(sub->get_name());
+      if (!sub->get_group().empty()) names.push_back(sub->get_name());  // hidden ones aside
     }
     std::string text = arg + ": no such command";
     if (const auto near = nearestName(arg, names)) text += "; did you mean '" + *near + "'?";
