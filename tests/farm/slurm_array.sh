@@ -79,7 +79,9 @@ echo "Slurm job array of 4 chunks: identical to one whole run"
 
 # One task of a longer array SIGKILLed at a random moment, then run again (as a one-task array)
 # with --resume: the folder equals one whole run. Each task writes its pid (exec keeps it).
-RANGE=1-2000
+# 1000 frames a task and the kill within its first 400: the poll below shares two cores with
+# four tasks and may not run for a while, so the victim needs frames to spare.
+RANGE=1-4000 PER=1000
 rm -rf "$T/whole" "$T/array" && mkdir "$T/whole" "$T/array"
 "$FCD" -q deform "$ANIM" "$MESH" -o "$T/whole" --frames $RANGE --threads 1
 for extra in "" --resume; do
@@ -91,12 +93,12 @@ exec "$FCD" -q deform "$ANIM" "$MESH" -o "$T/array" --frames $RANGE --chunk \${S
 JOB
 done
 victim=$((RANDOM % 4 + 1))
-lo=$(( (victim - 1) * 500 + 1 )) hi=$(( victim * 500 ))
+lo=$(( (victim - 1) * PER + 1 )) hi=$(( victim * PER ))
 in_victim() { ls "$T/array" | awk -F. -v lo=$lo -v hi=$hi '/^spot\.[0-9]+\.obj$/ && $2 + 0 >= lo && $2 + 0 <= hi' | wc -l; }
 timeout 120 sbatch --array=1-4 --wait "$S/job.sh" >/dev/null 2>&1 &
 sb=$!
 wait_for '[ -s "$S/task-$victim.pid" ] && [ "$(in_victim)" -ge 1 ]' 60 || fail "task $victim of the array never started writing"
-# A random moment: once it has written a random number of its 500 frames, stopped at once
+# A random moment: once it has written a random number of its frames, stopped at once
 # (SIGSTOP, so that it cannot finish between the check and the kill), then SIGKILLed.
 target=$((RANDOM % 400 + 1))
 wait_for '[ "$(in_victim)" -ge $target ] || ! kill -0 "$(cat "$S/task-$victim.pid")" 2>/dev/null' 60 || true
@@ -104,7 +106,7 @@ kill -STOP "$(cat "$S/task-$victim.pid")" 2>/dev/null || true
 delay="$(in_victim) frames"
 kill -9 "$(cat "$S/task-$victim.pid")" 2>/dev/null || true
 wait $sb || true  # the array fails: one of its tasks was killed
-[ "$(in_victim)" -lt 500 ] || fail "task $victim had finished before it was killed (after $delay); make the range longer"
+[ "$(in_victim)" -lt $PER ] || fail "task $victim had finished before it was killed (after $delay); make the range longer"
 # Only whole frames after the kill; the resumed task keeps them (same inodes).
 whole_frames "$T/array" "$T/whole" >"$T/whole.list"
 [ "$(count_frames "$T/array")" -eq "$(wc -l <"$T/whole.list")" ] || fail "a frame that is not whole after task $victim was killed"
