@@ -398,7 +398,7 @@ TEST(CurvePlot, TimeCurveHasItsOwnPanel) {
 // colour bar from the first key's frame (bottom, keyColor(0)) to the last's (top, keyColor(1)).
 TEST(CurvePlot, ManyKeysGetAColourBar) {
   const Animation few = oneChannel("Tx(u)", keysText(static_cast<int>(kMaxListedKeys)));
-  const LegendLayout& list = layoutCurvePlot(few, PlotOptions{}).panels[0].legend;
+  const LegendLayout list = layoutCurvePlot(few, PlotOptions{}).panels[0].legend;
   EXPECT_EQ(list.style, LegendStyle::List);
   EXPECT_EQ(list.entries.size(), kMaxListedKeys);
 
