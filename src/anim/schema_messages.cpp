@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <set>
 
 #include "core/nearest.h"
@@ -92,7 +93,8 @@ bool hasType(const json& value, const std::string& type) {
   if (type == "string") return value.is_string();
   if (type == "integer")
     return value.is_number_integer() ||
-           (value.is_number_float() && value.get<double>() == static_cast<long long>(value));
+           (value.is_number_float() && std::isfinite(value.get<double>()) &&
+            std::trunc(value.get<double>()) == value.get<double>());  // no cast: it may not fit
   if (type == "number") return value.is_number();
   if (type == "boolean") return value.is_boolean();
   if (type == "null") return value.is_null();
