@@ -21,7 +21,7 @@ struct DeformArgs {
   DeformOptions options;
   std::string frames, chunk;
   std::string normals = "analytic";
-  bool no_manifest = false;
+  bool no_manifest = false, dry_run = false;
   std::map<std::string, int> format_values;  // by option name, filled by CLI11
   std::map<std::string, CLI::Option*> format_flags;
 };
@@ -91,6 +91,79 @@ std::string summaryLine(const DeformResult& r, const std::string& out_dir) {
   return line.str();
 }
 
+// "frame 12", "frames 1-48x2", or "5 frames" when they are not one range.
+std::string framesText(const std::vector<int>& frames) {
+  FrameSelection s;
+  s.frames = frames;
+  const std::optional<FrameRange> r = s.asRange();
+  if (!r) return std::to_string(frames.size()) + " frames";
+  return (r->start == r->end ? "frame " : "frames ") + rangeText(*r);
+}
+
+std::string jsonFrames(const std::vector<int>& frames) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < frames.size(); ++i) out += (i ? "," : "") + std::to_string(frames[i]);
+  return out + "]";
+}
+
+// One line per file on stdout ("new out/a.0001.obj frame 1: not in the folder"), the frames
+// a point cache would fill under it in runs of one action, a summary unless quiet; with
+// --log-json a "planned" event per file and a "dry_run" event instead.
+void printDryRun(Context& ctx, const DryRunResult& r, const std::string& out_dir) {
+  std::map<std::string, std::size_t> by_action;
+  std::size_t frames_to_write = 0, frames_whole = 0;
+  const bool json = ctx.log->mode() == LogMode::Json;
+  for (const PlannedOutput& p : r.outputs) {
+    ++by_action[actionName(p.action)];
+    if (json) {
+      std::string e = "{\"event\":\"planned\",\"action\":\"" + std::string(actionName(p.action)) +
+                      "\",\"file\":" + jsonQuote(p.file) + ",\"frames\":" + jsonFrames(p.frames) +
+                      ",\"reason\":" + jsonQuote(p.reason);
+      if (!p.fill.empty()) {
+        e += ",\"fill\":[";
+        for (std::size_t i = 0; i < p.fill.size(); ++i)
+          e += std::string(i ? "," : "") + "{\"frame\":" + std::to_string(p.fill[i].frame) +
+               ",\"action\":\"" + actionName(p.fill[i].action) + "\"}";
+        e += "]";
+      }
+      ctx.log->event(e + "}");
+    } else {
+      ctx.out << actionName(p.action) << " " << p.file << " " << framesText(p.frames) << ": "
+              << p.reason << "\n";
+    }
+    for (std::size_t i = 0; i < p.fill.size();) {
+      std::size_t j = i;
+      std::vector<int> run;
+      while (j < p.fill.size() && p.fill[j].action == p.fill[i].action)
+        run.push_back(p.fill[j++].frame);
+      (p.fill[i].action == OutputAction::Skip ? frames_whole : frames_to_write) += run.size();
+      if (!json) ctx.out << "  " << actionName(p.fill[i].action) << " " << framesText(run) << "\n";
+      i = j;
+    }
+  }
+  const std::size_t skip = by_action["skip"];
+  const std::size_t write = r.outputs.size() - skip;
+  if (json) {
+    ctx.log->event("{\"event\":\"dry_run\",\"files\":" + std::to_string(r.outputs.size()) +
+                   ",\"write\":" + std::to_string(write) + ",\"skip\":" + std::to_string(skip) +
+                   ",\"frames\":" + std::to_string(r.frames) + "}");
+    return;
+  }
+  if (ctx.log->mode() == LogMode::Quiet) return;
+  std::ostringstream line;
+  line << "dry run: would write " << write << " file" << (write == 1 ? "" : "s");
+  std::string parts;
+  for (const auto& [action, n] : by_action)
+    if (action != "skip" && n)
+      parts += (parts.empty() ? "" : ", ") + std::to_string(n) + " " + action;
+  if (!parts.empty()) line << " (" << parts << ")";
+  line << " and skip " << skip << " whole";
+  if (frames_to_write + frames_whole)
+    line << "; frames to fill " << frames_to_write << ", whole " << frames_whole;
+  line << ", of " << r.vertices << " vertices to " << out_dir << "; nothing was written";
+  ctx.out << line.str() << "\n";
+}
+
 }  // namespace
 
 void setupDeform(CLI::App& app, Context& ctx) {
@@ -103,7 +176,9 @@ void setupDeform(CLI::App& app, Context& ctx) {
   cmd->add_option("-o,--output", o.out_dir,
                   "Output folder (must exist); - writes the one frame of --frames N to stdout")
       ->required();
-  cmd->add_option("--frames", args->frames, "Frames to write: N, A-B or A-BxK (every K-th)");
+  cmd->add_option("--frames", args->frames,
+                  "Frames to write: N, A-B, A-BxK (every K-th), or a list of them: 1-10x2,15 "
+                  "(pc2, mdd and glb take one range)");
   cmd->add_option("--chunk", args->chunk,
                   "Write only the I-th of N contiguous, nearly equal pieces of the range (I/N)");
   cmd->add_option("--normals", args->normals,
@@ -124,12 +199,15 @@ void setupDeform(CLI::App& app, Context& ctx) {
                 "against the files)");
   cmd->add_flag("--no-manifest", args->no_manifest,
                 "Do not write OUT_DIR/<stem>.<format>.manifest.json");
+  cmd->add_flag("--dry-run", args->dry_run,
+                "Check everything a run checks and print, a line per file, what it would write "
+                "(new, replace, damaged, missing) or skip (skip); write nothing");
   cmd->add_option("--threads", o.threads, "Frames computed at once (default: one per core)")
       ->check(CLI::Range(0, 1024));
   cmd->callback([&ctx, args] {
     ctx.action = [&ctx, args] {
       DeformOptions opts = args->options;
-      if (!args->frames.empty()) opts.frames = parseFrameSpec(args->frames);
+      if (!args->frames.empty()) opts.frames = FrameSelection::parse(args->frames);
       if (!args->chunk.empty()) opts.chunk = parseChunk(args->chunk);
       opts.manifest = !args->no_manifest;
       opts.format_options = givenFormatOptions(*args);
@@ -147,6 +225,12 @@ void setupDeform(CLI::App& app, Context& ctx) {
       }
       if (opts.out_dir == "-") opts.stdout_sink = &ctx.out;
       Diagnostics diag([&ctx](const std::string& m) { printWarning(ctx, m); });
+      if (args->dry_run) {
+        const DryRunResult plan = planDeform(opts, ctx.formats, diag);
+        writingStarts();
+        printDryRun(ctx, plan, opts.out_dir);
+        return 0;
+      }
       size_t done = 0;
       const auto t0 = std::chrono::steady_clock::now();
       DeformResult r;

@@ -80,4 +80,10 @@ void Log::finished(std::size_t frames, std::size_t skipped, double seconds) {
   }
 }
 
+void Log::event(const std::string& object) {
+  if (mode_ != LogMode::Json) return;
+  clearBar();
+  err_ << object << "\n";
+}
+
 }  // namespace fcd::cli

@@ -23,6 +23,8 @@ class Log {
   void frame(int frame, const std::string& path, std::size_t bytes, double seconds, bool skipped,
              std::size_t done, std::size_t total);
   void finished(std::size_t frames, std::size_t skipped, double seconds);
+  // In Json mode, prints |object| (one JSON object, {"event":...}) as a line; else nothing.
+  void event(const std::string& object);
 
  private:
   void clearBar();

@@ -8,6 +8,7 @@ add_executable(fcdeform_tests
   anim/frame_spec_test.cpp
   anim/key_blend_test.cpp
   cli/cli_test.cpp
+  cli/dry_run_cli_test.cpp
   cli/exit_codes_test.cpp
   compare/compare_test.cpp
   core/trig_test.cpp
@@ -30,6 +31,7 @@ add_executable(fcdeform_tests
   io/formats/stl_test.cpp
   io/stream_tokens_test.cpp
   job/deform_job_test.cpp
+  job/dry_run_test.cpp
   job/format_identity_test.cpp
   job/golden_test.cpp
   job/material_libraries_test.cpp
@@ -98,7 +100,7 @@ fcd_exit_test(process.no_output_folder 73 deform ${FCD_TD}/anim/twist.json ${FCD
               -o ${CMAKE_CURRENT_BINARY_DIR}/does_not_exist)
 
 # The farm: the real program under GNU parallel, signals, disk limits and a one-node Slurm.
-foreach(script chunks_parallel chunks_point_cache signals slurm_array journal_kill_resume kill_storm job_identity point_cache_chunks confinement temporaries disk_full cli_edges)
+foreach(script chunks_parallel chunks_point_cache signals slurm_array journal_kill_resume kill_storm job_identity point_cache_chunks confinement temporaries disk_full cli_edges dry_run)
   add_test(NAME farm.${script}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/farm/${script}.sh $<TARGET_FILE:fcdeform>
                    ${PROJECT_SOURCE_DIR}/testdata)

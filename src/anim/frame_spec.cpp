@@ -1,6 +1,8 @@
 #include "anim/frame_spec.h"
 
+#include <algorithm>
 #include <charconv>
+#include <unordered_set>
 
 #include "core/error.h"
 
@@ -58,6 +60,66 @@ std::vector<int> framesOf(const FrameRange& range) {
   for (long long f = range.start; f <= range.end; f += range.step)
     out.push_back(static_cast<int>(f));
   return out;
+}
+
+std::vector<int> parseFrameList(const std::string& text, std::size_t max_frames) {
+  const auto run_limit = static_cast<std::size_t>(kMaxFramesPerRun);
+  std::vector<int> frames;
+  std::unordered_set<int> seen;
+  size_t begin = 0;
+  while (true) {
+    const size_t comma = text.find(',', begin);
+    const std::string item = text.substr(begin, comma == std::string::npos ? comma : comma - begin);
+    if (item.empty()) fail(ErrorKind::Usage, "--frames " + text, "empty item in the frame list");
+    const FrameRange r = parseFrameSpec(item);
+    for (long long f = r.start; f <= r.end; f += r.step) {
+      if (!seen.insert(static_cast<int>(f)).second) continue;
+      if (frames.size() == max_frames && max_frames < run_limit)
+        fail(ErrorKind::Usage, "--frames " + text,
+             "more than " + std::to_string(max_frames) + " frames in one picture");
+      if (frames.size() == run_limit)
+        fail(ErrorKind::DataInvalid, "--frames " + text,
+             "more than " + std::to_string(kMaxFramesPerRun) + " frames exceed the limit per run");
+      frames.push_back(static_cast<int>(f));
+    }
+    if (comma == std::string::npos) break;
+    begin = comma + 1;
+  }
+  return frames;
+}
+
+std::string rangeText(const FrameRange& r) {
+  if (r.start == r.end) return std::to_string(r.start);
+  std::string s = std::to_string(r.start) + "-" + std::to_string(r.end);
+  return r.step == 1 ? s : s + "x" + std::to_string(r.step);
+}
+
+FrameSelection::FrameSelection(const FrameRange& range) : spec(rangeText(range)) {
+  if (range.step < 1 || range.end < range.start) return;  // empty: planJob says so
+  const long long count = (static_cast<long long>(range.end) - range.start) / range.step + 1;
+  if (count > kMaxFramesPerRun)
+    fail(ErrorKind::DataInvalid, "frames",
+         std::to_string(count) + " frames exceed the limit of " + std::to_string(kMaxFramesPerRun) +
+             " per run");
+  frames = framesOf(range);
+}
+
+FrameSelection FrameSelection::parse(const std::string& text) {
+  FrameSelection s;
+  s.frames = parseFrameList(text);
+  s.spec = text;
+  return s;
+}
+
+std::optional<FrameRange> FrameSelection::asRange() const {
+  if (frames.empty()) return std::nullopt;
+  std::vector<int> sorted = frames;
+  std::sort(sorted.begin(), sorted.end());
+  if (sorted.size() == 1) return FrameRange{sorted[0], sorted[0], 1};
+  const long long step = static_cast<long long>(sorted[1]) - sorted[0];
+  for (size_t i = 2; i < sorted.size(); ++i)
+    if (static_cast<long long>(sorted[i]) - sorted[i - 1] != step) return std::nullopt;
+  return FrameRange{sorted.front(), sorted.back(), static_cast<int>(step)};
 }
 
 }  // namespace fcd

@@ -78,6 +78,21 @@ void noteWritten(const JobPlan& plan, const FrameSlot& s, DeformResult& r,
 
 }  // namespace
 
+DryRunResult planDeform(const DeformOptions& o, const FormatRegistry& registry, Diagnostics& diag) {
+  const JobPlan plan = planJob(o, registry, diag);
+  const DeformResult summary = resultFor(plan);
+  DryRunResult r;
+  r.vertices = summary.vertices;
+  r.faces = summary.faces;
+  r.frames = summary.frames;
+  r.sequence = summary.sequence;
+  r.manifest = summary.manifest;
+  warnIfEmpty(plan, o, diag);
+  if (plan.frames.empty()) return r;
+  r.outputs = makeOutputTarget(plan, o, plan.dir.get(), diag)->survey();
+  return r;
+}
+
 DeformResult runDeform(const DeformOptions& o, const FormatRegistry& registry, Diagnostics& diag,
                        const FrameCallback& on_frame) {
   const JobPlan plan = planJob(o, registry, diag);

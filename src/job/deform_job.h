@@ -9,9 +9,11 @@
 #include <vector>
 
 #include "anim/animation.h"
+#include "anim/frame_spec.h"
 #include "core/diagnostics.h"
 #include "deform/normals.h"
 #include "io/format.h"
+#include "job/planned_output.h"
 
 namespace fcd {
 
@@ -26,8 +28,10 @@ struct DeformOptions {
   std::optional<std::string> mesh_bytes;  // the mesh's bytes when they do not come from a file
   std::string out_dir;                    // "-" writes the single frame to |stdout_sink|
   std::ostream* stdout_sink = nullptr;
-  std::optional<FrameRange> frames;  // overrides the description's range
-  std::optional<Chunk> chunk;        // the part of the range this run writes
+  // Overrides the description's range: any frames for a per-frame format, evenly spaced ones
+  // (one range) for a sequence file.
+  std::optional<FrameSelection> frames;
+  std::optional<Chunk> chunk;  // the part of the frames this run writes
   NormalsMode normals = NormalsMode::Analytic;
   FormatOptions format_options;  // the writer options given; the rest keep their defaults
   std::string name_pattern;      // empty: defaultNamePattern()
@@ -66,6 +70,14 @@ struct DeformResult {
   std::string manifest;   // its path, or empty
 };
 
+// What a run would do (`deform --dry-run`): every file it would write or skip, and why.
+struct DryRunResult {
+  std::vector<PlannedOutput> outputs;  // in the order the run would write them
+  std::size_t vertices = 0, faces = 0, frames = 0;
+  bool sequence = false;  // one file for the whole sequence
+  std::string manifest;   // its path, or empty
+};
+
 using FrameCallback = std::function<void(const FrameWritten&)>;
 
 // The frames of |range| that chunk |chunk| covers: the I-th of N contiguous, nearly equal
@@ -76,5 +88,13 @@ std::vector<int> chunkFrames(const std::vector<int>& frames, const Chunk& chunk)
 // leaves whole files only, and a manifest that vouches for them.
 DeformResult runDeform(const DeformOptions& options, const FormatRegistry& registry,
                        Diagnostics& diag, const FrameCallback& on_frame = {});
+
+// Checks everything runDeform checks before writing (the description, the mesh, the folder,
+// the names, collisions, the manifest and --resume's checksums) and says what it would do with
+// each file, deciding as the run does (OutputTarget::survey). Writes nothing: no file, no
+// temporary, no record; the folder lock is taken while the record is read. Throws the
+// fcd::Error the run would throw before its first frame.
+DryRunResult planDeform(const DeformOptions& options, const FormatRegistry& registry,
+                        Diagnostics& diag);
 
 }  // namespace fcd

@@ -2,6 +2,7 @@
 // lock, claimed in the journal and renamed into place. A claim made just before a kill whose
 // rename never happened is caught by --resume, which checks every claim against the file.
 #include <memory>
+#include <optional>
 
 #include "core/cancel.h"
 #include "core/checksum.h"
@@ -29,29 +30,33 @@ class FrameFilesTarget final : public OutputTarget {
   }
 
   std::vector<bool> open() override {
-    std::vector<bool> done(plan_.frames.size(), false);
-    std::vector<std::pair<std::size_t, ManifestEntry>> claimed;  // to check, outside the lock
+    std::vector<Decision> decisions;
     {
       FolderLock lock(dir_);
       removeStaleTemporaries(dir_);
       bool fresh = false;
-      const Manifest state = journal_ ? journal_->open(o_.overwrite, fresh) : Manifest{};
-      for (std::size_t i = 0; i < plan_.frames.size(); ++i) {
-        const std::string& name = plan_.names[i];
-        const bool exists = dir_.stat(name).has_value();
-        const ManifestEntry* e = state.find(plan_.frames[i]);
-        if (o_.resume && exists && e && e->file == name)
-          claimed.emplace_back(i, *e);
-        else if (exists && !o_.overwrite && !o_.resume)
-          fail(ErrorKind::CannotCreate, dir_.pathOf(name),
-               "output exists (use --overwrite or --resume)");
-      }
+      decisions = decide(journal_ ? journal_->open(o_.overwrite, fresh) : Manifest{});
       if (fresh) journal_->recordJob();
       recorded_ = fresh;
     }
-    // A frame of the same job has the same bytes whoever writes it, so no lock is needed here.
-    for (const auto& [i, e] : claimed) done[i] = fileMatches(dir_, e, o_.cancel);
+    verify(decisions);
+    std::vector<bool> done(plan_.frames.size(), false);
+    for (std::size_t i = 0; i < decisions.size(); ++i)
+      done[i] = decisions[i].out.action == OutputAction::Skip;
     return done;
+  }
+
+  std::vector<PlannedOutput> survey() override {
+    std::vector<Decision> decisions;
+    {
+      FolderLock lock(dir_);
+      bool fresh = false;
+      decisions = decide(journal_ ? journal_->open(o_.overwrite, fresh) : Manifest{});
+    }
+    verify(decisions);
+    std::vector<PlannedOutput> out;
+    for (Decision& d : decisions) out.push_back(std::move(d.out));
+    return out;
   }
 
   void encode(FrameSlot& s) override {
@@ -97,6 +102,55 @@ class FrameFilesTarget final : public OutputTarget {
   void abandon() noexcept override { compactQuietly(dir_, journal_.get(), recorded_); }
 
  private:
+  // What becomes of one frame's file; |claim| is the record --resume checks against it.
+  struct Decision {
+    PlannedOutput out;
+    std::optional<ManifestEntry> claim;
+  };
+
+  // Under the folder lock, from the journal's |state|: each frame's file as it is, and what
+  // the run does with it. Throws for an output in the way (neither --overwrite nor --resume).
+  std::vector<Decision> decide(const Manifest& state) const {
+    std::vector<Decision> decisions(plan_.frames.size());
+    for (std::size_t i = 0; i < plan_.frames.size(); ++i) {
+      const std::string& name = plan_.names[i];
+      Decision& d = decisions[i];
+      d.out.file = dir_.pathOf(name);
+      d.out.frames = {plan_.frames[i]};
+      const bool exists = dir_.stat(name).has_value();
+      const ManifestEntry* e = state.find(plan_.frames[i]);
+      const bool recorded = e && e->file == name;
+      if (o_.resume && exists && recorded) {
+        d.claim = *e;  // verify() decides between Skip and Damaged
+      } else if (exists && !o_.overwrite && !o_.resume) {
+        fail(ErrorKind::CannotCreate, dir_.pathOf(name),
+             "output exists (use --overwrite or --resume)");
+      } else if (exists) {
+        d.out.action = OutputAction::Replace;
+        d.out.reason = o_.overwrite ? "exists; --overwrite replaces it"
+                                    : "exists, but no record of the manifest vouches for it";
+      } else if (recorded) {
+        d.out.action = OutputAction::Missing;
+        d.out.reason = "the manifest records it, but the file is gone";
+      } else {
+        d.out.reason = "not in the folder";
+      }
+    }
+    return decisions;
+  }
+
+  // Checks each claim against its file; a frame of the same job has the same bytes whoever
+  // writes it, so no lock is needed here.
+  void verify(std::vector<Decision>& decisions) const {
+    for (Decision& d : decisions) {
+      if (!d.claim) continue;
+      const bool whole = fileMatches(dir_, *d.claim, o_.cancel);
+      d.out.action = whole ? OutputAction::Skip : OutputAction::Damaged;
+      d.out.reason = whole ? "whole: size and checksum match the manifest"
+                           : "its bytes do not match the manifest's record";
+    }
+  }
+
   const JobPlan& plan_;
   const DeformOptions& o_;
   const Dir& dir_;

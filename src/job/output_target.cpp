@@ -15,6 +15,22 @@ std::unique_ptr<OutputTarget> makeOutputTarget(const JobPlan& plan, const Deform
   return makeFrameFilesTarget(plan, o, *dir);
 }
 
+const char* actionName(OutputAction a) {
+  switch (a) {
+    case OutputAction::New:
+      return "new";
+    case OutputAction::Replace:
+      return "replace";
+    case OutputAction::Damaged:
+      return "damaged";
+    case OutputAction::Missing:
+      return "missing";
+    case OutputAction::Skip:
+      break;
+  }
+  return "skip";
+}
+
 FrameView frameView(const FrameSlot& s, double fps) {
   return {s.frame, s.frame / fps, s.positions, s.normals};
 }

@@ -19,6 +19,7 @@
 #include "core/vec.h"
 #include "fsys/atomic_file.h"
 #include "io/format.h"
+#include "job/planned_output.h"
 
 namespace fcd {
 
@@ -45,6 +46,10 @@ class OutputTarget {
   // Before any frame: checks what exists, records the job, and says which of the plan's
   // frames are whole already (for --resume; verified against their checksums).
   virtual std::vector<bool> open() = 0;
+  // What open() would find, decided by the same code, without writing anything (no record,
+  // no temporary, no stale temporary removed): each file of the plan and what the run would
+  // do with it. Throws the errors open() throws (an output in the way, another job's folder).
+  virtual std::vector<PlannedOutput> survey() = 0;
   // On a worker thread, several at once: encodes |slot|'s frame (into a temporary file or
   // its bytes). May throw; the frame is then not published.
   virtual void encode(FrameSlot& slot) = 0;

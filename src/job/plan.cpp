@@ -110,10 +110,31 @@ void readRestMesh(const DeformOptions& o, const FormatRegistry& registry, Diagno
   p.analytic = o.normals == NormalsMode::Analytic && p.rest.hasNormals();
 }
 
+// The frames of the job, in increasing order: the description's range, or --frames. A
+// sequence file holds start + k * step, so its frames must be one range.
 void chooseFrames(const DeformOptions& o, JobPlan& p) {
-  p.range = o.frames.value_or(p.anim.frames);
-  checkFrameCount(p.range);
-  p.all_frames = framesOf(p.range);
+  if (!o.frames) {
+    p.range = p.anim.frames;
+    checkFrameCount(p.range);
+    p.all_frames = framesOf(p.range);
+  } else {
+    p.all_frames = o.frames->frames;
+    std::sort(p.all_frames.begin(), p.all_frames.end());
+    p.all_frames.erase(std::unique(p.all_frames.begin(), p.all_frames.end()), p.all_frames.end());
+    if (p.all_frames.empty()) fail(ErrorKind::DataInvalid, "frames", "the frame range is empty");
+    if (p.all_frames.size() > static_cast<std::size_t>(kMaxFramesPerRun))
+      fail(ErrorKind::DataInvalid, "frames",
+           std::to_string(p.all_frames.size()) + " frames exceed the limit of " +
+               std::to_string(kMaxFramesPerRun) + " per run");
+    const std::optional<FrameRange> range = o.frames->asRange();
+    if (p.sequence && !range)
+      fail(ErrorKind::Usage, "--frames " + o.frames->spec,
+           p.out->name +
+               " holds evenly spaced frames (start + k * step): give one range A-B or A-BxK, or "
+               "write a per-frame format for a list with gaps");
+    // A per-frame format's frames need no range; this one spans them (for messages).
+    p.range = range.value_or(FrameRange{p.all_frames.front(), p.all_frames.back(), 1});
+  }
   p.frames = o.chunk ? chunkFrames(p.all_frames, *o.chunk) : p.all_frames;
   if (p.to_stdout && p.frames.size() != 1)
     fail(ErrorKind::Usage, "-o -", "standard output takes exactly one frame (use --frames N)");

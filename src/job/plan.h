@@ -22,8 +22,8 @@ struct JobPlan {
   FormatOptions options;  // every option of |out|: the run's values, else the defaults
   bool to_stdout = false, sequence = false;
   std::string stem, ext;
-  FrameRange range;
-  std::vector<int> all_frames;  // the job's whole range
+  FrameRange range;  // the frames as one range (a sequence file's); a list's span otherwise
+  std::vector<int> all_frames;  // the job's frames, increasing
   std::vector<int> frames;      // this run's part of it (a chunk)
   // File names in the output folder: one per frame of |frames|, or the one sequence file.
   std::vector<std::string> names;

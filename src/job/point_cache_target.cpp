@@ -5,7 +5,10 @@
 // back, checks each frame against its claim, records the whole file's checksum and renames it
 // into place. So the final name only ever holds a whole, verified sequence, N chunks give the
 // bytes of one run, and a claim left by a kill is checked before it is believed.
+#include <sys/stat.h>
+
 #include <memory>
+#include <optional>
 
 #include "core/cancel.h"
 #include "core/checksum.h"
@@ -45,29 +48,17 @@ class PointCacheTarget final : public OutputTarget {
     removeStaleTemporaries(dir_);
     bool fresh = false;
     Manifest state = journal_.open(o_.overwrite, fresh);
+    const Decision d = decide(state, fresh);
     std::vector<JournalRecord> records;
-    if (!o_.resume && !o_.overwrite) {
-      if (dir_.stat(final_))
-        fail(ErrorKind::CannotCreate, dir_.pathOf(final_),
-             "output exists (use --overwrite or --resume)");
-      for (int f : plan_.frames)
-        if (const ManifestEntry* e = state.find(f); e && e->file == final_)
-          fail(ErrorKind::CannotCreate, dir_.pathOf(final_),
-               "frame " + std::to_string(f) +
-                   " is in the file already (use --resume to write only what is missing, or "
-                   "--overwrite)");
-    }
     if (fresh) {
       journal_.recordJob();
       recorded_ = true;
       dir_.remove(partial_);  // no record vouches for a frame of it
     }
+    if (d.whole) return std::vector<bool>(plan_.frames.size(), true);
     if (dir_.stat(final_)) {
-      if (o_.resume && state.complete && state.complete->file == final_ &&
-          fileMatches(dir_, *state.complete, o_.cancel))
-        return std::vector<bool>(plan_.frames.size(), true);
       // Damaged, another job's, or to be rewritten: it goes back to being filled, and its
-      // frames are checked one by one below.
+      // frames are checked one by one (decide() did).
       if (!dir_.stat(partial_))
         dir_.rename(final_, partial_);
       else
@@ -85,13 +76,19 @@ class PointCacheTarget final : public OutputTarget {
     file_->writeAt(0, header_);  // the same bytes from every run of the job
     std::vector<bool> done(plan_.frames.size(), false);
     for (std::size_t i = 0; i < plan_.frames.size() && !created; ++i) {
-      const ManifestEntry* e = state.find(plan_.frames[i]);
-      if (!e || e->file != final_) continue;
-      done[i] = o_.resume && frameMatches(*e);
+      if (!d.recorded[i]) continue;
+      done[i] = d.out.fill[i].action == OutputAction::Skip;
       if (!done[i]) records.push_back(JournalRecord::drop(plan_.frames[i]));
     }
     journal_.append(records);
     return done;
+  }
+
+  std::vector<PlannedOutput> survey() override {
+    FolderLock lock(dir_);
+    bool fresh = false;
+    const Manifest state = journal_.open(o_.overwrite, fresh);
+    return {decide(state, fresh).out};
   }
 
   void encode(FrameSlot& s) override {
@@ -141,9 +138,80 @@ class PointCacheTarget final : public OutputTarget {
     return header_.size() + static_cast<std::uint64_t>(info_.indexOf(frame)) * frame_bytes_;
   }
 
-  bool frameMatches(const ManifestEntry& e) const {
+  // Whether |e| claims the bytes at its frame's place in the file |name| holds.
+  bool frameMatches(const std::string& name, const ManifestEntry& e) const {
     if (!e.offset || *e.offset != offsetOf(e.frame) || e.bytes != frame_bytes_) return false;
-    return checksumHex(file_->readAt(*e.offset, frame_bytes_)) == e.checksum;
+    return bytesMatch(dir_, name, *e.offset, frame_bytes_, e.checksum);
+  }
+
+  struct Decision {
+    bool whole = false;  // --resume and the file is complete: nothing to write
+    PlannedOutput out;
+    std::vector<bool> recorded;  // per frame of the run: claimed in this job's file
+  };
+
+  // Under the folder lock, from the journal's |state| (|fresh|: no record of this job, which
+  // open() then makes, removing the partial file): the file and each of this run's frames as
+  // they are, and what the run does with them. The frames are checked in the file open() will
+  // fill: the partial one, else the final one that goes back to being filled. Throws for an
+  // output in the way (neither --overwrite nor --resume).
+  Decision decide(const Manifest& state, bool fresh) const {
+    if (!o_.resume && !o_.overwrite) {
+      if (dir_.stat(final_))
+        fail(ErrorKind::CannotCreate, dir_.pathOf(final_),
+             "output exists (use --overwrite or --resume)");
+      for (int f : plan_.frames)
+        if (const ManifestEntry* e = state.find(f); e && e->file == final_)
+          fail(ErrorKind::CannotCreate, dir_.pathOf(final_),
+               "frame " + std::to_string(f) +
+                   " is in the file already (use --resume to write only what is missing, or "
+                   "--overwrite)");
+    }
+    Decision d;
+    d.out.file = dir_.pathOf(final_);
+    d.out.frames = plan_.frames;
+    d.recorded.assign(plan_.frames.size(), false);
+    const auto final_st = dir_.stat(final_);
+    if (final_st && o_.resume && state.complete && state.complete->file == final_ &&
+        fileMatches(dir_, *state.complete, o_.cancel)) {
+      d.whole = true;
+      d.out.action = OutputAction::Skip;
+      d.out.reason = "whole: size and checksum match the manifest";
+      for (int f : plan_.frames) d.out.fill.push_back({f, OutputAction::Skip});
+      return d;
+    }
+    // The file the frames are filled in (a symlink is removed and a new file made instead).
+    const auto partial_st = fresh ? std::nullopt : dir_.stat(partial_);
+    const bool regular_partial = partial_st && S_ISREG(partial_st->st_mode);
+    const bool regular_final = final_st && S_ISREG(final_st->st_mode);
+    const std::string source = partial_st      ? (regular_partial ? partial_ : "")
+                               : regular_final ? final_
+                                               : "";
+    if (final_st) {
+      d.out.action = o_.resume ? OutputAction::Damaged : OutputAction::Replace;
+      d.out.reason = o_.resume ? "not vouched for whole by the manifest: its frames are checked "
+                                 "one by one, and those that do not match are written again"
+                               : "exists; --overwrite writes it again";
+    } else if (state.complete && state.complete->file == final_) {
+      d.out.action = OutputAction::Missing;
+      d.out.reason = "the manifest records it whole, but the file is gone";
+    } else {
+      d.out.reason = source == partial_ ? "not whole yet: frames are filled in " + partial_
+                                        : "not in the folder";
+    }
+    for (std::size_t i = 0; i < plan_.frames.size(); ++i) {
+      const int f = plan_.frames[i];
+      const ManifestEntry* e = state.find(f);
+      d.recorded[i] = e && e->file == final_;
+      OutputAction a = OutputAction::New;
+      if (d.recorded[i])
+        a = source.empty()             ? OutputAction::Missing
+            : !o_.resume               ? OutputAction::Replace
+            : frameMatches(source, *e) ? OutputAction::Skip
+                                       : OutputAction::Damaged;
+      d.out.fill.push_back({f, a});
+    }
+    return d;
   }
 
   // When every frame of the job is claimed: checks each against its claim while summing the

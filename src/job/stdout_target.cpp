@@ -18,6 +18,9 @@ class StdoutTarget final : public OutputTarget {
         encoder_(plan.out->frame_encoder(plan.rest, plan.options)) {}
 
   std::vector<bool> open() override { return std::vector<bool>(plan_.frames.size(), false); }
+  std::vector<PlannedOutput> survey() override {
+    return {{"-", plan_.frames, OutputAction::New, "written to standard output", {}}};
+  }
 
   void encode(FrameSlot& s) override {
     s.bytes = encodeFrame(*encoder_, frameView(s, plan_.anim.fps));

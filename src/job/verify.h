@@ -22,6 +22,11 @@ struct FileSum {
 std::optional<FileSum> sumFile(const Dir& dir, const std::string& name,
                                const std::atomic<int>* cancel);
 
+// Whether the |bytes| bytes at |offset| of the regular file |name| (never through a symlink)
+// have the XXH64 |checksum|: how a frame of a point cache is checked.
+bool bytesMatch(const Dir& dir, const std::string& name, std::uint64_t offset, std::uint64_t bytes,
+                const std::string& checksum);
+
 // Whether the file |entry| names holds exactly its bytes.
 bool fileMatches(const Dir& dir, const ManifestEntry& entry, const std::atomic<int>* cancel);
 

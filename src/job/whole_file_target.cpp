@@ -39,19 +39,16 @@ class WholeFileTarget final : public OutputTarget {
     FolderLock lock(dir_);
     removeStaleTemporaries(dir_);
     bool fresh = false;
-    const Manifest state = journal_ ? journal_->open(o_.overwrite, fresh) : Manifest{};
-    std::vector<bool> done(plan_.frames.size(), false);
-    if (dir_.stat(name_)) {
-      if (o_.resume && state.complete && state.complete->file == name_ &&
-          fileMatches(dir_, *state.complete, o_.cancel))
-        done.assign(done.size(), true);
-      else if (!o_.resume && !o_.overwrite)
-        fail(ErrorKind::CannotCreate, dir_.pathOf(name_),
-             "output exists (use --overwrite or --resume)");
-    }
+    const PlannedOutput d = decide(journal_ ? journal_->open(o_.overwrite, fresh) : Manifest{});
     if (fresh) journal_->recordJob();
     recorded_ = fresh;
-    return done;
+    return std::vector<bool>(plan_.frames.size(), d.action == OutputAction::Skip);
+  }
+
+  std::vector<PlannedOutput> survey() override {
+    FolderLock lock(dir_);
+    bool fresh = false;
+    return {decide(journal_ ? journal_->open(o_.overwrite, fresh) : Manifest{})};
   }
 
   void encode(FrameSlot&) override {}  // the frames are kept by publish()
@@ -86,6 +83,37 @@ class WholeFileTarget final : public OutputTarget {
   void abandon() noexcept override { compactQuietly(dir_, journal_.get(), recorded_); }
 
  private:
+  // Under the folder lock, from the journal's |state|: the file as it is and what the run does
+  // with it. Throws for an output in the way (neither --overwrite nor --resume).
+  PlannedOutput decide(const Manifest& state) const {
+    PlannedOutput d;
+    d.file = dir_.pathOf(name_);
+    d.frames = plan_.frames;
+    const bool recorded = state.complete && state.complete->file == name_;
+    if (dir_.stat(name_)) {
+      if (o_.resume && recorded && fileMatches(dir_, *state.complete, o_.cancel)) {
+        d.action = OutputAction::Skip;
+        d.reason = "whole: size and checksum match the manifest";
+      } else if (!o_.resume && !o_.overwrite) {
+        fail(ErrorKind::CannotCreate, dir_.pathOf(name_),
+             "output exists (use --overwrite or --resume)");
+      } else if (o_.resume && recorded) {
+        d.action = OutputAction::Damaged;
+        d.reason = "its bytes do not match the manifest's record";
+      } else {
+        d.action = OutputAction::Replace;
+        d.reason = o_.overwrite ? "exists; --overwrite replaces it"
+                                : "exists, but no record of the manifest vouches for it";
+      }
+    } else if (recorded) {
+      d.action = OutputAction::Missing;
+      d.reason = "the manifest records it, but the file is gone";
+    } else {
+      d.reason = "not in the folder";
+    }
+    return d;
+  }
+
   const JobPlan& plan_;
   const DeformOptions& o_;
   const Dir& dir_;
