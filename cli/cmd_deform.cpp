@@ -159,8 +159,9 @@ void printDryRun(Context& ctx, const DryRunResult& r, const std::string& out_dir
   if (!parts.empty()) line << " (" << parts << ")";
   line << " and skip " << skip << " whole";
   if (frames_to_write + frames_whole)
-    line << "; frames to fill " << frames_to_write << ", whole " << frames_whole;
-  line << ", of " << r.vertices << " vertices to " << out_dir << "; nothing was written";
+    line << ", filling " << frames_to_write << " frame" << (frames_to_write == 1 ? "" : "s")
+         << " and keeping " << frames_whole << " whole";
+  line << " in " << out_dir << "; nothing was written";
   ctx.out << line.str() << "\n";
 }
 

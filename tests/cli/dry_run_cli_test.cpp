@@ -108,7 +108,9 @@ TEST(DryRunCli, JsonEventPerPlannedFile) {
   const auto r = runCli(args);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.out, "");
-  const auto events = linesOf(r.err);
+  std::vector<std::string> events;  // a warning or two (what pc2 does not carry) aside
+  for (const std::string& line : linesOf(r.err))
+    if (nlohmann::json::parse(line)["event"] != "warning") events.push_back(line);
   ASSERT_EQ(events.size(), 2u) << r.err;
   const auto planned = nlohmann::json::parse(events[0]);
   EXPECT_EQ(planned["event"], "planned");

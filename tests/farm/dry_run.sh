@@ -66,9 +66,9 @@ run "$FCD" --log-json deform "$ANIM" "$MESH" -o "$T/pc" --frames 1-40 --format p
 [ $RC -eq 0 ] || fail "point cache dry run exited $RC: $(cat "$T/err")"
 [ "$(dir_state "$T/pc")" = "$before" ] || fail "the point cache dry run changed the folder"
 [ "$(grep -c '"event":"planned"' "$T/err")" -eq 1 ] || fail "expected one planned event: $(cat "$T/err")"
-python3 - "$T/err" <<'PY' || fail "the planned event of the point cache is wrong: $(head -1 "$T/err")"
+python3 - "$T/err" <<'PY' || fail "the planned event of the point cache is wrong: $(grep planned "$T/err")"
 import json, sys
-e = json.loads(open(sys.argv[1]).readline())
+e = next(json.loads(l) for l in open(sys.argv[1]) if '"event":"planned"' in l)
 assert e["event"] == "planned" and e["file"].endswith("/spot.pc2") and e["action"] == "new", e
 fill = {f["frame"]: f["action"] for f in e["fill"]}
 assert all(fill[f] == "skip" for f in range(1, 21)) and all(fill[f] == "new" for f in range(21, 41)), fill
