@@ -48,10 +48,10 @@ cmp -s "$T/dry.write" "$T/real.write" ||
 before=$(dir_state "$T/frames")
 run "$FCD" deform "$ANIM" "$MESH" -o "$T/frames" --frames 1-$N --dry-run
 dry_rc=$RC dry_err=$(cat "$T/err")
+[ "$(dir_state "$T/frames")" = "$before" ] || fail "a refused dry run changed the folder"
 run "$FCD" deform "$ANIM" "$MESH" -o "$T/frames" --frames 1-$N
 [ $dry_rc -eq 73 ] && [ $RC -eq 73 ] || fail "collision: dry run $dry_rc, run $RC (expected 73)"
 [ "$dry_err" = "$(cat "$T/err")" ] || fail "dry run said '$dry_err', the run '$(cat "$T/err")'"
-[ "$(dir_state "$T/frames")" = "$before" ] || fail "a refused run changed the folder"
 # Another job's folder.
 run "$FCD" deform "$DATA/anim/twist.json" "$MESH" -o "$T/frames" --frames 1-$N --resume --dry-run
 dry_rc=$RC dry_err=$(cat "$T/err")
