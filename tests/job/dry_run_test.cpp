@@ -179,9 +179,10 @@ TEST(DryRun, PointCacheListsOneFileAndTheFramesItWouldFill) {
   second.chunk = Chunk{2, 2};
   EXPECT_EQ(fill(planDeform(second, builtinFormats(), diag).outputs[0]),
             (std::vector<std::string>{"new 4", "new 5", "new 6"}));
-  EXPECT_EQ(errorOf([&] { planDeform(all, builtinFormats(), diag); }),
-            errorOf([&] { runDeform(all, builtinFormats(), diag); }));
+  const std::string dry = errorOf([&] { planDeform(all, builtinFormats(), diag); });
   EXPECT_EQ(snapshot(out.path()), before);
+  EXPECT_FALSE(dry.empty());
+  EXPECT_EQ(dry, errorOf([&] { runDeform(all, builtinFormats(), diag); }));
   // A frame of the file damaged: that one is rewritten.
   all.resume = true;
   runDeform(all, builtinFormats(), diag);
