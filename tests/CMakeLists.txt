@@ -16,6 +16,7 @@ add_executable(fcdeform_tests
   compare/compare_test.cpp
   core/nearest_test.cpp
   core/trig_test.cpp
+  deform/bend_test.cpp
   deform/combine_test.cpp
   deform/deformer_fast_path_test.cpp
   deform/deformer_test.cpp

@@ -1,5 +1,6 @@
 # The deformation: domain, factor curves combined, normals.
 add_library(fcd_deform STATIC
+  bend.cpp
   combine.cpp
   deformer.cpp
   domain.cpp
