@@ -185,15 +185,17 @@ TEST(Bend, SpineKeepsItsLengthForACubicBlend) {
   }
 }
 
-// Positions of |a| and |b| at random points in and beyond the domain agree to |tol|.
-void expectSameBend(const BendFrame& a, const BendFrame& b, const DomainMap& map, double tol,
-                    const std::string& what) {
+// Positions of |a| and |b| at random points in and beyond the domain agree to |tol|, plus
+// |theta_noise| (radians) times the point's distance from the pivot and the spine's length.
+void expectSameBend(const BendFrame& a, const BendFrame& b, const DomainMap& map, int coord,
+                    double tol, double theta_noise, const std::string& what) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> wide(-0.3, 1.3);
   for (int k = 0; k < 300; ++k) {
     const Vec3 q{wide(rng), wide(rng), wide(rng)};
     const Vec3 p = at(map, q);
-    expectNear(a.apply(p, nullptr), b.apply(p, nullptr), tol, what + " " + pointName(q));
+    const double noise = theta_noise * (length(p - map.pivot) + map.extent[coord]);
+    expectNear(a.apply(p, nullptr), b.apply(p, nullptr), tol + noise, what + " " + pointName(q));
   }
 }
 
@@ -213,10 +215,14 @@ TEST(Bend, QuadratureOfALinearAngleMatchesTheClosedForm) {
     const BendFrame quad(pair.axis, pair.coord, c2, kFirstKey, map);
     EXPECT_EQ(closed.spanCount(), 2u);  // [0, 1] and beyond
     EXPECT_GT(quad.spanCount(), 20u);   // sub-spans of at most half a radian
-    expectSameBend(closed, quad, map, 1e-12 * extent[pair.coord], "values " + pairName(pair));
+    expectSameBend(closed, quad, map, pair.coord, 1e-12 * extent[pair.coord], 0.0,
+                   "values " + pairName(pair));
   }
   // A rational cubic points curve whose points lie on a line is that line: quadrature again,
-  // against a degree-1 points curve over the same range.
+  // against a degree-1 points curve over the same range. Its θ itself is only as exact as its
+  // parameter solve, |s(t) − s| <= 1e-13 max(1, |s|) (FactorCurve::solveParameter): θ' × 1e-13,
+  // 1.2e-12 rad here, which moves a point by that times its distance from the pivot.
+  const double solve_noise = 1e-13 * degrees(b);
   const std::vector<double> xs{0.1, 0.3, 0.35, 0.6, 0.9};
   std::vector<double> ys;
   for (double x : xs) ys.push_back(a + b * x);
@@ -227,7 +233,8 @@ TEST(Bend, QuadratureOfALinearAngleMatchesTheClosedForm) {
     const BendFrame quad(pair.axis, pair.coord, p3, kFirstKey, map);
     EXPECT_EQ(closed.spanCount(), 2u);
     EXPECT_GT(quad.spanCount(), 10u);
-    expectSameBend(closed, quad, map, 1e-12 * extent[pair.coord], "points " + pairName(pair));
+    expectSameBend(closed, quad, map, pair.coord, 1e-12 * extent[pair.coord], solve_noise,
+                   "points " + pairName(pair));
   }
 }
 
