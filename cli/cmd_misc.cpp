@@ -20,10 +20,14 @@ void setupValidate(CLI::App& app, Context& ctx) {
   cmd->callback([&ctx, path] {
     ctx.action = [&ctx, path] {
       const Animation a = loadDescription(*path, ctx.in);
+      const std::vector<const Channel*> channels = a.allChannels();
       size_t keys = 0;
-      for (const Channel& c : a.channels) keys += c.keys.size();
-      ctx.out << *path << ": ok: " << a.channels.size() << " channels, " << keys << " keys, frames "
-              << a.frames.start << "-" << a.frames.end;
+      for (const Channel* c : channels) keys += c->keys.size();
+      ctx.out << *path << ": ok: ";
+      if (a.version > 1) ctx.out << "version " << a.version << ", ";
+      if (a.deformers.size() > 1) ctx.out << a.deformers.size() << " deformers, ";
+      ctx.out << channels.size() << " channels, " << keys << " keys, frames " << a.frames.start
+              << "-" << a.frames.end;
       if (a.frames.step != 1) ctx.out << "x" << a.frames.step;
       ctx.out << " at " << a.fps << " fps\n";
       return 0;

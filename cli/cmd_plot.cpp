@@ -41,14 +41,15 @@ void setupPlot(CLI::App& app, Context& ctx) {
       if (!args->frames.empty()) options.frames = parseFrameList(args->frames, kMaxPlotFrames);
       if (!args->size.empty()) parsePictureSize(args->size, options.width, options.height);
       const Animation anim = loadDescription(args->animation, ctx.in);
-      if (anim.channels.empty())
+      const std::size_t channels = anim.allChannels().size();
+      if (channels == 0)
         fail(ErrorKind::DataInvalid, args->animation == "-" ? kStdinLabel : args->animation,
              "the description has no channels to plot; add one to \"channels\"");
       checkPictureOutput(args->output, args->overwrite, {args->animation});
       writePicture(args->output, renderCurvePlot(anim, options, format));
       if (!ctx.quiet)
-        ctx.out << "wrote " << args->output << ": " << anim.channels.size() << " channel"
-                << (anim.channels.size() == 1 ? "" : "s") << "\n";
+        ctx.out << "wrote " << args->output << ": " << channels << " channel"
+                << (channels == 1 ? "" : "s") << "\n";
       return 0;
     };
   });

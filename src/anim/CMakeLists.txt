@@ -4,6 +4,7 @@ add_library(fcd_anim STATIC
   frame_spec.cpp
   json_hints.cpp
   key_blend.cpp
+  space.cpp
   schema.cpp
   schema_messages.cpp
 )

@@ -88,7 +88,7 @@ class Parser {
     return FactorCurve::build(spec, file_ + ": " + pointer);
   }
 
-  Channel channel(const json& j, const std::string& pointer, const FrameRange& range) const {
+  Channel channel(const json& j, const std::string& pointer) const {
     Channel c;
     const auto target = parseTarget(j["target"].get<std::string>());
     if (!target) error(pointer + "/target", "unknown target (expected e.g. \"Rz(w)\")");
@@ -97,10 +97,7 @@ class Parser {
     if (j.contains("interpolation"))
       c.interpolation = j["interpolation"] == "step" ? Interpolation::Step : Interpolation::Linear;
     if (j.contains("amplitude")) c.amplitude = number(j["amplitude"], pointer + "/amplitude");
-    if (j.contains("time_curve")) {
-      c.time_curve = curve(j["time_curve"], pointer + "/time_curve");
-      (void)range;
-    }
+    if (j.contains("time_curve")) c.time_curve = curve(j["time_curve"], pointer + "/time_curve");
     const json& keys = j["keys"];
     if (keys.empty()) error(pointer + "/keys", "a channel needs at least one key");
     if (keys.size() > kMaxKeysPerChannel)
@@ -118,52 +115,133 @@ class Parser {
     return c;
   }
 
-  Animation animation(const json& doc) const {
-    Animation a;
-    if (doc.contains("name")) a.name = doc["name"].get<std::string>();
-    const json& fr = doc["frames"];
+  FrameRange frames(const json& fr) const {
+    FrameRange f;
     const int limit = kMaxFrameNumber;
-    a.frames.start = integer(fr["start"], "/frames/start", -limit, limit);
-    a.frames.end = integer(fr["end"], "/frames/end", -limit, limit);
-    if (fr.contains("step")) a.frames.step = integer(fr["step"], "/frames/step", 1, limit);
-    if (a.frames.end < a.frames.start) error("/frames/end", "end comes before start");
-    const long long count =
-        (static_cast<long long>(a.frames.end) - a.frames.start) / a.frames.step + 1;
+    f.start = integer(fr["start"], "/frames/start", -limit, limit);
+    f.end = integer(fr["end"], "/frames/end", -limit, limit);
+    if (fr.contains("step")) f.step = integer(fr["step"], "/frames/step", 1, limit);
+    if (f.end < f.start) error("/frames/end", "end comes before start");
+    const long long count = (static_cast<long long>(f.end) - f.start) / f.step + 1;
     if (count > kMaxFramesPerRun)
       error("/frames", std::to_string(count) + " frames exceed the limit of " +
                            std::to_string(kMaxFramesPerRun));
-    if (fr.contains("fps")) {
-      a.fps = number(fr["fps"], "/frames/fps");
+    return f;
+  }
+
+  Box domain(const json& j, const std::string& pointer) const {
+    Box d{vec3(j["min"], pointer + "/min"), vec3(j["max"], pointer + "/max")};
+    for (int i = 0; i < 3; ++i)
+      if (d.max[i] < d.min[i])
+        error(pointer + "/max/" + std::to_string(i), "domain max is below its min");
+      else if (d.max[i] > d.min[i] &&
+               d.max[i] - d.min[i] <
+                   1e-9 * std::max({1.0, std::fabs(d.min[i]), std::fabs(d.max[i])}))
+        error(pointer + "/max/" + std::to_string(i),
+              "domain is too thin along this axis (make it flat, min = max, or wider)");
+    return d;
+  }
+
+  static std::array<int, 3> order(const json& j) {
+    const std::string text = j.get<std::string>();
+    return {text.at(0) - 'x', text.at(1) - 'x', text.at(2) - 'x'};
+  }
+
+  // The keys of a deformer, at the top level of a description or in "deformers".
+  static constexpr const char* kDeformerKeys[] = {"domain", "pivot", "angle_unit", "rotation_order",
+                                                  "space",  "up",    "channels"};
+  static constexpr const char* kVersion2Keys[] = {"deformers", "space", "up"};
+
+  // One deformer's fields from |j| (the document itself, or an entry of "deformers"), whose
+  // JSON pointer is |at| ("" for the top level).
+  DeformerSpec deformer(const json& j, const std::string& at, int version) const {
+    DeformerSpec d;
+    if (j.contains("name") && !at.empty()) d.name = j["name"].get<std::string>();
+    if (j.contains("domain")) {
+      if (j["domain"].is_string()) {
+        if (version < 2) error(at + "/domain", "\"domain\": \"input\" needs \"version\": 2");
+        d.domain_from_input = true;
+      } else {
+        d.domain = domain(j["domain"], at + "/domain");
+      }
+    }
+    if (j.contains("pivot")) d.pivot = vec3(j["pivot"], at + "/pivot");
+    if (j.contains("angle_unit")) d.radians = j["angle_unit"] == "radians";
+    if (j.contains("rotation_order")) d.rotation_order = order(j["rotation_order"]);
+    if (j.contains("space") && j.contains("up"))
+      error(at + "/up", "a deformer has \"space\" or its shorthand \"up\", not both");
+    if (j.contains("space")) {
+      const json& sp = j["space"];
+      const Vec3 origin =
+          sp.contains("origin") ? vec3(sp["origin"], at + "/space/origin") : Vec3{0, 0, 0};
+      const Vec3 angles =
+          sp.contains("rotation") ? vec3(sp["rotation"], at + "/space/rotation") : Vec3{0, 0, 0};
+      const std::array<int, 3> ord =
+          sp.contains("rotation_order") ? order(sp["rotation_order"]) : std::array{0, 1, 2};
+      d.space = makeSpace(origin, angles, ord, d.radians);
+    } else if (j.contains("up")) {
+      // Local w along the world's up axis, in degrees whatever angle_unit says.
+      const std::string up = j["up"].get<std::string>();
+      const Vec3 angles = up == "y" ? Vec3{-90, 0, 0} : up == "x" ? Vec3{0, 90, 0} : Vec3{0, 0, 0};
+      d.space = makeSpace({0, 0, 0}, angles, {0, 1, 2}, false);
+    }
+    bool seen[kAnyTargetCount] = {};
+    std::string bend;  // the bend target already seen
+    const json& channels = j["channels"];
+    for (size_t i = 0; i < channels.size(); ++i) {
+      const std::string cat = at + "/channels/" + std::to_string(i);
+      Channel c = channel(channels[i], cat);
+      if (!c.target.isFactor() && version < 2)
+        error(cat + "/target", "target " + c.target.name() + " needs \"version\": 2 (" +
+                                   (c.target.op == Op::Bend ? "bends" : "masks") +
+                                   " are new in version 2)");
+      if (seen[c.target.index()])
+        error(cat + "/target", "target " + c.target.name() + " appears in more than one channel");
+      seen[c.target.index()] = true;
+      if (c.target.op == Op::Bend) {
+        if (!bend.empty())
+          error(cat + "/target", "a deformer has at most one bend (" + bend +
+                                     " is already here); stack another deformer for a second");
+        bend = c.target.name();
+      }
+      d.channels.push_back(std::move(c));
+    }
+    return d;
+  }
+
+  Animation animation(const json& doc) const {
+    Animation a;
+    a.version = static_cast<int>(doc["version"].get<double>());
+    if (doc.contains("name")) a.name = doc["name"].get<std::string>();
+    a.frames = frames(doc["frames"]);
+    if (doc["frames"].contains("fps")) {
+      a.fps = number(doc["frames"]["fps"], "/frames/fps");
       if (!(a.fps > 0)) error("/frames/fps", "fps must be positive");
     }
-    if (doc.contains("domain")) {
-      Box d{vec3(doc["domain"]["min"], "/domain/min"), vec3(doc["domain"]["max"], "/domain/max")};
-      for (int i = 0; i < 3; ++i)
-        if (d.max[i] < d.min[i])
-          error("/domain/max/" + std::to_string(i), "domain max is below its min");
-        else if (d.max[i] > d.min[i] &&
-                 d.max[i] - d.min[i] <
-                     1e-9 * std::max({1.0, std::fabs(d.min[i]), std::fabs(d.max[i])}))
-          error("/domain/max/" + std::to_string(i),
-                "domain is too thin along this axis (make it flat, min = max, or wider)");
-      a.domain = d;
+    if (a.version < 2)
+      for (const char* key : kVersion2Keys)
+        if (doc.contains(key))
+          error(std::string("/") + key,
+                "\"" + std::string(key) + "\" needs \"version\": 2 (this file says version 1)");
+    if (!doc.contains("deformers")) {
+      if (!doc.contains("channels"))
+        error("/", std::string("missing \"channels\" (required here: \"version\", \"frames\", ") +
+                       "\"channels\"" + (a.version >= 2 ? ", or \"deformers\" instead" : "") + ")");
+      a.deformers.push_back(deformer(doc, "", a.version));
+      return a;
     }
-    if (doc.contains("pivot")) a.pivot = vec3(doc["pivot"], "/pivot");
-    if (doc.contains("angle_unit")) a.radians = doc["angle_unit"] == "radians";
-    if (doc.contains("rotation_order")) {
-      const std::string order = doc["rotation_order"].get<std::string>();
-      for (int i = 0; i < 3; ++i) a.rotation_order[i] = order.at(i) - 'x';
-    }
-    bool seen[kTargetCount] = {};
-    const json& channels = doc["channels"];
-    for (size_t i = 0; i < channels.size(); ++i) {
-      const std::string at = "/channels/" + std::to_string(i);
-      Channel c = channel(channels[i], at, a.frames);
-      if (seen[c.target.index()])
-        error(at + "/target", "target " + c.target.name() + " appears in more than one channel");
-      seen[c.target.index()] = true;
-      a.channels.push_back(std::move(c));
-    }
+    for (const char* key : kDeformerKeys)
+      if (doc.contains(key))
+        error(std::string("/") + key, "\"" + std::string(key) +
+                                          "\" belongs inside a deformer when the file has "
+                                          "\"deformers\"; move it into one of them");
+    const json& list = doc["deformers"];
+    if (list.empty()) error("/deformers", "\"deformers\" needs at least one deformer");
+    if (list.size() > kMaxDeformers)
+      error("/deformers", std::to_string(list.size()) + " deformers exceed the limit of " +
+                              std::to_string(kMaxDeformers));
+    for (size_t i = 0; i < list.size(); ++i)
+      a.deformers.push_back(deformer(list[i], "/deformers/" + std::to_string(i), a.version));
     return a;
   }
 

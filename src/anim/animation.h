@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "anim/space.h"
 #include "anim/target.h"
 #include "core/geometry.h"
 #include "core/vec.h"
@@ -39,16 +40,37 @@ struct Channel {
   std::vector<Key> keys;                  // frames strictly increasing, at least one
 };
 
+// What a version-1 description holds at its top level: one set of factor curves acting on one
+// domain. Version 2 stacks several, each in its own space.
+struct DeformerSpec {
+  std::string name;
+  Space space;                     // identity in version 1
+  std::optional<Box> domain;       // absent: the rest mesh's bounding box in local coordinates
+  bool domain_from_input = false;  // "domain": "input": the input's box, at each frame
+  Vec3 pivot{0.5, 0.5, 0.5};       // normalised coordinates
+  bool radians = false;
+  std::array<int, 3> rotation_order{0, 1, 2};  // axes in the order the rotations apply
+  std::vector<Channel> channels;               // T, S, R; B and M in version 2
+};
+
 struct Animation {
+  int version = 1;
   std::string name;
   FrameRange frames;
   double fps = 24.0;
-  std::optional<Box> domain;  // absent: the rest mesh's bounding box
-  Vec3 pivot{0.5, 0.5, 0.5};  // normalised coordinates
-  bool radians = false;
-  std::array<int, 3> rotation_order{0, 1, 2};  // axes in the order the rotations apply
-  std::vector<Channel> channels;
+  std::vector<DeformerSpec> deformers;  // applied in order; version 1 has exactly one
+
+  // Every channel of every deformer, in order (for plots and summaries).
+  std::vector<const Channel*> allChannels() const {
+    std::vector<const Channel*> out;
+    for (const DeformerSpec& d : deformers)
+      for (const Channel& c : d.channels) out.push_back(&c);
+    return out;
+  }
 };
+
+// At most this many deformers in a stack.
+inline constexpr size_t kMaxDeformers = 64;
 
 // Limits that keep absurd but valid JSON from being attempted (docs/robustness.md).
 inline constexpr size_t kMaxControlPoints = 4096;

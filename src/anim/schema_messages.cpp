@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <optional>
 #include <set>
 
 #include "core/nearest.h"
@@ -174,7 +175,13 @@ std::string diagnose(const json& root, const json& raw_node, const json& value,
   const json& s = *node.schema;
   const std::string noun = !node.definition.empty() ? node.definition : name;
   if (s.contains("oneOf")) {
-    if (!value.is_object()) return "expected an object, not " + describeValue(value);
+    if (!value.is_object()) {
+      // A choice between an object and a word ("domain": "input"): a wrong word names the words.
+      for (const Node& b : branches(root, s))
+        if (b.schema->contains("enum") && value.is_string())
+          return enumMessage(value, (*b.schema)["enum"], name);
+      return "expected an object, not " + describeValue(value);
+    }
     std::vector<std::string> present, wanted, allowed;
     for (const Node& b : branches(root, s)) {
       bool has_all = b.schema->contains("required");
@@ -203,6 +210,11 @@ std::string diagnose(const json& root, const json& raw_node, const json& value,
     return "expected " + typeNoun(s["type"].get<std::string>()) + ", not " + describeValue(value);
   if (s.contains("enum") && std::find(s["enum"].begin(), s["enum"].end(), value) == s["enum"].end())
     return enumMessage(value, s["enum"], name);
+  if (value.is_array() && s.contains("minItems") && value.size() < s["minItems"].get<std::size_t>()) {
+    const std::size_t n = s["minItems"].get<std::size_t>();
+    return "expected at least " + std::to_string(n) + (n == 1 ? " entry" : " entries") + ", not " +
+           (value.empty() ? std::string("an empty list") : std::to_string(value.size()));
+  }
   if (value.is_object()) {
     const std::vector<std::string> allowed = propertyNames(s);
     if (s.value("additionalProperties", true) == false)
@@ -222,16 +234,16 @@ std::string diagnose(const json& root, const json& raw_node, const json& value,
 
 }  // namespace
 
-std::string describeChoices(const std::vector<std::string>& values) {
-  std::vector<std::string> quoted_list;
-  for (const std::string& v : values) quoted_list.push_back(inQuotes(v));
-  if (values.size() <= 8) return joinOr(quoted_list);
-  // Many names of one length that are every combination of a few letters per position
-  // (T, S or R; x, y or z; u, v or w) read better as the positions' choices.
+namespace {
+
+// The letters each position of |values| takes, when they all have one length and are every
+// combination of those letters (T, S or R; x, y or z; u, v or w); otherwise nothing.
+std::optional<std::vector<std::vector<char>>> productLetters(
+    const std::vector<std::string>& values) {
   const std::size_t length = values.front().size();
   std::vector<std::vector<char>> letters(length);
   for (const std::string& v : values) {
-    if (v.size() != length) return joinOr(quoted_list);
+    if (v.size() != length) return std::nullopt;
     for (std::size_t i = 0; i < length; ++i)
       if (std::find(letters[i].begin(), letters[i].end(), v[i]) == letters[i].end())
         letters[i].push_back(v[i]);
@@ -239,12 +251,17 @@ std::string describeChoices(const std::vector<std::string>& values) {
   std::size_t combinations = 1;
   for (const auto& l : letters) combinations *= l.size();
   if (combinations != std::set<std::string>(values.begin(), values.end()).size())
-    return joinOr(quoted_list);
-  // Fixed characters join the varying position after them (or, at the end, before them).
+    return std::nullopt;
+  return letters;
+}
+
+// A product family read by position: fixed characters join the varying position after them
+// (or, at the end, before them).
+std::string describeProduct(const std::vector<std::vector<char>>& letters) {
   std::vector<std::string> groups;
   std::string pending;
   std::vector<std::pair<std::string, std::size_t>> parts;  // (prefix, varying position)
-  for (std::size_t i = 0; i < length; ++i) {
+  for (std::size_t i = 0; i < letters.size(); ++i) {
     if (letters[i].size() == 1) {
       pending += letters[i][0];
       continue;
@@ -260,6 +277,44 @@ std::string describeChoices(const std::vector<std::string>& values) {
   }
   std::string text;
   for (std::size_t k = 0; k < groups.size(); ++k) text += (k ? ", then " : "") + groups[k];
+  return text;
+}
+
+}  // namespace
+
+std::string describeChoices(const std::vector<std::string>& values) {
+  std::vector<std::string> quoted_list;
+  for (const std::string& v : values) quoted_list.push_back(inQuotes(v));
+  if (values.size() <= 8) return joinOr(quoted_list);
+  if (const auto letters = productLetters(values)) return describeProduct(*letters);
+  // Otherwise families by first letter, in order; neighbouring families that are products over
+  // the same letters after the first merge (T, S and R), the rest are listed.
+  std::vector<std::vector<std::string>> families;
+  for (const std::string& v : values) {
+    if (families.empty() || families.back().front().front() != v.front()) families.emplace_back();
+    families.back().push_back(v);
+  }
+  std::vector<std::vector<std::string>> merged;
+  for (auto& f : families) {
+    if (!merged.empty()) {
+      std::vector<std::string> both = merged.back();
+      both.insert(both.end(), f.begin(), f.end());
+      const auto a = productLetters(merged.back()), b = productLetters(f);
+      if (a && b && productLetters(both)) {
+        merged.back() = std::move(both);
+        continue;
+      }
+    }
+    merged.push_back(std::move(f));
+  }
+  std::string text;
+  for (const auto& f : merged) {
+    const auto letters = productLetters(f);
+    std::vector<std::string> quoted;
+    for (const std::string& v : f) quoted.push_back(inQuotes(v));
+    text += (text.empty() ? "" : "; or ") +
+            (letters && f.size() > 1 ? describeProduct(*letters) : joinOr(quoted));
+  }
   return text;
 }
 

@@ -5,6 +5,7 @@ add_library(fcd_deform STATIC
   deformer.cpp
   domain.cpp
   normals.cpp
+  stage.cpp
 )
 target_include_directories(fcd_deform PUBLIC ${PROJECT_SOURCE_DIR}/src ${FCD_GENERATED_DIR})
 target_link_libraries(fcd_deform

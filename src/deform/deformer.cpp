@@ -124,6 +124,7 @@ struct Deformer::FramePlan {
   };
   bool tables = false;
   int count = 0;
+  StageFrame first;  // the first deformer at this frame, for its steps after the combine
   Source sources[kTargetCount];
   std::shared_ptr<const KeyTable> held[2 * kTargetCount];  // keeps the tables read alive
 };
@@ -131,25 +132,27 @@ struct Deformer::FramePlan {
 Deformer::Deformer(const Animation& anim, std::span<const Vec3> rest,
                    const DeformerOptions& options, Diagnostics& diag)
     : anim_(anim), rest_(rest), jacobians_(options.jacobians), impl_(std::make_unique<Impl>()) {
-  map_ = makeDomainMap(anim, boundingBox(rest), diag);
+  for (const DeformerSpec& spec : anim.deformers) stages_.push_back(makeStage(spec, rest, &diag));
+  const Stage& first = stages_.front();
+  local_rest_ = rest;
+  if (!first.spec->space.identity) {
+    local_rest_storage_.resize(rest.size());
+    for (size_t i = 0; i < rest.size(); ++i)
+      local_rest_storage_[i] = first.spec->space.toLocal(rest[i]);
+    local_rest_ = local_rest_storage_;
+  }
   coords_.resize(rest.size());
-  for (size_t i = 0; i < rest.size(); ++i) coords_[i] = map_.normalise(rest[i]);
+  for (size_t i = 0; i < rest.size(); ++i) coords_[i] = first.map.normalise(local_rest_[i]);
 
-  // A later channel on the same target replaces an earlier one, so only the last one counts.
-  slot_channel_.assign(kTargetCount, -1);
-  for (size_t c = 0; c < anim.channels.size(); ++c)
-    slot_channel_[anim.channels[c].target.index()] = static_cast<int>(c);
-  bool active[kTargetCount];
   std::size_t keys = 0, need = 0, want = 0;
   for (int s = 0; s < kTargetCount; ++s) {
-    active[s] = slot_channel_[s] >= 0;
-    if (!active[s]) continue;
-    const std::size_t k = anim.channels[slot_channel_[s]].keys.size();
+    if (!first.active[s]) continue;
+    const std::size_t k = first.spec->channels[first.slot_channel[s]].keys.size();
     keys += k;
     need += std::min<std::size_t>(k, 2);
     want += std::min<std::size_t>(k, 3);
   }
-  combine_ = makeCombinePlan(map_, active);
+  combine_ = makeCombinePlan(first.map, first.active);
 
   // TBB allows arenas of at most its default concurrency (the cores this process may use) and
   // prints a warning on stderr for a larger one: ask for no more (the bytes do not depend on it).
@@ -182,13 +185,15 @@ std::size_t Deformer::tablesBuilt() const {
 }
 
 void Deformer::planFrame(double frame, bool jacobians, FramePlan& plan) const {
+  const Stage& first = stages_.front();
   plan.tables = impl_->cache != nullptr;
   plan.count = 0;
+  if (first.after_combine) plan.first = planStageFrame(first, anim_.frames, frame, nullptr);
   int held = 0;
   for (int s = 0; s < kTargetCount; ++s) {
-    const int c = slot_channel_[s];
+    const int c = first.slot_channel[s];
     if (c < 0) continue;
-    const Channel& ch = anim_.channels[c];
+    const Channel& ch = first.spec->channels[c];
     FramePlan::Source& src = plan.sources[plan.count++];
     src.slot = s;
     src.channel = c;
@@ -200,9 +205,9 @@ void Deformer::planFrame(double frame, bool jacobians, FramePlan& plan) const {
       auto t = impl_->cache->get(c, k, [&](KeyTable& out) {
         const FactorCurve& curve = ch.keys[k].curve;
         const int coord = ch.target.coord;
-        out.value.resize(rest_.size());
-        if (jacobians_) out.slope.resize(rest_.size());
-        Impl::forRange(impl_->table_arena.get(), rest_.size(), [&](std::size_t b, std::size_t e) {
+        out.value.resize(coords_.size());
+        if (jacobians_) out.slope.resize(coords_.size());
+        Impl::forRange(impl_->table_arena.get(), coords_.size(), [&](std::size_t b, std::size_t e) {
           for (std::size_t i = b; i < e; ++i) {
             const CurveSample cs = curve.evaluate(coords_[i][coord]);
             out.value[i] = cs.value;
@@ -233,6 +238,7 @@ constexpr std::size_t kBatch = 32;
 template <bool kJacobian>
 void Deformer::run(const FramePlan& plan, std::size_t begin, std::size_t end, Vec3* positions,
                    Mat3* jacobians) const {
+  const Stage& first = stages_.front();
   VertexFactors f[kBatch];
   for (VertexFactors& v : f) v.reset();  // inactive slots keep these values
   const int count = plan.count;
@@ -243,7 +249,7 @@ void Deformer::run(const FramePlan& plan, std::size_t begin, std::size_t end, Ve
       const KeyBlend& kb = s.blend;
       const int slot = s.slot;
       if (!plan.tables) {
-        const Channel& ch = anim_.channels[s.channel];
+        const Channel& ch = first.spec->channels[s.channel];
         for (std::size_t k = 0; k < n; ++k) {
           const CurveSample cs = sampleChannel(ch, kb, coords_[b + k][ch.target.coord]);
           f[k].value[slot] = cs.value;
@@ -261,8 +267,32 @@ void Deformer::run(const FramePlan& plan, std::size_t begin, std::size_t end, Ve
         }
       }
     }
-    deformVerticesPlanned(combine_, map_, rest_.data() + b, f, n, positions + (b - begin),
-                          kJacobian ? jacobians + (b - begin) : nullptr);
+    Vec3* out = positions + (b - begin);
+    Mat3* jac = kJacobian ? jacobians + (b - begin) : nullptr;
+    deformVerticesPlanned(combine_, first.map, local_rest_.data() + b, f, n, out, jac);
+    if (!first.after_combine) continue;
+    for (std::size_t k = 0; k < n; ++k) {
+      Mat3* J = kJacobian ? jac + k : nullptr;
+      out[k] = finishStage(first, plan.first, local_rest_[b + k], coords_[b + k], out[k], J);
+      out[k] = stageToWorld(first, out[k], J);
+    }
+  }
+}
+
+void Deformer::runLaterStages(double frame, std::span<Vec3> positions, std::span<Mat3> jacobians,
+                              std::vector<Box>* boxes) const {
+  if (boxes) boxes->assign(stages_.size(), Box{});
+  for (std::size_t k = 1; k < stages_.size(); ++k) {
+    const Stage& stage = stages_[k];
+    Box box;
+    if (stage.spec->domain_from_input) box = localBoundingBox(stage.spec->space, positions);
+    if (boxes) (*boxes)[k] = box;
+    const StageFrame plan = planStageFrame(stage, anim_.frames, frame, &box);
+    Impl::forRange(impl_->frame_arena.get(), positions.size(), [&](std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i)
+        positions[i] = stagePoint(stage, plan, positions[i],
+                                  jacobians.empty() ? nullptr : &jacobians[i], true);
+    });
   }
 }
 
@@ -277,12 +307,23 @@ void Deformer::evaluate(double frame, std::span<Vec3> positions, std::span<Mat3>
     else
       run<true>(plan, b, e, positions.data() + b, jacobians.data() + b);
   });
+  runLaterStages(frame, positions, jacobians, nullptr);
 }
 
 void Deformer::evaluateRange(double frame, std::size_t begin, std::size_t end,
                              std::span<Vec3> positions, std::span<Mat3> jacobians) const {
   assert(begin <= end && end <= rest_.size() && positions.size() == end - begin);
   assert(jacobians.empty() || (jacobians_ && jacobians.size() == end - begin));
+  if (stages_.size() > 1) {
+    // A later deformer may measure its whole input ("domain": "input"): run the whole frame.
+    std::vector<Vec3> all(rest_.size());
+    std::vector<Mat3> all_jacobians(jacobians.empty() ? 0 : rest_.size());
+    evaluate(frame, all, all_jacobians);
+    std::copy(all.begin() + begin, all.begin() + end, positions.begin());
+    if (!jacobians.empty())
+      std::copy(all_jacobians.begin() + begin, all_jacobians.begin() + end, jacobians.begin());
+    return;
+  }
   FramePlan plan;
   planFrame(frame, !jacobians.empty(), plan);
   if (jacobians.empty())
@@ -292,16 +333,24 @@ void Deformer::evaluateRange(double frame, std::size_t begin, std::size_t end,
 }
 
 Vec3 Deformer::deformPoint(double frame, Vec3 p, Mat3* jacobian) const {
-  const Vec3 q = map_.normalise(p);
-  VertexFactors f;
-  f.reset();
-  for (const Channel& ch : anim_.channels) {
-    const CurveSample s =
-        sampleChannel(ch, keyBlendAt(ch, frame, anim_.frames), q[ch.target.coord]);
-    f.value[ch.target.index()] = s.value;
-    f.slope[ch.target.index()] = s.slope;
+  // A deformer that measures its input ("domain": "input") needs the whole mesh's positions.
+  std::vector<Box> boxes;
+  if (std::any_of(stages_.begin() + 1, stages_.end(),
+                  [](const Stage& s) { return s.spec->domain_from_input; })) {
+    std::vector<Vec3> all(rest_.size());
+    FramePlan plan;
+    planFrame(frame, false, plan);
+    Impl::forRange(impl_->frame_arena.get(), rest_.size(), [&](std::size_t b, std::size_t e) {
+      run<false>(plan, b, e, all.data() + b, nullptr);
+    });
+    runLaterStages(frame, all, {}, &boxes);
   }
-  return deformVertex(map_, p, f, jacobian);
+  for (std::size_t k = 0; k < stages_.size(); ++k) {
+    const StageFrame plan = planStageFrame(stages_[k], anim_.frames, frame,
+                                           k > 0 && k < boxes.size() ? &boxes[k] : nullptr);
+    p = stagePoint(stages_[k], plan, p, jacobian, k > 0);
+  }
+  return p;
 }
 
 }  // namespace fcd

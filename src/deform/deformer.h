@@ -17,6 +17,7 @@
 #include "core/diagnostics.h"
 #include "deform/combine.h"
 #include "deform/domain.h"
+#include "deform/stage.h"
 
 namespace fcd {
 
@@ -52,7 +53,9 @@ class Deformer {
   // tests, plots and single samples. evaluate() gives the same doubles bit for bit.
   Vec3 deformPoint(double frame, Vec3 p, Mat3* jacobian) const;
 
-  const DomainMap& domain() const { return map_; }
+  // The first deformer's domain map (its local coordinates), and every deformer's.
+  const DomainMap& domain() const { return stages_.front().map; }
+  const std::vector<Stage>& stages() const { return stages_; }
   bool usesTables() const;
   // How many key tables have been computed so far (each once unless evicted and needed again).
   std::size_t tablesBuilt() const;
@@ -64,13 +67,20 @@ class Deformer {
   template <bool kJacobian>
   void run(const FramePlan& plan, std::size_t begin, std::size_t end, Vec3* positions,
            Mat3* jacobians) const;
+  // Deformers after the first, on the whole frame in place; |boxes| (when given) gets the input
+  // box of each deformer that measures its input.
+  void runLaterStages(double frame, std::span<Vec3> positions, std::span<Mat3> jacobians,
+                      std::vector<Box>* boxes) const;
 
   const Animation& anim_;
   std::span<const Vec3> rest_;
-  DomainMap map_;
+  std::vector<Stage> stages_;
   bool jacobians_ = false;
-  std::vector<Vec3> coords_;       // normalised (u, v, w) per vertex
-  std::vector<int> slot_channel_;  // per slot (Target::index()), the channel setting it or -1
+  // The first deformer's input: the rest positions in its local space (|rest_| itself when
+  // that is the world) and their normalised (u, v, w), from which the key tables are built.
+  std::vector<Vec3> local_rest_storage_;
+  std::span<const Vec3> local_rest_;
+  std::vector<Vec3> coords_;
   CombinePlan combine_;
   std::unique_ptr<Impl> impl_;  // key table cache and thread arena
 };

@@ -23,8 +23,8 @@ struct DomainMap {
   }
 };
 
-// The description's domain, or |rest_box| where it gives none. Warns through |diag| about each
-// axis of zero extent.
-DomainMap makeDomainMap(const Animation& anim, const Box& rest_box, Diagnostics& diag);
+// The map of |spec| on |box| (its explicit domain, or the box of its rest or input positions in
+// its local coordinates). Warns through |diag|, when given, about each axis of zero extent.
+DomainMap makeDomainMap(const DeformerSpec& spec, const Box& box, Diagnostics* diag);
 
 }  // namespace fcd

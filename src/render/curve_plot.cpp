@@ -84,7 +84,20 @@ std::vector<Vec2> controlPoints(const FactorCurve& c, double scale) {
 }
 
 double neutralValue(const Target& t) {
-  return t.op == Op::Scale ? 1.0 : 0.0;
+  return t.op == Op::Scale || t.op == Op::Mask ? 1.0 : 0.0;
+}
+
+// Panels number the channels of every deformer in order.
+const Channel& channelAt(const Animation& anim, std::size_t index) {
+  return *anim.allChannels().at(index);
+}
+
+const DeformerSpec& deformerOf(const Animation& anim, std::size_t index) {
+  for (const DeformerSpec& d : anim.deformers) {
+    if (index < d.channels.size()) return d;
+    index -= d.channels.size();
+  }
+  return anim.deformers.back();
 }
 
 // The frames the key colours run between: the first key's to the last's, or the description's
@@ -175,7 +188,7 @@ PanelData keyPanelData(const Animation& anim, const Channel& ch, const std::vect
 }
 
 PanelData panelData(const Animation& anim, const PanelLayout& p, const std::vector<int>& frames) {
-  const Channel& ch = anim.channels[p.channel];
+  const Channel& ch = channelAt(anim, p.channel);
   return p.kind == PanelKind::Keys ? keyPanelData(anim, ch, frames, p.value_scale)
                                    : timePanelData(anim, ch, frames);
 }
@@ -199,22 +212,27 @@ Ticks factorTicks(const PanelData& d, double neutral_lo, double neutral_hi) {
 
 std::string verticalLabel(const Animation& anim, const PanelLayout& p) {
   if (p.kind == PanelKind::TimeCurve) return "time factor f(t)";
-  const Target& t = anim.channels[p.channel].target;
+  const Target& t = channelAt(anim, p.channel).target;
   const std::string axis(1, "xyz"[t.axis]);
+  const std::string unit = deformerOf(anim, p.channel).radians ? " (radians)" : " (degrees)";
   switch (t.op) {
     case Op::Translate:
       return "translation along " + axis + " (world units)";
     case Op::Scale:
       return "scale along " + axis + " (factor)";
     case Op::Rotate:
-      return "rotation about " + axis + (anim.radians ? " (radians)" : " (degrees)");
+      return "rotation about " + axis + unit;
+    case Op::Bend:
+      return "bend about " + axis + unit;
+    case Op::Mask:
+      return "mask weight";
   }
   return "";
 }
 
 std::string horizontalLabel(const Animation& anim, const PanelLayout& p) {
   if (p.kind == PanelKind::TimeCurve) return "frame";
-  const Target& t = anim.channels[p.channel].target;
+  const Target& t = channelAt(anim, p.channel).target;
   return std::string(1, "uvw"[t.coord]) + ": normalised " + "xyz"[t.coord] + " coordinate";
 }
 
@@ -260,7 +278,7 @@ constexpr double kMarkWidth = 20, kMarkText = 26;  // a mark's length; text star
 
 LegendPlan planLegend(const Animation& anim, const PanelLayout& p, const PanelData& d,
                       const std::vector<int>& frames, double available_h, const TextMeasure& m) {
-  const Channel& ch = anim.channels[p.channel];
+  const Channel& ch = channelAt(anim, p.channel);
   LegendPlan plan;
   if (p.kind == PanelKind::TimeCurve) {
     plan.entries.push_back({LegendEntry::Line, kInk, "f(t)", 0});
@@ -314,7 +332,7 @@ LegendLayout placeLegend(const Animation& anim, const PanelLayout& p, const Lege
     }
     return l;
   }
-  const Channel& ch = anim.channels[p.channel];
+  const Channel& ch = channelAt(anim, p.channel);
   colorRange(anim, ch, l.frame_lo, l.frame_hi);
   l.caption = "key frame";
   l.box = m.box(l.caption, kLegendFont, false, x, y, 0, 0);
@@ -392,7 +410,7 @@ void drawCurves(cairo_t* cr, const Animation& anim, const PanelLayout& p, const 
   cairo_clip(cr);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   if (p.kind == PanelKind::Keys) {
-    const Channel& ch = anim.channels[p.channel];
+    const Channel& ch = channelAt(anim, p.channel);
     for (size_t k = 0; k < d.keys.size(); ++k)
       drawControls(cr, p, d.controls[k], ch.keys[k].curve.weights(), d.key_colors[k]);
   }
@@ -490,7 +508,7 @@ void drawLegend(cairo_t* cr, const Animation& anim, const PanelLayout& p) {
   }
   setColor(cr, kInk);
   cairo_set_line_width(cr, 1);
-  for (const Key& k : anim.channels[p.channel].keys) {
+  for (const Key& k : channelAt(anim, p.channel).keys) {
     if (!(k.frame >= l.frame_lo && k.frame <= l.frame_hi)) continue;  // a lone key off the range
     cairo_move_to(cr, l.bar.x - 4, l.barY(k.frame));
     cairo_line_to(cr, l.bar.x, l.barY(k.frame));
@@ -518,15 +536,15 @@ Rgb keyColor(double t) {
 }
 
 PlotLayout layoutCurvePlot(const Animation& anim, const PlotOptions& options) {
-  if (anim.channels.empty())
-    fail(ErrorKind::DataInvalid, "", "the description has no channels to plot");
+  const std::vector<const Channel*> channels = anim.allChannels();
+  if (channels.empty()) fail(ErrorKind::DataInvalid, "", "the description has no channels to plot");
   PlotLayout layout;
-  for (size_t c = 0; c < anim.channels.size(); ++c) {
+  for (size_t c = 0; c < channels.size(); ++c) {
     PanelLayout p;
     p.channel = c;
-    p.value_scale = anim.channels[c].amplitude;
+    p.value_scale = channels[c]->amplitude;
     layout.panels.push_back(p);
-    if (anim.channels[c].time_curve) {
+    if (channels[c]->time_curve) {
       p.kind = PanelKind::TimeCurve;
       p.value_scale = 1;
       layout.panels.push_back(p);
@@ -547,7 +565,7 @@ PlotLayout layoutCurvePlot(const Animation& anim, const PlotOptions& options) {
     data.push_back(panelData(anim, p, options.frames));
     if (p.kind == PanelKind::Keys) {
       p.s_ticks = niceTicks(0, 1, 5);
-      const double neutral = neutralValue(anim.channels[p.channel].target);
+      const double neutral = neutralValue(channelAt(anim, p.channel).target);
       p.f_ticks = factorTicks(data.back(), neutral, neutral);
     } else {
       double lo = 0, hi = 0;
@@ -583,7 +601,7 @@ PlotLayout layoutCurvePlot(const Animation& anim, const PlotOptions& options) {
 
   for (int i = 0; i < n; ++i) {
     PanelLayout& p = layout.panels[static_cast<size_t>(i)];
-    const Channel& ch = anim.channels[p.channel];
+    const Channel& ch = channelAt(anim, p.channel);
     p.cell = {std::floor((i % cols) * cell_w), std::floor((i / cols) * cell_h), std::floor(cell_w),
               std::floor(cell_h)};
     p.x = p.cell.x + margin_left;

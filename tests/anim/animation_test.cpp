@@ -55,7 +55,7 @@ TEST(Animation, JsonSyntaxErrorNamesLineAndColumn) {
 
 TEST(Animation, SchemaErrorsNameTheJsonPointer) {
   json d = base();
-  d["version"] = 2;
+  d["version"] = 3;
   EXPECT_EQ(errorOf(d).where(), "a.json: /version");
   d = base();
   d["channels"][0]["keys"][1]["curve"]["degree"] = 7;
@@ -139,12 +139,12 @@ TEST(Animation, DefaultsAndFields) {
   const Animation a = parseAnimation(base().dump(), "a.json");
   EXPECT_EQ(a.frames, (FrameRange{1, 48, 1}));
   EXPECT_EQ(a.fps, 24.0);
-  EXPECT_FALSE(a.domain.has_value());
-  EXPECT_EQ(a.pivot, (Vec3{0.5, 0.5, 0.5}));
-  EXPECT_FALSE(a.radians);
-  EXPECT_EQ(a.rotation_order, (std::array<int, 3>{0, 1, 2}));
-  ASSERT_EQ(a.channels.size(), 1u);
-  const Channel& c = a.channels[0];
+  EXPECT_FALSE(a.deformers[0].domain.has_value());
+  EXPECT_EQ(a.deformers[0].pivot, (Vec3{0.5, 0.5, 0.5}));
+  EXPECT_FALSE(a.deformers[0].radians);
+  EXPECT_EQ(a.deformers[0].rotation_order, (std::array<int, 3>{0, 1, 2}));
+  ASSERT_EQ(a.deformers[0].channels.size(), 1u);
+  const Channel& c = a.deformers[0].channels[0];
   EXPECT_EQ(c.target.name(), "Rz(w)");
   EXPECT_EQ(c.target.op, Op::Rotate);
   EXPECT_EQ(c.target.axis, 2);
@@ -169,14 +169,14 @@ TEST(Animation, DefaultsAndFields) {
   const Animation b = parseAnimation(d.dump(), "a.json");
   EXPECT_EQ(b.frames, (FrameRange{-5, 10, 3}));
   EXPECT_EQ(b.fps, 30.0);
-  ASSERT_TRUE(b.domain.has_value());
-  EXPECT_EQ(b.domain->min, (Vec3{-1, -2, -3}));
-  EXPECT_EQ(b.domain->max, (Vec3{1, 2, 3}));
-  EXPECT_EQ(b.pivot, (Vec3{-1, 2, 0.25}));
-  EXPECT_TRUE(b.radians);
-  EXPECT_EQ(b.channels[0].interpolation, Interpolation::Step);
-  EXPECT_EQ(b.channels[0].amplitude, 2.5);
-  EXPECT_TRUE(b.channels[0].time_curve.has_value());
+  ASSERT_TRUE(b.deformers[0].domain.has_value());
+  EXPECT_EQ(b.deformers[0].domain->min, (Vec3{-1, -2, -3}));
+  EXPECT_EQ(b.deformers[0].domain->max, (Vec3{1, 2, 3}));
+  EXPECT_EQ(b.deformers[0].pivot, (Vec3{-1, 2, 0.25}));
+  EXPECT_TRUE(b.deformers[0].radians);
+  EXPECT_EQ(b.deformers[0].channels[0].interpolation, Interpolation::Step);
+  EXPECT_EQ(b.deformers[0].channels[0].amplitude, 2.5);
+  EXPECT_TRUE(b.deformers[0].channels[0].time_curve.has_value());
 }
 
 TEST(Animation, AllSixRotationOrders) {
@@ -186,7 +186,7 @@ TEST(Animation, AllSixRotationOrders) {
   for (const auto& [name, order] : orders) {
     json d = base();
     d["rotation_order"] = name;
-    EXPECT_EQ(parseAnimation(d.dump(), "a.json").rotation_order, order) << name;
+    EXPECT_EQ(parseAnimation(d.dump(), "a.json").deformers[0].rotation_order, order) << name;
   }
   json d = base();
   d["rotation_order"] = "xxy";
@@ -204,10 +204,10 @@ TEST(Animation, AllTwentySevenTargetsParse) {
         d["channels"].push_back(c);
       }
   const Animation a = parseAnimation(d.dump(), "a.json");
-  ASSERT_EQ(a.channels.size(), 27u);
+  ASSERT_EQ(a.deformers[0].channels.size(), 27u);
   for (size_t i = 0; i < 27; ++i) {
-    EXPECT_EQ(a.channels[i].target.index(), static_cast<int>(i));
-    EXPECT_EQ(a.channels[i].target.name(), d["channels"][i]["target"].get<std::string>());
+    EXPECT_EQ(a.deformers[0].channels[i].target.index(), static_cast<int>(i));
+    EXPECT_EQ(a.deformers[0].channels[i].target.name(), d["channels"][i]["target"].get<std::string>());
   }
 }
 
@@ -220,11 +220,11 @@ TEST(Animation, EveryShippedExampleParses) {
   }
   EXPECT_GE(count, 6);
   const Animation tt = loadAnimation(test::testdata("anim/taper_twist.json"));
-  ASSERT_EQ(tt.channels.size(), 3u);
-  EXPECT_EQ(tt.channels[2].target.name(), "Rz(w)");
+  ASSERT_EQ(tt.deformers[0].channels.size(), 3u);
+  EXPECT_EQ(tt.deformers[0].channels[2].target.name(), "Rz(w)");
   const Animation spoon = loadAnimation(test::testdata("anim/hopping_spoon.json"));
-  EXPECT_EQ(spoon.channels[0].amplitude, 30.0);
-  EXPECT_TRUE(spoon.channels[0].time_curve->isPointsForm());
+  EXPECT_EQ(spoon.deformers[0].channels[0].amplitude, 30.0);
+  EXPECT_TRUE(spoon.deformers[0].channels[0].time_curve->isPointsForm());
 }
 
 TEST(Animation, MissingFileIsInputMissing) {

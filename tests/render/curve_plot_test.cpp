@@ -74,7 +74,7 @@ TEST(CurvePlot, SvgIsXmlWithOnePanelPerChannel) {
     ASSERT_TRUE(test::svgPathBounds(e.attributes.at("d"), box[0], box[1], box[2], box[3]));
     panels.push_back(box);
   }
-  ASSERT_EQ(panels.size(), anim.channels.size());
+  ASSERT_EQ(panels.size(), anim.deformers[0].channels.size());
   for (size_t i = 0; i < panels.size(); ++i) {
     const PanelLayout& p = layout.panels[i];
     EXPECT_NEAR(panels[i][0], p.x, 0.01);
@@ -158,7 +158,7 @@ TEST(CurvePlot, ConstantCurveIsAHorizontalLineAtItsTick) {
 TEST(CurvePlot, PointsCurveIsDrawnAsTheCurveNotItsPolygon) {
   const Animation anim = oneChannel(
       "Ty(v)", R"({"frame": 1, "curve": {"degree": 2, "points": [[0, 0], [0.1, 4], [1, 0]]}})");
-  const FactorCurve& curve = anim.channels[0].keys[0].curve;
+  const FactorCurve& curve = anim.deformers[0].channels[0].keys[0].curve;
   const double f = curve.evaluate(0.5).value;
   const double polygon = 4 - 0.4 / 0.9 * 4;  // the control polygon's value at 0.5
   const PlotLayout layout = layoutCurvePlot(anim, PlotOptions{});

@@ -136,18 +136,17 @@ TEST(Confinement, TheDescriptionCannotNameFiles) {
   std::set<std::string> keys;
   collectKeys(nlohmann::json::parse(animationSchemaText()), keys);
   const std::set<std::string> expected = {
-      "$schema", "version",       "name",       "frames",         "start",
-      "end",     "step",          "fps",        "domain",         "min",
-      "max",     "pivot",         "angle_unit", "rotation_order", "channels",
-      "target",  "interpolation", "amplitude",  "time_curve",     "keys",
-      "frame",   "curve",         "degree",     "values",         "weights",
-      "knots",   "points"};
+      "$schema", "version", "name", "frames", "start", "end", "step", "fps", "domain", "min", "max",
+      "pivot", "angle_unit", "rotation_order", "channels", "target", "interpolation", "amplitude",
+      "time_curve", "keys", "frame", "curve", "degree", "values", "weights", "knots", "points",
+      // version 2: numbers, words and lists of deformers; none is a path
+      "deformers", "space", "origin", "rotation", "up"};
   EXPECT_EQ(keys, expected) << "a new key in the schema: make sure it cannot name a file";
   // "$schema" is for editors: a path there is never opened.
   const Animation a = parseAnimation(
       R"j({"$schema":"/nonexistent/x.json","version":1,"frames":{"start":1,"end":1},"channels":[]})j",
       "a.json");
-  EXPECT_TRUE(a.channels.empty());
+  EXPECT_TRUE(a.deformers[0].channels.empty());
 }
 
 TEST(Confinement, ObjMaterialLibrariesAreNeverOpened) {
