@@ -8,6 +8,7 @@ add_executable(fcdeform_tests
   anim/frame_spec_test.cpp
   anim/key_blend_test.cpp
   anim/schema_messages_test.cpp
+  anim/lattice_spec_test.cpp
   anim/version2_test.cpp
   cli/cli_test.cpp
   cli/dry_run_cli_test.cpp
@@ -21,6 +22,7 @@ add_executable(fcdeform_tests
   deform/combine_test.cpp
   deform/deformer_fast_path_test.cpp
   deform/deformer_test.cpp
+  deform/lattice_test.cpp
   deform/stage_test.cpp
   fsys/dir_test.cpp
   fsys/temp_name_test.cpp

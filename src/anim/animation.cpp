@@ -149,8 +149,61 @@ class Parser {
 
   // The keys of a deformer, at the top level of a description or in "deformers".
   static constexpr const char* kDeformerKeys[] = {"domain", "pivot", "angle_unit", "rotation_order",
-                                                  "space",  "up",    "channels"};
-  static constexpr const char* kVersion2Keys[] = {"deformers", "space", "up"};
+                                                  "space",  "up",    "channels",   "lattice"};
+  static constexpr const char* kVersion2Keys[] = {"deformers", "space", "up", "lattice"};
+
+  // A deformer's "lattice" at |at|. Sizes are checked before anything is allocated.
+  LatticeSpec lattice(const json& j, const std::string& at) const {
+    LatticeSpec s;
+    const json& pts = j["points"];
+    for (int a = 0; a < 3; ++a) {
+      const std::string p = at + "/points/" + std::to_string(a);
+      const double v = number(pts[a], p);
+      if (v != std::floor(v)) error(p, "expected an integer");
+      if (v < 2)
+        error(p, "a lattice needs at least 2 points in each direction, not " + pts[a].dump());
+      if (v > kMaxLatticePointsPerAxis)
+        error(p, pts[a].dump() + " points exceed the limit of " +
+                     std::to_string(kMaxLatticePointsPerAxis) + " per direction");
+      s.points[a] = static_cast<int>(v);
+    }
+    const std::size_t count = s.count();
+    if (count > kMaxLatticePoints)
+      error(at + "/points", std::to_string(count) + " control points exceed the limit of " +
+                                std::to_string(kMaxLatticePoints));
+    if (j.contains("interpolation")) {
+      const std::string kind = j["interpolation"].get<std::string>();
+      s.interpolation = kind == "bspline"  ? LatticeInterpolation::BSpline
+                        : kind == "linear" ? LatticeInterpolation::Linear
+                                           : LatticeInterpolation::Bernstein;
+    }
+    if (j.contains("blend"))
+      s.blend = j["blend"] == "step" ? LatticeBlend::Step : LatticeBlend::Linear;
+    if (!j.contains("keys")) return s;
+    const json& keys = j["keys"];
+    if (keys.size() > kMaxKeysPerChannel)
+      error(at + "/keys", std::to_string(keys.size()) + " keys exceed the limit of " +
+                              std::to_string(kMaxKeysPerChannel));
+    const std::string shape = std::to_string(s.points[0]) + "x" + std::to_string(s.points[1]) +
+                              " × " + std::to_string(s.points[2]);
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      const std::string kat = at + "/keys/" + std::to_string(i);
+      LatticeKey k;
+      k.frame = number(keys[i]["frame"], kat + "/frame");
+      if (!s.keys.empty() && !(k.frame > s.keys.back().frame))
+        error(kat + "/frame", "key frames must increase strictly");
+      const json& off = keys[i]["offsets"];
+      if (off.size() != count)
+        error(kat + "/offsets", "expected " + std::to_string(count) +
+                                    " offsets (one per point of the " + shape +
+                                    " lattice, i fastest), not " + std::to_string(off.size()));
+      k.offsets.reserve(count);
+      for (std::size_t c = 0; c < count; ++c)
+        k.offsets.push_back(vec3(off[c], kat + "/offsets/" + std::to_string(c)));
+      s.keys.push_back(std::move(k));
+    }
+    return s;
+  }
 
   // One deformer's fields from |j| (the document itself, or an entry of "deformers"), whose
   // JSON pointer is |at| ("" for the top level).
@@ -184,6 +237,11 @@ class Parser {
       const std::string up = j["up"].get<std::string>();
       const Vec3 angles = up == "y" ? Vec3{-90, 0, 0} : up == "x" ? Vec3{0, 90, 0} : Vec3{0, 0, 0};
       d.space = makeSpace({0, 0, 0}, angles, {0, 1, 2}, false);
+    }
+    if (j.contains("lattice")) {
+      if (version < 2)
+        error(at + "/lattice", "\"lattice\" needs \"version\": 2 (lattices are new in version 2)");
+      d.lattice = lattice(j["lattice"], at + "/lattice");
     }
     bool seen[kAnyTargetCount] = {};
     std::string bend;  // the bend target already seen

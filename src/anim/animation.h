@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "anim/lattice_spec.h"
 #include "anim/space.h"
 #include "anim/target.h"
 #include "core/geometry.h"
@@ -51,6 +52,7 @@ struct DeformerSpec {
   bool radians = false;
   std::array<int, 3> rotation_order{0, 1, 2};  // axes in the order the rotations apply
   std::vector<Channel> channels;               // T, S, R; B and M in version 2
+  std::optional<LatticeSpec> lattice;          // version 2: the channels move its points
 };
 
 struct Animation {

@@ -4,6 +4,7 @@ add_library(fcd_deform STATIC
   combine.cpp
   deformer.cpp
   domain.cpp
+  lattice.cpp
   normals.cpp
   stage.cpp
 )

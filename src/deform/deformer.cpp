@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <mutex>
 
+#include "deform/lattice.h"
+
 namespace fcd {
 
 namespace {
@@ -94,6 +96,8 @@ constexpr std::size_t kGrain = 4096;
 
 struct Deformer::Impl {
   std::unique_ptr<TableCache> cache;  // null: curves evaluated on the fly
+  // A first deformer with a lattice: each vertex's basis (null: computed on the fly).
+  std::unique_ptr<LatticeWeights> lattice;
   // Thread arenas for splitting a frame's vertices and a table's; null for one thread.
   std::unique_ptr<tbb::task_arena> frame_arena, table_arena;
 
@@ -163,6 +167,17 @@ Deformer::Deformer(const Animation& anim, std::span<const Vec3> rest,
   if (threads > 1) impl_->frame_arena = std::make_unique<tbb::task_arena>(threads);
   if (table_threads > 1) impl_->table_arena = std::make_unique<tbb::task_arena>(table_threads);
 
+  if (first.spec->lattice) {
+    // Its curves act on the control points only; the vertices need just their weights, when
+    // they fit in the budget (the same doubles are computed on the fly otherwise).
+    const LatticeSpec& lattice = *first.spec->lattice;
+    if (LatticeWeights::bytes(lattice, coords_.size(), jacobians_) <= options.table_budget) {
+      impl_->lattice = std::make_unique<LatticeWeights>(lattice, coords_, jacobians_);
+      Impl::forRange(impl_->table_arena.get(), coords_.size(),
+                     [&](std::size_t b, std::size_t e) { impl_->lattice->fill(coords_, b, e); });
+    }
+    return;
+  }
   const std::size_t per_key = rest.size() * sizeof(double) * (jacobians_ ? 2 : 1);
   if (keys == 0 || per_key == 0) return;
   const std::size_t fit = options.table_budget / per_key;
@@ -188,6 +203,10 @@ void Deformer::planFrame(double frame, bool jacobians, FramePlan& plan) const {
   const Stage& first = stages_.front();
   plan.tables = impl_->cache != nullptr;
   plan.count = 0;
+  if (first.spec->lattice) {
+    plan.first = planStageFrame(first, anim_.frames, frame, nullptr);
+    return;
+  }
   if (first.after_combine) plan.first = planStageFrame(first, anim_.frames, frame, nullptr);
   int held = 0;
   for (int s = 0; s < kTargetCount; ++s) {
@@ -239,6 +258,21 @@ template <bool kJacobian>
 void Deformer::run(const FramePlan& plan, std::size_t begin, std::size_t end, Vec3* positions,
                    Mat3* jacobians) const {
   const Stage& first = stages_.front();
+  if (first.spec->lattice) {
+    // The lattice's displacement at each vertex, as latticeLocal computes it.
+    const LatticeSpec& lattice = *first.spec->lattice;
+    const std::span<const Vec3> delta = plan.first.lattice_delta;
+    const Vec3 inv_extent = plan.first.map.inv_extent;
+    for (std::size_t i = begin; i < end; ++i) {
+      Mat3* J = kJacobian ? jacobians + (i - begin) : nullptr;
+      const Vec3 d =
+          impl_->lattice
+              ? latticeDisplacement(lattice.points, delta, impl_->lattice->at(i), inv_extent, J)
+              : latticeDisplacementAt(lattice, delta, coords_[i], inv_extent, J);
+      positions[i - begin] = stageToWorld(first, local_rest_[i] + d, J);
+    }
+    return;
+  }
   VertexFactors f[kBatch];
   for (VertexFactors& v : f) v.reset();  // inactive slots keep these values
   const int count = plan.count;

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/error.h"
+#include "deform/lattice.h"
 
 namespace fcd {
 
@@ -115,6 +116,18 @@ StageFrame planStageFrame(const Stage& stage, const FrameRange& range, double fr
     const Channel& ch = stage.spec->channels[stage.bend];
     f.bend.emplace(ch.target.axis, ch.target.coord, ch, f.blends[stage.bend], f.map);
   }
+  if (stage.spec->lattice) {
+    // The control points: the rest grid plus the keyed offsets, then the stage as on a vertex.
+    const LatticeSpec& lattice = *stage.spec->lattice;
+    latticeOffsetsAt(lattice, frame, f.lattice_delta);
+    std::size_t c = 0;
+    for (int k = 0; k < lattice.points[2]; ++k)
+      for (int j = 0; j < lattice.points[1]; ++j)
+        for (int i = 0; i < lattice.points[0]; ++i, ++c) {
+          const Vec3 rest = latticeRestPoint(f.map, lattice.points, i, j, k);
+          f.lattice_delta[c] = stageLocal(stage, f, rest + f.lattice_delta[c], nullptr) - rest;
+        }
+  }
   return f;
 }
 
@@ -133,9 +146,7 @@ Vec3 stageToWorld(const Stage& stage, Vec3 local, Mat3* jacobian) {
   return space.toWorld(local);
 }
 
-Vec3 stagePoint(const Stage& stage, const StageFrame& frame, Vec3 p, Mat3* jacobian, bool chain) {
-  const Space& space = stage.spec->space;
-  const Vec3 q = space.identity ? p : space.toLocal(p);
+Vec3 stageLocal(const Stage& stage, const StageFrame& frame, Vec3 q, Mat3* jacobian) {
   const Vec3 coords = frame.map.normalise(q);
   VertexFactors f;
   f.reset();
@@ -147,10 +158,22 @@ Vec3 stagePoint(const Stage& stage, const StageFrame& frame, Vec3 p, Mat3* jacob
     f.value[slot] = s.value;
     f.slope[slot] = s.slope;
   }
+  Vec3 out = deformVertex(frame.map, q, f, jacobian);
+  if (stage.after_combine) out = finishStage(stage, frame, q, coords, out, jacobian);
+  return out;
+}
+
+Vec3 latticeLocal(const Stage& stage, const StageFrame& frame, Vec3 q, Mat3* jacobian) {
+  return q + latticeDisplacementAt(*stage.spec->lattice, frame.lattice_delta,
+                                   frame.map.normalise(q), frame.map.inv_extent, jacobian);
+}
+
+Vec3 stagePoint(const Stage& stage, const StageFrame& frame, Vec3 p, Mat3* jacobian, bool chain) {
+  const Space& space = stage.spec->space;
+  const Vec3 q = space.identity ? p : space.toLocal(p);
   Mat3 local;
-  Vec3 out = deformVertex(frame.map, q, f, jacobian ? &local : nullptr);
-  if (stage.after_combine)
-    out = finishStage(stage, frame, q, coords, out, jacobian ? &local : nullptr);
+  Vec3 out = stage.spec->lattice ? latticeLocal(stage, frame, q, jacobian ? &local : nullptr)
+                                 : stageLocal(stage, frame, q, jacobian ? &local : nullptr);
   out = stageToWorld(stage, out, jacobian ? &local : nullptr);
   if (jacobian) *jacobian = chain ? local * *jacobian : local;
   return out;

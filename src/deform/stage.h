@@ -4,7 +4,8 @@
 //   q = Rᵀ (p − origin),  q' = mask(bend(combine(q))),  p' = origin + R q'.
 // Jacobians chain: J = R J_local Rᵀ · J_input. A version-1 description is one stage whose space
 // is the identity and that has no bend or mask; it skips every step but the combine, so its
-// results are the very doubles of the paper's method.
+// results are the very doubles of the paper's method. A stage with a lattice applies all of
+// this to its control points and moves the vertices with the lattice (deform/lattice.h).
 #pragma once
 
 #include <optional>
@@ -43,6 +44,8 @@ struct StageFrame {
   CombinePlan combine;
   std::vector<KeyBlend> blends;  // per channel
   std::optional<BendFrame> bend;
+  // With a lattice: its control points' displacements P' − P (local units, i fastest).
+  std::vector<Vec3> lattice_delta;
 };
 
 // |input_box| is the box of the stage's input at |frame| in its local coordinates, needed (and
@@ -55,6 +58,13 @@ StageFrame planStageFrame(const Stage& stage, const FrameRange& range, double fr
 // on input and the whole stage's local Jacobian on output.
 Vec3 finishStage(const Stage& stage, const StageFrame& frame, Vec3 q, Vec3 coords, Vec3 combined,
                  Mat3* jacobian);
+
+// The whole stage on a local point |q| as on a vertex (combine, bend, masks), no lattice; with
+// |jacobian|, its local Jacobian.
+Vec3 stageLocal(const Stage& stage, const StageFrame& frame, Vec3 q, Mat3* jacobian);
+
+// A lattice stage on a local point |q|: q plus the lattice's displacement there.
+Vec3 latticeLocal(const Stage& stage, const StageFrame& frame, Vec3 q, Mat3* jacobian);
 
 // A local result back in world coordinates, its local Jacobian with it: R J Rᵀ.
 Vec3 stageToWorld(const Stage& stage, Vec3 local, Mat3* jacobian);
