@@ -1,7 +1,8 @@
 // fcd_bench: the helper behind bench/run.sh (see docs/benchmark.md). Subcommands:
 //   mesh IN.obj N OUT.obj          split every triangle of IN into N×N (midpoint subdivision
 //                                  for N = 2), deterministic; writes v, vt, vn (area-weighted)
-//   anim light|heavy MESH OUT.json the benchmark descriptions, pivot on the object's origin
+//   anim light|heavy|lattice337|lattice16 MESH OUT.json
+//                                  the benchmark descriptions, pivot on the object's origin
 //   eval ANIM MESH FRAMES THREADS [jacobians]
 //                                  times Deformer::evaluate alone, first pass and steady state
 //   pc2 ANIM MESH FRAMES OUT.pc2   deform and write a PC2 file (stand-in until fcdeform has a
@@ -235,10 +236,17 @@ int cmdAnim(const std::string& kind, const std::string& mesh_path, const std::st
   // The object's origin (0, 0, 0) in normalised coordinates; Blender's Simple Deform turns and
   // scales about it too (its z measured from an empty at the bottom of the box).
   const double px = (0.0 - lo.x) / (hi.x - lo.x), py = (0.0 - lo.y) / (hi.y - lo.y);
-  std::string s = "{\n  \"version\": 1,\n  \"name\": \"fcd_bench " + kind + "\",\n" +
+  // lattice337, lattice16: the light channels moving a Bernstein lattice (issue 15).
+  const bool lattice = kind == "lattice337" || kind == "lattice16";
+  const std::string head =
+      !lattice ? std::string("  \"version\": 1,\n")
+      : kind == "lattice337"
+          ? std::string("  \"version\": 2,\n  \"lattice\": {\"points\": [3, 3, 7]},\n")
+          : std::string("  \"version\": 2,\n  \"lattice\": {\"points\": [16, 16, 16]},\n");
+  std::string s = "{\n" + head + "  \"name\": \"fcd_bench " + kind + "\",\n" +
                   "  \"frames\": {\"start\": 1, \"end\": 48, \"fps\": 24},\n" + "  \"pivot\": [" +
                   num(px) + ", " + num(py) + ", 0],\n  \"channels\": [\n";
-  if (kind == "light") {
+  if (kind == "light" || lattice) {
     s += "    {\"target\": \"Sx(w)\", \"keys\": [" + linearKey(1, 1, 1) + ", " +
          linearKey(48, 1, 2) + "]},\n";
     s += "    {\"target\": \"Sy(w)\", \"keys\": [" + linearKey(1, 1, 1) + ", " +
@@ -256,7 +264,7 @@ int cmdAnim(const std::string& kind, const std::string& mesh_path, const std::st
       s += c < 5 ? "]},\n" : "]}\n";
     }
   } else {
-    throw std::runtime_error("anim: kind must be light or heavy");
+    throw std::runtime_error("anim: kind must be light, heavy, lattice337 or lattice16");
   }
   s += "  ]\n}\n";
   std::ofstream(out) << s;

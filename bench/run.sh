@@ -75,6 +75,8 @@ for m in $MESHES; do
   [ -s "spot$m.obj" ] || "$FB" mesh "$ROOT/testdata/meshes/spot.obj" $split "spot$m.obj" >/dev/null
   "$FB" anim light "spot$m.obj" "light$m.json"
   "$FB" anim heavy "spot$m.obj" "heavy$m.json"
+  "$FB" anim lattice337 "spot$m.obj" "lattice337$m.json"
+  "$FB" anim lattice16 "spot$m.obj" "lattice16$m.json"
   V=$(grep -c '^v ' "spot$m.obj"); put "$m.vertices" "$V"
   # Frames: all 48 where the bytes are small, every 4th (12 frames) for 1M-vertex OBJ (~200 MB each).
   if [ $QUICK = 1 ]; then OBJF="1-48x4"; OBJN=12; SEQN=12; else OBJF="1-48"; OBJN=48; SEQN=48; fi
@@ -124,6 +126,13 @@ for m in $MESHES; do
       put "$m.eval.$kind.t$t.cpu" "$steady_cpu"; put "$m.eval.$kind.t$t.peak" "$peak"
       put "$m.eval.$kind.t$t.rss" "$rss"; put "$m.eval.$kind.t$t.tables" "$tables"
     done
+  done
+
+  # Lattices (issue 15): the light channels on a 3x3x7 and a 16^3 Bernstein lattice, per frame.
+  for kind in lattice337 lattice16; do
+    read -r _ first steady steady_cpu tables peak rss < <("$FB" eval "$kind$m.json" "spot$m.obj" $SEQN 1)
+    put "$m.eval.$kind.t1.first" "$first"; put "$m.eval.$kind.t1.steady" "$steady"
+    put "$m.eval.$kind.t1.cpu" "$steady_cpu"; put "$m.eval.$kind.t1.peak" "$peak"
   done
 
   if [ $HAS_BLENDER = 1 ]; then

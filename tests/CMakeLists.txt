@@ -122,6 +122,11 @@ add_test(NAME interop_blender
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/run_blender_check.sh $<TARGET_FILE:fcdeform>
                  ${PROJECT_SOURCE_DIR}/testdata ${CMAKE_CURRENT_SOURCE_DIR}/interop/blender_check.py)
 set_tests_properties(interop_blender PROPERTIES LABELS interop SKIP_RETURN_CODE 77 TIMEOUT 300)
+# Blender's Lattice modifier agrees with fcdeform's bspline and linear lattices (issue 15).
+add_test(NAME interop_blender_lattice
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/run_lattice_check.sh $<TARGET_FILE:fcdeform>
+                 ${PROJECT_SOURCE_DIR}/testdata ${CMAKE_CURRENT_SOURCE_DIR}/interop/lattice_check.py)
+set_tests_properties(interop_blender_lattice PROPERTIES LABELS interop SKIP_RETURN_CODE 77 TIMEOUT 300)
 add_test(NAME interop_gltf_validator
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/run_gltf_validator.sh $<TARGET_FILE:fcdeform>
                  ${PROJECT_SOURCE_DIR}/testdata ${PROJECT_BINARY_DIR}/tools/node_modules/gltf-validator

@@ -188,20 +188,20 @@ LatticeWeights::LatticeWeights(const LatticeSpec& spec, std::span<const Vec3> co
 void LatticeWeights::fill(std::span<const Vec3> coords, std::size_t begin, std::size_t end) {
   for (std::size_t i = begin; i < end; ++i)
     for (int a = 0; a < 3; ++a) {
-      const std::size_t at = i * count_[a];
-      first_[a][i] = latticeBasis(kind_, points_[a], coords[i][a], w_[a].data() + at,
-                                  slopes_ ? dw_[a].data() + at : nullptr);
+      const std::size_t from = i * count_[a];
+      first_[a][i] = latticeBasis(kind_, points_[a], coords[i][a], w_[a].data() + from,
+                                  slopes_ ? dw_[a].data() + from : nullptr);
     }
 }
 
 LatticePointBasis LatticeWeights::at(std::size_t vertex) const {
   LatticePointBasis b;
   for (int a = 0; a < 3; ++a) {
-    const std::size_t at = vertex * count_[a];
+    const std::size_t from = vertex * count_[a];
     b.first[a] = first_[a][vertex];
     b.count[a] = count_[a];
-    b.w[a] = w_[a].data() + at;
-    b.dw[a] = slopes_ ? dw_[a].data() + at : nullptr;
+    b.w[a] = w_[a].data() + from;
+    b.dw[a] = slopes_ ? dw_[a].data() + from : nullptr;
   }
   return b;
 }

@@ -112,7 +112,7 @@ TEST(LatticeSpec, PointsPerDirectionLimitIsNamed) {
   EXPECT_EQ(parseAnimation(ok.dump(), "a.json").deformers[0].lattice->count(), kMaxLatticePoints);
   // A huge count is refused by its size, before anything is made of it.
   json huge = doc(2);
-  huge["lattice"] = {{"points", {2, 2, 1e12}}};
+  huge["lattice"] = {{"points", {2, 2, 1000000000000LL}}};
   EXPECT_NE(messageOf(huge).find("limit of 64 per direction"), std::string::npos);
 }
 

@@ -151,7 +151,8 @@ TEST(Lattice, AnUnmovedLatticeIsTheIdentity) {
 TEST(Lattice, BernsteinReproducesAnAffineMapOfItsPoints) {
   // q ↦ A q + b on the control points (as keyed offsets A P + b − P) moves every point of the
   // box by the same map: Bernstein's linear precision.
-  const Mat3 A{{{1.2, 0.3, -0.1}, {0.05, 0.9, 0.2}, {-0.4, 0.1, 1.1}}};
+  Mat3 A;
+  A.m = {{{1.2, 0.3, -0.1}, {0.05, 0.9, 0.2}, {-0.4, 0.1, 1.1}}};
   const Vec3 b{0.3, -2, 0.7};
   const std::array<int, 3> pts{3, 5, 4};
   const json offs = offsetsOf(pts, [&](Vec3 p, int, int, int) { return A * p + b - p; });
