@@ -305,7 +305,7 @@ TEST(Lattice, FactorCurvesMoveTheControlPointsAsVertices) {
     for (int i = 0; i < 3; ++i) nodes.push_back(fromUnit({i / 2.0, 0.5, k / 6.0}));
   const std::vector<Vec3> out = deformAll(a, nodes, 1), want = deformAll(b, nodes, 1);
   for (std::size_t n = 0; n < nodes.size(); ++n)
-    for (int c = 0; c < 3; ++c) ASSERT_NEAR(out[n][c], want[c], 1e-13) << n;
+    for (int c = 0; c < 3; ++c) ASSERT_NEAR(out[n][c], want[n][c], 1e-13) << n;
   // Between the nodes it differs from the vertex-direct deformer (the lattice smooths it).
   const std::vector<Vec3> mid = {fromUnit({0.25, 0.5, 0.3})};
   EXPECT_GT(std::fabs(deformAll(a, mid, 1)[0].x - deformAll(b, mid, 1)[0].x), 1e-6);
