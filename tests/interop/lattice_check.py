@@ -174,9 +174,13 @@ def check(rest_path, folder):
             blender_kind
         lattice = bpy.data.objects.new(name, data)
         bpy.context.scene.collection.objects.link(lattice)
-        # Blender's lattice spans [-0.5, 0.5]^3 in its own space: fit it to the box.
-        lattice.location = [(lo[a] + hi[a]) / 2 for a in range(3)]
-        lattice.scale = ext
+        # Fit the lattice object to the box. Blender spaces a lattice resized without an object
+        # by 1 in its own space (a new one spans [-0.5, 0.5]), so its rest grid is read here.
+        co_lo = [min(p.co[a] for p in data.points) for a in range(3)]
+        co_hi = [max(p.co[a] for p in data.points) for a in range(3)]
+        scale = [ext[a] / (co_hi[a] - co_lo[a]) for a in range(3)]
+        lattice.scale = scale
+        lattice.location = [lo[a] - scale[a] * co_lo[a] for a in range(3)]
         obj = rest.copy()
         obj.data = rest.data.copy()
         bpy.context.scene.collection.objects.link(obj)
@@ -194,8 +198,9 @@ def check(rest_path, folder):
                         moved = apply_channels(
                             description, [rest_point[a] + offsets[index][a] for a in range(3)],
                             frame)
+                        rest_co = data.points[index].co
                         data.points[index].co_deform = [
-                            unit[a] - 0.5 + (moved[a] - rest_point[a]) / ext[a] for a in range(3)]
+                            rest_co[a] + (moved[a] - rest_point[a]) / scale[a] for a in range(3)]
                         index += 1
             actual = evaluated_positions(obj)
             expected = obj_positions(os.path.join(folder, name, f"{stem}.{frame:04d}.obj"))

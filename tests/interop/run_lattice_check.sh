@@ -31,6 +31,7 @@ run() {  # LOG ARGS...: one Blender run; its blender_check lines, or its end whe
 run "$work/write.log" write "$mesh" "$work"
 for description in "$work"/*.json; do
   name=$(basename "$description" .json)
+  mkdir "$work/$name"
   "$fcdeform" deform "$description" "$mesh" -o "$work/$name" --format obj --precision 9 \
     --frames 1-10
 done
