@@ -112,44 +112,83 @@ void latticeOffsetsAt(const LatticeSpec& spec, double frame, std::vector<Vec3>& 
   for (std::size_t i = 0; i < n; ++i) out[i] = w1 == 0.0 ? a[i] : (1.0 - w1) * a[i] + w1 * b[i];
 }
 
-Vec3 latticeDisplacement(const std::array<int, 3>& points, std::span<const Vec3> delta,
-                         const LatticePointBasis& basis, Vec3 inv_extent, Mat3* jacobian) {
+namespace {
+
+// The sum for one point; |kClamp| false when its whole support lies on the grid (always for
+// Bernstein), so that the hot loop indexes directly; |kCountU| the support along u when it is
+// known here (0: from |basis|), so that the innermost loop unrolls. All give the same doubles.
+template <bool kJacobian, bool kClamp, int kCountU>
+Vec3 displacementSum(const std::array<int, 3>& points, const Vec3* delta,
+                     const LatticePointBasis& basis, Vec3 inv_extent, Mat3* jacobian) {
   const int l = points[0], m = points[1], n = points[2];
-  const bool jac = jacobian != nullptr;
+  const auto index = [](int i, int size) { return kClamp ? std::clamp(i, 0, size - 1) : i; };
   // d = Σ_k w_k Σ_j v_j Σ_i u_i δ_ijk, and the three partial sums with one factor differentiated.
   Vec3 d{0, 0, 0}, du{0, 0, 0}, dv{0, 0, 0}, dw{0, 0, 0};
+  const double* wu = basis.w[0];
+  const double* dwu = basis.dw[0];
   for (int c = 0; c < basis.count[2]; ++c) {
-    const int k = std::clamp(basis.first[2] + c, 0, n - 1);
+    const int k = index(basis.first[2] + c, n);
     Vec3 sv{0, 0, 0}, svu{0, 0, 0}, svv{0, 0, 0};
     for (int b = 0; b < basis.count[1]; ++b) {
-      const int j = std::clamp(basis.first[1] + b, 0, m - 1);
-      const Vec3* row = delta.data() + (static_cast<std::size_t>(k) * m + j) * l;
+      const int j = index(basis.first[1] + b, m);
+      const Vec3* row = delta + (static_cast<std::size_t>(k) * m + j) * l;
       Vec3 su{0, 0, 0}, suu{0, 0, 0};
-      for (int a = 0; a < basis.count[0]; ++a) {
-        const Vec3 p = row[std::clamp(basis.first[0] + a, 0, l - 1)];
-        su = su + basis.w[0][a] * p;
-        if (jac) suu = suu + basis.dw[0][a] * p;
+      const int count_u = kCountU > 0 ? kCountU : basis.count[0];
+      for (int a = 0; a < count_u; ++a) {
+        const Vec3 p = row[index(basis.first[0] + a, l)];
+        su = su + wu[a] * p;
+        if constexpr (kJacobian) suu = suu + dwu[a] * p;
       }
       sv = sv + basis.w[1][b] * su;
-      if (jac) {
+      if constexpr (kJacobian) {
         svu = svu + basis.w[1][b] * suu;
         svv = svv + basis.dw[1][b] * su;
       }
     }
     d = d + basis.w[2][c] * sv;
-    if (jac) {
+    if constexpr (kJacobian) {
       du = du + basis.w[2][c] * svu;
       dv = dv + basis.w[2][c] * svv;
       dw = dw + basis.dw[2][c] * sv;
     }
   }
-  if (jac) {
+  if constexpr (kJacobian) {
     const Vec3 col[3] = {du, dv, dw};
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c)
         jacobian->m[r][c] = (r == c ? 1.0 : 0.0) + col[c][r] * inv_extent[c];
   }
   return d;
+}
+
+template <bool kJacobian, bool kClamp>
+Vec3 displacementFor(const std::array<int, 3>& points, const Vec3* delta,
+                     const LatticePointBasis& basis, Vec3 inv_extent, Mat3* jacobian) {
+  switch (basis.count[0]) {
+    case 2:
+      return displacementSum<kJacobian, kClamp, 2>(points, delta, basis, inv_extent, jacobian);
+    case 3:
+      return displacementSum<kJacobian, kClamp, 3>(points, delta, basis, inv_extent, jacobian);
+    case 4:
+      return displacementSum<kJacobian, kClamp, 4>(points, delta, basis, inv_extent, jacobian);
+    default:
+      return displacementSum<kJacobian, kClamp, 0>(points, delta, basis, inv_extent, jacobian);
+  }
+}
+
+}  // namespace
+
+Vec3 latticeDisplacement(const std::array<int, 3>& points, std::span<const Vec3> delta,
+                         const LatticePointBasis& basis, Vec3 inv_extent, Mat3* jacobian) {
+  bool inside = true;
+  for (int a = 0; a < 3; ++a)
+    inside = inside && basis.first[a] >= 0 && basis.first[a] + basis.count[a] <= points[a];
+  const Vec3* d = delta.data();
+  if (jacobian)
+    return inside ? displacementFor<true, false>(points, d, basis, inv_extent, jacobian)
+                  : displacementFor<true, true>(points, d, basis, inv_extent, jacobian);
+  return inside ? displacementFor<false, false>(points, d, basis, inv_extent, nullptr)
+                : displacementFor<false, true>(points, d, basis, inv_extent, nullptr);
 }
 
 Vec3 latticeDisplacementAt(const LatticeSpec& spec, std::span<const Vec3> delta, Vec3 coords,
