@@ -357,7 +357,10 @@ Animation busyLattice(const std::string& kind, std::array<int, 3> pts) {
 TEST(Lattice, AnalyticJacobiansMatchCentralDifferences) {
   for (const char* kind : kKinds) {
     const Animation a = busyLattice(kind, {3, 4, 5});
-    const std::vector<Vec3> rest = randomPoints(40, 15, 0.05, 0.95);
+    // Bernstein has kinks on the box's faces; Blender's weights are smooth outside it too.
+    const bool smooth_outside = std::string(kind) != "bernstein";
+    const std::vector<Vec3> rest =
+        randomPoints(60, 15, smooth_outside ? -0.7 : 0.05, smooth_outside ? 1.7 : 0.95);
     Diagnostics diag;
     DeformerOptions opt;
     opt.jacobians = true;
