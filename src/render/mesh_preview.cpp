@@ -78,13 +78,47 @@ void inParallel(size_t n, int thread_count, const Job& job) {
     if (e) std::rethrow_exception(e);
 }
 
+// A deformer's domain box, pivot and flat axes, mapped from its local space to the world.
+PreviewLayout::Domain worldDomain(const Stage& stage, const DomainMap& map) {
+  PreviewLayout::Domain d;
+  const Space& space = stage.spec->space;
+  for (int k = 0; k < 8; ++k) {
+    Vec3 local = map.origin;
+    for (int a = 0; a < 3; ++a)
+      if (k & (1 << a)) local[a] += map.extent[a];
+    d.corners[static_cast<size_t>(k)] = space.toWorld(local);
+  }
+  d.pivot = space.toWorld(map.pivot);
+  for (int a = 0; a < 3; ++a) d.flat[a] = !(map.extent[a] > 0);
+  return d;
+}
+
+std::vector<PreviewLayout::Domain> worldDomains(const Deformer& deformer, const Animation& anim,
+                                                const Mesh& rest, int frame) {
+  std::vector<PreviewLayout::Domain> out;
+  const std::vector<Stage>& stages = deformer.stages();
+  // The input of each deformer, for those that measure it.
+  std::vector<Vec3> input(rest.positions.begin(), rest.positions.end());
+  for (std::size_t k = 0; k < stages.size(); ++k) {
+    const Stage& stage = stages[k];
+    const Box box = localBoundingBox(stage.spec->space, input);
+    const StageFrame plan = planStageFrame(stage, anim.frames, frame, &box);
+    out.push_back(worldDomain(stage, plan.map));
+    if (k + 1 < stages.size())
+      for (Vec3& p : input) p = stagePoint(stage, plan, p, nullptr, false);
+  }
+  return out;
+}
+
 // The rest pose first, then each frame, evaluated by the kernel `deform` uses.
-// |domain| receives the deformer's normalised domain.
+// |domains| receives each deformer's domain in world coordinates (at the first frame shown, for
+// a deformer that measures its input).
 std::vector<ViewPositions> evaluateFrames(const Animation& anim, const Mesh& rest,
                                           const std::vector<int>& frames, const ViewBasis& basis,
-                                          int threads, Diagnostics& diag, DomainMap& domain) {
+                                          int threads, Diagnostics& diag,
+                                          std::vector<PreviewLayout::Domain>& domains) {
   const Deformer deformer(anim, rest.positions, DeformerOptions{}, diag);
-  domain = deformer.domain();
+  domains = worldDomains(deformer, anim, rest, frames.empty() ? anim.frames.start : frames.front());
   std::vector<ViewPositions> out(frames.size() + 1);
   inParallel(out.size(), threads, [&](size_t i) {
     if (i == 0) {
@@ -277,13 +311,6 @@ void drawLabels(cairo_t* cr, const PreviewLayout& layout) {
 }
 
 // The 8 corners of the box [lo, hi], corner k taking hi on axis a when bit a of k is set.
-std::array<Vec3, 8> boxCorners(Vec3 lo, Vec3 hi) {
-  std::array<Vec3, 8> c;
-  for (int k = 0; k < 8; ++k)
-    c[static_cast<size_t>(k)] = {k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z};
-  return c;
-}
-
 // A label at |p| (its centre), kept inside |area|, in the current colour with a white halo so
 // that it reads over the mesh.
 void drawLabelInside(cairo_t* cr, Vec2 p, const std::string& text, const Rect& area) {
@@ -303,10 +330,11 @@ void drawLabelInside(cairo_t* cr, Vec2 p, const std::string& text, const Rect& a
   cairo_pattern_destroy(color);
 }
 
-// The domain box, the axes u, v, w from its minimum corner and the pivot, over each cell.
-void drawDomain(cairo_t* cr, const PreviewLayout& layout) {
-  const std::array<Vec3, 8> corners = boxCorners(layout.domain_min, layout.domain_max);
-  const Vec3 extent = layout.domain_max - layout.domain_min;
+// A deformer's domain box, the axes u, v, w from its minimum corner and the pivot, over each
+// cell; |deformer_label| names the pivot when there are several deformers.
+void drawDomain(cairo_t* cr, const PreviewLayout& layout, const PreviewLayout::Domain& domain,
+                const std::string& deformer_label) {
+  const std::array<Vec3, 8>& corners = domain.corners;
   for (size_t i = 0; i < layout.cells.size(); ++i) {
     const PreviewCell& c = layout.cells[i];
     const Rect area{c.x, c.y, c.w, c.h};
@@ -328,20 +356,18 @@ void drawDomain(cairo_t* cr, const PreviewLayout& layout) {
     }
     cairo_stroke(cr);
     // The axes: from the minimum corner (u = v = w = 0) along each box edge to coordinate 1.
-    const Vec2 o = layout.toPixel(i, layout.domain_min);
+    const Vec2 o = layout.toPixel(i, corners[0]);
     useFont(cr, 13, true);
     for (int a = 0; a < 3; ++a) {
-      if (!(extent[a] > 0)) continue;
-      Vec3 end = layout.domain_min;
-      end[a] = layout.domain_max[a];
+      if (domain.flat[a]) continue;
+      const Vec3 end = corners[static_cast<size_t>(1 << a)];
       const Vec2 q = layout.toPixel(i, end);
       const double dx = q.x - o.x, dy = q.y - o.y, len = std::hypot(dx, dy);
       const std::string name(1, "uvw"[a]);
       setColor(cr, kDomainAxisColor[a]);
       if (len < 6) {
         // The axis points along the line of sight: a dot (toward the viewer) or a cross.
-        const Vec3 axis{a == 0 ? 1.0 : 0.0, a == 1 ? 1.0 : 0.0, a == 2 ? 1.0 : 0.0};
-        const bool toward = dot(axis, layout.basis.toward) > 0;
+        const bool toward = dot(end - corners[0], layout.basis.toward) > 0;
         cairo_set_line_width(cr, 1.5);
         cairo_arc(cr, o.x, o.y, 6, 0, 2 * std::numbers::pi);
         cairo_stroke(cr);
@@ -377,7 +403,7 @@ void drawDomain(cairo_t* cr, const PreviewLayout& layout) {
       drawLabelInside(cr, {q.x + 20 * ux, q.y + 20 * uy}, name, area);
     }
     // The pivot: a ringed dot.
-    const Vec2 pv = layout.toPixel(i, layout.pivot);
+    const Vec2 pv = layout.toPixel(i, domain.pivot);
     cairo_arc(cr, pv.x, pv.y, 5, 0, 2 * std::numbers::pi);
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_fill_preserve(cr);
@@ -388,7 +414,8 @@ void drawDomain(cairo_t* cr, const PreviewLayout& layout) {
     cairo_fill(cr);
     useFont(cr, 11);
     setColor(cr, kInk);
-    drawLabelInside(cr, {pv.x + 26, pv.y - 10}, "pivot", area);
+    drawLabelInside(cr, {pv.x + 26, pv.y - 10},
+                    deformer_label.empty() ? "pivot" : "pivot " + deformer_label, area);
     cairo_restore(cr);
   }
 }
@@ -454,20 +481,18 @@ std::string renderPreview(const Animation& anim, const Mesh& rest, const Preview
   layout.cells = layoutCells(frames, layout.width, layout.height);
   layout.labels = layoutPreviewLabels(layout.cells);
   layout.basis = viewBasis(options.view);
-  DomainMap domain;
+  std::vector<PreviewLayout::Domain> domains;
   std::vector<ViewPositions> views =
-      evaluateFrames(anim, rest, frames, layout.basis, options.threads, diag, domain);
+      evaluateFrames(anim, rest, frames, layout.basis, options.threads, diag, domains);
   if (options.show_domain) {
     layout.show_domain = true;
-    layout.domain_min = domain.origin;
-    layout.domain_max = domain.origin + domain.extent;
-    layout.pivot = domain.pivot;
-    // The box fits the cells too.
-    const std::array<Vec3, 8> corners = boxCorners(layout.domain_min, layout.domain_max);
-    views.push_back(project(corners, layout.basis, "the domain"));
+    layout.domains = domains;
+    // The boxes fit the cells too.
+    for (const PreviewLayout::Domain& d : domains)
+      views.push_back(project(d.corners, layout.basis, "the domain"));
   }
   fitView(views, layout);
-  if (options.show_domain) views.pop_back();
+  if (options.show_domain) views.resize(views.size() - domains.size());
   const std::vector<SurfacePtr> cells = renderCells(rest, views, layout, options.threads);
   std::string bytes = renderPicture(format, layout.width, layout.height, [&](cairo_t* cr) {
     cairo_set_source_rgb(cr, 1, 1, 1);
@@ -476,7 +501,10 @@ std::string renderPreview(const Animation& anim, const Mesh& rest, const Preview
       cairo_set_source_surface(cr, cells[i].get(), layout.cells[i].x, layout.cells[i].y);
       cairo_paint(cr);
     }
-    if (layout.show_domain) drawDomain(cr, layout);
+    if (layout.show_domain)
+      for (size_t k = 0; k < layout.domains.size(); ++k)
+        drawDomain(cr, layout, layout.domains[k],
+                   layout.domains.size() > 1 ? std::to_string(k + 1) : std::string());
     drawLabels(cr, layout);
   });
   if (layout_out) *layout_out = layout;

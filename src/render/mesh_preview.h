@@ -8,6 +8,8 @@
 // cairo: each face a filled polygon, flat-shaded with a fixed light, painted back to front.
 #pragma once
 
+#include <array>
+
 #include <string>
 #include <vector>
 
@@ -70,7 +72,15 @@ struct PreviewLayout {
   Vec2 center;                       // the view-plane point drawn at each cell's centre
   std::vector<PreviewLabel> labels;  // one per cell
   bool show_domain = false;
-  Vec3 domain_min, domain_max, pivot;  // world coordinates (filled with show_domain)
+  // Each deformer's domain in world coordinates (filled with show_domain): the box's corners
+  // (corner k is the maximum along axis a where bit a of k is set, so corner 0 is where
+  // u = v = w = 0), the pivot, and whether each axis has extent.
+  struct Domain {
+    std::array<Vec3, 8> corners;
+    Vec3 pivot;
+    bool flat[3] = {false, false, false};
+  };
+  std::vector<Domain> domains;
   // Where world point |p| lands in cell |cell|, in pixels from the picture's top left.
   Vec2 toPixel(size_t cell, Vec3 p) const;
 };

@@ -270,16 +270,19 @@ TEST(MeshPreview, ShowDomainDrawsTheBoxPivotAndAxes) {
     const Image img =
         test::readPng(renderPreview(anim, cube, options, PictureFormat::Png, diag, &layout));
     ASSERT_TRUE(layout.show_domain);
-    EXPECT_EQ(layout.domain_min, (Vec3{-1.5, -1, -2}));
-    EXPECT_EQ(layout.domain_max, (Vec3{1, 2, 1}));
-    EXPECT_NEAR(layout.pivot.x, -1.5 + 0.25 * 2.5, 1e-12);
-    EXPECT_NEAR(layout.pivot.y, 0.5, 1e-12);
-    EXPECT_NEAR(layout.pivot.z, -0.5, 1e-12);
+    ASSERT_EQ(layout.domains.size(), 1u);
+    const Vec3 domain_min = layout.domains[0].corners[0], domain_max = layout.domains[0].corners[7];
+    const Vec3 pivot = layout.domains[0].pivot;
+    EXPECT_EQ(domain_min, (Vec3{-1.5, -1, -2}));
+    EXPECT_EQ(domain_max, (Vec3{1, 2, 1}));
+    EXPECT_NEAR(pivot.x, -1.5 + 0.25 * 2.5, 1e-12);
+    EXPECT_NEAR(pivot.y, 0.5, 1e-12);
+    EXPECT_NEAR(pivot.z, -0.5, 1e-12);
     for (size_t cell = 0; cell < layout.cells.size(); ++cell) {
       SCOPED_TRACE("cell " + std::to_string(cell));
       // The box fits the cell (the view is fitted to it too).
       const PreviewCell& c = layout.cells[cell];
-      for (const Vec3 corner : {layout.domain_min, layout.domain_max}) {
+      for (const Vec3 corner : {domain_min, domain_max}) {
         const Vec2 q = layout.toPixel(cell, corner);
         EXPECT_GE(q.x, c.x);
         EXPECT_LE(q.x, c.x + c.w);
@@ -289,18 +292,17 @@ TEST(MeshPreview, ShowDomainDrawsTheBoxPivotAndAxes) {
       // The outermost corner of the projected box away from the axes (which are drawn over
       // the box's edges) is drawn where the projection puts it, in the box's colour; a few
       // pixels further out from the box's centre there is no box.
-      std::vector<Vec2> axis_points = {layout.toPixel(cell, layout.domain_min)};
+      std::vector<Vec2> axis_points = {layout.toPixel(cell, domain_min)};
       for (int a = 0; a < 3; ++a) {
-        Vec3 end = layout.domain_min;
-        end[a] = layout.domain_max[a];
+        Vec3 end = domain_min;
+        end[a] = domain_max[a];
         axis_points.push_back(layout.toPixel(cell, end));
       }
-      const Vec2 mid = layout.toPixel(cell, 0.5 * (layout.domain_min + layout.domain_max));
+      const Vec2 mid = layout.toPixel(cell, 0.5 * (domain_min + domain_max));
       Vec2 far = mid;
       for (const int k : {3, 5, 6, 7}) {
-        const Vec3 corner{k & 1 ? layout.domain_max.x : layout.domain_min.x,
-                          k & 2 ? layout.domain_max.y : layout.domain_min.y,
-                          k & 4 ? layout.domain_max.z : layout.domain_min.z};
+        const Vec3 corner{k & 1 ? domain_max.x : domain_min.x, k & 2 ? domain_max.y : domain_min.y,
+                          k & 4 ? domain_max.z : domain_min.z};
         const Vec2 q = layout.toPixel(cell, corner);
         bool clear = true;
         for (const Vec2& a : axis_points) clear = clear && std::hypot(q.x - a.x, q.y - a.y) > 12;
@@ -314,12 +316,12 @@ TEST(MeshPreview, ShowDomainDrawsTheBoxPivotAndAxes) {
       EXPECT_FALSE(
           colorNear(img, {far.x + 5 * dx / len, far.y + 5 * dy / len}, kDomainBoxColor, 0, 60));
       // The pivot's centre dot.
-      EXPECT_TRUE(colorNear(img, layout.toPixel(cell, layout.pivot), kDomainBoxColor, 0));
+      EXPECT_TRUE(colorNear(img, layout.toPixel(cell, pivot), kDomainBoxColor, 0));
       // Each axis that is not along the line of sight, in its colour halfway along its edge.
       for (int a = 0; a < 3; ++a) {
-        Vec3 end = layout.domain_min;
-        end[a] = layout.domain_max[a];
-        const Vec2 o = layout.toPixel(cell, layout.domain_min), e = layout.toPixel(cell, end);
+        Vec3 end = domain_min;
+        end[a] = domain_max[a];
+        const Vec2 o = layout.toPixel(cell, domain_min), e = layout.toPixel(cell, end);
         if (std::hypot(e.x - o.x, e.y - o.y) < 6) continue;
         EXPECT_TRUE(colorNear(img, {0.5 * (o.x + e.x), 0.5 * (o.y + e.y)}, kDomainAxisColor[a]))
             << "uvw"[a];
@@ -333,6 +335,50 @@ TEST(MeshPreview, ShowDomainDrawsTheBoxPivotAndAxes) {
         plain, 0, 0, plain.width, plain.height,
         [](const Pixel& p) { return nearColor(p, kDomainBoxColor, 30); }, box));
   }
+}
+
+// Version 2: each deformer's box is drawn in its own space. The second deformer ("up": "x")
+// has the rest mesh's box in its local frame; the first is turned 90 degrees about z, so its
+// box's u axis runs along world +y.
+TEST(MeshPreview, ShowDomainDrawsEachDeformerInItsSpace) {
+  const Animation anim = parseAnimation(R"js({"version": 2, "frames": {"start": 1, "end": 2},
+    "deformers": [
+      {"space": {"origin": [0, 0, 0], "rotation": [0, 0, 90]},
+       "domain": {"min": [0, -1, -1], "max": [2, 1, 1]},
+       "channels": [{"target": "Rz(u)", "keys": [
+         {"frame": 1, "curve": {"degree": 1, "values": [0, 30]}}]}]},
+      {"up": "x", "channels": []}]})js",
+                                        "v2.json");
+  const Mesh cube = loadTestMesh("cube.obj");
+  PreviewOptions options;
+  options.frames = {1};
+  options.show_domain = true;
+  Diagnostics diag;
+  PreviewLayout layout;
+  renderPreview(anim, cube, options, PictureFormat::Png, diag, &layout);
+  ASSERT_EQ(layout.domains.size(), 2u);
+  // Local (2, −1, −1) (corner 1: the end of u) is world (1, 2, −1) after the turn about z.
+  const Vec3 u_end = layout.domains[0].corners[1];
+  EXPECT_NEAR(u_end.x, 1, 1e-15);
+  EXPECT_NEAR(u_end.y, 2, 1e-15);
+  EXPECT_NEAR(u_end.z, -1, 1e-15);
+  // The second box is the cube's own box, whatever frame it is seen in.
+  const Box rest = boundingBox(cube.positions);
+  Box drawn{layout.domains[1].corners[0], layout.domains[1].corners[0]};
+  for (const Vec3& c : layout.domains[1].corners)
+    for (int a = 0; a < 3; ++a) {
+      drawn.min[a] = std::min(drawn.min[a], c[a]);
+      drawn.max[a] = std::max(drawn.max[a], c[a]);
+    }
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_NEAR(drawn.min[a], rest.min[a], 1e-15);
+    EXPECT_NEAR(drawn.max[a], rest.max[a], 1e-15);
+  }
+  // Its w axis (corner 4) runs along world +x.
+  const Vec3 w = layout.domains[1].corners[4] - layout.domains[1].corners[0];
+  EXPECT_GT(w.x, 0);
+  EXPECT_EQ(w.y, 0);
+  EXPECT_EQ(w.z, 0);
 }
 
 // The same input makes the same bytes, whatever the number of threads drawing the cells.
