@@ -122,28 +122,34 @@ TEST(Bend, ConstantCurvatureIsBlendersCircularArc) {
 
 TEST(Bend, FullTurnClosesTheSpineIntoACircle) {
   const Vec3 extent{2, 3, 5};
-  for (const Pair& pair : kPairs) {
-    const double L = extent[pair.coord];
-    const DomainMap map = domain({0.5, -1, 2}, extent, {0, 0, 0}, kPi / 180);
-    const Channel c = channel({curve(1, {0, 360})});
-    const BendFrame bend(pair.axis, pair.coord, c, kFirstKey, map);
-    Vec3 end_q{0, 0, 0};
-    end_q[pair.coord] = 1;
-    expectNear(bend.apply(at(map, end_q), nullptr), map.pivot, 1e-12 * L, pairName(pair));
-    // The circle of circumference L through the pivot, its centre a radius along the curl.
-    const double radius = L / (2 * kPi);
-    const Vec3 centre = map.pivot + radius * pair.curl;
-    for (double s = 0; s <= 1.0; s += 1.0 / 16) {
-      Vec3 q{0, 0, 0};
-      q[pair.coord] = s;
-      const Vec3 p = bend.apply(at(map, q), nullptr);
-      EXPECT_NEAR(length(p - centre), radius, 1e-12 * L) << pairName(pair) << " s " << s;
-      // Turned by 2πs about the centre: s = 1/4 is a quarter of the way round.
-      const Vec3 from_centre = p - centre;
-      EXPECT_NEAR(dot(from_centre, -1.0 * pair.curl), radius * std::cos(2 * kPi * s), 1e-12 * L)
-          << pairName(pair) << " s " << s;
+  // One span, and 64 spans of 1/64 turn each (small enough for the series form of sinc).
+  std::vector<double> fine;
+  for (int k = 0; k <= 64; ++k) fine.push_back(360.0 * k / 64);
+  const Channel one = channel({curve(1, {0, 360})}), many = channel({curve(1, fine)});
+  for (const Channel* c : {&one, &many})
+    for (const Pair& pair : kPairs) {
+      const std::string what = pairName(pair) + (c == &one ? " one span" : " 64 spans");
+      const double L = extent[pair.coord];
+      const DomainMap map = domain({0.5, -1, 2}, extent, {0, 0, 0}, kPi / 180);
+      const BendFrame bend(pair.axis, pair.coord, *c, kFirstKey, map);
+      Vec3 end_q{0, 0, 0};
+      end_q[pair.coord] = 1;
+      expectNear(bend.apply(at(map, end_q), nullptr), map.pivot, 1e-12 * L, what);
+      // The circle of circumference L through the pivot, its centre a radius along the curl.
+      const double radius = L / (2 * kPi);
+      const Vec3 centre = map.pivot + radius * pair.curl;
+      for (int k = 0; k <= 40; ++k) {
+        const double s = k / 40.0;
+        Vec3 q{0, 0, 0};
+        q[pair.coord] = s;
+        const Vec3 p = bend.apply(at(map, q), nullptr);
+        EXPECT_NEAR(length(p - centre), radius, 1e-12 * L) << what << " s " << s;
+        // Turned by 2πs about the centre: s = 1/4 is a quarter of the way round.
+        const Vec3 from_centre = p - centre;
+        EXPECT_NEAR(dot(from_centre, -1.0 * pair.curl), radius * std::cos(2 * kPi * s), 1e-12 * L)
+            << what << " s " << s;
+      }
     }
-  }
 }
 
 // The summed chord lengths of the spine sampled at |n| + 1 points over s in [lo, hi].
@@ -312,7 +318,9 @@ TEST(Bend, AngleHoldsBeyondTheCurvesRange) {
 TEST(Bend, JacobianMatchesCentralDifferences) {
   const Vec3 extent{1.5, 2, 0.8};
   const DomainMap map = domain({-0.5, 0, 1}, extent, {0.3, 0.6, 0.45}, kPi / 180);
-  const Channel c = channel({curve(3, {0, 90, -60, 120, 30}), curve(3, {40, -20, 150, 10})});
+  // A linear key blended with a cubic one: cubic, so the blend must take the quadrature path;
+  // the Jacobian's R_a(θ) e_c column checks that the integral follows θ.
+  const Channel c = channel({curve(1, {0, 90, -60}), curve(3, {40, -20, 150, 10})});
   const KeyBlend blend{0, 1, 0.7, 0.6};
   Mat3 before;  // the Jacobian of the steps before, to chain with
   before.m = {{{1.1, 0.2, -0.1}, {0.05, 0.9, 0.3}, {-0.2, 0.1, 1.3}}};
