@@ -121,15 +121,23 @@ BendFrame::BendFrame(int axis, int coord, const Channel& channel, const KeyBlend
   std::sort(breaks.begin(), breaks.end());
   breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
 
+  std::vector<char> linear(breaks.size() - 1, 1);
+  // A sub-span turns by at most half a radian, so the turns between breaks bound the count
+  // from below: refuse at once what would take long to refuse later.
+  double least_sub_spans = 0;
   for (size_t b = 0; b + 1 < breaks.size(); ++b) {
-    const double lo = breaks[b], hi = breaks[b + 1];
-    bool linear = true;
     for (int k = 0; k < 2; ++k)
-      if (curves[k] && weights[k] != 0.0) linear = linear && linearOn(*curves[k], lo, hi);
-    if (linear)
-      spans_.push_back({lo, theta(lo), 0, 0, true});
+      if (curves[k] && weights[k] != 0.0 && !linearOn(*curves[k], breaks[b], breaks[b + 1]))
+        linear[b] = 0;
+    if (!linear[b])
+      least_sub_spans += std::fabs(theta(breaks[b + 1]) - theta(breaks[b])) / kMaxTurnPerSubSpan;
+  }
+  if (least_sub_spans > static_cast<double>(kMaxBendSubSpans)) failTooFast();
+  for (size_t b = 0; b + 1 < breaks.size(); ++b) {
+    if (linear[b])
+      spans_.push_back({breaks[b], theta(breaks[b]), 0, 0, true});
     else
-      addQuadratureSpans(lo, hi, 0);
+      addQuadratureSpans(breaks[b], breaks[b + 1], 0);
   }
   // Beyond the last break every curve holds its end value.
   spans_.push_back({breaks.back(), theta(breaks.back()), 0, 0, true});
@@ -150,6 +158,13 @@ BendFrame::BendFrame(int axis, int coord, const Channel& channel, const KeyBlend
   }
   const double pivot_s = (pivot_[coord] - origin_) * inv_extent_;
   integral(pivot_s, theta(pivot_s), pivot_cos_int_, pivot_sin_int_);
+}
+
+void BendFrame::failTooFast() const {
+  fail(ErrorKind::DataInvalid, bendTargetName(axis_, coord_),
+       "the bend's angle turns too fast to integrate (more than " +
+           std::to_string(kMaxBendSubSpans) +
+           " sub-spans of half a radian in one frame); lower its amplitude");
 }
 
 double BendFrame::theta(double s) const {
@@ -205,11 +220,7 @@ void BendFrame::addQuadratureSpans(double a, double b, int depth) {
       return;
     }
   }
-  if (spans_.size() >= kMaxBendSubSpans)
-    fail(ErrorKind::DataInvalid, bendTargetName(axis_, coord_),
-         "the bend's angle turns too fast to integrate (more than " +
-             std::to_string(kMaxBendSubSpans) +
-             " sub-spans of half a radian in one frame); lower its amplitude");
+  if (spans_.size() >= kMaxBendSubSpans) failTooFast();
   spans_.push_back({a, theta(a), 0, 0, false});
 }
 

@@ -64,6 +64,7 @@ class BendFrame {
   };
 
   double theta(double s) const;
+  [[noreturn]] void failTooFast() const;
   // ∫ cos θ and ∫ sin θ from the first entry's start to |s|; |theta_s| is θ(s).
   void integral(double s, double theta_s, double& cos_int, double& sin_int) const;
   void quadrature(double a, double b, double& cos_int, double& sin_int) const;

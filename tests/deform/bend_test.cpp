@@ -401,5 +401,42 @@ TEST(Bend, AllSixPairsAreRightHandedLikeTheRTargets) {
   }
 }
 
+TEST(Bend, VerticesDoNotDependOnEachOther) {
+  // The per-frame tables alone decide a vertex: any order (or thread) gives the same bits.
+  const DomainMap map = domain({0, 0, 0}, {2, 1, 3}, {0.4, 0.5, 0.5}, kPi / 180);
+  const Channel c = channel({curve(3, {0, 200, -150, 300, 90}), curve(1, {30, -40, 70})});
+  const BendFrame bend(0, 2, c, KeyBlend{0, 1, 0.4, 0.6}, map);
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> wide(-0.3, 1.3);
+  std::vector<Vec3> points(500), forward(500);
+  for (Vec3& p : points) p = at(map, {wide(rng), wide(rng), wide(rng)});
+  for (size_t i = 0; i < points.size(); ++i) forward[i] = bend.apply(points[i], nullptr);
+  const BendFrame again(0, 2, c, KeyBlend{0, 1, 0.4, 0.6}, map);
+  for (size_t i = points.size(); i-- > 0;) {
+    Mat3 jacobian = Mat3::identity();
+    EXPECT_EQ(again.apply(points[i], &jacobian), forward[i]) << i;
+  }
+}
+
+TEST(Bend, AngleTooFastToIntegrateIsRefused) {
+  // Cubics turning by some 10^6 radians would need millions of half-radian sub-spans: refused
+  // from the turn between its ends, or, where the ends agree, when the sub-spans run out.
+  const DomainMap map = domain({0, 0, 0}, {1, 1, 1}, {0.5, 0.5, 0.5});
+  for (const std::vector<double>& values :
+       {std::vector<double>{0, 1, -1, 2}, std::vector<double>{0, 1, -1, 0}}) {
+    Channel c = channel({curve(3, values)});
+    c.amplitude = 1e6;
+    try {
+      const BendFrame bend(2, 0, c, KeyBlend{0, 0, c.amplitude, 0}, map);
+      FAIL() << "accepted with " << bend.spanCount() << " spans";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::DataInvalid);
+      EXPECT_NE(std::string(e.what()).find("Bz(u): the bend's angle turns too fast"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace fcd
