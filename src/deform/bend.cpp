@@ -121,6 +121,9 @@ BendFrame::BendFrame(int axis, int coord, const Channel& channel, const KeyBlend
   std::sort(breaks.begin(), breaks.end());
   breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
 
+  // One points curve alone: integrate over its parameter t, ds = s'(t) dt, so that the nodes
+  // need no parameter solve (θ is then w0 f(t) exactly as sampleChannel makes it).
+  if (!curves[1] && curves[0]->isPointsForm()) param_curve_ = curves[0];
   std::vector<char> linear(breaks.size() - 1, 1);
   // A sub-span turns by at most half a radian, so the turns between breaks bound the count
   // from below: refuse at once what would take long to refuse later.
@@ -135,12 +138,12 @@ BendFrame::BendFrame(int axis, int coord, const Channel& channel, const KeyBlend
   if (least_sub_spans > static_cast<double>(kMaxBendSubSpans)) failTooFast();
   for (size_t b = 0; b + 1 < breaks.size(); ++b) {
     if (linear[b])
-      spans_.push_back({breaks[b], theta(breaks[b]), 0, 0, true});
+      spans_.push_back({breaks[b], theta(breaks[b]), 0, 0, paramAt(breaks[b]), true});
     else
       addQuadratureSpans(breaks[b], breaks[b + 1], 0);
   }
   // Beyond the last break every curve holds its end value.
-  spans_.push_back({breaks.back(), theta(breaks.back()), 0, 0, true});
+  spans_.push_back({breaks.back(), theta(breaks.back()), 0, 0, paramAt(breaks.back()), true});
 
   starts_.reserve(spans_.size());
   for (const Span& sp : spans_) starts_.push_back(sp.start);
@@ -152,7 +155,7 @@ BendFrame::BendFrame(int axis, int coord, const Channel& channel, const KeyBlend
     if (sp.linear)
       linearIntegral(spans_[i + 1].start - sp.start, sp.theta, spans_[i + 1].theta, c, s);
     else
-      quadrature(sp.start, spans_[i + 1].start, c, s);
+      spanIntegral(sp.start, sp.param, spans_[i + 1].start, spans_[i + 1].param, c, s);
     spans_[i + 1].cos_int = sp.cos_int + c;
     spans_[i + 1].sin_int = sp.sin_int + s;
   }
@@ -184,6 +187,34 @@ void BendFrame::quadrature(double a, double b, double& cos_int, double& sin_int)
   sin_int = half * s;
 }
 
+void BendFrame::quadratureInParameter(double ta, double tb, double& cos_int,
+                                      double& sin_int) const {
+  const double half = 0.5 * (tb - ta), mid = 0.5 * (ta + tb);
+  double c = 0, s = 0;
+  for (int k = 0; k < 4; ++k) {
+    const FactorCurve::ParamSample lo = param_curve_->atParameter(mid - half * kNodes[k]);
+    const FactorCurve::ParamSample hi = param_curve_->atParameter(mid + half * kNodes[k]);
+    const SinCos a = sinCos(angle_scale_ * (blend_.w0 * lo.f));
+    const SinCos b = sinCos(angle_scale_ * (blend_.w0 * hi.f));
+    c += kWeights[k] * (a.cos * lo.ds + b.cos * hi.ds);
+    s += kWeights[k] * (a.sin * lo.ds + b.sin * hi.ds);
+  }
+  cos_int = half * c;
+  sin_int = half * s;
+}
+
+double BendFrame::paramAt(double s) const {
+  return param_curve_ ? param_curve_->solveParameter(s) : 0.0;
+}
+
+void BendFrame::spanIntegral(double a, double ta, double b, double tb, double& cos_int,
+                             double& sin_int) const {
+  if (param_curve_)
+    quadratureInParameter(ta, tb, cos_int, sin_int);
+  else
+    quadrature(a, b, cos_int, sin_int);
+}
+
 void BendFrame::addQuadratureSpans(double a, double b, int depth) {
   bool accept = depth >= kMaxDepth;
   if (!accept) {
@@ -203,9 +234,10 @@ void BendFrame::addQuadratureSpans(double a, double b, int depth) {
     }
     if (hi - lo <= kMaxTurnPerSubSpan) {
       double c, s, c0, s0, c1, s1;
-      quadrature(a, b, c, s);
-      quadrature(a, mid, c0, s0);
-      quadrature(mid, b, c1, s1);
+      const double ta = paramAt(a), tm = paramAt(mid), tb = paramAt(b);
+      spanIntegral(a, ta, b, tb, c, s);
+      spanIntegral(a, ta, mid, tm, c0, s0);
+      spanIntegral(mid, tm, b, tb, c1, s1);
       // Below the noise of θ itself no subdivision helps: the rounding of a large θ, and a
       // points curve's parameter solve (|s(t) − s| up to 1e-13 max(1, |s|)).
       const double noise =
@@ -221,7 +253,7 @@ void BendFrame::addQuadratureSpans(double a, double b, int depth) {
     }
   }
   if (spans_.size() >= kMaxBendSubSpans) failTooFast();
-  spans_.push_back({a, theta(a), 0, 0, false});
+  spans_.push_back({a, theta(a), 0, 0, paramAt(a), false});
 }
 
 void BendFrame::integral(double s, double theta_s, double& cos_int, double& sin_int) const {
@@ -245,7 +277,7 @@ void BendFrame::integral(double s, double theta_s, double& cos_int, double& sin_
   } else if (sp.linear) {
     linearIntegral(s - sp.start, sp.theta, theta_s, c, si);
   } else {
-    quadrature(sp.start, s, c, si);
+    spanIntegral(sp.start, sp.param, s, paramAt(s), c, si);
   }
   cos_int = sp.cos_int + c;
   sin_int = sp.sin_int + si;

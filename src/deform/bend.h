@@ -60,6 +60,7 @@ class BendFrame {
     double theta;    // θ(start)
     double cos_int;  // ∫ cos θ from the first entry's start to |start|
     double sin_int;  // ∫ sin θ, likewise
+    double param;    // t(start) when integrating over a points curve's parameter, else 0
     bool linear;     // θ linear over the span: closed form, else quadrature
   };
 
@@ -67,14 +68,21 @@ class BendFrame {
   [[noreturn]] void failTooFast() const;
   // ∫ cos θ and ∫ sin θ from the first entry's start to |s|; |theta_s| is θ(s).
   void integral(double s, double theta_s, double& cos_int, double& sin_int) const;
+  // ∫ cos θ and ∫ sin θ over [a, b] by the 8-point rule, in s or over the parameter from |ta|
+  // to |tb|.
   void quadrature(double a, double b, double& cos_int, double& sin_int) const;
+  void quadratureInParameter(double ta, double tb, double& cos_int, double& sin_int) const;
+  void spanIntegral(double a, double ta, double b, double tb, double& cos_int,
+                    double& sin_int) const;
+  double paramAt(double s) const;
   void addQuadratureSpans(double a, double b, int depth);
 
   int axis_, coord_, in_plane_i_, in_plane_j_;
   const Channel* channel_;
   KeyBlend blend_;
   double angle_scale_;
-  bool points_form_ = false;  // θ needs a parameter solve somewhere
+  bool points_form_ = false;                  // θ needs a parameter solve somewhere
+  const FactorCurve* param_curve_ = nullptr;  // the one points curve of θ, if so
   double origin_, inv_extent_, length_;
   Vec3 pivot_;
   double pivot_cos_int_ = 0, pivot_sin_int_ = 0;  // the integrals up to s_c

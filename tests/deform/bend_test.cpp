@@ -322,35 +322,41 @@ TEST(Bend, JacobianMatchesCentralDifferences) {
   // the Jacobian's R_a(θ) e_c column checks that the integral follows θ.
   const Channel c = channel({curve(1, {0, 90, -60}), curve(3, {40, -20, 150, 10})});
   const KeyBlend blend{0, 1, 0.7, 0.6};
+  // And a rational cubic points curve alone, integrated over its own parameter.
+  const Channel points =
+      channel({curve(3, {-20, 60, 10, 120, 80}, {0.05, 0.2, 0.5, 0.6, 0.95}, {1, 2, 0.5, 1, 3})});
   Mat3 before;  // the Jacobian of the steps before, to chain with
   before.m = {{{1.1, 0.2, -0.1}, {0.05, 0.9, 0.3}, {-0.2, 0.1, 1.3}}};
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> wide(-0.2, 1.2);
   for (const Pair& pair : kPairs) {
-    const BendFrame bend(pair.axis, pair.coord, c, blend, map);
-    for (int k = 0; k < 40; ++k) {
-      const Vec3 q{wide(rng), wide(rng), wide(rng)};
-      // Not across the range ends, where the slope jumps.
-      if (std::fabs(q[pair.coord]) < 1e-3 || std::fabs(q[pair.coord] - 1) < 1e-3) continue;
-      const Vec3 p = at(map, q);
-      Mat3 jacobian = before;
-      bend.apply(p, &jacobian);
-      Mat3 fd;
-      const double h = 1e-6;
-      for (int b = 0; b < 3; ++b) {
-        Vec3 plus = p, minus = p;
-        plus[b] += h;
-        minus[b] -= h;
-        const Vec3 d = (1 / (2 * h)) * (bend.apply(plus, nullptr) - bend.apply(minus, nullptr));
-        for (int a = 0; a < 3; ++a) fd.m[a][b] = d[a];
+    for (const BendFrame& bend : {BendFrame(pair.axis, pair.coord, c, blend, map),
+                                  BendFrame(pair.axis, pair.coord, points, kFirstKey, map)})
+      for (int k = 0; k < 40; ++k) {
+        const Vec3 q{wide(rng), wide(rng), wide(rng)};
+        // Not across the range ends, where the slope jumps.
+        if (std::fabs(q[pair.coord]) < 1e-3 || std::fabs(q[pair.coord] - 1) < 1e-3 ||
+            std::fabs(q[pair.coord] - 0.05) < 1e-3 || std::fabs(q[pair.coord] - 0.95) < 1e-3)
+          continue;
+        const Vec3 p = at(map, q);
+        Mat3 jacobian = before;
+        bend.apply(p, &jacobian);
+        Mat3 fd;
+        const double h = 1e-6;
+        for (int b = 0; b < 3; ++b) {
+          Vec3 plus = p, minus = p;
+          plus[b] += h;
+          minus[b] -= h;
+          const Vec3 d = (1 / (2 * h)) * (bend.apply(plus, nullptr) - bend.apply(minus, nullptr));
+          for (int a = 0; a < 3; ++a) fd.m[a][b] = d[a];
+        }
+        const Mat3 expected = fd * before;
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j)
+            EXPECT_NEAR(jacobian.m[i][j], expected.m[i][j],
+                        1e-6 * std::max(1.0, std::fabs(expected.m[i][j])))
+                << pairName(pair) << " " << pointName(q) << " [" << i << "][" << j << "]";
       }
-      const Mat3 expected = fd * before;
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-          EXPECT_NEAR(jacobian.m[i][j], expected.m[i][j],
-                      1e-6 * std::max(1.0, std::fabs(expected.m[i][j])))
-              << pairName(pair) << " " << pointName(q) << " [" << i << "][" << j << "]";
-    }
   }
 }
 
