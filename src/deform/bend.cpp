@@ -240,9 +240,10 @@ void BendFrame::addQuadratureSpans(double a, double b, int depth) {
       spanIntegral(mid, tm, b, tb, c1, s1);
       // Below the noise of θ itself no subdivision helps: the rounding of a large θ, and a
       // points curve's parameter solve (|s(t) − s| up to 1e-13 max(1, |s|)).
-      const double noise =
-          16 * std::numeric_limits<double>::epsilon() * size +
-          (points_form_ ? 1e-13 * std::max({1.0, std::fabs(a), std::fabs(b)}) * steep : 0.0);
+      const double noise = 16 * std::numeric_limits<double>::epsilon() * size +
+                           (points_form_ && !param_curve_
+                                ? 1e-13 * std::max({1.0, std::fabs(a), std::fabs(b)}) * steep
+                                : 0.0);
       const double tol = std::max(kQuadratureTolerance, noise) * (b - a);
       accept = std::fabs(c - (c0 + c1)) <= tol && std::fabs(s - (s0 + s1)) <= tol;
     }

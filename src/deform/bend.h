@@ -24,7 +24,7 @@ namespace fcd {
 // The target's name as in a description: "Bz(u)".
 std::string bendTargetName(int axis, int coord);
 
-// More sub-spans than this in one frame (about 12 MB of tables; θ turning by some 100,000 rad
+// More sub-spans than this in one frame (about 15 MB of tables; θ turning by some 100,000 rad
 // where it is not linear) is refused rather than attempted.
 inline constexpr std::size_t kMaxBendSubSpans = std::size_t{1} << 18;
 
@@ -32,8 +32,10 @@ inline constexpr std::size_t kMaxBendSubSpans = std::size_t{1} << 18;
 //
 // Where θ is linear in s (degree-1 "points" curves, degree-1 "values" curves with equal
 // weights, blends of these, and wherever every curve holds its end value) the spine integral is
-// in closed form; elsewhere it is 8-point Gauss–Legendre on sub-spans over which θ turns at most
-// 0.5 rad and whose quadrature error was checked below 1e-14 per unit of s. A vertex needs one
+// in closed form. Elsewhere it is 8-point Gauss–Legendre on sub-spans over which θ turns at most
+// 0.5 rad and on which the rule agrees with itself on the two halves to 1e-14 per unit of s (or
+// to the rounding noise of θ, where that is larger); a points curve alone is integrated over its
+// own parameter t (ds = s'(t) dt), so that the nodes need no parameter solve. A vertex needs one
 // binary search and one integral from its span's start, independent of every other vertex, so
 // the result does not depend on the thread count.
 class BendFrame {
