@@ -24,9 +24,9 @@ namespace fcd {
 // The target's name as in a description: "Bz(u)".
 std::string bendTargetName(int axis, int coord);
 
-// More sub-spans than this in one frame (about 15 MB of tables; θ turning by some 100,000 rad
+// More sub-spans than this in one frame (about 4 MB of tables; θ turning by some 30,000 rad
 // where it is not linear) is refused rather than attempted.
-inline constexpr std::size_t kMaxBendSubSpans = std::size_t{1} << 18;
+inline constexpr std::size_t kMaxBendSubSpans = std::size_t{1} << 16;
 
 // One frame of a bend target: the integral tables, built once per frame, applied per vertex.
 //
