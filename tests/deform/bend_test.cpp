@@ -322,6 +322,8 @@ TEST(Bend, JacobianMatchesCentralDifferences) {
   // the Jacobian's R_a(θ) e_c column checks that the integral follows θ.
   const Channel c = channel({curve(1, {0, 90, -60}), curve(3, {40, -20, 150, 10})});
   const KeyBlend blend{0, 1, 0.7, 0.6};
+  // A degree-1 values curve with unequal weights: rational, so not linear in s.
+  const Channel rational = channel({curve(1, {-30, 80, 20}, {}, {1, 4, 0.5})});
   // And a rational cubic points curve alone, integrated over its own parameter.
   const Channel points =
       channel({curve(3, {-20, 60, 10, 120, 80}, {0.05, 0.2, 0.5, 0.6, 0.95}, {1, 2, 0.5, 1, 3})});
@@ -331,6 +333,7 @@ TEST(Bend, JacobianMatchesCentralDifferences) {
   std::uniform_real_distribution<double> wide(-0.2, 1.2);
   for (const Pair& pair : kPairs) {
     for (const BendFrame& bend : {BendFrame(pair.axis, pair.coord, c, blend, map),
+                                  BendFrame(pair.axis, pair.coord, rational, kFirstKey, map),
                                   BendFrame(pair.axis, pair.coord, points, kFirstKey, map)})
       for (int k = 0; k < 40; ++k) {
         const Vec3 q{wide(rng), wide(rng), wide(rng)};
