@@ -122,28 +122,34 @@ TEST(Bend, ConstantCurvatureIsBlendersCircularArc) {
 
 TEST(Bend, FullTurnClosesTheSpineIntoACircle) {
   const Vec3 extent{2, 3, 5};
-  for (const Pair& pair : kPairs) {
-    const double L = extent[pair.coord];
-    const DomainMap map = domain({0.5, -1, 2}, extent, {0, 0, 0}, kPi / 180);
-    const Channel c = channel({curve(1, {0, 360})});
-    const BendFrame bend(pair.axis, pair.coord, c, kFirstKey, map);
-    Vec3 end_q{0, 0, 0};
-    end_q[pair.coord] = 1;
-    expectNear(bend.apply(at(map, end_q), nullptr), map.pivot, 1e-12 * L, pairName(pair));
-    // The circle of circumference L through the pivot, its centre a radius along the curl.
-    const double radius = L / (2 * kPi);
-    const Vec3 centre = map.pivot + radius * pair.curl;
-    for (double s = 0; s <= 1.0; s += 1.0 / 16) {
-      Vec3 q{0, 0, 0};
-      q[pair.coord] = s;
-      const Vec3 p = bend.apply(at(map, q), nullptr);
-      EXPECT_NEAR(length(p - centre), radius, 1e-12 * L) << pairName(pair) << " s " << s;
-      // Turned by 2πs about the centre: s = 1/4 is a quarter of the way round.
-      const Vec3 from_centre = p - centre;
-      EXPECT_NEAR(dot(from_centre, -1.0 * pair.curl), radius * std::cos(2 * kPi * s), 1e-12 * L)
-          << pairName(pair) << " s " << s;
+  // One span, and 64 spans of 1/64 turn each (small enough for the series form of sinc).
+  std::vector<double> fine;
+  for (int k = 0; k <= 64; ++k) fine.push_back(360.0 * k / 64);
+  const Channel one = channel({curve(1, {0, 360})}), many = channel({curve(1, fine)});
+  for (const Channel* c : {&one, &many})
+    for (const Pair& pair : kPairs) {
+      const std::string what = pairName(pair) + (c == &one ? " one span" : " 64 spans");
+      const double L = extent[pair.coord];
+      const DomainMap map = domain({0.5, -1, 2}, extent, {0, 0, 0}, kPi / 180);
+      const BendFrame bend(pair.axis, pair.coord, *c, kFirstKey, map);
+      Vec3 end_q{0, 0, 0};
+      end_q[pair.coord] = 1;
+      expectNear(bend.apply(at(map, end_q), nullptr), map.pivot, 1e-12 * L, what);
+      // The circle of circumference L through the pivot, its centre a radius along the curl.
+      const double radius = L / (2 * kPi);
+      const Vec3 centre = map.pivot + radius * pair.curl;
+      for (int k = 0; k <= 40; ++k) {
+        const double s = k / 40.0;
+        Vec3 q{0, 0, 0};
+        q[pair.coord] = s;
+        const Vec3 p = bend.apply(at(map, q), nullptr);
+        EXPECT_NEAR(length(p - centre), radius, 1e-12 * L) << what << " s " << s;
+        // Turned by 2πs about the centre: s = 1/4 is a quarter of the way round.
+        const Vec3 from_centre = p - centre;
+        EXPECT_NEAR(dot(from_centre, -1.0 * pair.curl), radius * std::cos(2 * kPi * s), 1e-12 * L)
+            << what << " s " << s;
+      }
     }
-  }
 }
 
 // The summed chord lengths of the spine sampled at |n| + 1 points over s in [lo, hi].
@@ -312,37 +318,48 @@ TEST(Bend, AngleHoldsBeyondTheCurvesRange) {
 TEST(Bend, JacobianMatchesCentralDifferences) {
   const Vec3 extent{1.5, 2, 0.8};
   const DomainMap map = domain({-0.5, 0, 1}, extent, {0.3, 0.6, 0.45}, kPi / 180);
-  const Channel c = channel({curve(3, {0, 90, -60, 120, 30}), curve(3, {40, -20, 150, 10})});
+  // A linear key blended with a cubic one: cubic, so the blend must take the quadrature path;
+  // the Jacobian's R_a(θ) e_c column checks that the integral follows θ.
+  const Channel c = channel({curve(1, {0, 90, -60}), curve(3, {40, -20, 150, 10})});
   const KeyBlend blend{0, 1, 0.7, 0.6};
+  // A degree-1 values curve with unequal weights: rational, so not linear in s.
+  const Channel rational = channel({curve(1, {-30, 80, 20}, {}, {1, 4, 0.5})});
+  // And a rational cubic points curve alone, integrated over its own parameter.
+  const Channel points =
+      channel({curve(3, {-20, 60, 10, 120, 80}, {0.05, 0.2, 0.5, 0.6, 0.95}, {1, 2, 0.5, 1, 3})});
   Mat3 before;  // the Jacobian of the steps before, to chain with
   before.m = {{{1.1, 0.2, -0.1}, {0.05, 0.9, 0.3}, {-0.2, 0.1, 1.3}}};
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> wide(-0.2, 1.2);
   for (const Pair& pair : kPairs) {
-    const BendFrame bend(pair.axis, pair.coord, c, blend, map);
-    for (int k = 0; k < 40; ++k) {
-      const Vec3 q{wide(rng), wide(rng), wide(rng)};
-      // Not across the range ends, where the slope jumps.
-      if (std::fabs(q[pair.coord]) < 1e-3 || std::fabs(q[pair.coord] - 1) < 1e-3) continue;
-      const Vec3 p = at(map, q);
-      Mat3 jacobian = before;
-      bend.apply(p, &jacobian);
-      Mat3 fd;
-      const double h = 1e-6;
-      for (int b = 0; b < 3; ++b) {
-        Vec3 plus = p, minus = p;
-        plus[b] += h;
-        minus[b] -= h;
-        const Vec3 d = (1 / (2 * h)) * (bend.apply(plus, nullptr) - bend.apply(minus, nullptr));
-        for (int a = 0; a < 3; ++a) fd.m[a][b] = d[a];
+    for (const BendFrame& bend : {BendFrame(pair.axis, pair.coord, c, blend, map),
+                                  BendFrame(pair.axis, pair.coord, rational, kFirstKey, map),
+                                  BendFrame(pair.axis, pair.coord, points, kFirstKey, map)})
+      for (int k = 0; k < 40; ++k) {
+        const Vec3 q{wide(rng), wide(rng), wide(rng)};
+        // Not across the range ends, where the slope jumps.
+        if (std::fabs(q[pair.coord]) < 1e-3 || std::fabs(q[pair.coord] - 1) < 1e-3 ||
+            std::fabs(q[pair.coord] - 0.05) < 1e-3 || std::fabs(q[pair.coord] - 0.95) < 1e-3)
+          continue;
+        const Vec3 p = at(map, q);
+        Mat3 jacobian = before;
+        bend.apply(p, &jacobian);
+        Mat3 fd;
+        const double h = 1e-6;
+        for (int b = 0; b < 3; ++b) {
+          Vec3 plus = p, minus = p;
+          plus[b] += h;
+          minus[b] -= h;
+          const Vec3 d = (1 / (2 * h)) * (bend.apply(plus, nullptr) - bend.apply(minus, nullptr));
+          for (int a = 0; a < 3; ++a) fd.m[a][b] = d[a];
+        }
+        const Mat3 expected = fd * before;
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j)
+            EXPECT_NEAR(jacobian.m[i][j], expected.m[i][j],
+                        1e-6 * std::max(1.0, std::fabs(expected.m[i][j])))
+                << pairName(pair) << " " << pointName(q) << " [" << i << "][" << j << "]";
       }
-      const Mat3 expected = fd * before;
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-          EXPECT_NEAR(jacobian.m[i][j], expected.m[i][j],
-                      1e-6 * std::max(1.0, std::fabs(expected.m[i][j])))
-              << pairName(pair) << " " << pointName(q) << " [" << i << "][" << j << "]";
-    }
   }
 }
 
@@ -390,6 +407,43 @@ TEST(Bend, AllSixPairsAreRightHandedLikeTheRTargets) {
     for (Vec3 p : {Vec3{0.3, 1, -0.4}, Vec3{1.7, -2, 0.9}, Vec3{-1, 0.5, 2}})
       expectNear(turn.apply(p, nullptr), deformVertex(map, p, f, nullptr), 1e-14,
                  pairName(pair) + " constant");
+  }
+}
+
+TEST(Bend, VerticesDoNotDependOnEachOther) {
+  // The per-frame tables alone decide a vertex: any order (or thread) gives the same bits.
+  const DomainMap map = domain({0, 0, 0}, {2, 1, 3}, {0.4, 0.5, 0.5}, kPi / 180);
+  const Channel c = channel({curve(3, {0, 200, -150, 300, 90}), curve(1, {30, -40, 70})});
+  const BendFrame bend(0, 2, c, KeyBlend{0, 1, 0.4, 0.6}, map);
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> wide(-0.3, 1.3);
+  std::vector<Vec3> points(500), forward(500);
+  for (Vec3& p : points) p = at(map, {wide(rng), wide(rng), wide(rng)});
+  for (size_t i = 0; i < points.size(); ++i) forward[i] = bend.apply(points[i], nullptr);
+  const BendFrame again(0, 2, c, KeyBlend{0, 1, 0.4, 0.6}, map);
+  for (size_t i = points.size(); i-- > 0;) {
+    Mat3 jacobian = Mat3::identity();
+    EXPECT_EQ(again.apply(points[i], &jacobian), forward[i]) << i;
+  }
+}
+
+TEST(Bend, AngleTooFastToIntegrateIsRefused) {
+  // Cubics turning by some 10^6 radians would need millions of half-radian sub-spans: refused
+  // from the turn between its ends, or, where the ends agree, when the sub-spans run out.
+  const DomainMap map = domain({0, 0, 0}, {1, 1, 1}, {0.5, 0.5, 0.5});
+  for (const std::vector<double>& values :
+       {std::vector<double>{0, 1, -1, 2}, std::vector<double>{0, 1, -1, 0}}) {
+    Channel c = channel({curve(3, values)});
+    c.amplitude = 1e6;
+    try {
+      const BendFrame bend(2, 0, c, KeyBlend{0, 0, c.amplitude, 0}, map);
+      FAIL() << "accepted with " << bend.spanCount() << " spans";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::DataInvalid);
+      EXPECT_NE(std::string(e.what()).find("Bz(u): the bend's angle turns too fast"),
+                std::string::npos)
+          << e.what();
+    }
   }
 }
 
