@@ -117,6 +117,11 @@ add_test(NAME interop_blender
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/run_blender_check.sh $<TARGET_FILE:fcdeform>
                  ${PROJECT_SOURCE_DIR}/testdata ${CMAKE_CURRENT_SOURCE_DIR}/interop/blender_check.py)
 set_tests_properties(interop_blender PROPERTIES LABELS interop SKIP_RETURN_CODE 77 TIMEOUT 300)
+# Description version 2 reproduces Blender's Simple Deform with an origin object (label interop).
+add_test(NAME interop_simple_deform
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/run_simple_deform_check.sh $<TARGET_FILE:fcdeform>
+                 ${PROJECT_SOURCE_DIR}/testdata ${CMAKE_CURRENT_SOURCE_DIR}/interop/simple_deform_check.py)
+set_tests_properties(interop_simple_deform PROPERTIES LABELS interop SKIP_RETURN_CODE 77 TIMEOUT 300)
 add_test(NAME interop_gltf_validator
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/run_gltf_validator.sh $<TARGET_FILE:fcdeform>
                  ${PROJECT_SOURCE_DIR}/testdata ${PROJECT_BINARY_DIR}/tools/node_modules/gltf-validator
