@@ -68,6 +68,16 @@ def axis_rotation(axis, angle):
     return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
 
 
+def axis_rotations(axis, angles):
+    """axis_rotation for each of the angles, as an (n, 3, 3) array."""
+    c, s = np.cos(angles), np.sin(angles)
+    m = np.zeros((len(angles), 3, 3))
+    i, j = [(1, 2), (2, 0), (0, 1)][axis]  # the plane turned, right-handed
+    m[:, axis, axis] = 1
+    m[:, i, i], m[:, i, j], m[:, j, i], m[:, j, j] = c, -s, s, c
+    return m
+
+
 def euler_matrix(angles, order="xyz"):
     """The rotation that applies the axes in `order` (so "xyz" is Rz Ry Rx)."""
     m = np.eye(3)
@@ -325,15 +335,12 @@ def reference_deformer(d, rest, points, frame):
         spine = c + length * (np.outer(ic, e_c) + np.outer(is_, e_n))
         off = q - c
         off = off - np.outer(off @ e_c, e_c)
-        out = np.empty_like(q)
-        for i in range(n):
-            out[i] = spine[i] + axis_rotation(a, theta[i]) @ off[i]
-        qd = out
+        qd = spine + np.einsum("nij,nj->ni", axis_rotations(a, theta), off)
     else:
-        order = d.get("rotation_order", "xyz")
-        qd = np.empty_like(q)
-        for i in range(n):
-            qd[i] = c + euler_matrix(rot[i], order) @ (s[i] * (q[i] - c)) + t[i]
+        m = np.broadcast_to(np.eye(3), (n, 3, 3))
+        for letter in d.get("rotation_order", "xyz"):
+            m = axis_rotations(AXES.index(letter), rot[:, AXES.index(letter)]) @ m
+        qd = c + np.einsum("nij,nj->ni", m, s * (q - c)) + t
     qd = q + mask[:, None] * (qd - q)
     return space["origin"] + qd @ r.T
 
