@@ -14,8 +14,13 @@ if ! command -v blender >/dev/null; then
   echo "SKIPPED: blender is not installed (bash scripts/setup.sh --interop installs it)"
   exit 77
 fi
+# FCD_KEEP_WORK=1 keeps the cases, descriptions and outputs for a look afterwards.
 work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+if [ "${FCD_KEEP_WORK:-}" = 1 ]; then
+  echo "simple_deform: working in $work (kept)"
+else
+  trap 'rm -rf "$work"' EXIT
+fi
 mkdir "$work/blender" "$work/fcdeform"
 status=0
 
