@@ -4,7 +4,8 @@
   blender -b --factory-startup --python simple_deform_check.py -- blender OUT MESH.obj [MESH.obj ...]
       Builds one object per case (Twist, Taper and Bend about X, Y and Z, each with its own
       moved and rotated origin empty, without and with limits, the angle or factor keyframed;
-      a few lock cases; stacks of two Simple Deforms with different origins), evaluates every
+      a few lock cases; stacks of two Simple Deforms with different origins, the first static
+      or animated), evaluates every
       frame and writes, per case, OUT/CASE.f32 (Blender's evaluated positions, float32,
       frames x vertices x 3), OUT/CASE.json (the version-2 description that should reproduce
       them, made by the generator functions below) and OUT/cases.json (the list of cases).
@@ -126,21 +127,34 @@ def _limits(mod):
     return min(l0, l1), l1
 
 
-def _curve(mod, s0, value):
-    """Keys of the degree-1 curve theta(s) (or what `value` makes of it), one per keyframe."""
+class NotExpressible(Exception):
+    pass
+
+
+def _curve(mod, axis, domain, measured, value):
+    """Keys of the degree-1 curve theta(s) (or what `value` makes of it) along `axis`, and the
+    limits' normalised positions of each key. With `measured` None the domain is the box Blender
+    measures, one key per keyframe; otherwise measured[frame] = (box, amount) at each frame, and
+    the limits are placed in the fixed domain's coordinates, a key per frame."""
     l0, l1 = _limits(mod)
     if l1 <= l0:
         raise NotExpressible("empty limits: Blender divides by FLT_EPSILON")
+    s0 = _normalised_origin(domain)[axis]
+    if measured is None:
+        entries = [(frame, amount, l0, l1) for frame, amount in mod["keys"]]
+    else:
+        lo_d, hi_d = domain[0][axis], domain[1][axis]
+        entries = []
+        for frame, (box, amount) in sorted(measured.items()):
+            lo, hi = box[0][axis], box[1][axis]
+            a0, a1 = lo + (hi - lo) * l0, lo + (hi - lo) * l1
+            entries.append((frame, amount, (a0 - lo_d) / (hi_d - lo_d), (a1 - lo_d) / (hi_d - lo_d)))
     keys = []
-    for frame, amount in mod["keys"]:
-        k = amount / (l1 - l0)
+    for frame, amount, n0, n1 in entries:
+        k = amount / (n1 - n0)
         keys.append({"frame": frame, "curve": {"degree": 1, "points": [
-            [l0, value(k * (l0 - s0))], [l1, value(k * (l1 - s0))]]}})
-    return keys
-
-
-class NotExpressible(Exception):
-    pass
+            [n0, value(k * (n0 - s0))], [n1, value(k * (n1 - s0))]]}})
+    return keys, [(n0, n1) for _, _, n0, n1 in entries]
 
 
 def _space(mod):
@@ -148,62 +162,73 @@ def _space(mod):
             "rotation_order": "xyz"}
 
 
-def twist_deformer(mod, box):
+def twist_deformer(mod, domain, measured=None):
     a = "XYZ".index(mod["axis"])
     if any(mod["lock"][i] for i in range(3) if i != a):
         # Twist with a locked axis keeps that coordinate unturned while the other one turns
         # (x' = x - y sin theta, y' = y cos theta for Z with X locked): no rotation, scale or
         # translation of the format makes that.
         raise NotExpressible("twist with a locked axis is not a rotation")
-    pivot = _normalised_origin(box)
-    return {"space": _space(mod), "angle_unit": "radians", "pivot": pivot, "channels": [
-        {"target": f"R{AXES[a]}({COORDS[a]})", "keys": _curve(mod, pivot[a], lambda t: t)}]}
+    keys, _ = _curve(mod, a, domain, measured, lambda t: t)
+    return {"space": _space(mod), "angle_unit": "radians", "pivot": _normalised_origin(domain),
+            "channels": [{"target": f"R{AXES[a]}({COORDS[a]})", "keys": keys}]}
 
 
-def taper_deformer(mod, box):
+def taper_deformer(mod, domain, measured=None):
     a = "XYZ".index(mod["axis"])
-    pivot = _normalised_origin(box)
     # The two axes other than the deform axis scale by 1 + k clamp(z); a locked one keeps its
     # coordinate (Blender zeroes it before the scale and adds it back), so it has no channel.
-    channels = [{"target": f"S{AXES[b]}({COORDS[a]})",
-                 "keys": _curve(mod, pivot[a], lambda t: 1.0 + t)}
+    keys, _ = _curve(mod, a, domain, measured, lambda t: 1.0 + t)
+    channels = [{"target": f"S{AXES[b]}({COORDS[a]})", "keys": keys}
                 for b in range(3) if b != a and not mod["lock"][b]]
-    return {"space": _space(mod), "angle_unit": "radians", "pivot": pivot, "channels": channels}
+    return {"space": _space(mod), "angle_unit": "radians", "pivot": _normalised_origin(domain),
+            "channels": channels}
 
 
-def bend_deformer(mod, box):
+def bend_deformer(mod, domain, measured=None):
     # Blender's bend ignores the lock axes.
     target, limit_axis, sign = {"X": ("Bx(w)", 2, -1.0), "Y": ("By(w)", 2, 1.0),
                                 "Z": ("Bz(u)", 0, 1.0)}[mod["axis"]]
-    pivot = _normalised_origin(box)
-    l0, l1 = _limits(mod)
-    if not l0 <= pivot[limit_axis] <= l1:
+    pivot = _normalised_origin(domain)
+    keys, limits = _curve(mod, limit_axis, domain, measured, lambda t: sign * t)
+    if not all(n0 <= pivot[limit_axis] <= n1 for n0, n1 in limits):
         # Blender's spine is the arc through the origin continued analytically to the limits;
         # the format's spine starts at the pivot with the curve's held end angle, so the two
         # differ by a translation when the origin lies outside the limits.
         raise NotExpressible("bend with its origin outside the limits")
-    return {"space": _space(mod), "angle_unit": "radians", "pivot": pivot, "channels": [
-        {"target": target, "keys": _curve(mod, pivot[limit_axis], lambda t: sign * t)}]}
+    return {"space": _space(mod), "angle_unit": "radians", "pivot": pivot,
+            "channels": [{"target": target, "keys": keys}]}
 
 
 GENERATORS = {"TWIST": twist_deformer, "TAPER": taper_deformer, "BEND": bend_deformer}
 
 
-def description(case, rest, input_boxes):
-    """The version-2 description of a case; input_boxes[i] is modifier i's input box in its
-    origin's space for i >= 1 (constant: a stack's earlier modifiers are static)."""
+def description(case, rest, measured):
+    """The version-2 description of a case. measured[i][frame] = (box, amount): modifier i's
+    input box in its origin's space and its angle or factor, as Blender evaluated them.
+
+    A later modifier whose earlier ones are static has the same input box at every frame: it
+    gets "domain": "input", which is what Blender measures, pivot and limits from that box, and
+    a key per keyframe. When an earlier one is animated the input box moves; the pivot, in
+    normalised coordinates, could not follow the origin in it, so the deformer gets a fixed
+    explicit domain (the rest mesh's box in its space) instead, with the limits as Blender
+    measured them at each frame placed in it: a key per frame, exact at those frames only."""
     deformers = []
     for i, mod in enumerate(case["modifiers"]):
-        space = _space(mod)
-        if i == 0:
-            q = to_local(rest, space)
-            box = (q.min(axis=0), q.max(axis=0))
-        else:
-            box = (np.array(input_boxes[i][0]), np.array(input_boxes[i][1]))
+        q = to_local(rest, _space(mod))
+        rest_box = (q.min(axis=0), q.max(axis=0))
         d = {"name": f"{mod['method'].lower()} {mod['axis']}"}
-        d.update(GENERATORS[mod["method"]](mod, box))
-        if i > 0:
+        generate = GENERATORS[mod["method"]]
+        if i == 0:
+            d.update(generate(mod, rest_box))
+        elif all(len(m["keys"]) == 1 for m in case["modifiers"][:i]):
+            lo, hi = measured[i][FRAMES[0]][0]
+            d.update(generate(mod, (np.array(lo), np.array(hi))))
             d["domain"] = "input"  # Blender measures a later modifier on its input
+        else:
+            d.update(generate(mod, rest_box, {f: ((np.array(b[0]), np.array(b[1])), amount)
+                                              for f, (b, amount) in measured[i].items()}))
+            d["domain"] = {"min": rest_box[0].tolist(), "max": rest_box[1].tolist()}
         deformers.append(d)
     return {"version": 2, "name": case["name"],
             "frames": {"start": FRAMES[0], "end": FRAMES[1]}, "deformers": deformers}
@@ -394,6 +419,11 @@ def cases(size, centre):
                ("TWIST", "Z", keys["TWIST"], (0.2, 0.8)), False),
               ("stack_twist_bend", ("TWIST", "X", [[1, 1.9]], (0.1, 0.9)),
                ("BEND", "Z", keys["BEND"], (0.2, 0.8)), True)]
+    # An animated first modifier: the second's input box moves from frame to frame.
+    stacks += [("stack_animated_twist_taper", ("TWIST", "Z", keys["TWIST"], (0.0, 1.0)),
+                ("TAPER", "X", keys["TAPER"], (0.1, 0.7)), False),
+               ("stack_animated_taper_bend", ("TAPER", "Z", keys["TAPER"], (0.0, 1.0)),
+                ("BEND", "Y", keys["BEND"], (0.15, 0.85)), True)]
     for name, first, second, bend in stacks:
         mods = []
         for j, (method, axis, k, limits) in enumerate((first, second)):
@@ -467,20 +497,29 @@ def blender_main(out_dir, meshes):
         ob_eval.data.vertices.foreach_get("co", buf)
         return buf.reshape(-1, 3)
 
-    # A later modifier's input box in its origin's space, with the later ones switched off.
-    scene.frame_set(FRAMES[0])
-    boxes = {}
-    for obj, case, rest, stem, name, mesh_path, size in objects:
-        boxes[name] = [None]
-        for j in range(1, len(case["modifiers"])):
-            for k, m in enumerate(obj.modifiers):
-                m.show_viewport = k < j
-            bpy.context.view_layer.update()
-            q = to_local(evaluated(obj).astype(np.float64), _space(case["modifiers"][j]))
-            boxes[name].append((q.min(axis=0).tolist(), q.max(axis=0).tolist()))
+    # Each modifier's input box in its origin's space (the later ones switched off) and its
+    # angle or factor, as Blender evaluates them at each frame.
+    measured = {}
+    for frame in range(FRAMES[0], FRAMES[1] + 1):
+        scene.frame_set(frame)
+        for obj, case, rest, stem, name, mesh_path, size in objects:
+            per_mod = measured.setdefault(name, [{} for _ in case["modifiers"]])
+            if len(case["modifiers"]) == 1:
+                continue
+            for j, mod in enumerate(case["modifiers"]):
+                if j == 0:
+                    continue  # the first modifier's box is the rest mesh's
+                for k, m in enumerate(obj.modifiers):
+                    m.show_viewport = k < j
+                bpy.context.view_layer.update()
+                q = to_local(evaluated(obj).astype(np.float64), _space(mod))
+                ob_eval = obj.evaluated_get(bpy.context.evaluated_depsgraph_get())
+                m = ob_eval.modifiers[j]
+                amount = float(m.factor if mod["method"] == "TAPER" else m.angle)
+                per_mod[j][frame] = ((q.min(axis=0).tolist(), q.max(axis=0).tolist()), amount)
             for m in obj.modifiers:
                 m.show_viewport = True
-    bpy.context.view_layer.update()
+            bpy.context.view_layer.update()
     positions = {name: [] for _, _, _, _, name, _, _ in objects}
     for frame in range(FRAMES[0], FRAMES[1] + 1):
         scene.frame_set(frame)
@@ -491,7 +530,7 @@ def blender_main(out_dir, meshes):
                  "size": size, "frames": list(FRAMES), "vertices": len(rest),
                  "modifiers": case["modifiers"]}
         try:
-            desc = description(case, rest, boxes[name])
+            desc = description(case, rest, measured[name])
             with open(os.path.join(out_dir, name + ".json"), "w") as f:
                 json.dump(desc, f, indent=1)
         except NotExpressible as e:
