@@ -185,19 +185,51 @@ def taper_deformer(mod, domain, measured=None):
             "channels": channels}
 
 
+def _amount_at(mod, frame):
+    """Blender's linearly interpolated angle or factor at `frame` (held beyond the keys)."""
+    frames = [f for f, _ in mod["keys"]]
+    return float(np.interp(frame, frames, [v for _, v in mod["keys"]]))
+
+
 def bend_deformer(mod, domain, measured=None):
-    # Blender's bend ignores the lock axes.
-    target, limit_axis, sign = {"X": ("Bx(w)", 2, -1.0), "Y": ("By(w)", 2, 1.0),
-                                "Z": ("Bz(u)", 0, 1.0)}[mod["axis"]]
+    # Blender's bend ignores the lock axes. bend_axis: where the spine curves to.
+    target, limit_axis, bend_axis, sign = {"X": ("Bx(w)", 2, 1, -1.0), "Y": ("By(w)", 2, 0, 1.0),
+                                           "Z": ("Bz(u)", 0, 1, 1.0)}[mod["axis"]]
     pivot = _normalised_origin(domain)
     keys, limits = _curve(mod, limit_axis, domain, measured, lambda t: sign * t)
-    if not all(n0 <= pivot[limit_axis] <= n1 for n0, n1 in limits):
-        # Blender's spine is the arc through the origin continued analytically to the limits;
-        # the format's spine starts at the pivot with the curve's held end angle, so the two
-        # differ by a translation when the origin lies outside the limits.
-        raise NotExpressible("bend with its origin outside the limits")
-    return {"space": _space(mod), "angle_unit": "radians", "pivot": pivot,
-            "channels": [{"target": target, "keys": keys}]}
+    d = {"space": _space(mod), "angle_unit": "radians", "pivot": pivot,
+         "channels": [{"target": target, "keys": keys}]}
+    if all(n0 <= pivot[limit_axis] <= n1 for n0, n1 in limits):
+        return d
+    # The origin lies outside the limits. Blender's spine is the arc through the origin (angle
+    # 0 there), continued analytically to the nearer limit n and straight beyond it; the
+    # format's spine starts at the pivot and follows the curve's angle, held at theta(n) up to
+    # n. With the pivot's spine coordinate at n both turn every cross-section alike and the
+    # spines differ by a constant: Blender's arc point at n, (sin theta_n / k along the limit
+    # axis, (1 - cos theta_n) / k along the bend's direction) with k = A / (a1 - a0) and
+    # theta_n = k z_n, minus the pivot (z_n on the limit axis). A translation deformer adds it;
+    # it is not linear in A, hence a key per frame (exact at the frames only).
+    if measured is not None or len({lim for lim in limits}) != 1:
+        raise NotExpressible("bend with its origin outside limits that move")
+    n0, n1 = limits[0]
+    n = n0 if pivot[limit_axis] < n0 else n1
+    pivot[limit_axis] = n
+    lo, hi = domain[0][limit_axis], domain[1][limit_axis]
+    z_n = lo + (hi - lo) * n
+    extent = (hi - lo) * (n1 - n0)
+    offsets = {b: [] for b in (limit_axis, bend_axis)}
+    for frame in range(FRAMES[0], FRAMES[1] + 1):
+        k = _amount_at(mod, frame) / extent
+        theta = k * z_n
+        along = math.sin(theta) / k if k != 0 else z_n
+        across = (1 - math.cos(theta)) / k if k != 0 else 0.0
+        for b, value in ((limit_axis, along - z_n), (bend_axis, across)):
+            offsets[b].append({"frame": frame, "curve": {"degree": 1, "values": [value, value]}})
+    d["_then"] = {"name": f"bend {mod['axis']} spine offset", "space": _space(mod),
+                  "angle_unit": "radians",  # of the space's rotation
+                  "channels": [{"target": f"T{AXES[b]}(u)", "keys": keys_b}
+                               for b, keys_b in offsets.items()]}
+    return d
 
 
 GENERATORS = {"TWIST": twist_deformer, "TAPER": taper_deformer, "BEND": bend_deformer}
@@ -229,7 +261,10 @@ def description(case, rest, measured):
             d.update(generate(mod, rest_box, {f: ((np.array(b[0]), np.array(b[1])), amount)
                                               for f, (b, amount) in measured[i].items()}))
             d["domain"] = {"min": rest_box[0].tolist(), "max": rest_box[1].tolist()}
+        then = d.pop("_then", None)
         deformers.append(d)
+        if then:
+            deformers.append(then)
     return {"version": 2, "name": case["name"],
             "frames": {"start": FRAMES[0], "end": FRAMES[1]}, "deformers": deformers}
 
@@ -406,6 +441,14 @@ def cases(size, centre):
                         "lock": [False, False, False],
                         "origin": {"location": list(centre + shift),
                                    "rotation": list(rotations[(ai + i) % 3])}}]})
+    # Bend with its origin outside the limits (below them, and above them).
+    for axis, limits, j in (("Z", (0.75, 0.97), 0), ("X", (0.05, 0.35), 1), ("Y", (0.7, 1.0), 2)):
+        out.append({"name": f"bend_{axis.lower()}_origin_outside_limits", "bend": True,
+                    "modifiers": [{
+                        "method": "BEND", "axis": axis, "keys": keys["BEND"], "limits": limits,
+                        "lock": [False, False, False],
+                        "origin": {"location": list(centre + np.array(shifts[j]) * size * 0.3),
+                                   "rotation": list(rotations[j])}}]})
     # Taper with a locked axis (the locked coordinate is not scaled).
     for axis, lock in (("Z", [True, False, False]), ("X", [False, True, True])):
         out.append({"name": f"taper_{axis.lower()}_lock_{''.join(a for a, l in zip('xyz', lock) if l)}",
