@@ -104,8 +104,10 @@ def to_local(points, space):
 # for the first modifier the rest mesh's, which is the deformer's default domain; for a later
 # one its input's, which is what "domain": "input" uses.
 #
-# Derivation. All angles are radians ("angle_unit": "radians"), the space is the origin's
-# ("origin" = location, "rotation" = the Euler angles, order xyz = Blender's XYZ). Along the
+# Derivation. All angles are radians ("angle_unit": "radians"; `in_degrees` converts some cases'
+# descriptions to degrees), the space is the origin's ("origin" = location, "rotation" = the
+# Euler angles, "rotation_order" = Blender's rotation mode in lower case: both name the axes in
+# the order they are applied, so XYZ is Rz Ry Rx in both). Along the
 # limit axis a normalised coordinate s = (z - lo)/(hi - lo), so the origin (z = 0) sits at
 # s0 = -lo/(hi - lo), and the limits' absolute values a0, a1 at s = l0, l1 exactly. Blender's
 # theta = A clamp(z, a0, a1)/(a1 - a0) with z = (s - s0)(hi - lo) and a1 - a0 = (l1 - l0)(hi - lo)
@@ -159,7 +161,7 @@ def _curve(mod, axis, domain, measured, value):
 
 def _space(mod):
     return {"origin": list(mod["origin"]["location"]), "rotation": list(mod["origin"]["rotation"]),
-            "rotation_order": "xyz"}
+            "rotation_order": mod["origin"].get("order", "XYZ").lower()}
 
 
 def twist_deformer(mod, domain, measured=None):
@@ -235,6 +237,21 @@ def bend_deformer(mod, domain, measured=None):
 GENERATORS = {"TWIST": twist_deformer, "TAPER": taper_deformer, "BEND": bend_deformer}
 
 
+def in_degrees(d):
+    """The same deformer with "angle_unit": "degrees": its space's rotation and its R and B
+    channels' values converted."""
+    d = json.loads(json.dumps(d))
+    if d.get("angle_unit") != "radians":
+        return d
+    d["angle_unit"] = "degrees"
+    d["space"]["rotation"] = [math.degrees(a) for a in d["space"]["rotation"]]
+    for ch in d["channels"]:
+        if ch["target"][0] in "RB":
+            for key in ch["keys"]:
+                key["curve"]["points"] = [[x, math.degrees(f)] for x, f in key["curve"]["points"]]
+    return d
+
+
 def description(case, rest, measured):
     """The version-2 description of a case. measured[i][frame] = (box, amount): modifier i's
     input box in its origin's space and its angle or factor, as Blender evaluated them.
@@ -253,6 +270,8 @@ def description(case, rest, measured):
         generate = GENERATORS[mod["method"]]
         if i == 0:
             d.update(generate(mod, rest_box))
+            if case.get("first_input"):
+                d["domain"] = "input"  # the rest mesh itself: the same box as the default
         elif all(len(m["keys"]) == 1 for m in case["modifiers"][:i]):
             lo, hi = measured[i][FRAMES[0]][0]
             d.update(generate(mod, (np.array(lo), np.array(hi))))
@@ -262,9 +281,9 @@ def description(case, rest, measured):
                                               for f, (b, amount) in measured[i].items()}))
             d["domain"] = {"min": rest_box[0].tolist(), "max": rest_box[1].tolist()}
         then = d.pop("_then", None)
-        deformers.append(d)
+        deformers.append(in_degrees(d) if case.get("degrees") else d)
         if then:
-            deformers.append(then)
+            deformers.append(in_degrees(then) if case.get("degrees") else then)
     return {"version": 2, "name": case["name"],
             "frames": {"start": FRAMES[0], "end": FRAMES[1]}, "deformers": deformers}
 
@@ -343,7 +362,7 @@ def reference_deformer(d, rest, points, frame):
     if "up" in d:
         raise ValueError("the reference does not read `up`")
     unit = d.get("angle_unit", "degrees")
-    to_rad = (lambda x: x) if unit == "radians" else math.radians
+    to_rad = (lambda x: x) if unit == "radians" else np.radians
     space = {"origin": space.get("origin", [0, 0, 0]),
              "rotation": [to_rad(a) for a in space.get("rotation", [0, 0, 0])],
              "rotation_order": space.get("rotation_order", "xyz")}
@@ -375,7 +394,7 @@ def reference_deformer(d, rest, points, frame):
         elif op == "S":
             s[:, a] *= value
         elif op == "R":
-            rot[:, a] += to_rad(value) if unit != "radians" else value
+            rot[:, a] += to_rad(value)
         elif op == "B":
             bends.append((ch, a, coord))
     if bends:
@@ -475,6 +494,16 @@ def cases(size, centre):
                          "origin": {"location": list(centre + np.array(shifts[j + 1]) * size),
                                     "rotation": list(rotations[j])}})
         out.append({"name": name, "bend": bend, "modifiers": mods})
+    # Every Euler order of the origins in turn; limits cases and animated stacks in degrees;
+    # the static taper-twist stack's first deformer on "domain": "input" (its rest mesh).
+    orders = ["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"]
+    count = 0
+    for case in out:
+        for mod in case["modifiers"]:
+            mod["origin"]["order"] = orders[count % len(orders)]
+            count += 1
+        case["degrees"] = "_limits" in case["name"] or "animated" in case["name"]
+        case["first_input"] = case["name"] == "stack_taper_twist"
     return out
 
 
@@ -508,7 +537,7 @@ def blender_main(out_dir, meshes):
             for j, mod in enumerate(case["modifiers"]):
                 empty = bpy.data.objects.new(f"{name}_origin{j}", None)
                 scene.collection.objects.link(empty)
-                empty.rotation_mode = "XYZ"
+                empty.rotation_mode = mod["origin"].get("order", "XYZ")
                 empty.location = mod["origin"]["location"]
                 empty.rotation_euler = mod["origin"]["rotation"]
                 m = obj.modifiers.new(f"deform{j}", "SIMPLE_DEFORM")
@@ -523,7 +552,8 @@ def blender_main(out_dir, meshes):
                     m.keyframe_insert(prop, frame=frame)
                 # What Blender holds: float32 values, in the description as they are.
                 mod["origin"] = {"location": [float(x) for x in empty.location],
-                                 "rotation": [float(x) for x in empty.rotation_euler]}
+                                 "rotation": [float(x) for x in empty.rotation_euler],
+                                 "order": empty.rotation_mode}
                 mod["limits"] = [float(x) for x in m.limits]
             for fc in obj.animation_data.action.fcurves:
                 for kp in fc.keyframe_points:
