@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The `interop_simple_deform` test: fcdeform's description version 2 reproduces Blender's Simple
 # Deform modifier with an origin object (Twist, Taper and Bend about X, Y and Z, moved and
-# rotated origins, limits, locks, keyframed angles, stacks of two) on spot.obj and fuze.obj, to
+# rotated origins in every Euler order, limits, locks, keyframed angles, stacks of two) on
+# spot.obj, fuze.obj and test_sphere.obj, to
 # float32 rounding (simple_deform_check.py's TOLERANCE times the mesh's size), and Blender reads
 # one such job's PC2, MDD and glb back (blender_check.py). Exit 77 (skipped) without Blender.
 # usage: run_simple_deform_check.sh FCDEFORM TESTDATA_DIR SIMPLE_DEFORM_CHECK_PY
