@@ -2,6 +2,9 @@
 //   mesh IN.obj N OUT.obj          split every triangle of IN into N×N (midpoint subdivision
 //                                  for N = 2), deterministic; writes v, vt, vn (area-weighted)
 //   anim light|heavy MESH OUT.json the benchmark descriptions, pivot on the object's origin
+//   anim space|stack2|stack3 MESH OUT.json
+//                                  version 2: light in a tilted space; light then one or two
+//                                  more deformers (a stack's later deformers read no tables)
 //   eval ANIM MESH FRAMES THREADS [jacobians]
 //                                  times Deformer::evaluate alone, first pass and steady state
 //   pc2 ANIM MESH FRAMES OUT.pc2   deform and write a PC2 file (stand-in until fcdeform has a
@@ -227,6 +230,30 @@ std::string pointsKey(int frame, int key, int channel, double base, double amp) 
   return s + "]}}";
 }
 
+// Version 2: the light description's three channels as the first deformer (in a tilted space
+// for "space"), then for the stacks a twist about x and a taper about y measuring its input.
+int writeStack(const std::string& kind, double px, double py, const std::string& out) {
+  const std::string light = "\"channels\": [{\"target\": \"Sx(w)\", \"keys\": [" +
+                            linearKey(1, 1, 1) + ", " + linearKey(48, 1, 2) +
+                            "]}, {\"target\": \"Sy(w)\", \"keys\": [" + linearKey(1, 1, 1) + ", " +
+                            linearKey(48, 1, 2) + "]}, {\"target\": \"Rz(w)\", \"keys\": [" +
+                            linearKey(1, 0, 0) + ", " + linearKey(48, 0, 180) + "]}]";
+  std::string s = "{\n  \"version\": 2,\n  \"name\": \"fcd_bench " + kind + "\",\n" +
+                  "  \"frames\": {\"start\": 1, \"end\": 48, \"fps\": 24},\n  \"deformers\": [\n";
+  s += "    {\"pivot\": [" + num(px) + ", " + num(py) + ", 0], " +
+       (kind == "space" ? "\"space\": {\"rotation\": [10, -20, 5]}, " : "") + light + "}";
+  if (kind != "space")
+    s += ",\n    {\"up\": \"x\", \"channels\": [{\"target\": \"Rz(w)\", \"keys\": [" +
+         linearKey(1, 0, 0) + ", " + linearKey(48, 0, 90) + "]}]}";
+  if (kind == "stack3")
+    s += ",\n    {\"up\": \"y\", \"domain\": \"input\", \"channels\": [{\"target\": \"Sx(w)\", "
+         "\"keys\": [" +
+         linearKey(1, 1, 1) + ", " + linearKey(48, 1, 0.5) + "]}]}";
+  s += "\n  ]\n}\n";
+  std::ofstream(out) << s;
+  return 0;
+}
+
 int cmdAnim(const std::string& kind, const std::string& mesh_path, const std::string& out) {
   const fcd::Mesh m = load(mesh_path);
   Vec3 lo = m.positions[0], hi = lo;
@@ -235,6 +262,7 @@ int cmdAnim(const std::string& kind, const std::string& mesh_path, const std::st
   // The object's origin (0, 0, 0) in normalised coordinates; Blender's Simple Deform turns and
   // scales about it too (its z measured from an empty at the bottom of the box).
   const double px = (0.0 - lo.x) / (hi.x - lo.x), py = (0.0 - lo.y) / (hi.y - lo.y);
+  if (kind == "space" || kind == "stack2" || kind == "stack3") return writeStack(kind, px, py, out);
   std::string s = "{\n  \"version\": 1,\n  \"name\": \"fcd_bench " + kind + "\",\n" +
                   "  \"frames\": {\"start\": 1, \"end\": 48, \"fps\": 24},\n" + "  \"pivot\": [" +
                   num(px) + ", " + num(py) + ", 0],\n  \"channels\": [\n";

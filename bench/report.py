@@ -115,6 +115,15 @@ def main():
                      f"{r[f'{m}.eval.light.t1.rss']:.0f} MB, heavy "
                      f"{r[f'{m}.eval.heavy.t1.rss']:.0f} MB (peak while reading the mesh "
                      f"{r[f'{m}.eval.light.t1.peak']:.0f} MB)")
+        # Version 2: what a space and each further deformer of a stack add per frame.
+        if f"{m}.eval.stack3.t1.steady" in r:
+            base = ev["light", 1]
+            sp, s2, s3 = (r[f"{m}.eval.{k}.t1.steady"] for k in ("space", "stack2", "stack3"))
+            notes.append(f"{m}: version 2, kernel per frame on one thread: light {base:.4f} s, "
+                         f"in a tilted space {sp:.4f} s ({sp / base:.2f}x), with a second "
+                         f"deformer {s2:.4f} s (+{s2 - base:.4f}), with a third measuring its "
+                         f"input {s3:.4f} s (+{s3 - s2:.4f}); later deformers evaluate their "
+                         f"curves at every vertex and frame")
         p1, pn = r[f"{m}.pc2.light.1.peak"], r[f"{m}.pc2.light.{n_seq}.peak"]
         ratio(f"{m}: PC2 peak MB, 1 frame -> {n_seq} frames", f"{p1:.0f} -> {pn:.0f}", "< 400",
               pn < 400 and pn <= p1 * 1.05 + 5)

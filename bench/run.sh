@@ -75,6 +75,7 @@ for m in $MESHES; do
   [ -s "spot$m.obj" ] || "$FB" mesh "$ROOT/testdata/meshes/spot.obj" $split "spot$m.obj" >/dev/null
   "$FB" anim light "spot$m.obj" "light$m.json"
   "$FB" anim heavy "spot$m.obj" "heavy$m.json"
+  for kind in space stack2 stack3; do "$FB" anim $kind "spot$m.obj" "$kind$m.json"; done
   V=$(grep -c '^v ' "spot$m.obj"); put "$m.vertices" "$V"
   # Frames: all 48 where the bytes are small, every 4th (12 frames) for 1M-vertex OBJ (~200 MB each).
   if [ $QUICK = 1 ]; then OBJF="1-48x4"; OBJN=12; SEQN=12; else OBJF="1-48"; OBJN=48; SEQN=48; fi
@@ -117,7 +118,7 @@ for m in $MESHES; do
   rm -rf pc2
 
   # Evaluation alone (no writer): first pass (builds key tables) and steady state.
-  for kind in light heavy; do
+  for kind in light heavy space stack2 stack3; do
     for t in 1 2; do
       read -r _ first steady steady_cpu tables peak rss < <("$FB" eval "$kind$m.json" "spot$m.obj" $SEQN $t)
       put "$m.eval.$kind.t$t.first" "$first"; put "$m.eval.$kind.t$t.steady" "$steady"

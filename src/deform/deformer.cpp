@@ -289,9 +289,8 @@ void Deformer::runLaterStages(double frame, std::span<Vec3> positions, std::span
     if (boxes) (*boxes)[k] = box;
     const StageFrame plan = planStageFrame(stage, anim_.frames, frame, &box);
     Impl::forRange(impl_->frame_arena.get(), positions.size(), [&](std::size_t b, std::size_t e) {
-      for (std::size_t i = b; i < e; ++i)
-        positions[i] = stagePoint(stage, plan, positions[i],
-                                  jacobians.empty() ? nullptr : &jacobians[i], true);
+      stageRange(stage, plan, positions.subspan(b, e - b),
+                 jacobians.empty() ? jacobians : jacobians.subspan(b, e - b));
     });
   }
 }

@@ -156,4 +156,42 @@ Vec3 stagePoint(const Stage& stage, const StageFrame& frame, Vec3 p, Mat3* jacob
   return out;
 }
 
+void stageRange(const Stage& stage, const StageFrame& frame, std::span<Vec3> positions,
+                std::span<Mat3> jacobians) {
+  // Batches as the first deformer's kernel has them: factors gathered, then combined by the
+  // planned path, which gives deformVertex's doubles (combine.h), so this equals stagePoint.
+  constexpr std::size_t kBatch = 32;
+  const Space& space = stage.spec->space;
+  VertexFactors f[kBatch];
+  for (VertexFactors& v : f) v.reset();
+  Vec3 q[kBatch], coords[kBatch], out[kBatch];
+  Mat3 local[kBatch];
+  const bool jac = !jacobians.empty();
+  for (std::size_t b = 0; b < positions.size(); b += kBatch) {
+    const std::size_t n = std::min(kBatch, positions.size() - b);
+    for (std::size_t k = 0; k < n; ++k) {
+      q[k] = space.identity ? positions[b + k] : space.toLocal(positions[b + k]);
+      coords[k] = frame.map.normalise(q[k]);
+    }
+    for (int slot = 0; slot < kTargetCount; ++slot) {
+      const int c = stage.slot_channel[slot];
+      if (c < 0) continue;
+      const Channel& ch = stage.spec->channels[c];
+      for (std::size_t k = 0; k < n; ++k) {
+        const CurveSample cs = sampleChannel(ch, frame.blends[c], coords[k][ch.target.coord]);
+        f[k].value[slot] = cs.value;
+        f[k].slope[slot] = cs.slope;
+      }
+    }
+    deformVerticesPlanned(frame.combine, frame.map, q, f, n, out, jac ? local : nullptr);
+    for (std::size_t k = 0; k < n; ++k) {
+      Mat3* J = jac ? &local[k] : nullptr;
+      Vec3 p = out[k];
+      if (stage.after_combine) p = finishStage(stage, frame, q[k], coords[k], p, J);
+      positions[b + k] = stageToWorld(stage, p, J);
+      if (jac) jacobians[b + k] = local[k] * jacobians[b + k];
+    }
+  }
+}
+
 }  // namespace fcd

@@ -64,4 +64,9 @@ Vec3 stageToWorld(const Stage& stage, Vec3 local, Mat3* jacobian);
 // before that |jacobian| holds on input.
 Vec3 stagePoint(const Stage& stage, const StageFrame& frame, Vec3 p, Mat3* jacobian, bool chain);
 
+// stagePoint for every point of |positions| in place, chaining |jacobians| when not empty; the
+// same doubles, in batches.
+void stageRange(const Stage& stage, const StageFrame& frame, std::span<Vec3> positions,
+                std::span<Mat3> jacobians);
+
 }  // namespace fcd
