@@ -4,7 +4,8 @@
 // that a frame is a blend of cached flat arrays. Tables are built on first use and held within
 // a memory budget (see TableCache in deformer.cpp). Frames are independent: evaluate() may run
 // for several frames at once from different threads, and its results never depend on the
-// thread count.
+// thread count. A version-2 stack runs its first deformer that way and each later one on the
+// output of the one before (stage.h); they see moving input, so they read no tables.
 #pragma once
 
 #include <cstddef>
