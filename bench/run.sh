@@ -77,6 +77,7 @@ for m in $MESHES; do
   "$FB" anim heavy "spot$m.obj" "heavy$m.json"
   "$FB" anim lattice337 "spot$m.obj" "lattice337$m.json"
   "$FB" anim lattice16 "spot$m.obj" "lattice16$m.json"
+  for kind in space stack2 stack3; do "$FB" anim $kind "spot$m.obj" "$kind$m.json"; done
   V=$(grep -c '^v ' "spot$m.obj"); put "$m.vertices" "$V"
   # Frames: all 48 where the bytes are small, every 4th (12 frames) for 1M-vertex OBJ (~200 MB each).
   if [ $QUICK = 1 ]; then OBJF="1-48x4"; OBJN=12; SEQN=12; else OBJF="1-48"; OBJN=48; SEQN=48; fi
@@ -119,7 +120,7 @@ for m in $MESHES; do
   rm -rf pc2
 
   # Evaluation alone (no writer): first pass (builds key tables) and steady state.
-  for kind in light heavy; do
+  for kind in light heavy space stack2 stack3; do
     for t in 1 2; do
       read -r _ first steady steady_cpu tables peak rss < <("$FB" eval "$kind$m.json" "spot$m.obj" $SEQN $t)
       put "$m.eval.$kind.t$t.first" "$first"; put "$m.eval.$kind.t$t.steady" "$steady"

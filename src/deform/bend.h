@@ -24,16 +24,18 @@ namespace fcd {
 // The target's name as in a description: "Bz(u)".
 std::string bendTargetName(int axis, int coord);
 
-// More sub-spans than this in one frame (about 12 MB of tables; θ turning by some 100,000 rad
+// More sub-spans than this in one frame (about 4 MB of tables; θ turning by some 30,000 rad
 // where it is not linear) is refused rather than attempted.
-inline constexpr std::size_t kMaxBendSubSpans = std::size_t{1} << 18;
+inline constexpr std::size_t kMaxBendSubSpans = std::size_t{1} << 16;
 
 // One frame of a bend target: the integral tables, built once per frame, applied per vertex.
 //
 // Where θ is linear in s (degree-1 "points" curves, degree-1 "values" curves with equal
 // weights, blends of these, and wherever every curve holds its end value) the spine integral is
-// in closed form; elsewhere it is 8-point Gauss–Legendre on sub-spans over which θ turns at most
-// 0.5 rad and whose quadrature error was checked below 1e-14 per unit of s. A vertex needs one
+// in closed form. Elsewhere it is 8-point Gauss–Legendre on sub-spans over which θ turns at most
+// 0.5 rad and on which the rule agrees with itself on the two halves to 1e-14 per unit of s (or
+// to the rounding noise of θ, where that is larger); a points curve alone is integrated over its
+// own parameter t (ds = s'(t) dt), so that the nodes need no parameter solve. A vertex needs one
 // binary search and one integral from its span's start, independent of every other vertex, so
 // the result does not depend on the thread count.
 class BendFrame {
@@ -60,20 +62,29 @@ class BendFrame {
     double theta;    // θ(start)
     double cos_int;  // ∫ cos θ from the first entry's start to |start|
     double sin_int;  // ∫ sin θ, likewise
+    double param;    // t(start) when integrating over a points curve's parameter, else 0
     bool linear;     // θ linear over the span: closed form, else quadrature
   };
 
   double theta(double s) const;
+  [[noreturn]] void failTooFast() const;
   // ∫ cos θ and ∫ sin θ from the first entry's start to |s|; |theta_s| is θ(s).
   void integral(double s, double theta_s, double& cos_int, double& sin_int) const;
+  // ∫ cos θ and ∫ sin θ over [a, b] by the 8-point rule, in s or over the parameter from |ta|
+  // to |tb|.
   void quadrature(double a, double b, double& cos_int, double& sin_int) const;
+  void quadratureInParameter(double ta, double tb, double& cos_int, double& sin_int) const;
+  void spanIntegral(double a, double ta, double b, double tb, double& cos_int,
+                    double& sin_int) const;
+  double paramAt(double s) const;
   void addQuadratureSpans(double a, double b, int depth);
 
   int axis_, coord_, in_plane_i_, in_plane_j_;
   const Channel* channel_;
   KeyBlend blend_;
   double angle_scale_;
-  bool points_form_ = false;  // θ needs a parameter solve somewhere
+  bool points_form_ = false;                  // θ needs a parameter solve somewhere
+  const FactorCurve* param_curve_ = nullptr;  // the one points curve of θ, if so
   double origin_, inv_extent_, length_;
   Vec3 pivot_;
   double pivot_cos_int_ = 0, pivot_sin_int_ = 0;  // the integrals up to s_c
