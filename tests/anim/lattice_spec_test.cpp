@@ -5,8 +5,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <fstream>
+
 #include "anim/animation.h"
 #include "core/error.h"
+#include "support/golden.h"
 
 namespace fcd {
 namespace {
@@ -166,6 +169,20 @@ TEST(LatticeSpec, SchemaMistakesInTheFilesWords) {
   json vec = doc(2);
   vec["lattice"] = {{"points", {2, 2, 2}}, {"keys", {{{"frame", 1}, {"offsets", {{1, 2}}}}}}};
   EXPECT_NE(messageOf(vec).find("/lattice/keys/0/offsets/0"), std::string::npos);
+}
+
+TEST(LatticeSpec, TheCommandLineExits65NamingTheLimit) {
+  const test::ScratchDir dir("lattice_limit");
+  json d = doc(2);
+  d["lattice"] = {{"points", {3, 3, 65}}};
+  std::ofstream(dir / "big.json") << d.dump();
+  const test::CliResult r = test::runCli({"validate", dir / "big.json"});
+  EXPECT_EQ(r.code, 65);
+  EXPECT_NE(r.err.find("/lattice/points/2: 65 points exceed the limit of 64 per direction"),
+            std::string::npos)
+      << r.err;
+  // The example in testdata is valid.
+  EXPECT_EQ(test::runCli({"validate", test::testdata("anim/hopping_spoon_lattice.json")}).code, 0);
 }
 
 }  // namespace
