@@ -8,6 +8,7 @@ add_executable(fcdeform_tests
   anim/frame_spec_test.cpp
   anim/key_blend_test.cpp
   anim/schema_messages_test.cpp
+  anim/lattice_spec_test.cpp
   anim/version2_test.cpp
   cli/cli_test.cpp
   cli/dry_run_cli_test.cpp
@@ -21,6 +22,7 @@ add_executable(fcdeform_tests
   deform/combine_test.cpp
   deform/deformer_fast_path_test.cpp
   deform/deformer_test.cpp
+  deform/lattice_test.cpp
   deform/stage_test.cpp
   fsys/dir_test.cpp
   fsys/temp_name_test.cpp
@@ -120,6 +122,11 @@ add_test(NAME interop_blender
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/run_blender_check.sh $<TARGET_FILE:fcdeform>
                  ${PROJECT_SOURCE_DIR}/testdata ${CMAKE_CURRENT_SOURCE_DIR}/interop/blender_check.py)
 set_tests_properties(interop_blender PROPERTIES LABELS interop SKIP_RETURN_CODE 77 TIMEOUT 300)
+# Blender's Lattice modifier agrees with fcdeform's bspline and linear lattices (issue 15).
+add_test(NAME interop_blender_lattice
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/run_lattice_check.sh $<TARGET_FILE:fcdeform>
+                 ${PROJECT_SOURCE_DIR}/testdata ${CMAKE_CURRENT_SOURCE_DIR}/interop/lattice_check.py)
+set_tests_properties(interop_blender_lattice PROPERTIES LABELS interop SKIP_RETURN_CODE 77 TIMEOUT 300)
 # Description version 2 reproduces Blender's Simple Deform with an origin object (label interop).
 add_test(NAME interop_simple_deform
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/run_simple_deform_check.sh $<TARGET_FILE:fcdeform>
