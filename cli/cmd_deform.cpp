@@ -93,7 +93,7 @@ std::string summaryLine(const DeformResult& r, const std::string& out_dir) {
 }
 
 // "frame 12", "frames 1-48x2", or "5 frames" when they are not one range.
-std::string framesText(const std::vector<int>& frames) {
+std::string framesText(const std::vector<double>& frames) {
   FrameSelection s;
   s.frames = frames;
   const std::optional<FrameRange> r = s.asRange();
@@ -101,9 +101,9 @@ std::string framesText(const std::vector<int>& frames) {
   return (r->start == r->end ? "frame " : "frames ") + rangeText(*r);
 }
 
-std::string jsonFrames(const std::vector<int>& frames) {
+std::string jsonFrames(const std::vector<double>& frames) {
   std::string out = "[";
-  for (std::size_t i = 0; i < frames.size(); ++i) out += (i ? "," : "") + std::to_string(frames[i]);
+  for (std::size_t i = 0; i < frames.size(); ++i) out += (i ? "," : "") + frameText(frames[i]);
   return out + "]";
 }
 
@@ -123,7 +123,7 @@ void printDryRun(Context& ctx, const DryRunResult& r, const std::string& out_dir
       if (!p.fill.empty()) {
         e += ",\"fill\":[";
         for (std::size_t i = 0; i < p.fill.size(); ++i)
-          e += std::string(i ? "," : "") + "{\"frame\":" + std::to_string(p.fill[i].frame) +
+          e += std::string(i ? "," : "") + "{\"frame\":" + frameText(p.fill[i].frame) +
                ",\"action\":\"" + actionName(p.fill[i].action) + "\"}";
         e += "]";
       }
@@ -134,7 +134,7 @@ void printDryRun(Context& ctx, const DryRunResult& r, const std::string& out_dir
     }
     for (std::size_t i = 0; i < p.fill.size();) {
       std::size_t j = i;
-      std::vector<int> run;
+      std::vector<double> run;
       while (j < p.fill.size() && p.fill[j].action == p.fill[i].action)
         run.push_back(p.fill[j++].frame);
       (p.fill[i].action == OutputAction::Skip ? frames_whole : frames_to_write) += run.size();

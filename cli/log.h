@@ -20,7 +20,7 @@ class Log {
   // The line error() prints, without its newline.
   std::string errorLine(const std::string& message, int exit_code) const;
   // A frame finished (or was skipped by --resume); |done| of |total| so far.
-  void frame(int frame, const std::string& path, std::size_t bytes, double seconds, bool skipped,
+  void frame(double frame, const std::string& path, std::size_t bytes, double seconds, bool skipped,
              std::size_t done, std::size_t total);
   void finished(std::size_t frames, std::size_t skipped, double seconds);
   // In Json mode, prints |object| (one JSON object, {"event":...}) as a line; else nothing.

@@ -7,6 +7,7 @@ add_executable(fcdeform_tests
   anim/animation_test.cpp
   anim/frame_spec_test.cpp
   anim/key_blend_test.cpp
+  anim/subframes_test.cpp
   anim/schema_messages_test.cpp
   anim/version2_test.cpp
   cli/cli_test.cpp
@@ -45,6 +46,7 @@ add_executable(fcdeform_tests
   job/normals_end_to_end_test.cpp
   job/output_names_test.cpp
   job/point_cache_target_test.cpp
+  job/subframes_job_test.cpp
   nurbs/basis_test.cpp
   nurbs/factor_curve_test.cpp
   nurbs/knots_test.cpp

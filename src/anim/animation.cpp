@@ -115,17 +115,35 @@ class Parser {
     return c;
   }
 
+  // A frame number or step: an integer as before, or any number (subframes) within the limits.
+  double frameValue(const json& j, const std::string& pointer, long long lo, long long hi) const {
+    if (j.is_number_integer()) return integer(j, pointer, lo, hi);
+    const double v = number(j, pointer);
+    if (v < static_cast<double>(lo) || v > static_cast<double>(hi))
+      error(pointer, "value " + j.dump() + " is outside " + std::to_string(lo) + ".." +
+                         std::to_string(hi));
+    return v;
+  }
+
   FrameRange frames(const json& fr) const {
     FrameRange f;
     const int limit = kMaxFrameNumber;
-    f.start = integer(fr["start"], "/frames/start", -limit, limit);
-    f.end = integer(fr["end"], "/frames/end", -limit, limit);
-    if (fr.contains("step")) f.step = integer(fr["step"], "/frames/step", 1, limit);
+    f.start = frameValue(fr["start"], "/frames/start", -limit, limit);
+    f.end = frameValue(fr["end"], "/frames/end", -limit, limit);
+    if (fr.contains("step")) {
+      const json& st = fr["step"];
+      f.step = frameValue(st, "/frames/step", st.is_number_integer() ? 1 : 0, limit);
+      if (!(f.step > 0)) error("/frames/step", "the step must be positive");
+    }
     if (f.end < f.start) error("/frames/end", "end comes before start");
-    const long long count = (static_cast<long long>(f.end) - f.start) / f.step + 1;
-    if (count > kMaxFramesPerRun)
-      error("/frames", std::to_string(count) + " frames exceed the limit of " +
-                           std::to_string(kMaxFramesPerRun));
+    const double count = std::floor((f.end - f.start) / f.step + 1e-9) + 1;
+    if (count > static_cast<double>(kMaxFramesPerRun))
+      error("/frames", std::to_string(static_cast<long long>(count)) +
+                           " frames exceed the limit of " + std::to_string(kMaxFramesPerRun));
+    for (std::size_t i = 0; i < f.count(); ++i)
+      if (!onMilliGrid(f.at(i)))
+        error("/frames", "frame " + json(f.at(i)).dump() +
+                             " is not a multiple of 0.001 (file names carry three decimals)");
     return f;
   }
 

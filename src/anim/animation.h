@@ -11,16 +11,21 @@
 
 #include "anim/space.h"
 #include "anim/target.h"
+#include "core/frame_number.h"
 #include "core/geometry.h"
 #include "core/vec.h"
 #include "nurbs/factor_curve.h"
 
 namespace fcd {
 
+// Frames start + i * step (i = 0, 1, ...) that do not pass |end| by more than 1e-9 * step.
+// Subframes are allowed: any of the three may be non-integer (core/frame_number.h).
 struct FrameRange {
-  int start = 1;
-  int end = 1;
-  int step = 1;
+  double start = 1;
+  double end = 1;
+  double step = 1;
+  std::size_t count() const { return frameCountOf(start, end, step); }
+  double at(std::size_t i) const { return frameAt(start, step, i); }
   friend bool operator==(const FrameRange&, const FrameRange&) = default;
 };
 

@@ -1,6 +1,7 @@
 # Vectors, errors, diagnostics, checksums, boxes: what every layer uses.
 add_library(fcd_core STATIC
   checksum.cpp
+  frame_number.cpp
   file_read.cpp
   geometry.cpp
   nearest.cpp

@@ -6,6 +6,7 @@
 // the sequence and write one file. Whole frames cross the interface, never single vertices.
 #pragma once
 
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <span>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "core/diagnostics.h"
+#include "core/frame_number.h"
 #include "core/vec.h"
 #include "io/byte_sink.h"
 #include "io/format_option.h"
@@ -23,7 +25,7 @@ namespace fcd {
 
 // One deformed frame: positions per vertex and normals per normal slot of the rest mesh.
 struct FrameView {
-  int frame = 0;
+  double frame = 0;  // may be a subframe (1.25)
   double seconds = 0;  // frame / fps
   std::span<const Vec3> positions;
   std::span<const Vec3> normals;
@@ -31,15 +33,19 @@ struct FrameView {
 
 // The whole sequence a run belongs to, fixed by the full frame range (so that chunks of one
 // job agree on it).
+// Frame k is start + k * step (core/frame_number.h); the step may be a fraction of a frame.
 struct SequenceInfo {
   SequenceInfo() = default;
-  SequenceInfo(int first, int last, int every, double rate)
+  SequenceInfo(double first, double last, double every, double rate)
       : start(first), end(last), step(every), fps(rate) {}
 
-  int start = 1, end = 1, step = 1;
+  double start = 1, end = 1, step = 1;
   double fps = 24;
-  std::size_t frameCount() const { return static_cast<std::size_t>((end - start) / step + 1); }
-  std::size_t indexOf(int frame) const { return static_cast<std::size_t>((frame - start) / step); }
+  std::size_t frameCount() const { return frameCountOf(start, end, step); }
+  double frameAt(std::size_t k) const { return fcd::frameAt(start, step, k); }
+  std::size_t indexOf(double frame) const {
+    return static_cast<std::size_t>(std::llround((frame - start) / step));
+  }
 };
 
 // Encoders and writers are made for one rest mesh, which outlives them, and one set of

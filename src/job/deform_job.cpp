@@ -11,7 +11,7 @@
 
 namespace fcd {
 
-std::vector<int> chunkFrames(const std::vector<int>& frames, const Chunk& chunk) {
+std::vector<double> chunkFrames(const std::vector<double>& frames, const Chunk& chunk) {
   if (chunk.count < 1 || chunk.index < 1 || chunk.index > chunk.count)
     fail(ErrorKind::Usage,
          "--chunk " + std::to_string(chunk.index) + "/" + std::to_string(chunk.count),

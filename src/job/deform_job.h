@@ -49,7 +49,7 @@ struct DeformOptions {
 };
 
 struct FrameWritten {
-  int frame = 0;
+  double frame = 0;
   std::string path;
   std::size_t bytes = 0;
   double seconds = 0;     // compute, encode and write
@@ -59,7 +59,7 @@ struct FrameWritten {
 
 // Frames this run wrote that follow each other in the run's range, and the files they went to.
 struct WrittenRun {
-  int first = 0, last = 0;
+  double first = 0, last = 0;
   std::string first_file, last_file;
 };
 
@@ -83,7 +83,7 @@ using FrameCallback = std::function<void(const FrameWritten&)>;
 
 // The frames of |range| that chunk |chunk| covers: the I-th of N contiguous, nearly equal
 // pieces. Throws fcd::Error (Usage) for a chunk outside 1..N.
-std::vector<int> chunkFrames(const std::vector<int>& frames, const Chunk& chunk);
+std::vector<double> chunkFrames(const std::vector<double>& frames, const Chunk& chunk);
 
 // Throws fcd::Error. Everything is checked before the first frame is written; a failure
 // leaves whole files only, and a manifest that vouches for them.

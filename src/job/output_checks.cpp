@@ -35,27 +35,27 @@ void checkOutputNames(const Dir& dir, const std::vector<std::string>& names,
 }
 
 void checkFrameCount(const FrameRange& range) {
-  if (range.step < 1 || range.end < range.start)
+  if (!(range.step > 0) || range.end < range.start)
     fail(ErrorKind::DataInvalid, "frames", "the frame range is empty");
-  const long long count = (static_cast<long long>(range.end) - range.start) / range.step + 1;
-  if (count > kMaxFramesPerRun)
+  const std::size_t count = range.count();
+  if (count > static_cast<std::size_t>(kMaxFramesPerRun))
     fail(ErrorKind::DataInvalid, "frames",
          std::to_string(count) + " frames exceed the limit of " + std::to_string(kMaxFramesPerRun) +
              " per run");
 }
 
-void checkFrameFinite(int frame, std::span<const Vec3> positions, std::span<const Vec3> normals) {
+void checkFrameFinite(double frame, std::span<const Vec3> positions, std::span<const Vec3> normals) {
   auto finite = [](const Vec3& v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
   };
   for (size_t i = 0; i < positions.size(); ++i)
     if (!finite(positions[i]))
-      fail(ErrorKind::DataInvalid, "frame " + std::to_string(frame),
+      fail(ErrorKind::DataInvalid, "frame " + frameText(frame),
            "the deformation of vertex " + std::to_string(i + 1) +
                " is not a finite number (the description's values are too extreme)");
   for (size_t i = 0; i < normals.size(); ++i)
     if (!finite(normals[i]))
-      fail(ErrorKind::DataInvalid, "frame " + std::to_string(frame),
+      fail(ErrorKind::DataInvalid, "frame " + frameText(frame),
            "deformed normal " + std::to_string(i + 1) + " is not a finite number");
 }
 

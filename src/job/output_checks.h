@@ -28,6 +28,6 @@ void checkFrameCount(const FrameRange& range);
 // Throws fcd::Error (DataInvalid) naming |frame| and the vertex when a deformed position or
 // normal is not finite. The limits on descriptions and meshes are meant to make this
 // unreachable; it stops a frame from being written should they miss a case.
-void checkFrameFinite(int frame, std::span<const Vec3> positions, std::span<const Vec3> normals);
+void checkFrameFinite(double frame, std::span<const Vec3> positions, std::span<const Vec3> normals);
 
 }  // namespace fcd

@@ -1,6 +1,7 @@
 #include "job/output_names.h"
 
 #include "core/error.h"
+#include "core/frame_number.h"
 
 namespace fcd {
 
@@ -10,8 +11,8 @@ namespace {
   fail(ErrorKind::Usage, "--name " + pattern, why);
 }
 
-std::string expand(const std::string& pattern, const std::string& stem, int frame,
-                   const std::string& ext) {
+std::string expand(const std::string& pattern, const std::string& stem, double frame,
+                   const std::string& ext, bool decimals) {
   std::string out;
   for (size_t i = 0; i < pattern.size(); ++i) {
     const char c = pattern[i];
@@ -30,14 +31,10 @@ std::string expand(const std::string& pattern, const std::string& stem, int fram
     } else if (field == "ext") {
       out += ext;
     } else if (field == "frame") {
-      out += std::to_string(frame);
+      out += frameName(frame, 0, decimals);
     } else if (field.size() == 8 && field.compare(0, 7, "frame:0") == 0 && field[7] >= '1' &&
                field[7] <= '9') {
-      const int width = field[7] - '0';
-      std::string digits = std::to_string(frame < 0 ? -static_cast<long long>(frame) : frame);
-      if (static_cast<int>(digits.size()) < width)
-        digits.insert(0, static_cast<size_t>(width) - digits.size(), '0');
-      out += (frame < 0 ? "-" : "") + digits;
+      out += frameName(frame, field[7] - '0', decimals);
     } else {
       badPattern(pattern, "unknown field {" + field + "} (use {stem}, {frame}, {frame:04}, {ext})");
     }
@@ -51,12 +48,12 @@ std::string expand(const std::string& pattern, const std::string& stem, int fram
 }  // namespace
 
 void checkNamePattern(const std::string& pattern) {
-  (void)expand(pattern, "stem", 1, "obj");
+  (void)expand(pattern, "stem", 1, "obj", false);
 }
 
-std::string expandNamePattern(const std::string& pattern, const std::string& stem, int frame,
-                              const std::string& ext) {
-  return expand(pattern, stem, frame, ext);
+std::string expandNamePattern(const std::string& pattern, const std::string& stem, double frame,
+                              const std::string& ext, bool decimals) {
+  return expand(pattern, stem, frame, ext, decimals);
 }
 
 bool patternNamesFrame(const std::string& pattern) {

@@ -1,4 +1,6 @@
-// Output file names from a pattern: {stem}, {frame}, {frame:0N} and {ext}. The pattern is
+// Output file names from a pattern: {stem}, {frame}, {frame:0N} and {ext}. In a job with any
+// subframe every frame is named with three decimals ({frame:04} gives 0001.250, 0002.000), so
+// names sort and never depend on which frames a chunk has. The pattern is
 // expanded here, never passed to printf, and the result must be a plain file name inside the
 // output folder (no '/', no "..", no NUL).
 #pragma once
@@ -9,8 +11,9 @@ namespace fcd {
 
 // Throws fcd::Error (Usage) for an unknown field or a name that would leave the folder.
 void checkNamePattern(const std::string& pattern);
-std::string expandNamePattern(const std::string& pattern, const std::string& stem, int frame,
-                              const std::string& ext);
+// |decimals|: the job has a subframe (anySubframe of all its frames).
+std::string expandNamePattern(const std::string& pattern, const std::string& stem, double frame,
+                              const std::string& ext, bool decimals = false);
 
 // Whether |pattern| puts the frame number in the name.
 bool patternNamesFrame(const std::string& pattern);

@@ -30,7 +30,7 @@ struct JobPlan;
 // One frame on its way out: computed by the frame loop, encoded by the target.
 struct FrameSlot {
   std::size_t index = 0;  // into JobPlan::frames
-  int frame = 0;
+  double frame = 0;
   std::vector<Vec3> positions, normals;
   std::vector<Mat3> jacobians;
   std::string bytes;                 // the frame's bytes when they are held (stdout, caches)

@@ -120,7 +120,9 @@ void chooseFrames(const DeformOptions& o, JobPlan& p) {
   } else {
     p.all_frames = o.frames->frames;
     std::sort(p.all_frames.begin(), p.all_frames.end());
-    p.all_frames.erase(std::unique(p.all_frames.begin(), p.all_frames.end()), p.all_frames.end());
+    p.all_frames.erase(std::unique(p.all_frames.begin(), p.all_frames.end(),
+                                   [](double a, double b) { return frameMillis(a) == frameMillis(b); }),
+                       p.all_frames.end());
     if (p.all_frames.empty()) fail(ErrorKind::DataInvalid, "frames", "the frame range is empty");
     if (p.all_frames.size() > static_cast<std::size_t>(kMaxFramesPerRun))
       fail(ErrorKind::DataInvalid, "frames",
@@ -134,6 +136,9 @@ void chooseFrames(const DeformOptions& o, JobPlan& p) {
                "write a per-frame format for a list with gaps");
     // A per-frame format's frames need no range; this one spans them (for messages).
     p.range = range.value_or(FrameRange{p.all_frames.front(), p.all_frames.back(), 1});
+    // Evenly spaced frames are the range's own, start + i * step, so that a sequence file's
+    // header and its frames agree to the bit.
+    if (range) p.all_frames = framesOf(*range);
   }
   p.frames = o.chunk ? chunkFrames(p.all_frames, *o.chunk) : p.all_frames;
   if (p.to_stdout && p.frames.size() != 1)
@@ -147,15 +152,18 @@ void chooseFrames(const DeformOptions& o, JobPlan& p) {
 
 void nameOutputs(const DeformOptions& o, const std::string& pattern, JobPlan& p) {
   if (p.to_stdout) return;
+  // Decided by the whole job, not this chunk, so that chunks name frames as one run does.
+  const bool decimals = anySubframe(p.all_frames);
   if (p.sequence) {
-    p.names.push_back(expandNamePattern(pattern, p.stem, p.range.start, p.ext));
+    p.names.push_back(expandNamePattern(pattern, p.stem, p.range.start, p.ext, decimals));
   } else {
     if (patternNamesFrame(pattern) && !p.frames.empty() && p.frames.front() < 0)
       fail(ErrorKind::Usage, "--frames",
-           "frame " + std::to_string(p.frames.front()) +
+           "frame " + frameText(p.frames.front()) +
                " would get a file name that does not sort before frame 0's; write frames from "
                "0 on (or a point cache, which may start anywhere)");
-    for (int f : p.frames) p.names.push_back(expandNamePattern(pattern, p.stem, f, p.ext));
+    for (double f : p.frames)
+      p.names.push_back(expandNamePattern(pattern, p.stem, f, p.ext, decimals));
   }
   for (const std::string& name : p.names) checkNotReserved(name, pattern);
   if (o.manifest) {
@@ -182,8 +190,8 @@ Manifest identityOf(const DeformOptions& o, const JobPlan& p, const std::string&
       m.options[identityKey(option.name)] = std::to_string(p.options.get(option.name));
   // A frame file's bytes do not depend on the range; a sequence file's do.
   if (p.sequence)
-    m.options["frames"] = std::to_string(p.range.start) + "-" + std::to_string(p.range.end) + "x" +
-                          std::to_string(p.range.step);
+    m.options["frames"] =
+        frameText(p.range.start) + "-" + frameText(p.range.end) + "x" + frameText(p.range.step);
   return m;
 }
 

@@ -23,8 +23,8 @@ struct JobPlan {
   bool to_stdout = false, sequence = false;
   std::string stem, ext;
   FrameRange range;  // the frames as one range (a sequence file's); a list's span otherwise
-  std::vector<int> all_frames;  // the job's frames, increasing
-  std::vector<int> frames;      // this run's part of it (a chunk)
+  std::vector<double> all_frames;  // the job's frames, increasing
+  std::vector<double> frames;      // this run's part of it (a chunk)
   // File names in the output folder: one per frame of |frames|, or the one sequence file.
   std::vector<std::string> names;
   std::unique_ptr<Dir> dir;   // the output folder, opened once; null for standard output

@@ -19,13 +19,13 @@ enum class OutputAction {
 const char* actionName(OutputAction action);
 
 struct PlannedFrame {
-  int frame = 0;
+  double frame = 0;
   OutputAction action = OutputAction::New;
 };
 
 struct PlannedOutput {
   std::string file;         // its path; "-" for standard output
-  std::vector<int> frames;  // the frames of this run it holds (a sequence file: all of them)
+  std::vector<double> frames;  // the frames of this run it holds (a sequence file: all of them)
   OutputAction action = OutputAction::New;
   std::string reason;  // why, in words
   // A point cache: what becomes of each of this run's frames in it (which it fills).

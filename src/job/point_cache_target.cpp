@@ -134,7 +134,7 @@ class PointCacheTarget final : public OutputTarget {
   std::uint64_t fileBytes() const {
     return header_.size() + static_cast<std::uint64_t>(info_.frameCount()) * frame_bytes_;
   }
-  std::uint64_t offsetOf(int frame) const {
+  std::uint64_t offsetOf(double frame) const {
     return header_.size() + static_cast<std::uint64_t>(info_.indexOf(frame)) * frame_bytes_;
   }
 
@@ -160,10 +160,10 @@ class PointCacheTarget final : public OutputTarget {
       if (dir_.stat(final_))
         fail(ErrorKind::CannotCreate, dir_.pathOf(final_),
              "output exists (use --overwrite or --resume)");
-      for (int f : plan_.frames)
+      for (double f : plan_.frames)
         if (const ManifestEntry* e = state.find(f); e && e->file == final_)
           fail(ErrorKind::CannotCreate, dir_.pathOf(final_),
-               "frame " + std::to_string(f) +
+               "frame " + frameText(f) +
                    " is in the file already (use --resume to write only what is missing, or "
                    "--overwrite)");
     }
@@ -177,7 +177,7 @@ class PointCacheTarget final : public OutputTarget {
       d.whole = true;
       d.out.action = OutputAction::Skip;
       d.out.reason = "whole: size and checksum match the manifest";
-      for (int f : plan_.frames) d.out.fill.push_back({f, OutputAction::Skip});
+      for (double f : plan_.frames) d.out.fill.push_back({f, OutputAction::Skip});
       return d;
     }
     // The file the frames are filled in (a symlink is removed and a new file made instead).
@@ -200,7 +200,7 @@ class PointCacheTarget final : public OutputTarget {
                                         : "not in the folder";
     }
     for (std::size_t i = 0; i < plan_.frames.size(); ++i) {
-      const int f = plan_.frames[i];
+      const double f = plan_.frames[i];
       const ManifestEntry* e = state.find(f);
       d.recorded[i] = e && e->file == final_;
       OutputAction a = OutputAction::New;
@@ -219,7 +219,7 @@ class PointCacheTarget final : public OutputTarget {
   // chunk killed between claim and write) are dropped, for --resume to write.
   bool completeIfWhole() {
     const Manifest state = journal_.load();
-    for (int f : plan_.all_frames) {
+    for (double f : plan_.all_frames) {
       const ManifestEntry* e = state.find(f);
       if (!e || e->file != final_) return false;
     }
@@ -228,7 +228,7 @@ class PointCacheTarget final : public OutputTarget {
     whole.update(head);
     bool ok = head == header_;
     std::vector<JournalRecord> drops;
-    for (int f : plan_.all_frames) {
+    for (double f : plan_.all_frames) {
       throwIfCancelled(o_.cancel);
       const std::string bytes = file_->readAt(offsetOf(f), frame_bytes_);
       whole.update(bytes);

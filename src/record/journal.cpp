@@ -11,6 +11,7 @@
 #include <random>
 
 #include "core/checksum.h"
+#include "record/frame_json.h"
 #include "core/error.h"
 #include "fsys/atomic_file.h"
 #include "fsys/dir.h"
@@ -59,12 +60,12 @@ json recordJson(const JournalRecord& r) {
   const ManifestEntry& e = r.entry;
   switch (r.kind) {
     case JournalRecord::Kind::Frame: {
-      json j = {{"frame", e.frame}, {"file", e.file}, {"bytes", e.bytes}, {"checksum", e.checksum}};
+      json j = {{"frame", frameJson(e.frame)}, {"file", e.file}, {"bytes", e.bytes}, {"checksum", e.checksum}};
       if (e.offset) j["offset"] = *e.offset;
       return j;
     }
     case JournalRecord::Kind::Drop:
-      return {{"drop", e.frame}};
+      return {{"drop", frameJson(e.frame)}};
     case JournalRecord::Kind::Complete:
       return {{"complete", {{"file", e.file}, {"bytes", e.bytes}, {"checksum", e.checksum}}}};
     case JournalRecord::Kind::Incomplete:
@@ -75,13 +76,13 @@ json recordJson(const JournalRecord& r) {
 
 // Applies the records after the header to |m|.
 void apply(const std::vector<json>& lines, Manifest& m) {
-  std::map<int, ManifestEntry> frames;
-  for (ManifestEntry& e : m.frames) frames[e.frame] = std::move(e);
+  std::map<long long, ManifestEntry> frames;  // by thousandths of a frame
+  for (ManifestEntry& e : m.frames) frames[frameMillis(e.frame)] = std::move(e);
   for (size_t i = 1; i < lines.size(); ++i) {
     const json& j = lines[i];
     try {
       if (j.contains("drop")) {
-        frames.erase(j.at("drop").get<int>());
+        frames.erase(frameMillis(frameFromJson(j.at("drop"))));
       } else if (j.contains("complete")) {
         const json& c = j.at("complete");
         m.complete = ManifestEntry{0,
@@ -92,13 +93,13 @@ void apply(const std::vector<json>& lines, Manifest& m) {
       } else if (j.contains("incomplete")) {
         m.complete.reset();
       } else {
-        ManifestEntry e{j.at("frame").get<int>(),
+        ManifestEntry e{frameFromJson(j.at("frame")),
                         j.at("file").get<std::string>(),
                         j.at("bytes").get<std::uint64_t>(),
                         j.at("checksum").get<std::string>(),
                         {}};
         if (j.contains("offset")) e.offset = j.at("offset").get<std::uint64_t>();
-        frames[e.frame] = std::move(e);
+        frames[frameMillis(e.frame)] = std::move(e);
       }
     } catch (const json::exception&) {
       break;  // checksummed but not ours: stop, as at a torn line

@@ -26,7 +26,7 @@ struct JournalRecord {
   ManifestEntry entry;  // Frame, Complete; Drop uses entry.frame
 
   static JournalRecord frame(ManifestEntry e) { return {Kind::Frame, std::move(e)}; }
-  static JournalRecord drop(int frame) { return {Kind::Drop, {frame, "", 0, "", {}}}; }
+  static JournalRecord drop(double frame) { return {Kind::Drop, {frame, "", 0, "", {}}}; }
   static JournalRecord completed(ManifestEntry e) { return {Kind::Complete, std::move(e)}; }
   static JournalRecord incomplete() { return {Kind::Incomplete, {}}; }
 };

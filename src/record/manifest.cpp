@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "record/frame_json.h"
 
 namespace fcd {
 
@@ -32,10 +33,12 @@ std::string Manifest::differenceFrom(const Manifest& o) const {
   return "";
 }
 
-const ManifestEntry* Manifest::find(int frame) const {
-  const auto it = std::lower_bound(frames.begin(), frames.end(), frame,
-                                   [](const ManifestEntry& e, int f) { return e.frame < f; });
-  return it != frames.end() && it->frame == frame ? &*it : nullptr;
+const ManifestEntry* Manifest::find(double frame) const {
+  const long long key = frameMillis(frame);  // the frames' own grid, as names are
+  const auto it = std::lower_bound(
+      frames.begin(), frames.end(), key,
+      [](const ManifestEntry& e, long long k) { return frameMillis(e.frame) < k; });
+  return it != frames.end() && frameMillis(it->frame) == key ? &*it : nullptr;
 }
 
 std::string manifestNameFor(const std::string& stem, const std::string& format) {
@@ -46,7 +49,7 @@ namespace {
 
 json entryJson(const ManifestEntry& e, bool with_frame) {
   json j;
-  if (with_frame) j["frame"] = e.frame;
+  if (with_frame) j["frame"] = frameJson(e.frame);
   j["file"] = e.file;
   if (e.offset) j["offset"] = *e.offset;
   j["bytes"] = e.bytes;
@@ -56,7 +59,7 @@ json entryJson(const ManifestEntry& e, bool with_frame) {
 
 ManifestEntry entryFrom(const json& j, bool with_frame) {
   ManifestEntry e;
-  if (with_frame) e.frame = j.at("frame").get<int>();
+  if (with_frame) e.frame = frameFromJson(j.at("frame"));
   e.file = j.at("file").get<std::string>();
   if (j.contains("offset")) e.offset = j.at("offset").get<std::uint64_t>();
   e.bytes = j.at("bytes").get<std::uint64_t>();

@@ -15,7 +15,7 @@
 namespace fcd {
 
 struct ManifestEntry {
-  int frame = 0;
+  double frame = 0;
   std::string file;  // name inside the folder
   std::uint64_t bytes = 0;
   std::string checksum;                 // XXH64 of the bytes, 16 hex digits (xxhsum -H1)
@@ -35,7 +35,7 @@ struct Manifest {
   // What differs between the jobs of |this| (found) and |other| (this run), in words, for an
   // error message: "the description taper_twist.json (checksum ...)"; empty when none.
   std::string differenceFrom(const Manifest& other) const;
-  const ManifestEntry* find(int frame) const;
+  const ManifestEntry* find(double frame) const;
 };
 
 // "<stem>.<format>.manifest.json": one per output kind, so an OBJ sequence and a PC2 of one

@@ -137,16 +137,16 @@ struct PanelData {
 };
 
 // The frames a time-curve panel spans: the description's range and every --frames.
-void timeRange(const Animation& anim, const std::vector<int>& frames, double& lo, double& hi) {
+void timeRange(const Animation& anim, const std::vector<double>& frames, double& lo, double& hi) {
   lo = anim.frames.start;
   hi = anim.frames.end;
-  for (const int f : frames) {
+  for (const double f : frames) {
     lo = std::min(lo, static_cast<double>(f));
     hi = std::max(hi, static_cast<double>(f));
   }
 }
 
-PanelData timePanelData(const Animation& anim, const Channel& ch, const std::vector<int>& frames) {
+PanelData timePanelData(const Animation& anim, const Channel& ch, const std::vector<double>& frames) {
   PanelData d;
   double lo = 0, hi = 0;
   timeRange(anim, frames, lo, hi);
@@ -164,7 +164,7 @@ PanelData timePanelData(const Animation& anim, const Channel& ch, const std::vec
   for (const double f : t) line.points.push_back({f, timeFactor(ch, f, anim.frames)});
   d.keys.push_back(std::move(line));
   d.key_colors.push_back(kInk);
-  for (const int f : frames) {
+  for (const double f : frames) {
     d.blends.push_back(Polyline{{{static_cast<double>(f), timeFactor(ch, f, anim.frames)}}});
     d.blend_colors.push_back(keyColor(keyPosition(anim, ch, f)));
   }
@@ -172,7 +172,7 @@ PanelData timePanelData(const Animation& anim, const Channel& ch, const std::vec
 }
 
 // |scale|: PanelLayout::value_scale, the channel's amplitude.
-PanelData keyPanelData(const Animation& anim, const Channel& ch, const std::vector<int>& frames,
+PanelData keyPanelData(const Animation& anim, const Channel& ch, const std::vector<double>& frames,
                        double scale) {
   PanelData d;
   for (const Key& k : ch.keys) {
@@ -180,14 +180,14 @@ PanelData keyPanelData(const Animation& anim, const Channel& ch, const std::vect
     d.controls.push_back(controlPoints(k.curve, scale));
     d.key_colors.push_back(keyColor(keyPosition(anim, ch, k.frame)));
   }
-  for (const int f : frames) {
+  for (const double f : frames) {
     d.blends.push_back(blendPolyline(ch, keyBlendAt(ch, f, anim.frames)));
     d.blend_colors.push_back(keyColor(keyPosition(anim, ch, f)));
   }
   return d;
 }
 
-PanelData panelData(const Animation& anim, const PanelLayout& p, const std::vector<int>& frames) {
+PanelData panelData(const Animation& anim, const PanelLayout& p, const std::vector<double>& frames) {
   const Channel& ch = channelAt(anim, p.channel);
   return p.kind == PanelKind::Keys ? keyPanelData(anim, ch, frames, p.value_scale)
                                    : timePanelData(anim, ch, frames);
@@ -277,7 +277,7 @@ struct LegendPlan {
 constexpr double kMarkWidth = 20, kMarkText = 26;  // a mark's length; text starts this far in
 
 LegendPlan planLegend(const Animation& anim, const PanelLayout& p, const PanelData& d,
-                      const std::vector<int>& frames, double available_h, const TextMeasure& m) {
+                      const std::vector<double>& frames, double available_h, const TextMeasure& m) {
   const Channel& ch = channelAt(anim, p.channel);
   LegendPlan plan;
   if (p.kind == PanelKind::TimeCurve) {

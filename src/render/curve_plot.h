@@ -21,7 +21,7 @@
 namespace fcd {
 
 struct PlotOptions {
-  std::vector<int> frames;    // blended curves drawn dashed at these frames
+  std::vector<double> frames;    // blended curves drawn dashed at these frames
   int width = 0, height = 0;  // pixels; 0: kPlotPanelWidth x kPlotPanelHeight per panel
 };
 

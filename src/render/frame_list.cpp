@@ -5,18 +5,18 @@
 
 namespace fcd {
 
-std::vector<int> spreadFrames(const FrameRange& range, int count) {
-  const long long n = (static_cast<long long>(range.end) - range.start) / range.step + 1;
-  std::vector<int> out;
+std::vector<double> spreadFrames(const FrameRange& range, int count) {
+  const auto n = static_cast<long long>(range.count());
+  std::vector<double> out;
   if (n <= count || count == 1) {
     for (long long i = 0; i < std::min<long long>(n, count); ++i)
-      out.push_back(static_cast<int>(range.start + i * range.step));
+      out.push_back(range.at(static_cast<std::size_t>(i)));
     return out;
   }
   for (int i = 0; i < count; ++i) {
     const long long index = std::llround(static_cast<double>(i) * static_cast<double>(n - 1) /
                                          static_cast<double>(count - 1));
-    out.push_back(static_cast<int>(range.start + index * range.step));
+    out.push_back(range.at(static_cast<std::size_t>(index)));
   }
   return out;
 }

@@ -13,6 +13,6 @@ namespace fcd {
 
 // |count| frames spread evenly over |range|, first and last included (fewer when the range
 // has fewer frames).
-std::vector<int> spreadFrames(const FrameRange& range, int count);
+std::vector<double> spreadFrames(const FrameRange& range, int count);
 
 }  // namespace fcd

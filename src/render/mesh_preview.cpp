@@ -81,7 +81,7 @@ void inParallel(size_t n, int thread_count, const Job& job) {
 // The rest pose first, then each frame, evaluated by the kernel `deform` uses.
 // |domain| receives the deformer's normalised domain.
 std::vector<ViewPositions> evaluateFrames(const Animation& anim, const Mesh& rest,
-                                          const std::vector<int>& frames, const ViewBasis& basis,
+                                          const std::vector<double>& frames, const ViewBasis& basis,
                                           int threads, Diagnostics& diag, DomainMap& domain) {
   const Deformer deformer(anim, rest.positions, DeformerOptions{}, diag);
   domain = deformer.domain();
@@ -93,12 +93,12 @@ std::vector<ViewPositions> evaluateFrames(const Animation& anim, const Mesh& res
     }
     std::vector<Vec3> positions(rest.positions.size());
     deformer.evaluate(frames[i - 1], positions, {});
-    out[i] = project(positions, basis, "frame " + std::to_string(frames[i - 1]));
+    out[i] = project(positions, basis, "frame " + frameText(frames[i - 1]));
   });
   return out;
 }
 
-std::vector<PreviewCell> layoutCells(const std::vector<int>& frames, int& width, int& height) {
+std::vector<PreviewCell> layoutCells(const std::vector<double>& frames, int& width, int& height) {
   const int n = static_cast<int>(frames.size());
   const int cols = n <= 6 ? n : static_cast<int>(std::ceil(std::sqrt(1.5 * n)));
   const int rows = (n + cols - 1) / cols;
@@ -444,7 +444,7 @@ Vec2 PreviewLayout::toPixel(size_t cell, Vec3 p) const {
 std::string renderPreview(const Animation& anim, const Mesh& rest, const PreviewOptions& options,
                           PictureFormat format, Diagnostics& diag, PreviewLayout* layout_out) {
   PreviewLayout layout;
-  const std::vector<int> frames =
+  const std::vector<double> frames =
       options.frames.empty() ? spreadFrames(anim.frames, kPreviewDefaultFrames) : options.frames;
   if (frames.size() > kMaxPreviewFrames)
     fail(ErrorKind::Usage, "--frames",

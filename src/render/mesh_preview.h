@@ -20,7 +20,7 @@
 namespace fcd {
 
 struct PreviewOptions {
-  std::vector<int> frames;  // empty: kPreviewDefaultFrames spread over the range
+  std::vector<double> frames;  // empty: kPreviewDefaultFrames spread over the range
   View view = View::Front;
   int width = 0, height = 0;  // pixels; 0: kPreviewCellSize square per cell
   bool show_domain = false;   // draw the domain box, pivot and u, v, w axes

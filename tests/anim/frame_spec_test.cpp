@@ -13,9 +13,9 @@ TEST(FrameSpec, Forms) {
   EXPECT_EQ(parseFrameSpec("1-48"), (FrameRange{1, 48, 1}));
   EXPECT_EQ(parseFrameSpec("1-48x2"), (FrameRange{1, 48, 2}));
   EXPECT_EQ(parseFrameSpec("-5--2"), (FrameRange{-5, -2, 1}));
-  EXPECT_EQ(framesOf({1, 48, 23}), (std::vector<int>{1, 24, 47}));
-  EXPECT_EQ(framesOf({-2, 1, 1}), (std::vector<int>{-2, -1, 0, 1}));
-  EXPECT_EQ(framesOf({5, 5, 3}), (std::vector<int>{5}));
+  EXPECT_EQ(framesOf({1, 48, 23}), (std::vector<double>{1, 24, 47}));
+  EXPECT_EQ(framesOf({-2, 1, 1}), (std::vector<double>{-2, -1, 0, 1}));
+  EXPECT_EQ(framesOf({5, 5, 3}), (std::vector<double>{5}));
 }
 
 TEST(FrameSpec, ErrorsAreUsageNamingTheOption) {

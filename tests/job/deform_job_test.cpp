@@ -28,8 +28,8 @@ DeformOptions spotJob(const std::string& out) {
 }
 
 TEST(ChunkFrames, PiecesAreContiguousNearlyEqualAndCoverTheRange) {
-  const std::vector<int> frames = framesOf({1, 10, 1});
-  std::vector<int> joined;
+  const std::vector<double> frames = framesOf({1, 10, 1});
+  std::vector<double> joined;
   for (int i = 1; i <= 3; ++i) {
     const auto part = chunkFrames(frames, {i, 3});
     EXPECT_GE(part.size(), 3u);
@@ -47,7 +47,7 @@ TEST(FrameSpec, ParsesRangesWithSteps) {
   EXPECT_EQ(parseFrameSpec("1-48"), (FrameRange{1, 48, 1}));
   EXPECT_EQ(parseFrameSpec("1-48x4"), (FrameRange{1, 48, 4}));
   EXPECT_EQ(parseFrameSpec("-5--1"), (FrameRange{-5, -1, 1}));
-  EXPECT_EQ(framesOf(parseFrameSpec("1-10x4")), (std::vector<int>{1, 5, 9}));
+  EXPECT_EQ(framesOf(parseFrameSpec("1-10x4")), (std::vector<double>{1, 5, 9}));
   for (const char* bad : {"", "a", "5-1", "1-10x0", "1-2-3", "0-1000000000000"})
     EXPECT_THROW(parseFrameSpec(bad), Error) << bad;
 }
@@ -117,11 +117,11 @@ TEST(DeformJob, ResumeRewritesOnlyWhatTheManifestDoesNotVouchFor) {
   writeFileAtomic(out / "spot.0002.obj", bad);
   std::filesystem::remove(out / "spot.0003.obj");
   o.resume = true;
-  std::vector<int> written, skipped;
+  std::vector<double> written, skipped;
   runDeform(o, builtinFormats(), diag,
             [&](const FrameWritten& f) { (f.skipped ? skipped : written).push_back(f.frame); });
-  EXPECT_EQ(written, (std::vector<int>{2, 3}));
-  EXPECT_EQ(skipped, (std::vector<int>{1, 4}));
+  EXPECT_EQ(written, (std::vector<double>{2, 3}));
+  EXPECT_EQ(skipped, (std::vector<double>{1, 4}));
   EXPECT_EQ(test::readText(out / "spot.0002.obj"), good2);
   const Manifest m = readJobRecord(out / "spot.obj.manifest.json");
   ASSERT_EQ(m.frames.size(), 4u);

@@ -108,11 +108,11 @@ TEST(DryRun, ResumeSaysSkipMissingAndDamagedAsTheRunThenDoes) {
                                                   "new 5", "new 6"}));
   EXPECT_EQ(snapshot(out.path()), before) << "the dry run wrote something";
   // The run does what the dry run said: it writes exactly the frames not marked skip.
-  std::vector<int> written;
+  std::vector<double> written;
   runDeform(o, builtinFormats(), diag, [&](const FrameWritten& f) {
     if (!f.skipped) written.push_back(f.frame);
   });
-  EXPECT_EQ(written, (std::vector<int>{2, 3, 5, 6}));
+  EXPECT_EQ(written, (std::vector<double>{2, 3, 5, 6}));
   EXPECT_EQ(actions(planDeform(o, builtinFormats(), diag)),
             (std::vector<std::string>{"skip 1", "skip 2", "skip 3", "skip 4", "skip 5", "skip 6"}));
 }
@@ -207,7 +207,7 @@ TEST(DryRun, GlbIsOneFile) {
   DryRunResult r = planDeform(o, builtinFormats(), diag);
   ASSERT_EQ(r.outputs.size(), 1u);
   EXPECT_EQ(r.outputs[0].action, OutputAction::New);
-  EXPECT_EQ(r.outputs[0].frames, (std::vector<int>{1, 2, 3, 4}));
+  EXPECT_EQ(r.outputs[0].frames, (std::vector<double>{1, 2, 3, 4}));
   runDeform(o, builtinFormats(), diag);
   o.resume = true;
   EXPECT_EQ(planDeform(o, builtinFormats(), diag).outputs[0].action, OutputAction::Skip);
@@ -243,7 +243,7 @@ TEST(FrameListDeform, ChunksSplitTheList) {
   ScratchDir whole("list-whole"), parts("list-parts");
   Diagnostics diag;
   runDeform(cubeJob(whole.str(), "2,4,9-11,30"), builtinFormats(), diag);
-  std::vector<int> seen;
+  std::vector<double> seen;
   for (int i : {1, 2, 3}) {
     DeformOptions c = cubeJob(parts.str(), "2,4,9-11,30");
     c.chunk = Chunk{i, 3};
@@ -252,7 +252,7 @@ TEST(FrameListDeform, ChunksSplitTheList) {
     for (const PlannedOutput& p : plan.outputs) seen.push_back(p.frames[0]);
     runDeform(c, builtinFormats(), diag);
   }
-  EXPECT_EQ(seen, (std::vector<int>{2, 4, 9, 10, 11, 30}));
+  EXPECT_EQ(seen, (std::vector<double>{2, 4, 9, 10, 11, 30}));
   ASSERT_EQ(test::listDir(whole.path()), test::listDir(parts.path()));
   for (const std::string& name : test::listDir(whole.path()))
     EXPECT_EQ(test::readText(whole / name), test::readText(parts / name)) << name;
@@ -273,7 +273,7 @@ TEST(FrameListDeform, SequenceFormatsTakeOnlyOneRange) {
     // A list that is one range is that range.
     o.frames = FrameSelection::parse("1,3,5,7");
     const DryRunResult r = planDeform(o, builtinFormats(), diag);
-    EXPECT_EQ(r.outputs.at(0).frames, (std::vector<int>{1, 3, 5, 7})) << format;
+    EXPECT_EQ(r.outputs.at(0).frames, (std::vector<double>{1, 3, 5, 7})) << format;
   }
   EXPECT_TRUE(test::listDir(out.path()).empty());
 }
@@ -283,11 +283,11 @@ TEST(FrameListDeform, OneParserForDeformPlotAndPreview) {
   for (const char* text : {"1-10x2,15,20-22", "5,1-3,5", "-2", "7"})
     EXPECT_EQ(FrameSelection::parse(text).frames, parseFrameList(text)) << text;
   EXPECT_EQ(FrameSelection::parse("1-10x2,15,20-22").frames,
-            (std::vector<int>{1, 3, 5, 7, 9, 15, 20, 21, 22}));
+            (std::vector<double>{1, 3, 5, 7, 9, 15, 20, 21, 22}));
   EXPECT_EQ(FrameSelection::parse("1,3,5").asRange(), (FrameRange{1, 5, 2}));
   EXPECT_EQ(FrameSelection::parse("5,1,3").asRange(), (FrameRange{1, 5, 2}));
   EXPECT_FALSE(FrameSelection::parse("1,2,4").asRange());
-  EXPECT_EQ(FrameSelection(FrameRange{1, 11, 3}).frames, (std::vector<int>{1, 4, 7, 10}));
+  EXPECT_EQ(FrameSelection(FrameRange{1, 11, 3}).frames, (std::vector<double>{1, 4, 7, 10}));
   for (const char* bad : {"1,,2", "1-", "a,1", ","}) {
     ErrorKind kind{};
     errorOf([&] { FrameSelection::parse(bad); }, &kind);

@@ -51,7 +51,7 @@ const Reference& reference() {
   return r;
 }
 
-DeformResult run(DeformOptions o, std::vector<int>* written = nullptr) {
+DeformResult run(DeformOptions o, std::vector<double>* written = nullptr) {
   Diagnostics diag;
   return runDeform(o, builtinFormats(), diag, [&](const FrameWritten& f) {
     if (written && !f.skipped) written->push_back(f.frame);
@@ -89,7 +89,7 @@ TEST(PointCacheTarget, OverwriteChunksOnACompleteCacheGiveItsBytes) {
     DeformOptions o = cacheJob(out.str());
     o.chunk = Chunk{i, 4};
     o.overwrite = true;
-    std::vector<int> written;
+    std::vector<double> written;
     run(o, &written);
     EXPECT_EQ(written.size(), 3u) << "--overwrite writes the chunk's frames";
     EXPECT_EQ(readText(out / "spot.pc2"), reference().pc2) << "after chunk " << i;
@@ -105,7 +105,7 @@ TEST(PointCacheTarget, ResumeRewritesTheFramesADamagedCacheGotWrong) {
   DeformOptions resume = cacheJob(out.str());
   resume.resume = true;
 
-  std::vector<int> written;
+  std::vector<double> written;
   run(resume, &written);
   EXPECT_TRUE(written.empty()) << "a whole cache is kept";
 
@@ -114,13 +114,13 @@ TEST(PointCacheTarget, ResumeRewritesTheFramesADamagedCacheGotWrong) {
   std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
   written.clear();
   run(resume, &written);
-  EXPECT_EQ(written, (std::vector<int>{5}));
+  EXPECT_EQ(written, (std::vector<double>{5}));
   EXPECT_EQ(readText(path), reference().pc2);
 
   fs::resize_file(path, header + 7 * frame_bytes + 10);  // frames 8 to 12 lost, 8 torn
   written.clear();
   run(resume, &written);
-  EXPECT_EQ(written, (std::vector<int>{8, 9, 10, 11, 12}));
+  EXPECT_EQ(written, (std::vector<double>{8, 9, 10, 11, 12}));
   EXPECT_EQ(readText(path), reference().pc2);
 
   // Another job's cache copied over it: the frames whose bytes differ are rewritten (frame 1,
@@ -131,7 +131,7 @@ TEST(PointCacheTarget, ResumeRewritesTheFramesADamagedCacheGotWrong) {
   other.out_dir = elsewhere.str();
   run(other);
   const std::string foreign = readText(elsewhere / "spot.pc2");
-  std::vector<int> differing;
+  std::vector<double> differing;
   for (int f = 1; f <= 12; ++f)
     if (foreign.compare(header + (f - 1) * frame_bytes, frame_bytes, reference().pc2,
                         header + (f - 1) * frame_bytes, frame_bytes) != 0)
@@ -171,9 +171,9 @@ TEST(PointCacheTarget, ClaimsTheFileDoesNotHoldAreNotCompletedButResumed) {
   DeformOptions second = cacheJob(out.str());
   second.chunk = Chunk{2, 2};
   second.resume = true;
-  std::vector<int> written;
+  std::vector<double> written;
   run(second, &written);
-  EXPECT_EQ(written, (std::vector<int>{7, 8, 9, 10, 11, 12}));
+  EXPECT_EQ(written, (std::vector<double>{7, 8, 9, 10, 11, 12}));
   EXPECT_EQ(readText(out / "spot.pc2"), reference().pc2);
 }
 
@@ -189,7 +189,7 @@ TEST(PointCacheTarget, AnObjSequenceAndACacheOfOneMeshKeepApart) {
   run(pc2);
   EXPECT_EQ(readText(out / "spot.pc2"), reference().pc2);
   obj.resume = true;
-  std::vector<int> written;
+  std::vector<double> written;
   run(obj, &written);
   EXPECT_TRUE(written.empty()) << "the PC2 run made the OBJ sequence be redone";
   EXPECT_EQ(readJobRecord(out / "spot.obj.manifest.json").frames.size(), 12u);

@@ -44,8 +44,8 @@ struct Folder {
   Journal make(const Manifest& m = job()) { return Journal(dir, manifest, m); }
 };
 
-std::vector<int> framesOf(const Manifest& m) {
-  std::vector<int> out;
+std::vector<double> framesOf(const Manifest& m) {
+  std::vector<double> out;
   for (const ManifestEntry& e : m.frames) out.push_back(e.frame);
   return out;
 }
@@ -68,14 +68,14 @@ TEST(Journal, WhatIsAppendedIsThereForTheNextRunWithoutACompaction) {
   bool fresh = true;
   const Manifest m = next.open(false, fresh);
   EXPECT_FALSE(fresh);
-  EXPECT_EQ(framesOf(m), (std::vector<int>{1, 2, 3}));
+  EXPECT_EQ(framesOf(m), (std::vector<double>{1, 2, 3}));
   EXPECT_EQ(m.find(2)->checksum, entry(2).checksum);
   // The same state through the reader compare uses, then compaction folds it into the manifest.
-  EXPECT_EQ(framesOf(readJobRecord(f.scratch / f.manifest)), (std::vector<int>{1, 2, 3}));
+  EXPECT_EQ(framesOf(readJobRecord(f.scratch / f.manifest)), (std::vector<double>{1, 2, 3}));
   next.compact();
   EXPECT_FALSE(fs::exists(f.scratch / f.journal));
   EXPECT_EQ(framesOf(parseManifest(readText(f.scratch / f.manifest), "m")),
-            (std::vector<int>{1, 2, 3}));
+            (std::vector<double>{1, 2, 3}));
 }
 
 TEST(Journal, DropsAndCompletionAreRecordsToo) {
@@ -87,7 +87,7 @@ TEST(Journal, DropsAndCompletionAreRecordsToo) {
   j.append({JournalRecord::frame(entry(1)), JournalRecord::frame(entry(2)), JournalRecord::drop(1),
             JournalRecord::completed({0, "spot.pc2", 9, "x", {}})});
   Manifest m = j.load();
-  EXPECT_EQ(framesOf(m), (std::vector<int>{2}));
+  EXPECT_EQ(framesOf(m), (std::vector<double>{2}));
   ASSERT_TRUE(m.complete);
   EXPECT_EQ(m.complete->file, "spot.pc2");
   j.append({JournalRecord::incomplete()});
@@ -108,14 +108,14 @@ TEST(Journal, ATornLastLineIsIgnoredAndCutBeforeTheNextAppend) {
   std::ofstream(f.scratch / f.journal, std::ios::app) << "{\"frame\":2,\"file\":\"spot.2.o";
   Journal j = f.make();
   bool fresh = false;
-  EXPECT_EQ(framesOf(j.open(false, fresh)), (std::vector<int>{1}));
+  EXPECT_EQ(framesOf(j.open(false, fresh)), (std::vector<double>{1}));
   j.append({JournalRecord::frame(entry(3))});
-  EXPECT_EQ(framesOf(j.load()), (std::vector<int>{1, 3}));
+  EXPECT_EQ(framesOf(j.load()), (std::vector<double>{1, 3}));
   // A line whose checksum fails ends what is believed, as a torn one does.
   std::string text = readText(f.scratch / f.journal);
   text[text.rfind("spot.3") + 5] = '4';
   std::ofstream(f.scratch / f.journal, std::ios::trunc) << text;
-  EXPECT_EQ(framesOf(j.load()), (std::vector<int>{1}));
+  EXPECT_EQ(framesOf(j.load()), (std::vector<double>{1}));
 }
 
 // Compaction writes the manifest, then removes the journal. Killed between the two, the old
@@ -131,10 +131,10 @@ TEST(Journal, AJournalLeftFromBeforeACompactionIsIgnored) {
   j.append({JournalRecord::drop(2)});
   j.compact();
   std::ofstream(f.scratch / f.journal) << old_journal;  // as if the removal never happened
-  EXPECT_EQ(framesOf(j.load()), (std::vector<int>{1})) << "frame 2 was dropped; it stays dropped";
+  EXPECT_EQ(framesOf(j.load()), (std::vector<double>{1})) << "frame 2 was dropped; it stays dropped";
   // And the next append replaces the stale journal instead of adding to it.
   j.append({JournalRecord::frame(entry(5))});
-  EXPECT_EQ(framesOf(j.load()), (std::vector<int>{1, 5}));
+  EXPECT_EQ(framesOf(j.load()), (std::vector<double>{1, 5}));
 }
 
 // Issue 11 (4): two jobs in one folder mixed silently. Another job's record is refused, naming
@@ -193,10 +193,10 @@ TEST(Journal, ChunksAppendAcrossEachOthersCompactions) {
   a.compact();
   b.append({JournalRecord::frame(entry(3))});
   a.append({JournalRecord::frame(entry(4))});
-  EXPECT_EQ(framesOf(readJobRecord(f.scratch / f.manifest)), (std::vector<int>{1, 2, 3, 4}));
+  EXPECT_EQ(framesOf(readJobRecord(f.scratch / f.manifest)), (std::vector<double>{1, 2, 3, 4}));
   b.compact();
   EXPECT_EQ(framesOf(parseManifest(readText(f.scratch / f.manifest), "m")),
-            (std::vector<int>{1, 2, 3, 4}));
+            (std::vector<double>{1, 2, 3, 4}));
 }
 
 }  // namespace

@@ -8,10 +8,10 @@ namespace fcd {
 namespace {
 
 TEST(FrameList, ParsesItemsAndRanges) {
-  EXPECT_EQ(parseFrameList("1,12,24", 16), (std::vector<int>{1, 12, 24}));
-  EXPECT_EQ(parseFrameList("1-48x12", 16), (std::vector<int>{1, 13, 25, 37}));
-  EXPECT_EQ(parseFrameList("5,1-3,5", 16), (std::vector<int>{5, 1, 2, 3}));
-  EXPECT_EQ(parseFrameList("-2", 16), (std::vector<int>{-2}));
+  EXPECT_EQ(parseFrameList("1,12,24", 16), (std::vector<double>{1, 12, 24}));
+  EXPECT_EQ(parseFrameList("1-48x12", 16), (std::vector<double>{1, 13, 25, 37}));
+  EXPECT_EQ(parseFrameList("5,1-3,5", 16), (std::vector<double>{5, 1, 2, 3}));
+  EXPECT_EQ(parseFrameList("-2", 16), (std::vector<double>{-2}));
 }
 
 TEST(FrameList, RejectsBadLists) {
@@ -27,11 +27,11 @@ TEST(FrameList, RejectsBadLists) {
 }
 
 TEST(FrameList, SpreadsFramesOverTheRange) {
-  EXPECT_EQ(spreadFrames({1, 48, 1}, 4), (std::vector<int>{1, 17, 32, 48}));
-  EXPECT_EQ(spreadFrames({1, 3, 1}, 4), (std::vector<int>{1, 2, 3}));
-  EXPECT_EQ(spreadFrames({0, 100, 10}, 3), (std::vector<int>{0, 50, 100}));
-  EXPECT_EQ(spreadFrames({7, 7, 1}, 4), (std::vector<int>{7}));
-  EXPECT_EQ(spreadFrames({1, 10, 1}, 1), (std::vector<int>{1}));
+  EXPECT_EQ(spreadFrames({1, 48, 1}, 4), (std::vector<double>{1, 17, 32, 48}));
+  EXPECT_EQ(spreadFrames({1, 3, 1}, 4), (std::vector<double>{1, 2, 3}));
+  EXPECT_EQ(spreadFrames({0, 100, 10}, 3), (std::vector<double>{0, 50, 100}));
+  EXPECT_EQ(spreadFrames({7, 7, 1}, 4), (std::vector<double>{7}));
+  EXPECT_EQ(spreadFrames({1, 10, 1}, 1), (std::vector<double>{1}));
 }
 
 }  // namespace

@@ -234,7 +234,7 @@ class GlbWriter final : public SequenceWriter {
         target["NORMAL"] = b.add(normal_deltas_.data() + k * rest_normals_.size(), points, 3, false,
                                  kArrayBuffer, false);
       prim.targets.push_back(target);
-      names.emplace_back("frame " + std::to_string(info_.start + static_cast<int>(k) * info_.step));
+      names.emplace_back("frame " + frameText(info_.frameAt(k)));
     }
     mesh.primitives.push_back(prim);
     mesh.weights.assign(frames, 0.0);
@@ -243,8 +243,7 @@ class GlbWriter final : public SequenceWriter {
     // (made row by row as they are written: frames x frames floats).
     times_.resize(frames);
     for (std::size_t k = 0; k < frames; ++k)
-      times_[k] =
-          static_cast<float>((info_.start + static_cast<double>(k) * info_.step) / info_.fps);
+      times_[k] = static_cast<float>(info_.frameAt(k) / info_.fps);
     tinygltf::AnimationSampler sampler;
     sampler.input = b.add(times_.data(), frames, 1, false, 0, true);
     sampler.output = b.add(nullptr, frames * frames, 1, false, 0, false, nullptr, nullptr,

@@ -15,9 +15,7 @@ std::string mddHeader(std::size_t points, const SequenceInfo& info) {
   appendI32(header, static_cast<std::int32_t>(frames), true);
   appendI32(header, static_cast<std::int32_t>(points), true);
   for (std::size_t i = 0; i < frames; ++i)
-    appendF32(header,
-              static_cast<float>((info.start + static_cast<double>(i) * info.step) / info.fps),
-              true);
+    appendF32(header, static_cast<float>(info.frameAt(i) / info.fps), true);
   return header;
 }
 

@@ -16,7 +16,9 @@ std::string pc2Header(std::size_t points, const SequenceInfo& info) {
   appendI32(header, 1);
   appendI32(header, static_cast<std::int32_t>(points));
   appendF32(header, static_cast<float>(info.start));
-  appendF32(header, static_cast<float>(info.step));
+  // Blender's Mesh Cache reads the rate as frames between samples, so 0.25 plays subframes; one
+  // sample has no spacing, and 1 is what readers expect there.
+  appendF32(header, static_cast<float>(info.frameCount() == 1 ? 1.0 : info.step));
   appendI32(header, static_cast<std::int32_t>(info.frameCount()));
   return header;
 }
