@@ -181,7 +181,7 @@ void setupDeform(CLI::App& app, Context& ctx) {
       ->required();
   cmd->add_option("--frames", args->frames,
                   "Frames to write: N, A-B, A-BxK (every K-th), or a list of them: 1-10x2,15 "
-                  "(pc2, mdd and glb take one range)");
+                  "(pc2, mdd and glb take one range); subframes too: 1-12x0.25, 1.5");
   cmd->add_option("--chunk", args->chunk,
                   "Write only the I-th of N contiguous, nearly equal pieces of the range (I/N)");
   cmd->add_option("--normals", args->normals,

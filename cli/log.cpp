@@ -51,17 +51,18 @@ void Log::error(const std::string& message, int exit_code) {
   err_ << errorLine(message, exit_code) << "\n";
 }
 
-void Log::frame(double frame, const std::string& path, std::size_t bytes, double seconds, bool skipped,
-                std::size_t done, std::size_t total) {
+void Log::frame(double frame, const std::string& path, std::size_t bytes, double seconds,
+                bool skipped, std::size_t done, std::size_t total) {
   if (mode_ == LogMode::Json) {
     char secs[32];
     std::snprintf(secs, sizeof secs, "%.6f", seconds);
     err_ << "{\"event\":\"" << (skipped ? "frame_skipped" : "frame_written")
-         << "\",\"frame\":" << frameText(frame) << ",\"file\":" << jsonQuote(path) << ",\"bytes\":" << bytes
-         << ",\"seconds\":" << secs << "}\n";
+         << "\",\"frame\":" << frameText(frame) << ",\"file\":" << jsonQuote(path)
+         << ",\"bytes\":" << bytes << ",\"seconds\":" << secs << "}\n";
   } else if (mode_ == LogMode::Verbose) {
-    err_ << "fcdeform: frame " << frameText(frame) << (skipped ? " complete already: " : " written: ") << path
-         << " (" << bytes << " bytes, " << seconds << " s)\n";
+    err_ << "fcdeform: frame " << frameText(frame)
+         << (skipped ? " complete already: " : " written: ") << path << " (" << bytes << " bytes, "
+         << seconds << " s)\n";
   } else if (bar_) {
     const int width = 30;
     const int filled = total ? static_cast<int>(width * done / total) : width;

@@ -120,8 +120,8 @@ class Parser {
     if (j.is_number_integer()) return integer(j, pointer, lo, hi);
     const double v = number(j, pointer);
     if (v < static_cast<double>(lo) || v > static_cast<double>(hi))
-      error(pointer, "value " + j.dump() + " is outside " + std::to_string(lo) + ".." +
-                         std::to_string(hi));
+      error(pointer,
+            "value " + j.dump() + " is outside " + std::to_string(lo) + ".." + std::to_string(hi));
     return v;
   }
 

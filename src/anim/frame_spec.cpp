@@ -148,9 +148,9 @@ std::optional<FrameRange> FrameSelection::asRange() const {
   for (size_t i = 2; i < sorted.size(); ++i)
     if (frameMillis(sorted[i]) - frameMillis(sorted[i - 1]) != step) return std::nullopt;
   // An integer step stays exact; a subframe step is the span's share, as a user would type it.
-  const double k = step % 1000 == 0 ? static_cast<double>(step / 1000)
-                                    : (sorted.back() - sorted.front()) /
-                                          static_cast<double>(sorted.size() - 1);
+  const double k = step % 1000 == 0
+                       ? static_cast<double>(step / 1000)
+                       : (sorted.back() - sorted.front()) / static_cast<double>(sorted.size() - 1);
   return FrameRange{sorted.front(), sorted.back(), k};
 }
 

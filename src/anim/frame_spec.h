@@ -1,6 +1,6 @@
 // Frames as users type them: a range "12", "1-48", "1-48x2" (every second frame), "1-12x0.25"
-// (four samples per frame), "1.5", or a list of ranges "1-10x2,15,20-22". `deform`, `plot` and `preview` all read --frames with
-// parseFrameList.
+// (four samples per frame), "1.5", or a list of ranges "1-10x2,15,20-22". `deform`, `plot` and
+// `preview` all read --frames with parseFrameList.
 #pragma once
 
 #include <cstddef>
@@ -13,7 +13,8 @@
 namespace fcd {
 
 // Throws fcd::Error: Usage when |spec| is not a range or one of its frames is not a multiple of
-// 0.001, DataInvalid when it is one beyond the limits (frame numbers within ±kMaxFrameNumber, at most kMaxFramesPerRun frames).
+// 0.001, DataInvalid when it is one beyond the limits (frame numbers within ±kMaxFrameNumber, at
+// most kMaxFramesPerRun frames).
 FrameRange parseFrameSpec(const std::string& spec);
 
 // The frames of |range| in order.
@@ -31,7 +32,7 @@ std::vector<double> parseFrameList(
 // FrameRange converts to it, so a range can be given wherever a list is taken.
 struct FrameSelection {
   std::vector<double> frames;  // in the order given, no duplicates
-  std::string spec;         // as typed, for messages ("1-10x2,15")
+  std::string spec;            // as typed, for messages ("1-10x2,15")
 
   FrameSelection() = default;
   FrameSelection(const FrameRange& range);  // NOLINT: implicit on purpose

@@ -25,7 +25,7 @@ namespace fcd {
 
 // One deformed frame: positions per vertex and normals per normal slot of the rest mesh.
 struct FrameView {
-  double frame = 0;  // may be a subframe (1.25)
+  double frame = 0;    // may be a subframe (1.25)
   double seconds = 0;  // frame / fps
   std::span<const Vec3> positions;
   std::span<const Vec3> normals;

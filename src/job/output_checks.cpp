@@ -44,7 +44,8 @@ void checkFrameCount(const FrameRange& range) {
              " per run");
 }
 
-void checkFrameFinite(double frame, std::span<const Vec3> positions, std::span<const Vec3> normals) {
+void checkFrameFinite(double frame, std::span<const Vec3> positions,
+                      std::span<const Vec3> normals) {
   auto finite = [](const Vec3& v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
   };

@@ -120,9 +120,10 @@ void chooseFrames(const DeformOptions& o, JobPlan& p) {
   } else {
     p.all_frames = o.frames->frames;
     std::sort(p.all_frames.begin(), p.all_frames.end());
-    p.all_frames.erase(std::unique(p.all_frames.begin(), p.all_frames.end(),
-                                   [](double a, double b) { return frameMillis(a) == frameMillis(b); }),
-                       p.all_frames.end());
+    p.all_frames.erase(
+        std::unique(p.all_frames.begin(), p.all_frames.end(),
+                    [](double a, double b) { return frameMillis(a) == frameMillis(b); }),
+        p.all_frames.end());
     if (p.all_frames.empty()) fail(ErrorKind::DataInvalid, "frames", "the frame range is empty");
     if (p.all_frames.size() > static_cast<std::size_t>(kMaxFramesPerRun))
       fail(ErrorKind::DataInvalid, "frames",

@@ -24,7 +24,7 @@ struct PlannedFrame {
 };
 
 struct PlannedOutput {
-  std::string file;         // its path; "-" for standard output
+  std::string file;            // its path; "-" for standard output
   std::vector<double> frames;  // the frames of this run it holds (a sequence file: all of them)
   OutputAction action = OutputAction::New;
   std::string reason;  // why, in words

@@ -11,10 +11,10 @@
 #include <random>
 
 #include "core/checksum.h"
-#include "record/frame_json.h"
 #include "core/error.h"
 #include "fsys/atomic_file.h"
 #include "fsys/dir.h"
+#include "record/frame_json.h"
 
 namespace fcd {
 
@@ -60,7 +60,10 @@ json recordJson(const JournalRecord& r) {
   const ManifestEntry& e = r.entry;
   switch (r.kind) {
     case JournalRecord::Kind::Frame: {
-      json j = {{"frame", frameJson(e.frame)}, {"file", e.file}, {"bytes", e.bytes}, {"checksum", e.checksum}};
+      json j = {{"frame", frameJson(e.frame)},
+                {"file", e.file},
+                {"bytes", e.bytes},
+                {"checksum", e.checksum}};
       if (e.offset) j["offset"] = *e.offset;
       return j;
     }

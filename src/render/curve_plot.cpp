@@ -146,7 +146,8 @@ void timeRange(const Animation& anim, const std::vector<double>& frames, double&
   }
 }
 
-PanelData timePanelData(const Animation& anim, const Channel& ch, const std::vector<double>& frames) {
+PanelData timePanelData(const Animation& anim, const Channel& ch,
+                        const std::vector<double>& frames) {
   PanelData d;
   double lo = 0, hi = 0;
   timeRange(anim, frames, lo, hi);
@@ -187,7 +188,8 @@ PanelData keyPanelData(const Animation& anim, const Channel& ch, const std::vect
   return d;
 }
 
-PanelData panelData(const Animation& anim, const PanelLayout& p, const std::vector<double>& frames) {
+PanelData panelData(const Animation& anim, const PanelLayout& p,
+                    const std::vector<double>& frames) {
   const Channel& ch = channelAt(anim, p.channel);
   return p.kind == PanelKind::Keys ? keyPanelData(anim, ch, frames, p.value_scale)
                                    : timePanelData(anim, ch, frames);

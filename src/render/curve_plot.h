@@ -21,8 +21,8 @@
 namespace fcd {
 
 struct PlotOptions {
-  std::vector<double> frames;    // blended curves drawn dashed at these frames
-  int width = 0, height = 0;  // pixels; 0: kPlotPanelWidth x kPlotPanelHeight per panel
+  std::vector<double> frames;  // blended curves drawn dashed at these frames
+  int width = 0, height = 0;   // pixels; 0: kPlotPanelWidth x kPlotPanelHeight per panel
 };
 
 inline constexpr int kPlotPanelWidth = 480;

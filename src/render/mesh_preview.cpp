@@ -402,7 +402,7 @@ std::vector<PreviewLabel> layoutPreviewLabels(const std::vector<PreviewCell>& ce
     const PreviewCell& c = cells[i];
     const Rect bounds = c.bounds();
     const double room = c.w - 8;
-    const std::string plain = "frame " + std::to_string(c.frame);
+    const std::string plain = "frame " + frameText(c.frame);
     std::vector<std::string> texts;
     if (i == 0) texts.push_back(plain + "   (grey: rest pose)");
     texts.push_back(plain);

@@ -37,7 +37,7 @@ inline constexpr Rgb kPreviewSurface{0.55, 0.68, 0.88};
 inline constexpr double kPreviewRestAlpha = 0.3;
 
 struct PreviewCell {
-  int frame = 0;
+  double frame = 0;
   double x = 0, y = 0, w = 0, h = 0;  // the drawing area, above the label strip
   // The whole cell: the drawing area and its label strip.
   Rect bounds() const { return {x, y, w, h + kPreviewLabelHeight}; }

@@ -19,7 +19,7 @@ TEST(FrameSpec, Forms) {
 }
 
 TEST(FrameSpec, ErrorsAreUsageNamingTheOption) {
-  for (const char* bad : {"", "a", "1-", "1-b", "5-1", "1-4x0", "1-4x", "1-4y2", "1.5"}) {
+  for (const char* bad : {"", "a", "1-", "1-b", "5-1", "1-4x0", "1-4x", "1-4y2", "1.5.2", "1..5"}) {
     try {
       parseFrameSpec(bad);
       ADD_FAILURE() << "accepted '" << bad << "'";

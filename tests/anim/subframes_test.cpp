@@ -73,8 +73,8 @@ TEST(Subframes, FramesOffTheThousandthsAreRefused) {
 }
 
 std::string description(const std::string& frames) {
-  return R"({"version": 1, "frames": )" + frames +
-         R"(, "channels": [{"target": "Sx(w)", "keys": [{"frame": 1, "curve": {"values": [1, 2]}}]}]})";
+  return R"j({"version": 1, "frames": )j" + frames +
+         R"j(, "channels": [{"target": "Sx(w)", "keys": [{"frame": 1, "curve": {"degree": 1, "values": [1, 2]}}]}]})j";
 }
 
 TEST(Subframes, DescriptionsTakeNonIntegerFrames) {

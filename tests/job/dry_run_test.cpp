@@ -53,14 +53,14 @@ std::vector<std::string> actions(const DryRunResult& r) {
   std::vector<std::string> out;
   for (const PlannedOutput& p : r.outputs)
     out.push_back(std::string(actionName(p.action)) + " " +
-                  (p.frames.size() == 1 ? std::to_string(p.frames[0]) : "seq"));
+                  (p.frames.size() == 1 ? frameText(p.frames[0]) : "seq"));
   return out;
 }
 
 std::vector<std::string> fill(const PlannedOutput& p) {
   std::vector<std::string> out;
   for (const PlannedFrame& f : p.fill)
-    out.push_back(std::string(actionName(f.action)) + " " + std::to_string(f.frame));
+    out.push_back(std::string(actionName(f.action)) + " " + frameText(f.frame));
   return out;
 }
 

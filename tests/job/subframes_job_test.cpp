@@ -68,8 +68,9 @@ TEST(SubframeJob, NamesCarryThreeDecimalsWhenAnyFrameIsASubframe) {
       << "a job of whole frames is named as before subframes";
   ScratchDir mixed("sf-mixed");
   run(job(mixed.str(), "2,1,3.5"));
-  EXPECT_EQ(objNames(mixed.path()),
-            (std::vector<std::string>{"cube.0001.000.obj", "cube.0002.000.obj", "cube.0003.500.obj"}));
+  EXPECT_EQ(
+      objNames(mixed.path()),
+      (std::vector<std::string>{"cube.0001.000.obj", "cube.0002.000.obj", "cube.0003.500.obj"}));
 }
 
 TEST(SubframeJob, ChunksNameFramesAsTheWholeJobDoes) {
@@ -138,8 +139,9 @@ TEST(SubframeJob, Pc2HeaderHasTheFirstFrameAndTheStepAndItsSamplesAreTheSubframe
     ASSERT_EQ(v.size(), points) << name;
     for (std::size_t p = 0; p < points; ++p)
       for (int c = 0; c < 3; ++c)
-        EXPECT_NEAR(asFloat(static_cast<std::uint32_t>(le32(b, 32 + (k * points + p) * 12 + 4 * c))),
-                    v[p][c], 1e-5)
+        EXPECT_NEAR(
+            asFloat(static_cast<std::uint32_t>(le32(b, 32 + (k * points + p) * 12 + 4 * c))),
+            v[p][c], 1e-5)
             << name << " vertex " << p;
   }
   // The subframes are evaluated, not copies of their neighbours.
@@ -197,9 +199,8 @@ TEST(SubframeJob, CompareMatchesSubframeFolders) {
   const CompareReport differ = compareInputs(a.str(), c.str(), {}, builtinFormats(), diag);
   EXPECT_EQ(differ.frames.size(), 5u);
   EXPECT_FALSE(differ.within());
-  const CompareReport manifests =
-      compareInputs(a / "cube.obj.manifest.json", b / "cube.obj.manifest.json", {},
-                    builtinFormats(), diag);
+  const CompareReport manifests = compareInputs(
+      a / "cube.obj.manifest.json", b / "cube.obj.manifest.json", {}, builtinFormats(), diag);
   EXPECT_EQ(manifests.frames.size(), 5u);
   EXPECT_TRUE(manifests.within());
 }

@@ -131,7 +131,8 @@ TEST(Journal, AJournalLeftFromBeforeACompactionIsIgnored) {
   j.append({JournalRecord::drop(2)});
   j.compact();
   std::ofstream(f.scratch / f.journal) << old_journal;  // as if the removal never happened
-  EXPECT_EQ(framesOf(j.load()), (std::vector<double>{1})) << "frame 2 was dropped; it stays dropped";
+  EXPECT_EQ(framesOf(j.load()), (std::vector<double>{1}))
+      << "frame 2 was dropped; it stays dropped";
   // And the next append replaces the stale journal instead of adding to it.
   j.append({JournalRecord::frame(entry(5))});
   EXPECT_EQ(framesOf(j.load()), (std::vector<double>{1, 5}));
