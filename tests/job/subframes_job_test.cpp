@@ -184,6 +184,22 @@ TEST(SubframeJob, ManifestRecordsSubframesAndResumeRewritesOnlyTheMissingOne) {
   EXPECT_EQ(readText(out / "cube.0001.500.obj"), before);
 }
 
+TEST(SubframeJob, DryRunNamesTheFilesTheRunWritesAndTheOneMissing) {
+  ScratchDir out("sf-dry");
+  run(job(out.str(), "1-2x0.5"));
+  fs::remove(out / "cube.0001.500.obj");
+  DeformOptions o = job(out.str(), "1-2x0.5");
+  o.resume = true;
+  Diagnostics diag;
+  const DryRunResult r = planDeform(o, builtinFormats(), diag);
+  ASSERT_EQ(r.outputs.size(), 3u);
+  EXPECT_EQ(r.outputs[1].file, out / "cube.0001.500.obj");
+  EXPECT_EQ(r.outputs[1].frames, (std::vector<double>{1.5}));
+  EXPECT_EQ(r.outputs[1].action, OutputAction::Missing);
+  EXPECT_EQ(r.outputs[0].action, OutputAction::Skip);
+  EXPECT_EQ(r.outputs[2].action, OutputAction::Skip);
+}
+
 TEST(SubframeJob, CompareMatchesSubframeFolders) {
   ScratchDir a("sf-cmp-a"), b("sf-cmp-b"), c("sf-cmp-c");
   run(job(a.str(), "1-3x0.5"));

@@ -41,7 +41,8 @@ GlbRun writeAndLoad(const Mesh& mesh, const SequenceInfo& info,
   auto writer = builtinFormats().byName("glb")->sequence_writer(mesh, {});
   writer->begin(info, "a.glb");
   GlbRun run;
-  for (int f = info.start; f <= info.end; f += info.step) {
+  for (std::size_t k = 0; k < info.frameCount(); ++k) {
+    const double f = info.start + static_cast<double>(k) * info.step;
     run.frames.push_back(movedPositions(mesh, f));
     writer->writeFrame({f, f / info.fps, run.frames.back(), normals});
   }
@@ -102,6 +103,23 @@ TEST(GlbWriter, TheAnimationSwitchesTargetKOnAtFrameKsTime) {
   }
   EXPECT_EQ(m.accessors.at(static_cast<size_t>(s.input)).minValues.at(0), times.front());
   EXPECT_EQ(m.accessors.at(static_cast<size_t>(s.input)).maxValues.at(0), times.back());
+}
+
+// Subframes (issue 14): sample k's time is (start + k * step) / fps, and its target is named
+// after its frame.
+TEST(GlbWriter, SubframeTimesAreFrameOverFps) {
+  const Mesh mesh = loadTestMesh("test_sphere.obj");
+  const GlbRun run = writeAndLoad(mesh, {1, 2.5, 0.5, 24});
+  const tinygltf::Animation& a = run.model.animations.at(0);
+  const tinygltf::AnimationSampler& s = a.samplers.at(static_cast<size_t>(a.channels[0].sampler));
+  const auto times = accessorData<float>(run.model, s.input, 1);
+  ASSERT_EQ(times.size(), 4u);
+  for (size_t k = 0; k < 4; ++k)
+    EXPECT_EQ(times[k], static_cast<float>((1 + 0.5 * static_cast<double>(k)) / 24.0)) << k;
+  const tinygltf::Value& names = run.model.meshes.at(0).extras.Get("targetNames");
+  ASSERT_EQ(names.ArrayLen(), 4u);
+  EXPECT_EQ(names.Get(1).Get<std::string>(), "frame 1.5");
+  EXPECT_EQ(names.Get(2).Get<std::string>(), "frame 2");
 }
 
 TEST(GlbWriter, ASequencePastGltfsSizeLimitIsRefusedBeforeAnyFrame) {
