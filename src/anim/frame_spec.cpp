@@ -4,6 +4,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <unordered_set>
 
 #include "core/error.h"
@@ -73,9 +74,13 @@ FrameRange parseFrameSpec(const std::string& spec) {
   const FrameRange r{a, b, k};
   // Names carry three decimals: a frame between them could not be told from its neighbour.
   for (std::size_t i = 0; i < r.count(); ++i)
-    if (!onMilliGrid(r.at(i)))
-      bad("frame " + std::to_string(r.at(i)) +
-          " is not a multiple of 0.001 (file names carry three decimals)");
+    if (!onMilliGrid(r.at(i))) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.10g", r.at(i));
+      fail(ErrorKind::Usage, "--frames " + spec,
+           std::string("frame ") + text +
+               " is not a multiple of 0.001 (file names carry three decimals)");
+    }
   return r;
 }
 
