@@ -86,6 +86,14 @@ TEST(Subframes, DescriptionsTakeNonIntegerFrames) {
             (FrameRange{1, 9, 2}));
 }
 
+TEST(Subframes, Version2DescriptionsTakeThemToo) {
+  std::string text = description(R"({"start": 1, "end": 2, "step": 0.25})");
+  text.replace(text.find(R"("version": 1)"), 12, R"("version": 2)");
+  const Animation a = parseAnimation(text, "t");
+  EXPECT_EQ(a.version, 2);
+  EXPECT_EQ(a.frames, (FrameRange{1, 2, 0.25}));
+}
+
 void expectDescriptionRefused(const std::string& frames, const std::string& words) {
   try {
     parseAnimation(description(frames), "t.json");
