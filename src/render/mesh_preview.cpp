@@ -94,7 +94,7 @@ PreviewLayout::Domain worldDomain(const Stage& stage, const DomainMap& map) {
 }
 
 std::vector<PreviewLayout::Domain> worldDomains(const Deformer& deformer, const Animation& anim,
-                                                const Mesh& rest, int frame) {
+                                                const Mesh& rest, double frame) {
   std::vector<PreviewLayout::Domain> out;
   const std::vector<Stage>& stages = deformer.stages();
   // The input of each deformer, for those that measure it.
@@ -114,7 +114,7 @@ std::vector<PreviewLayout::Domain> worldDomains(const Deformer& deformer, const 
 // |domains| receives each deformer's domain in world coordinates (at the first frame shown, for
 // a deformer that measures its input).
 std::vector<ViewPositions> evaluateFrames(const Animation& anim, const Mesh& rest,
-                                          const std::vector<int>& frames, const ViewBasis& basis,
+                                          const std::vector<double>& frames, const ViewBasis& basis,
                                           int threads, Diagnostics& diag,
                                           std::vector<PreviewLayout::Domain>& domains) {
   const Deformer deformer(anim, rest.positions, DeformerOptions{}, diag);
@@ -127,12 +127,12 @@ std::vector<ViewPositions> evaluateFrames(const Animation& anim, const Mesh& res
     }
     std::vector<Vec3> positions(rest.positions.size());
     deformer.evaluate(frames[i - 1], positions, {});
-    out[i] = project(positions, basis, "frame " + std::to_string(frames[i - 1]));
+    out[i] = project(positions, basis, "frame " + frameText(frames[i - 1]));
   });
   return out;
 }
 
-std::vector<PreviewCell> layoutCells(const std::vector<int>& frames, int& width, int& height) {
+std::vector<PreviewCell> layoutCells(const std::vector<double>& frames, int& width, int& height) {
   const int n = static_cast<int>(frames.size());
   const int cols = n <= 6 ? n : static_cast<int>(std::ceil(std::sqrt(1.5 * n)));
   const int rows = (n + cols - 1) / cols;
@@ -429,7 +429,7 @@ std::vector<PreviewLabel> layoutPreviewLabels(const std::vector<PreviewCell>& ce
     const PreviewCell& c = cells[i];
     const Rect bounds = c.bounds();
     const double room = c.w - 8;
-    const std::string plain = "frame " + std::to_string(c.frame);
+    const std::string plain = "frame " + frameText(c.frame);
     std::vector<std::string> texts;
     if (i == 0) texts.push_back(plain + "   (grey: rest pose)");
     texts.push_back(plain);
@@ -471,7 +471,7 @@ Vec2 PreviewLayout::toPixel(size_t cell, Vec3 p) const {
 std::string renderPreview(const Animation& anim, const Mesh& rest, const PreviewOptions& options,
                           PictureFormat format, Diagnostics& diag, PreviewLayout* layout_out) {
   PreviewLayout layout;
-  const std::vector<int> frames =
+  const std::vector<double> frames =
       options.frames.empty() ? spreadFrames(anim.frames, kPreviewDefaultFrames) : options.frames;
   if (frames.size() > kMaxPreviewFrames)
     fail(ErrorKind::Usage, "--frames",
