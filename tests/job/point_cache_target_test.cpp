@@ -160,7 +160,7 @@ TEST(PointCacheTarget, ClaimsTheFileDoesNotHoldAreNotCompletedButResumed) {
     std::vector<JournalRecord> claims;
     for (int f = 7; f <= 12; ++f)
       claims.push_back(JournalRecord::frame(
-          {f, "spot.pc2", 2930 * 12, "0123456789abcdef", 32u + (f - 1) * 2930u * 12u}));
+          {static_cast<double>(f), "spot.pc2", 2930 * 12, "0123456789abcdef", 32u + (f - 1) * 2930u * 12u}));
     journal.append(claims);
   }
   DeformOptions again = first;  // a run that finds every frame claimed

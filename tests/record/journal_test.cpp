@@ -30,7 +30,7 @@ Manifest job(const std::string& anim_checksum = "00000000000000aa") {
 }
 
 ManifestEntry entry(int frame) {
-  return {frame,
+  return {static_cast<double>(frame),
           "spot." + std::to_string(frame) + ".obj",
           100u + static_cast<unsigned>(frame),
           checksumHex(std::to_string(frame)),

@@ -147,7 +147,7 @@ TEST(PointCacheEncoder, FramesHaveFixedPlacesInAnyOrder) {
     std::string bytes;
     for (int f : {14, 10, 16, 12}) {
       const std::vector<Vec3> p = movedPositions(mesh, f);
-      encoder->encode({f, f / 24.0, p, {}}, bytes);
+      encoder->encode({static_cast<double>(f), f / 24.0, p, {}}, bytes);
       ASSERT_EQ(bytes.size(), each);
       file.replace(header.size() + info.indexOf(f) * each, each, bytes);
     }
