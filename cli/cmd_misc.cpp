@@ -2,6 +2,7 @@
 #include <iomanip>
 
 #include "anim/animation.h"
+#include "anim/motion_warnings.h"
 #include "anim/schema.h"
 #include "commands.h"
 #include "core/diagnostics.h"
@@ -20,6 +21,8 @@ void setupValidate(CLI::App& app, Context& ctx) {
   cmd->callback([&ctx, path] {
     ctx.action = [&ctx, path] {
       const Animation a = loadDescription(*path, ctx.in);
+      Diagnostics diag([&ctx](const std::string& m) { printWarning(ctx, m); });
+      warnAboutMotion(a, a.frames.start, a.frames.end, diag);
       const std::vector<const Channel*> channels = a.allChannels();
       size_t keys = 0;
       for (const Channel* c : channels) keys += c->keys.size();

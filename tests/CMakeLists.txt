@@ -7,6 +7,7 @@ add_executable(fcdeform_tests
   anim/animation_test.cpp
   anim/frame_spec_test.cpp
   anim/key_blend_test.cpp
+  anim/motion_test.cpp
   anim/schema_messages_test.cpp
   anim/version2_test.cpp
   cli/cli_test.cpp

@@ -1,9 +1,11 @@
 # The animation description: schema, parsing, key blending, frame ranges.
 add_library(fcd_anim STATIC
   animation.cpp
+  extend.cpp
   frame_spec.cpp
   json_hints.cpp
   key_blend.cpp
+  motion_warnings.cpp
   space.cpp
   schema.cpp
   schema_messages.cpp

@@ -88,16 +88,35 @@ class Parser {
     return FactorCurve::build(spec, file_ + ": " + pointer);
   }
 
-  Channel channel(const json& j, const std::string& pointer) const {
+  Channel channel(const json& j, const std::string& pointer, int version) const {
     Channel c;
     const auto target = parseTarget(j["target"].get<std::string>());
     if (!target) error(pointer + "/target", "unknown target (expected e.g. \"Rz(w)\")");
     c.target = *target;
     if (j.contains("name")) c.name = j["name"].get<std::string>();
-    if (j.contains("interpolation"))
-      c.interpolation = j["interpolation"] == "step" ? Interpolation::Step : Interpolation::Linear;
+    if (j.contains("interpolation")) {
+      const std::string mode = j["interpolation"].get<std::string>();
+      c.interpolation = mode == "step"     ? Interpolation::Step
+                        : mode == "smooth" ? Interpolation::Smooth
+                                           : Interpolation::Linear;
+      if (c.interpolation == Interpolation::Smooth && version < 2)
+        error(pointer + "/interpolation",
+              "\"interpolation\": \"smooth\" needs \"version\": 2 (smooth keys are new in version "
+              "2)");
+    }
     if (j.contains("amplitude")) c.amplitude = number(j["amplitude"], pointer + "/amplitude");
     if (j.contains("time_curve")) c.time_curve = curve(j["time_curve"], pointer + "/time_curve");
+    for (const char* key : {"offset", "extend"})
+      if (j.contains(key) && version < 2)
+        error(pointer + "/" + key, "\"" + std::string(key) + "\" needs \"version\": 2 (" +
+                                       "travelling curves are new in version 2)");
+    if (j.contains("offset")) c.offset = curve(j["offset"], pointer + "/offset");
+    if (j.contains("extend")) {
+      const std::string mode = j["extend"].get<std::string>();
+      c.extend = mode == "repeat"   ? Extend::Repeat
+                 : mode == "mirror" ? Extend::Mirror
+                                    : Extend::Hold;
+    }
     const json& keys = j["keys"];
     if (keys.empty()) error(pointer + "/keys", "a channel needs at least one key");
     if (keys.size() > kMaxKeysPerChannel)
@@ -190,7 +209,9 @@ class Parser {
     const json& channels = j["channels"];
     for (size_t i = 0; i < channels.size(); ++i) {
       const std::string cat = at + "/channels/" + std::to_string(i);
-      Channel c = channel(channels[i], cat);
+      Channel c = channel(channels[i], cat, version);
+      // Version 2 scales an S channel's change, so that a time value of 0 is no deformation.
+      c.scales_change = version >= 2 && c.target.op == Op::Scale;
       if (!c.target.isFactor() && version < 2)
         error(cat + "/target", "target " + c.target.name() + " needs \"version\": 2 (" +
                                    (c.target.op == Op::Bend ? "bends" : "masks") +

@@ -24,7 +24,11 @@ struct FrameRange {
   friend bool operator==(const FrameRange&, const FrameRange&) = default;
 };
 
-enum class Interpolation { Linear, Step };
+enum class Interpolation { Linear, Step, Smooth };
+
+// How a channel's key curves are read outside their range (version 2): the end value, the
+// curve periodically, or periodically mirrored.
+enum class Extend { Hold, Repeat, Mirror };
 
 struct Key {
   double frame = 0;
@@ -37,7 +41,15 @@ struct Channel {
   Interpolation interpolation = Interpolation::Linear;
   double amplitude = 1.0;                 // Watt's θ0
   std::optional<FactorCurve> time_curve;  // Watt's f(t); absent = 1
-  std::vector<Key> keys;                  // frames strictly increasing, at least one
+  std::optional<FactorCurve> offset;      // key curves read at s - offset(t); absent = 0
+  Extend extend = Extend::Hold;
+  // Version 2 S: amplitude and time curve scale the change, 1 + amplitude × time × (keyed − 1).
+  bool scales_change = false;
+  std::vector<Key> keys;  // frames strictly increasing, at least one
+
+  // Where the key curves are read changes with the frame (or leaves their range): the cached
+  // per-vertex key tables do not apply.
+  bool travels() const { return offset.has_value() || extend != Extend::Hold; }
 };
 
 // What a version-1 description holds at its top level: one set of factor curves acting on one

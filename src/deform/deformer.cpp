@@ -120,13 +120,15 @@ struct Deformer::FramePlan {
   struct Source {
     int slot = 0, channel = 0;
     KeyBlend blend;
-    const double *v0 = nullptr, *v1 = nullptr, *s0 = nullptr, *s1 = nullptr;
+    bool direct = false;  // read from the curves per vertex (a travelling channel)
+    const double* v[KeyBlend::kMaxTerms] = {};
+    const double* sl[KeyBlend::kMaxTerms] = {};
   };
   bool tables = false;
   int count = 0;
   StageFrame first;  // the first deformer at this frame, for its steps after the combine
   Source sources[kTargetCount];
-  std::shared_ptr<const KeyTable> held[2 * kTargetCount];  // keeps the tables read alive
+  std::shared_ptr<const KeyTable> held[KeyBlend::kMaxTerms * kTargetCount];  // the tables read
 };
 
 Deformer::Deformer(const Animation& anim, std::span<const Vec3> rest,
@@ -147,10 +149,14 @@ Deformer::Deformer(const Animation& anim, std::span<const Vec3> rest,
   std::size_t keys = 0, need = 0, want = 0;
   for (int s = 0; s < kTargetCount; ++s) {
     if (!first.active[s]) continue;
-    const std::size_t k = first.spec->channels[first.slot_channel[s]].keys.size();
+    const Channel& ch = first.spec->channels[first.slot_channel[s]];
+    if (ch.travels()) continue;  // read from the curves at each frame, no tables
+    const std::size_t k = ch.keys.size();
+    // A frame blends two keys (four for smooth ones); the next one is wanted too.
+    const std::size_t terms = ch.interpolation == Interpolation::Smooth ? 4 : 2;
     keys += k;
-    need += std::min<std::size_t>(k, 2);
-    want += std::min<std::size_t>(k, 3);
+    need += std::min(k, terms);
+    want += std::min(k, terms + 1);
   }
   combine_ = makeCombinePlan(first.map, first.active);
 
@@ -198,7 +204,11 @@ void Deformer::planFrame(double frame, bool jacobians, FramePlan& plan) const {
     src.slot = s;
     src.channel = c;
     src.blend = keyBlendAt(ch, frame, anim_.frames);
-    if (!plan.tables) continue;
+    // An offset or an extension moves where the curves are read at each frame: a key table
+    // (the curve at each vertex's fixed coordinate) does not apply. This costs a curve
+    // evaluation per vertex, key term and frame.
+    src.direct = ch.travels();
+    if (!plan.tables || src.direct) continue;
     // The exact curve evaluation (and parameter solve, for points curves) happens here, once
     // per key and vertex, split over the threads.
     const auto table = [&](int k) {
@@ -218,13 +228,10 @@ void Deformer::planFrame(double frame, bool jacobians, FramePlan& plan) const {
       plan.held[held++] = t;
       return t.get();
     };
-    const KeyTable* t0 = table(src.blend.k0);
-    src.v0 = t0->value.data();
-    src.s0 = jacobians ? t0->slope.data() : nullptr;
-    if (src.blend.w1 != 0.0) {
-      const KeyTable* t1 = table(src.blend.k1);
-      src.v1 = t1->value.data();
-      src.s1 = jacobians ? t1->slope.data() : nullptr;
+    for (int i = 0; i < src.blend.count; ++i) {
+      const KeyTable* t = table(src.blend.key[i]);
+      src.v[i] = t->value.data();
+      src.sl[i] = jacobians ? t->slope.data() : nullptr;
     }
   }
 }
@@ -248,24 +255,43 @@ void Deformer::run(const FramePlan& plan, std::size_t begin, std::size_t end, Ve
       const FramePlan::Source& s = plan.sources[j];
       const KeyBlend& kb = s.blend;
       const int slot = s.slot;
-      if (!plan.tables) {
+      // The sums are blendTerms' (key_blend.h), term by term, so the doubles are the same.
+      const double* w = kb.weight;
+      if (!plan.tables || s.direct) {
         const Channel& ch = first.spec->channels[s.channel];
         for (std::size_t k = 0; k < n; ++k) {
           const CurveSample cs = sampleChannel(ch, kb, coords_[b + k][ch.target.coord]);
           f[k].value[slot] = cs.value;
           f[k].slope[slot] = cs.slope;
         }
-      } else if (kb.w1 == 0.0) {
+        continue;  // sampleChannel added the bias
+      } else if (kb.count == 1) {
         for (std::size_t k = 0; k < n; ++k) {
-          f[k].value[slot] = kb.w0 * s.v0[b + k];
-          if constexpr (kJacobian) f[k].slope[slot] = kb.w0 * s.s0[b + k];
+          f[k].value[slot] = w[0] * s.v[0][b + k];
+          if constexpr (kJacobian) f[k].slope[slot] = w[0] * s.sl[0][b + k];
+        }
+      } else if (kb.count == 2) {
+        for (std::size_t k = 0; k < n; ++k) {
+          f[k].value[slot] = w[0] * s.v[0][b + k] + w[1] * s.v[1][b + k];
+          if constexpr (kJacobian) f[k].slope[slot] = w[0] * s.sl[0][b + k] + w[1] * s.sl[1][b + k];
         }
       } else {
+        const bool four = kb.count == 4;
         for (std::size_t k = 0; k < n; ++k) {
-          f[k].value[slot] = kb.w0 * s.v0[b + k] + kb.w1 * s.v1[b + k];
-          if constexpr (kJacobian) f[k].slope[slot] = kb.w0 * s.s0[b + k] + kb.w1 * s.s1[b + k];
+          double v = w[0] * s.v[0][b + k] + w[1] * s.v[1][b + k];
+          v = v + w[2] * s.v[2][b + k];
+          if (four) v = v + w[3] * s.v[3][b + k];
+          f[k].value[slot] = v;
+          if constexpr (kJacobian) {
+            double d = w[0] * s.sl[0][b + k] + w[1] * s.sl[1][b + k];
+            d = d + w[2] * s.sl[2][b + k];
+            if (four) d = d + w[3] * s.sl[3][b + k];
+            f[k].slope[slot] = d;
+          }
         }
       }
+      if (kb.bias != 0.0)
+        for (std::size_t k = 0; k < n; ++k) f[k].value[slot] = kb.bias + f[k].value[slot];
     }
     Vec3* out = positions + (b - begin);
     Mat3* jac = kJacobian ? jacobians + (b - begin) : nullptr;

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "anim/frame_spec.h"
+#include "anim/motion_warnings.h"
 #include "core/checksum.h"
 #include "core/error.h"
 #include "core/file_read.h"
@@ -223,6 +224,8 @@ JobPlan planJob(const DeformOptions& o, const FormatRegistry& registry, Diagnost
   if (o.mesh_path != "-") inputs.push_back(o.mesh_path);
   if (p.dir) checkOutputNames(*p.dir, p.names, inputs);
   warnAboutLosses(p.rest, *p.out, o.normals, diag);
+  // The description's own range, not --frames: a run of a few frames is no mistake in the file.
+  warnAboutMotion(p.anim, p.anim.frames.start, p.anim.frames.end, diag);
   return p;
 }
 

@@ -57,9 +57,15 @@ Polyline keyPolyline(const FactorCurve& curve, double scale) {
   return p;
 }
 
-Polyline blendPolyline(const Channel& ch, const KeyBlend& blend) {
+// The corners of the keys the frame lies between (as version 1 drew them) and of every key
+// the blend reads (a smooth blend reads up to four).
+Polyline blendPolyline(const Channel& ch, double frame, const KeyBlend& blend) {
   Polyline p;
-  const auto s_values = sampleCoordinates({&ch.keys[blend.k0].curve, &ch.keys[blend.k1].curve});
+  std::vector<const FactorCurve*> curves;
+  const KeyBlend around = keyWeightsAt(ch, frame);
+  for (int i = 0; i < around.count; ++i) curves.push_back(&ch.keys[around.key[i]].curve);
+  for (int i = 0; i < blend.count; ++i) curves.push_back(&ch.keys[blend.key[i]].curve);
+  const auto s_values = sampleCoordinates(curves);
   for (const double s : s_values) p.points.push_back({s, sampleChannel(ch, blend, s).value});
   return p;
 }
@@ -181,7 +187,7 @@ PanelData keyPanelData(const Animation& anim, const Channel& ch, const std::vect
     d.key_colors.push_back(keyColor(keyPosition(anim, ch, k.frame)));
   }
   for (const int f : frames) {
-    d.blends.push_back(blendPolyline(ch, keyBlendAt(ch, f, anim.frames)));
+    d.blends.push_back(blendPolyline(ch, f, keyBlendAt(ch, f, anim.frames)));
     d.blend_colors.push_back(keyColor(keyPosition(anim, ch, f)));
   }
   return d;

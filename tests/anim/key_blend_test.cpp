@@ -33,29 +33,29 @@ TEST(KeyBlend, LinearWeightsBetweenKeysAndHoldOutside) {
   const Channel c =
       channel({{1, curve({1, 1, 1, 1})}, {10, curve({1, 2, 3, 4})}, {20, curve({0, 0, 0, 1})}});
   KeyBlend b = keyBlendAt(c, 4, kRange);
-  EXPECT_EQ(b.k0, 0);
-  EXPECT_EQ(b.k1, 1);
-  EXPECT_DOUBLE_EQ(b.w0, (10.0 - 4) / 9);
-  EXPECT_DOUBLE_EQ(b.w1, (4.0 - 1) / 9);
+  EXPECT_EQ(b.key[0], 0);
+  EXPECT_EQ(b.key[1], 1);
+  EXPECT_DOUBLE_EQ(b.weight[0], (10.0 - 4) / 9);
+  EXPECT_DOUBLE_EQ(b.weight[1], (4.0 - 1) / 9);
   b = keyBlendAt(c, 17.5, kRange);
-  EXPECT_EQ(b.k0, 1);
-  EXPECT_EQ(b.k1, 2);
-  EXPECT_DOUBLE_EQ(b.w0, 0.25);
-  EXPECT_DOUBLE_EQ(b.w1, 0.75);
+  EXPECT_EQ(b.key[0], 1);
+  EXPECT_EQ(b.key[1], 2);
+  EXPECT_DOUBLE_EQ(b.weight[0], 0.25);
+  EXPECT_DOUBLE_EQ(b.weight[1], 0.75);
   for (double f : {-100.0, 0.0, 1.0}) {
     b = keyBlendAt(c, f, kRange);
-    EXPECT_EQ(b.k0, 0) << f;
-    EXPECT_EQ(b.w0, 1.0);
-    EXPECT_EQ(b.w1, 0.0);
+    EXPECT_EQ(b.key[0], 0) << f;
+    EXPECT_EQ(b.weight[0], 1.0);
+    EXPECT_EQ(b.weight[1], 0.0);
   }
   for (double f : {20.0, 21.0, 1e6}) {
     b = keyBlendAt(c, f, kRange);
-    EXPECT_EQ(b.k0, 2) << f;
-    EXPECT_EQ(b.w0, 1.0);
-    EXPECT_EQ(b.w1, 0.0);
+    EXPECT_EQ(b.key[0], 2) << f;
+    EXPECT_EQ(b.weight[0], 1.0);
+    EXPECT_EQ(b.weight[1], 0.0);
   }
   b = keyBlendAt(c, 10, kRange);  // exactly on a key: that key alone
-  EXPECT_DOUBLE_EQ(b.w0 * (b.k0 == 1) + b.w1 * (b.k1 == 1), 1.0);
+  EXPECT_DOUBLE_EQ(b.weight[0] * (b.key[0] == 1) + b.weight[1] * (b.key[1] == 1), 1.0);
 }
 
 TEST(KeyBlend, SampleIsTheMethodsBlendOfKeyCurves) {

@@ -37,7 +37,7 @@ Channel channel(std::vector<FactorCurve> curves) {
   return c;
 }
 
-const KeyBlend kFirstKey{0, 0, 1.0, 0.0};
+const KeyBlend kFirstKey = KeyBlend::single(0, 1.0);
 
 DomainMap domain(Vec3 origin, Vec3 extent, Vec3 pivot_q, double angle_scale = 1.0) {
   DomainMap m;
@@ -104,7 +104,7 @@ TEST(Bend, ConstantCurvatureIsBlendersCircularArc) {
     const Channel points = channel({curve(1, {t0, t1}, {0.0, 1.0}, {0.2, 5.0})});
     // Two keys blended half and half: (2θ − g) / 2 + g / 2.
     const Channel blended = channel({curve(1, {2 * t0 - 30, 2 * t1 + 50}), curve(1, {30, -50})});
-    const KeyBlend half{0, 1, 0.5, 0.5};
+    const KeyBlend half = KeyBlend::pair(0, 1, 0.5, 0.5);
     const BendFrame frames[] = {BendFrame(2, 0, values, kFirstKey, map),
                                 BendFrame(2, 0, points, kFirstKey, map),
                                 BendFrame(2, 0, blended, half, map)};
@@ -313,7 +313,7 @@ TEST(Bend, JacobianMatchesCentralDifferences) {
   const Vec3 extent{1.5, 2, 0.8};
   const DomainMap map = domain({-0.5, 0, 1}, extent, {0.3, 0.6, 0.45}, kPi / 180);
   const Channel c = channel({curve(3, {0, 90, -60, 120, 30}), curve(3, {40, -20, 150, 10})});
-  const KeyBlend blend{0, 1, 0.7, 0.6};
+  const KeyBlend blend = KeyBlend::pair(0, 1, 0.7, 0.6);
   Mat3 before;  // the Jacobian of the steps before, to chain with
   before.m = {{{1.1, 0.2, -0.1}, {0.05, 0.9, 0.3}, {-0.2, 0.1, 1.3}}};
   std::mt19937 rng(5);

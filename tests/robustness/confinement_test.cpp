@@ -140,7 +140,7 @@ TEST(Confinement, TheDescriptionCannotNameFiles) {
       "pivot", "angle_unit", "rotation_order", "channels", "target", "interpolation", "amplitude",
       "time_curve", "keys", "frame", "curve", "degree", "values", "weights", "knots", "points",
       // version 2: numbers, words and lists of deformers; none is a path
-      "deformers", "space", "origin", "rotation", "up"};
+      "deformers", "space", "origin", "rotation", "up", "offset", "extend"};
   EXPECT_EQ(keys, expected) << "a new key in the schema: make sure it cannot name a file";
   // "$schema" is for editors: a path there is never opened.
   const Animation a = parseAnimation(
