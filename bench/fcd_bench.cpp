@@ -1,7 +1,10 @@
 // fcd_bench: the helper behind bench/run.sh (see docs/benchmark.md). Subcommands:
 //   mesh IN.obj N OUT.obj          split every triangle of IN into N×N (midpoint subdivision
 //                                  for N = 2), deterministic; writes v, vt, vn (area-weighted)
-//   anim light|heavy MESH OUT.json the benchmark descriptions, pivot on the object's origin
+//   anim light|heavy|heavy_smooth MESH OUT.json
+//                                  the benchmark descriptions, pivot on the object's origin;
+//                                  heavy_smooth is heavy with smooth keys (version 2), to
+//                                  compare their cost per frame with linear ones
 //   eval ANIM MESH FRAMES THREADS [jacobians]
 //                                  times Deformer::evaluate alone, first pass and steady state
 //   pc2 ANIM MESH FRAMES OUT.pc2   deform and write a PC2 file (stand-in until fcdeform has a
@@ -235,7 +238,9 @@ int cmdAnim(const std::string& kind, const std::string& mesh_path, const std::st
   // The object's origin (0, 0, 0) in normalised coordinates; Blender's Simple Deform turns and
   // scales about it too (its z measured from an empty at the bottom of the box).
   const double px = (0.0 - lo.x) / (hi.x - lo.x), py = (0.0 - lo.y) / (hi.y - lo.y);
-  std::string s = "{\n  \"version\": 1,\n  \"name\": \"fcd_bench " + kind + "\",\n" +
+  const bool smooth = kind == "heavy_smooth";
+  std::string s = "{\n  \"version\": " + std::string(smooth ? "2" : "1") +
+                  ",\n  \"name\": \"fcd_bench " + kind + "\",\n" +
                   "  \"frames\": {\"start\": 1, \"end\": 48, \"fps\": 24},\n" + "  \"pivot\": [" +
                   num(px) + ", " + num(py) + ", 0],\n  \"channels\": [\n";
   if (kind == "light") {
@@ -245,18 +250,19 @@ int cmdAnim(const std::string& kind, const std::string& mesh_path, const std::st
          linearKey(48, 1, 2) + "]},\n";
     s += "    {\"target\": \"Rz(w)\", \"keys\": [" + linearKey(1, 0, 0) + ", " +
          linearKey(48, 0, 180) + "]}\n";
-  } else if (kind == "heavy") {
+  } else if (kind == "heavy" || smooth) {
     // Six channels, eight cubic points-curve keys each; one rotation axis, as in the light one.
     const char* targets[6] = {"Sx(w)", "Sy(w)", "Rz(w)", "Tx(w)", "Ty(w)", "Tz(u)"};
     const double base[6] = {1, 1, 0, 0, 0, 0}, amp[6] = {1, 1, 180, 0.1, 0.1, 0.05};
     for (int c = 0; c < 6; ++c) {
-      s += "    {\"target\": \"" + std::string(targets[c]) + "\", \"keys\": [";
+      s += "    {\"target\": \"" + std::string(targets[c]) + "\", " +
+           (smooth ? "\"interpolation\": \"smooth\", " : "") + "\"keys\": [";
       for (int k = 0; k < 8; ++k)
         s += (k ? ", " : "") + pointsKey(1 + (47 * k) / 7, k, c, base[c], amp[c]);
       s += c < 5 ? "]},\n" : "]}\n";
     }
   } else {
-    throw std::runtime_error("anim: kind must be light or heavy");
+    throw std::runtime_error("anim: kind must be light, heavy or heavy_smooth");
   }
   s += "  ]\n}\n";
   std::ofstream(out) << s;

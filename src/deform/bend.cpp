@@ -144,7 +144,7 @@ BendFrame::BendFrame(int axis, int coord, const Channel& channel, const KeyBlend
     addBreaks(c, own);
     points_form_ = points_form_ || c.isPointsForm();
     if (extended) addExtendedImages(c, channel.extend, shift, own);
-    for (const double b : own) breaks.push_back(b + shift);
+    for (const double x : own) breaks.push_back(x + shift);
   }
   std::sort(breaks.begin(), breaks.end());
   breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
@@ -155,139 +155,160 @@ BendFrame::BendFrame(int axis, int coord, const Channel& channel, const KeyBlend
     for (int i = 0; i < blend.count && linear; ++i)
       if (blend.weight[i] != 0.0)
         linear = linearOn(channel.keys[blend.key[i]].curve, lo - shift, hi - shift);
-    if (linear) spans_.push_back({lo, theta(lo), 0, 0, true});
-    const double pivot_s = (pivot_[coord] - origin_) * inv_extent_;
-    integral(pivot_s, theta(pivot_s), pivot_cos_int_, pivot_sin_int_);
+    if (linear)
+      spans_.push_back({lo, theta(lo), 0, 0, true});
+    else
+      addQuadratureSpans(lo, hi, 0);
   }
+  // Beyond the last break every curve holds its end value.
+  spans_.push_back({breaks.back(), theta(breaks.back()), 0, 0, true});
 
-  double BendFrame::theta(double s) const {
-    return angle_scale_ * sampleChannel(*channel_, blend_, s).value;
-  }
-
-  void BendFrame::quadrature(double a, double b, double& cos_int, double& sin_int) const {
-    const double half = 0.5 * (b - a), mid = 0.5 * (a + b);
+  starts_.reserve(spans_.size());
+  for (const Span& sp : spans_) starts_.push_back(sp.start);
+  // Cumulative integrals with the very rule a vertex uses within the span, so that positions are
+  // continuous where one span ends and the next starts.
+  for (size_t i = 0; i + 1 < spans_.size(); ++i) {
+    const Span& sp = spans_[i];
     double c = 0, s = 0;
-    for (int k = 0; k < 4; ++k) {
-      const SinCos lo = sinCos(theta(mid - half * kNodes[k]));
-      const SinCos hi = sinCos(theta(mid + half * kNodes[k]));
-      c += kWeights[k] * (lo.cos + hi.cos);
-      s += kWeights[k] * (lo.sin + hi.sin);
-    }
-    cos_int = half * c;
-    sin_int = half * s;
+    if (sp.linear)
+      linearIntegral(spans_[i + 1].start - sp.start, sp.theta, spans_[i + 1].theta, c, s);
+    else
+      quadrature(sp.start, spans_[i + 1].start, c, s);
+    spans_[i + 1].cos_int = sp.cos_int + c;
+    spans_[i + 1].sin_int = sp.sin_int + s;
   }
+  const double pivot_s = (pivot_[coord] - origin_) * inv_extent_;
+  integral(pivot_s, theta(pivot_s), pivot_cos_int_, pivot_sin_int_);
+}
 
-  void BendFrame::addQuadratureSpans(double a, double b, int depth) {
-    bool accept = depth >= kMaxDepth;
+double BendFrame::theta(double s) const {
+  return angle_scale_ * sampleChannel(*channel_, blend_, s).value;
+}
+
+void BendFrame::quadrature(double a, double b, double& cos_int, double& sin_int) const {
+  const double half = 0.5 * (b - a), mid = 0.5 * (a + b);
+  double c = 0, s = 0;
+  for (int k = 0; k < 4; ++k) {
+    const SinCos lo = sinCos(theta(mid - half * kNodes[k]));
+    const SinCos hi = sinCos(theta(mid + half * kNodes[k]));
+    c += kWeights[k] * (lo.cos + hi.cos);
+    s += kWeights[k] * (lo.sin + hi.sin);
+  }
+  cos_int = half * c;
+  sin_int = half * s;
+}
+
+void BendFrame::addQuadratureSpans(double a, double b, int depth) {
+  bool accept = depth >= kMaxDepth;
+  if (!accept) {
+    // The turn, estimated from the ends and the nodes, and the size of θ and θ' for the
+    // rounding noise below.
+    double lo = theta(a), hi = lo, size = 0, steep = 0;
+    const double half = 0.5 * (b - a), mid = 0.5 * (a + b);
+    for (double x : {a, b, mid - half * kNodes[0], mid + half * kNodes[0], mid - half * kNodes[1],
+                     mid + half * kNodes[1], mid - half * kNodes[2], mid + half * kNodes[2],
+                     mid - half * kNodes[3], mid + half * kNodes[3]}) {
+      const CurveSample cs = sampleChannel(*channel_, blend_, x);
+      const double t = angle_scale_ * cs.value;
+      lo = std::min(lo, t);
+      hi = std::max(hi, t);
+      size = std::max(size, std::fabs(t));
+      steep = std::max(steep, std::fabs(angle_scale_ * cs.slope));
+    }
+    if (hi - lo <= kMaxTurnPerSubSpan) {
+      double c, s, c0, s0, c1, s1;
+      quadrature(a, b, c, s);
+      quadrature(a, mid, c0, s0);
+      quadrature(mid, b, c1, s1);
+      // Below the noise of θ itself no subdivision helps: the rounding of a large θ, and a
+      // points curve's parameter solve (|s(t) − s| up to 1e-13 max(1, |s|)).
+      const double noise =
+          16 * std::numeric_limits<double>::epsilon() * size +
+          (points_form_ ? 1e-13 * std::max({1.0, std::fabs(a), std::fabs(b)}) * steep : 0.0);
+      const double tol = std::max(kQuadratureTolerance, noise) * (b - a);
+      accept = std::fabs(c - (c0 + c1)) <= tol && std::fabs(s - (s0 + s1)) <= tol;
+    }
     if (!accept) {
-      // The turn, estimated from the ends and the nodes, and the size of θ and θ' for the
-      // rounding noise below.
-      double lo = theta(a), hi = lo, size = 0, steep = 0;
-      const double half = 0.5 * (b - a), mid = 0.5 * (a + b);
-      for (double x : {a, b, mid - half * kNodes[0], mid + half * kNodes[0], mid - half * kNodes[1],
-                       mid + half * kNodes[1], mid - half * kNodes[2], mid + half * kNodes[2],
-                       mid - half * kNodes[3], mid + half * kNodes[3]}) {
-        const CurveSample cs = sampleChannel(*channel_, blend_, x);
-        const double t = angle_scale_ * cs.value;
-        lo = std::min(lo, t);
-        hi = std::max(hi, t);
-        size = std::max(size, std::fabs(t));
-        steep = std::max(steep, std::fabs(angle_scale_ * cs.slope));
-      }
-      if (hi - lo <= kMaxTurnPerSubSpan) {
-        double c, s, c0, s0, c1, s1;
-        quadrature(a, b, c, s);
-        quadrature(a, mid, c0, s0);
-        quadrature(mid, b, c1, s1);
-        // Below the noise of θ itself no subdivision helps: the rounding of a large θ, and a
-        // points curve's parameter solve (|s(t) − s| up to 1e-13 max(1, |s|)).
-        const double noise =
-            16 * std::numeric_limits<double>::epsilon() * size +
-            (points_form_ ? 1e-13 * std::max({1.0, std::fabs(a), std::fabs(b)}) * steep : 0.0);
-        const double tol = std::max(kQuadratureTolerance, noise) * (b - a);
-        accept = std::fabs(c - (c0 + c1)) <= tol && std::fabs(s - (s0 + s1)) <= tol;
-      }
-      if (!accept) {
-        addQuadratureSpans(a, mid, depth + 1);
-        addQuadratureSpans(mid, b, depth + 1);
-        return;
-      }
-    }
-    if (spans_.size() >= kMaxBendSubSpans)
-      fail(ErrorKind::DataInvalid, bendTargetName(axis_, coord_),
-           "the bend's angle turns too fast to integrate (more than " +
-               std::to_string(kMaxBendSubSpans) +
-               " sub-spans of half a radian in one frame); lower its amplitude");
-    spans_.push_back({a, theta(a), 0, 0, false});
-  }
-
-  void BendFrame::integral(double s, double theta_s, double& cos_int, double& sin_int) const {
-    const Span& first = spans_.front();
-    if (s <= first.start) {
-      // Before every curve's range θ holds at its first value.
-      const SinCos sc = sinCos(first.theta);
-      cos_int = (s - first.start) * sc.cos;
-      sin_int = (s - first.start) * sc.sin;
+      addQuadratureSpans(a, mid, depth + 1);
+      addQuadratureSpans(mid, b, depth + 1);
       return;
     }
-    const size_t i =
-        static_cast<size_t>(std::upper_bound(starts_.begin(), starts_.end(), s) - starts_.begin()) -
-        1;
-    const Span& sp = spans_[i];
-    double c, si;
-    if (i + 1 == spans_.size()) {
-      const SinCos sc = sinCos(sp.theta);
-      c = (s - sp.start) * sc.cos;
-      si = (s - sp.start) * sc.sin;
-    } else if (sp.linear) {
-      linearIntegral(s - sp.start, sp.theta, theta_s, c, si);
-    } else {
-      quadrature(sp.start, s, c, si);
-    }
-    cos_int = sp.cos_int + c;
-    sin_int = sp.sin_int + si;
   }
+  if (spans_.size() >= kMaxBendSubSpans)
+    fail(ErrorKind::DataInvalid, bendTargetName(axis_, coord_),
+         "the bend's angle turns too fast to integrate (more than " +
+             std::to_string(kMaxBendSubSpans) +
+             " sub-spans of half a radian in one frame); lower its amplitude");
+  spans_.push_back({a, theta(a), 0, 0, false});
+}
 
-  Vec3 BendFrame::apply(Vec3 p, Mat3 * jacobian) const {
-    const int i = in_plane_i_, j = in_plane_j_;
-    const double s = (p[coord_] - origin_) * inv_extent_;
-    const CurveSample cs = sampleChannel(*channel_, blend_, s);
-    const double th = angle_scale_ * cs.value;
-    double cos_int, sin_int;
-    integral(s, th, cos_int, sin_int);
-    cos_int -= pivot_cos_int_;
-    sin_int -= pivot_sin_int_;
-
-    // The spine: L (C e_c + S K e_c), where K e_i = e_j and K e_j = −e_i turn by a quarter.
-    Vec3 out = pivot_;
-    if (coord_ == i) {
-      out[i] += length_ * cos_int;
-      out[j] += length_ * sin_int;
-    } else {
-      out[j] += length_ * cos_int;
-      out[i] -= length_ * sin_int;
-    }
-    // The section: R_a(θ) Π (p − pivot).
-    Vec3 g = p - pivot_;
-    g[coord_] = 0.0;
-    const SinCos sc = sinCos(th);
-    out[axis_] += g[axis_];
-    out[i] += sc.cos * g[i] - sc.sin * g[j];
-    out[j] += sc.sin * g[i] + sc.cos * g[j];
-
-    if (jacobian) {
-      // J = R_a(θ) + (θ'/L) R_a'(θ) Π (p − pivot) e_cᵀ.
-      Mat3 jb = Mat3::identity();
-      jb.m[i][i] = sc.cos;
-      jb.m[i][j] = -sc.sin;
-      jb.m[j][i] = sc.sin;
-      jb.m[j][j] = sc.cos;
-      const double k = angle_scale_ * cs.slope * inv_extent_;
-      jb.m[i][coord_] += k * (-sc.sin * g[i] - sc.cos * g[j]);
-      jb.m[j][coord_] += k * (sc.cos * g[i] - sc.sin * g[j]);
-      *jacobian = jb * *jacobian;
-    }
-    return out;
+void BendFrame::integral(double s, double theta_s, double& cos_int, double& sin_int) const {
+  const Span& first = spans_.front();
+  if (s <= first.start) {
+    // Before every curve's range θ holds at its first value.
+    const SinCos sc = sinCos(first.theta);
+    cos_int = (s - first.start) * sc.cos;
+    sin_int = (s - first.start) * sc.sin;
+    return;
   }
+  const size_t i =
+      static_cast<size_t>(std::upper_bound(starts_.begin(), starts_.end(), s) - starts_.begin()) -
+      1;
+  const Span& sp = spans_[i];
+  double c, si;
+  if (i + 1 == spans_.size()) {
+    const SinCos sc = sinCos(sp.theta);
+    c = (s - sp.start) * sc.cos;
+    si = (s - sp.start) * sc.sin;
+  } else if (sp.linear) {
+    linearIntegral(s - sp.start, sp.theta, theta_s, c, si);
+  } else {
+    quadrature(sp.start, s, c, si);
+  }
+  cos_int = sp.cos_int + c;
+  sin_int = sp.sin_int + si;
+}
+
+Vec3 BendFrame::apply(Vec3 p, Mat3* jacobian) const {
+  const int i = in_plane_i_, j = in_plane_j_;
+  const double s = (p[coord_] - origin_) * inv_extent_;
+  const CurveSample cs = sampleChannel(*channel_, blend_, s);
+  const double th = angle_scale_ * cs.value;
+  double cos_int, sin_int;
+  integral(s, th, cos_int, sin_int);
+  cos_int -= pivot_cos_int_;
+  sin_int -= pivot_sin_int_;
+
+  // The spine: L (C e_c + S K e_c), where K e_i = e_j and K e_j = −e_i turn by a quarter.
+  Vec3 out = pivot_;
+  if (coord_ == i) {
+    out[i] += length_ * cos_int;
+    out[j] += length_ * sin_int;
+  } else {
+    out[j] += length_ * cos_int;
+    out[i] -= length_ * sin_int;
+  }
+  // The section: R_a(θ) Π (p − pivot).
+  Vec3 g = p - pivot_;
+  g[coord_] = 0.0;
+  const SinCos sc = sinCos(th);
+  out[axis_] += g[axis_];
+  out[i] += sc.cos * g[i] - sc.sin * g[j];
+  out[j] += sc.sin * g[i] + sc.cos * g[j];
+
+  if (jacobian) {
+    // J = R_a(θ) + (θ'/L) R_a'(θ) Π (p − pivot) e_cᵀ.
+    Mat3 jb = Mat3::identity();
+    jb.m[i][i] = sc.cos;
+    jb.m[i][j] = -sc.sin;
+    jb.m[j][i] = sc.sin;
+    jb.m[j][j] = sc.cos;
+    const double k = angle_scale_ * cs.slope * inv_extent_;
+    jb.m[i][coord_] += k * (-sc.sin * g[i] - sc.cos * g[j]);
+    jb.m[j][coord_] += k * (sc.cos * g[i] - sc.sin * g[j]);
+    *jacobian = jb * *jacobian;
+  }
+  return out;
+}
 
 }  // namespace fcd

@@ -391,10 +391,11 @@ TEST(Motion, MirrorFlipsTheSlope) {
 
 json scaleDoc(int version) {
   json d{{"version", version}, {"frames", {{"start", 1}, {"end", 10}}}};
-  d["channels"] = {{{"target", "Sx(w)"},
-                    {"amplitude", 1.5},
-                    {"time_curve", {{"degree", 1}, {"points", {{1, 0}, {10, 1}}}}},
-                    {"keys", {{{"frame", 1}, {"curve", {{"values", {0.5, 2, 1.25}}}}}}}}};
+  d["channels"] = {
+      {{"target", "Sx(w)"},
+       {"amplitude", 1.5},
+       {"time_curve", {{"degree", 1}, {"points", {{1, 0}, {10, 1}}}}},
+       {"keys", {{{"frame", 1}, {"curve", {{"degree", 2}, {"values", {0.5, 2, 1.25}}}}}}}}};
   return d;
 }
 

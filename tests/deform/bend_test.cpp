@@ -169,9 +169,9 @@ TEST(Bend, SpineKeepsItsLengthForACubicBlend) {
                        curve(3, {0, 0, 0, 0})});
   c.amplitude = 1.5;
   const KeyBlend blend = keyBlendAt(c, 7.5, {1, 48, 1});
-  ASSERT_EQ(blend.k1, 1);
-  ASSERT_GT(blend.w0, 0);
-  ASSERT_GT(blend.w1, 0);
+  ASSERT_EQ(blend.key[1], 1);
+  ASSERT_GT(blend.weight[0], 0);
+  ASSERT_GT(blend.weight[1], 0);
   for (const Pair& pair : kPairs) {
     const double L = extent[pair.coord];
     const BendFrame bend(pair.axis, pair.coord, c, blend, map);
