@@ -240,6 +240,62 @@ TEST(Motion, DeformerAgreesWithTheIndependentImplementation) {
   for (int e : extends) EXPECT_GT(e, 10);
 }
 
+TEST(Motion, JacobiansOfTravellingChannelsMatchFiniteDifferences) {
+  // Values curves (range [0, 1]) offset by o(t) and read repeated or mirrored: smooth inside,
+  // with kinks where s − o(t) crosses an integer, which the sample points stay away from.
+  json d{{"version", 2}, {"frames", {{"start", 1}, {"end", 10}}}, {"pivot", {0.4, 0.5, 0.5}}};
+  const json offset = {{"degree", 1}, {"points", {{1, 0.1}, {10, 1.9}}}};
+  d["channels"] = {{{"target", "Ty(u)"},
+                    {"extend", "repeat"},
+                    {"interpolation", "smooth"},
+                    {"offset", offset},
+                    {"keys",
+                     {{{"frame", 1}, {"curve", {{"values", {0, 0.3, -0.2, 0}}}}},
+                      {{"frame", 4}, {"curve", {{"values", {0.1, -0.3, 0.2, 0.1}}}}},
+                      {{"frame", 9}, {"curve", {{"values", {0, 0.2, 0.2, 0}}}}}}}},
+                   {{"target", "Sx(u)"},
+                    {"extend", "mirror"},
+                    {"offset", offset},
+                    {"keys", {{{"frame", 1}, {"curve", {{"values", {1, 1.4, 0.7, 1.2}}}}}}}},
+                   {{"target", "Rz(u)"},
+                    {"extend", "mirror"},
+                    {"interpolation", "smooth"},
+                    {"offset", offset},
+                    {"keys",
+                     {{{"frame", 2}, {"curve", {{"values", {0, 30, -20, 10}}}}},
+                      {{"frame", 8}, {"curve", {{"values", {10, -30, 20, 0}}}}}}}}};
+  const Animation a = parse(d);
+  std::mt19937 rng(21);
+  const std::vector<Vec3> rest = randomMesh(rng, 400);
+  Diagnostics diag;
+  DeformerOptions options;
+  options.jacobians = true;
+  const Deformer deformer(a, rest, options, diag);
+  std::vector<Vec3> p(rest.size());
+  std::vector<Mat3> J(rest.size());
+  int checked = 0;
+  for (const double t : {3.5, 7.0}) {
+    deformer.evaluate(t, p, J);
+    const double o = 0.1 + 1.8 * (t - 1) / 9;
+    for (size_t i = 0; i < rest.size(); ++i) {
+      const double x = (rest[i].x + 1) / 3 - o;  // u − o, u over the box [-1, 2]
+      if (std::fabs(x - std::round(x)) < 1e-3) continue;
+      ++checked;
+      const double h = 1e-6;
+      for (int k = 0; k < 3; ++k) {
+        Vec3 lo = rest[i], hi = rest[i];
+        lo[k] -= h;
+        hi[k] += h;
+        const Vec3 a1 = deformer.deformPoint(t, lo, nullptr),
+                   b1 = deformer.deformPoint(t, hi, nullptr);
+        for (int r = 0; r < 3; ++r)
+          ASSERT_NEAR(J[i].m[r][k], (b1[r] - a1[r]) / (2 * h), 1e-5) << t << " " << i;
+      }
+    }
+  }
+  EXPECT_GT(checked, 700);
+}
+
 json oneChannelDoc(const std::string& interpolation, const std::vector<double>& frames,
                    const std::vector<std::vector<double>>& values) {
   json keys = json::array();
