@@ -15,6 +15,7 @@ add_executable(fcdeform_tests
   cli/exit_codes_test.cpp
   cli/log_events_test.cpp
   cli/messages_test.cpp
+  cli/motion_cli_test.cpp
   compare/compare_test.cpp
   core/nearest_test.cpp
   core/trig_test.cpp

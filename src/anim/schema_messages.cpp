@@ -180,6 +180,11 @@ std::string diagnose(const json& root, const json& raw_node, const json& value,
       for (const Node& b : branches(root, s))
         if (b.schema->contains("enum") && value.is_string())
           return enumMessage(value, (*b.schema)["enum"], name);
+      // A number where a curve goes (a constant time_curve or offset): show the curve for it.
+      if (node.definition == "curve" && value.is_number())
+        return "expected a curve, not " + describeValue(value) +
+               "; a constant curve is {\"degree\": 1, \"values\": [" + value.dump() + ", " +
+               value.dump() + "]}";
       return "expected an object, not " + describeValue(value);
     }
     std::vector<std::string> present, wanted, allowed;
@@ -210,7 +215,8 @@ std::string diagnose(const json& root, const json& raw_node, const json& value,
     return "expected " + typeNoun(s["type"].get<std::string>()) + ", not " + describeValue(value);
   if (s.contains("enum") && std::find(s["enum"].begin(), s["enum"].end(), value) == s["enum"].end())
     return enumMessage(value, s["enum"], name);
-  if (value.is_array() && s.contains("minItems") && value.size() < s["minItems"].get<std::size_t>()) {
+  if (value.is_array() && s.contains("minItems") &&
+      value.size() < s["minItems"].get<std::size_t>()) {
     const std::size_t n = s["minItems"].get<std::size_t>();
     return "expected at least " + std::to_string(n) + (n == 1 ? " entry" : " entries") + ", not " +
            (value.empty() ? std::string("an empty list") : std::to_string(value.size()));

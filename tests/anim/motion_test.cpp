@@ -515,6 +515,13 @@ TEST(Motion, Version1RefusesTheVersion2Fields) {
   d["channels"][0]["extend"] = "wrap";
   EXPECT_NE(errorText(d).find("extend"), std::string::npos) << errorText(d);
   EXPECT_NE(errorText(d).find("\"repeat\""), std::string::npos) << errorText(d);
+  // A number for an offset: the message shows the constant curve.
+  d = scaleDoc(2);
+  d["channels"][0]["offset"] = 0.25;
+  EXPECT_NE(errorText(d).find("/channels/0/offset: expected a curve, not the number 0.25; a "
+                              "constant curve is {\"degree\": 1, \"values\": [0.25, 0.25]}"),
+            std::string::npos)
+      << errorText(d);
 }
 
 std::vector<std::string> warningsOf(const json& d) {
