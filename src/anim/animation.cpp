@@ -101,8 +101,7 @@ class Parser {
                                            : Interpolation::Linear;
       if (c.interpolation == Interpolation::Smooth && version < 2)
         error(pointer + "/interpolation",
-              "\"interpolation\": \"smooth\" needs \"version\": 2 (smooth keys are new in version "
-              "2)");
+              "\"smooth\" needs \"version\": 2 (smooth keys are new in version 2)");
     }
     if (j.contains("amplitude")) c.amplitude = number(j["amplitude"], pointer + "/amplitude");
     if (j.contains("time_curve")) c.time_curve = curve(j["time_curve"], pointer + "/time_curve");

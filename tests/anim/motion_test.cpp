@@ -497,8 +497,8 @@ TEST(Motion, Version1KeepsItsScaleFormula) {
 TEST(Motion, Version1RefusesTheVersion2Fields) {
   json d = scaleDoc(1);
   d["channels"][0]["interpolation"] = "smooth";
-  EXPECT_NE(errorText(d).find("/channels/0/interpolation: \"interpolation\": \"smooth\" needs "
-                              "\"version\": 2"),
+  EXPECT_NE(errorText(d).find("/channels/0/interpolation: \"smooth\" needs \"version\": 2 (smooth "
+                              "keys are new in version 2)"),
             std::string::npos)
       << errorText(d);
   d = scaleDoc(1);
