@@ -129,6 +129,54 @@ TEST(Deformer, ThreadsAndTableBudgetsDoNotChangeABit) {
   expectBitIdentical(anim, mesh, {.jacobians = true, .table_budget = 12 * table}, kFrames);
 }
 
+// Version 2 motion (issue 14): smooth keys (four tables a frame), an S channel scaled by its
+// time curve (the blend's bias), and two travelling channels read from the curves.
+const char* kMotion = R"json({
+  "version": 2, "frames": {"start": 1, "end": 20}, "pivot": [0.3, 0.6, 0.1],
+  "channels": [
+    {"target": "Tx(w)", "interpolation": "smooth",
+     "keys": [{"frame": 1, "curve": {"values": [0, 0.5, -0.2, 0.1]}},
+              {"frame": 4, "curve": {"values": [0.1, 0.2, -0.3, 0.1]}},
+              {"frame": 9, "curve": {"points": [[-0.1, 0], [0.4, 0.3], [0.8, -0.2], [1.1, 0]]}},
+              {"frame": 13.5, "curve": {"values": [0, -0.5, 0.2, 0.3]}},
+              {"frame": 20, "curve": {"values": [0.2, 0.1, 0.2, 0.3]}}]},
+    {"target": "Sy(u)", "interpolation": "smooth", "amplitude": 0.8,
+     "time_curve": {"degree": 1, "points": [[1, 0], [20, 1]]},
+     "keys": [{"frame": 1, "curve": {"values": [1, 1.5, 0.5, 1]}},
+              {"frame": 8, "curve": {"values": [1, 0.7, 1.3, 1]}},
+              {"frame": 15, "curve": {"values": [1.2, 0.9, 1.1, 1]}}]},
+    {"target": "Rz(w)", "keys": [{"frame": 3, "curve": {"degree": 1, "values": [0, 40]}},
+                                 {"frame": 17, "curve": {"degree": 1, "values": [10, -30]}}]},
+    {"target": "Ty(u)", "extend": "repeat", "interpolation": "smooth",
+     "offset": {"degree": 1, "points": [[1, 0], [20, 1.7]]},
+     "keys": [{"frame": 1, "curve": {"values": [0, 0.2, -0.1, 0]}},
+              {"frame": 10, "curve": {"values": [0, -0.2, 0.3, 0]}}]},
+    {"target": "Sz(v)", "extend": "mirror",
+     "keys": [{"frame": 1, "curve": {"points": [[0.2, 1], [0.5, 1.3], [0.7, 0.8], [0.9, 1]]}}]}
+  ]
+})json";
+
+TEST(Deformer, MotionFastPathEqualsDeformPointWhateverTheThreadsAndBudget) {
+  const Mesh mesh = spot();
+  const Animation anim = parseAnimation(kMotion, "motion");
+  expectBitIdentical(anim, mesh, {.jacobians = true}, {1, 2.5, 4, 6.75, 9, 12, 13.5, 17, 20, 25});
+  expectBitIdentical(anim, mesh, {.jacobians = false}, {1, 2.5, 6.75, 13.5, 25});
+  Mesh big;
+  for (int k = 0; k < 12; ++k)
+    for (const Vec3& p : mesh.positions) big.positions.push_back(p + Vec3{0.01 * k, 0, 0.02 * k});
+  expectBitIdentical(anim, big, {.jacobians = true, .threads = 2}, {1, 7.5, 20});
+  // A frame's own tables: four for Tx (smooth, 5 keys), three for Sy, two for Rz; none for the
+  // travelling Ty and Sz.
+  const size_t table = mesh.positions.size() * sizeof(double) * 2;
+  Diagnostics diag;
+  const Deformer tight(anim, mesh.positions, {.jacobians = true, .table_budget = 9 * table}, diag);
+  EXPECT_TRUE(tight.usesTables());
+  expectBitIdentical(anim, mesh, {.jacobians = true, .table_budget = 9 * table},
+                     {1, 20, 2.5, 30, 7, 13.25, 1});
+  const Deformer none(anim, mesh.positions, {.jacobians = true, .table_budget = 8 * table}, diag);
+  EXPECT_FALSE(none.usesTables());
+}
+
 TEST(Deformer, BuildsEachKeyTableOnceInFrameOrder) {
   const Mesh mesh = spot();
   const Animation anim = parseAnimation(kEverything, "everything");
