@@ -429,6 +429,56 @@ TEST(Motion, RepeatWithALinearOffsetIsTheWaveKeyedEveryFrame) {
   EXPECT_GT(moved, 0.05);
 }
 
+// A bend whose angle curve travels (offset, repeat) equals the bend keyed with the moved
+// curve itself, a polyline through the same corners.
+TEST(Motion, TravellingBendEqualsTheBendOfTheMovedCurve) {
+  std::mt19937 rng(8);
+  const std::vector<Vec3> rest = randomMesh(rng, 400);
+  const double tol = 1e-12 * meshSize(rest);
+  for (const char* extend : {"hold", "repeat"}) {
+    const double o = 0.3;
+    json moving{{"version", 2}, {"frames", {{"start", 1}, {"end", 4}}}};
+    moving["channels"] = {
+        {{"target", "Bx(w)"},
+         {"extend", extend},
+         {"offset", {{"degree", 1}, {"values", {o, o}}}},
+         {"keys",
+          {{{"frame", 1},
+            {"curve",
+             {{"degree", 1}, {"points", {{0, 0}, {0.2, 30}, {0.45, -10}, {0.7, 20}, {1, 0}}}}}}}}}};
+    const bool repeat = std::string(extend) == "repeat";
+    // The moved curve over [0, 1]: corners at b + o (mod 1 when repeated), ends held or wrapped.
+    std::vector<double> xs = {0, 1};
+    for (const double b : {0.0, 0.2, 0.45, 0.7, 1.0}) {
+      const double x = repeat ? b + o - std::floor(b + o) : b + o;
+      if (x >= 0 && x <= 1) xs.push_back(x);
+    }
+    std::sort(xs.begin(), xs.end());
+    xs.erase(std::unique(xs.begin(), xs.end(), [](double a, double b) { return b - a < 1e-9; }),
+             xs.end());
+    json pts = json::array();
+    for (const double x : xs) {
+      const double y = x - o;
+      pts.push_back({x, repeat ? 100 * bump(y) : (y <= 0 ? 0.0 : 100 * bump(y))});
+    }
+    json fixed{{"version", 2}, {"frames", {{"start", 1}, {"end", 4}}}};
+    fixed["channels"] = {{{"target", "Bx(w)"},
+                          {"keys", {{{"frame", 1}, {"curve", {{"degree", 1}, {"points", pts}}}}}}}};
+    const Animation a = parse(moving), b = parse(fixed);
+    Diagnostics diag;
+    const Deformer da(a, rest, {}, diag), db(b, rest, {}, diag);
+    std::vector<Vec3> pa(rest.size()), pb(rest.size());
+    da.evaluate(2, pa, {});
+    db.evaluate(2, pb, {});
+    for (size_t i = 0; i < rest.size(); ++i)
+      for (int k = 0; k < 3; ++k) ASSERT_NEAR(pa[i][k], pb[i][k], tol) << extend << " " << i;
+    double moved = 0;  // the bend does bend
+    for (size_t i = 0; i < rest.size(); ++i)
+      moved = std::max(moved, std::fabs(pa[i].y - rest[i].y) + std::fabs(pa[i].z - rest[i].z));
+    EXPECT_GT(moved, 0.05) << extend;
+  }
+}
+
 TEST(Motion, MirrorFlipsTheSlope) {
   json d{{"version", 2}, {"frames", {{"start", 1}, {"end", 10}}}};
   d["channels"] = {{{"target", "Tx(w)"},
