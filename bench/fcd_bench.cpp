@@ -1,8 +1,10 @@
 // fcd_bench: the helper behind bench/run.sh (see docs/benchmark.md). Subcommands:
 //   mesh IN.obj N OUT.obj          split every triangle of IN into N×N (midpoint subdivision
 //                                  for N = 2), deterministic; writes v, vt, vn (area-weighted)
-//   anim light|heavy|lattice337|lattice16 MESH OUT.json
-//                                  the benchmark descriptions, pivot on the object's origin
+//   anim light|heavy|heavy_smooth|lattice337|lattice16 MESH OUT.json
+//                                  the benchmark descriptions, pivot on the object's origin;
+//                                  heavy_smooth is heavy with smooth keys (version 2), to
+//                                  compare their cost per frame with linear ones
 //   anim space|stack2|stack3 MESH OUT.json
 //                                  version 2: light in a tilted space; light then one or two
 //                                  more deformers (a stack's later deformers read no tables)
@@ -266,8 +268,9 @@ int cmdAnim(const std::string& kind, const std::string& mesh_path, const std::st
   if (kind == "space" || kind == "stack2" || kind == "stack3") return writeStack(kind, px, py, out);
   // lattice337, lattice16: the light channels moving a Bernstein lattice (issue 15).
   const bool lattice = kind == "lattice337" || kind == "lattice16";
+  const bool smooth = kind == "heavy_smooth";
   const std::string head =
-      !lattice ? std::string("  \"version\": 1,\n")
+      !lattice ? "  \"version\": " + std::string(smooth ? "2" : "1") + ",\n"
       : kind == "lattice337"
           ? std::string("  \"version\": 2,\n  \"lattice\": {\"points\": [3, 3, 7]},\n")
           : std::string("  \"version\": 2,\n  \"lattice\": {\"points\": [16, 16, 16]},\n");
@@ -281,18 +284,20 @@ int cmdAnim(const std::string& kind, const std::string& mesh_path, const std::st
          linearKey(48, 1, 2) + "]},\n";
     s += "    {\"target\": \"Rz(w)\", \"keys\": [" + linearKey(1, 0, 0) + ", " +
          linearKey(48, 0, 180) + "]}\n";
-  } else if (kind == "heavy") {
+  } else if (kind == "heavy" || smooth) {
     // Six channels, eight cubic points-curve keys each; one rotation axis, as in the light one.
     const char* targets[6] = {"Sx(w)", "Sy(w)", "Rz(w)", "Tx(w)", "Ty(w)", "Tz(u)"};
     const double base[6] = {1, 1, 0, 0, 0, 0}, amp[6] = {1, 1, 180, 0.1, 0.1, 0.05};
     for (int c = 0; c < 6; ++c) {
-      s += "    {\"target\": \"" + std::string(targets[c]) + "\", \"keys\": [";
+      s += "    {\"target\": \"" + std::string(targets[c]) + "\", " +
+           (smooth ? "\"interpolation\": \"smooth\", " : "") + "\"keys\": [";
       for (int k = 0; k < 8; ++k)
         s += (k ? ", " : "") + pointsKey(1 + (47 * k) / 7, k, c, base[c], amp[c]);
       s += c < 5 ? "]},\n" : "]}\n";
     }
   } else {
-    throw std::runtime_error("anim: kind must be light, heavy, lattice337 or lattice16");
+    throw std::runtime_error(
+        "anim: kind must be light, heavy, heavy_smooth, lattice337 or lattice16");
   }
   s += "  ]\n}\n";
   std::ofstream(out) << s;

@@ -7,6 +7,7 @@ add_executable(fcdeform_tests
   anim/animation_test.cpp
   anim/frame_spec_test.cpp
   anim/key_blend_test.cpp
+  anim/motion_test.cpp
   anim/subframes_test.cpp
   anim/schema_messages_test.cpp
   anim/lattice_spec_test.cpp
@@ -16,6 +17,7 @@ add_executable(fcdeform_tests
   cli/exit_codes_test.cpp
   cli/log_events_test.cpp
   cli/messages_test.cpp
+  cli/motion_cli_test.cpp
   compare/compare_test.cpp
   core/nearest_test.cpp
   core/trig_test.cpp

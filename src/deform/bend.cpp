@@ -77,6 +77,30 @@ void addBreaks(const FactorCurve& curve, std::vector<double>& out) {
       out.push_back(std::clamp(curve.atParameter(t).s, s.front(), s.back()));
 }
 
+// Where a repeated or mirrored curve's copies of its breaks |own| fall, in curve coordinates,
+// for coordinates s = x + |shift| in [kExtendedMin, kExtendedMax].
+constexpr double kExtendedMin = -1.0, kExtendedMax = 2.0;
+void addExtendedImages(const FactorCurve& curve, Extend mode, double shift,
+                       std::vector<double>& own) {
+  const double lo = curve.rangeMin(), hi = curve.rangeMax(), period = hi - lo;
+  if (!(period > 0)) return;
+  const double step = mode == Extend::Mirror ? 2 * period : period;
+  const double first = std::floor((kExtendedMin - shift - hi) / step) - 1;
+  const double last = std::ceil((kExtendedMax - shift - lo) / step) + 1;
+  if ((last - first) * static_cast<double>(own.size() + 2) > static_cast<double>(kMaxBendSubSpans))
+    fail(ErrorKind::DataInvalid, "",
+         "a bend's repeated curve is too short for the domain (its copies would need more than " +
+             std::to_string(kMaxBendSubSpans) + " spans)");
+  const std::vector<double> base = own;
+  for (double n = first; n <= last; ++n)
+    for (const double b : base) {
+      own.push_back(b + n * step);
+      if (mode == Extend::Mirror) own.push_back(2 * hi - b + n * step);
+    }
+  std::erase_if(own,
+                [&](double x) { return x + shift < kExtendedMin || x + shift > kExtendedMax; });
+}
+
 }  // namespace
 
 std::string bendTargetName(int axis, int coord) {
@@ -108,32 +132,41 @@ BendFrame::BendFrame(int axis, int coord, const Channel& channel, const KeyBlend
   length_ = map.extent[coord];
   pivot_ = map.pivot;
 
-  // The curves that shape θ: k0 always (sampleChannel evaluates it), k1 where it is weighted.
-  const FactorCurve* curves[2] = {&channel.keys[blend.k0].curve, nullptr};
-  const double weights[2] = {blend.w0, blend.w1};
-  if (blend.w1 != 0.0) curves[1] = &channel.keys[blend.k1].curve;
+  // The curves that shape θ: the blend's terms. An offset shifts their breaks; an extension
+  // repeats them (over s in [kExtendedMin, kExtendedMax]; beyond, θ holds) and makes θ no
+  // longer linear where the curve is, so every span takes the quadrature.
+  const double shift = blend.shift;
+  const bool extended = channel.extend != Extend::Hold;
   std::vector<double> breaks;
-  for (const FactorCurve* c : curves)
-    if (c) {
-      addBreaks(*c, breaks);
-      points_form_ = points_form_ || c->isPointsForm();
-    }
+  for (int i = 0; i < blend.count; ++i) {
+    const FactorCurve& c = channel.keys[blend.key[i]].curve;
+    std::vector<double> own;
+    addBreaks(c, own);
+    points_form_ = points_form_ || c.isPointsForm();
+    if (extended) addExtendedImages(c, channel.extend, shift, own);
+    for (const double x : own) breaks.push_back(x + shift);
+  }
   std::sort(breaks.begin(), breaks.end());
   breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
 
   // One points curve alone: integrate over its parameter t, ds = s'(t) dt, so that the nodes
   // need no parameter solve (θ is then w0 f(t) exactly as sampleChannel makes it).
-  if (!curves[1] && curves[0]->isPointsForm()) param_curve_ = curves[0];
+  // (Not with an offset or an extension, which read the curve elsewhere than at s.)
+  const FactorCurve& first = channel.keys[blend.key[0]].curve;
+  if (blend.count == 1 && first.isPointsForm() && shift == 0.0 && !extended && blend.bias == 0.0)
+    param_curve_ = &first;
   std::vector<char> linear(breaks.size() - 1, 1);
   // A sub-span turns by at most half a radian, so the turns between breaks bound the count
   // from below: refuse at once what would take long to refuse later.
   double least_sub_spans = 0;
   for (size_t b = 0; b + 1 < breaks.size(); ++b) {
-    for (int k = 0; k < 2; ++k)
-      if (curves[k] && weights[k] != 0.0 && !linearOn(*curves[k], breaks[b], breaks[b + 1]))
+    const double lo = breaks[b], hi = breaks[b + 1];
+    if (extended) linear[b] = 0;
+    for (int k = 0; k < blend.count && linear[b]; ++k)
+      if (blend.weight[k] != 0.0 &&
+          !linearOn(channel.keys[blend.key[k]].curve, lo - shift, hi - shift))
         linear[b] = 0;
-    if (!linear[b])
-      least_sub_spans += std::fabs(theta(breaks[b + 1]) - theta(breaks[b])) / kMaxTurnPerSubSpan;
+    if (!linear[b]) least_sub_spans += std::fabs(theta(hi) - theta(lo)) / kMaxTurnPerSubSpan;
   }
   if (least_sub_spans > static_cast<double>(kMaxBendSubSpans)) failTooFast();
   for (size_t b = 0; b + 1 < breaks.size(); ++b) {
@@ -194,8 +227,8 @@ void BendFrame::quadratureInParameter(double ta, double tb, double& cos_int,
   for (int k = 0; k < 4; ++k) {
     const FactorCurve::ParamSample lo = param_curve_->atParameter(mid - half * kNodes[k]);
     const FactorCurve::ParamSample hi = param_curve_->atParameter(mid + half * kNodes[k]);
-    const SinCos a = sinCos(angle_scale_ * (blend_.w0 * lo.f));
-    const SinCos b = sinCos(angle_scale_ * (blend_.w0 * hi.f));
+    const SinCos a = sinCos(angle_scale_ * (blend_.weight[0] * lo.f));
+    const SinCos b = sinCos(angle_scale_ * (blend_.weight[0] * hi.f));
     c += kWeights[k] * (a.cos * lo.ds + b.cos * hi.ds);
     s += kWeights[k] * (a.sin * lo.ds + b.sin * hi.ds);
   }

@@ -37,7 +37,7 @@ Channel channel(std::vector<FactorCurve> curves) {
   return c;
 }
 
-const KeyBlend kFirstKey{0, 0, 1.0, 0.0};
+const KeyBlend kFirstKey = KeyBlend::single(0, 1.0);
 
 DomainMap domain(Vec3 origin, Vec3 extent, Vec3 pivot_q, double angle_scale = 1.0) {
   DomainMap m;
@@ -104,7 +104,7 @@ TEST(Bend, ConstantCurvatureIsBlendersCircularArc) {
     const Channel points = channel({curve(1, {t0, t1}, {0.0, 1.0}, {0.2, 5.0})});
     // Two keys blended half and half: (2θ − g) / 2 + g / 2.
     const Channel blended = channel({curve(1, {2 * t0 - 30, 2 * t1 + 50}), curve(1, {30, -50})});
-    const KeyBlend half{0, 1, 0.5, 0.5};
+    const KeyBlend half = KeyBlend::pair(0, 1, 0.5, 0.5);
     const BendFrame frames[] = {BendFrame(2, 0, values, kFirstKey, map),
                                 BendFrame(2, 0, points, kFirstKey, map),
                                 BendFrame(2, 0, blended, half, map)};
@@ -175,9 +175,9 @@ TEST(Bend, SpineKeepsItsLengthForACubicBlend) {
                        curve(3, {0, 0, 0, 0})});
   c.amplitude = 1.5;
   const KeyBlend blend = keyBlendAt(c, 7.5, {1, 48, 1});
-  ASSERT_EQ(blend.k1, 1);
-  ASSERT_GT(blend.w0, 0);
-  ASSERT_GT(blend.w1, 0);
+  ASSERT_EQ(blend.key[1], 1);
+  ASSERT_GT(blend.weight[0], 0);
+  ASSERT_GT(blend.weight[1], 0);
   for (const Pair& pair : kPairs) {
     const double L = extent[pair.coord];
     const BendFrame bend(pair.axis, pair.coord, c, blend, map);
@@ -321,7 +321,7 @@ TEST(Bend, JacobianMatchesCentralDifferences) {
   // A linear key blended with a cubic one: cubic, so the blend must take the quadrature path;
   // the Jacobian's R_a(θ) e_c column checks that the integral follows θ.
   const Channel c = channel({curve(1, {0, 90, -60}), curve(3, {40, -20, 150, 10})});
-  const KeyBlend blend{0, 1, 0.7, 0.6};
+  const KeyBlend blend = KeyBlend::pair(0, 1, 0.7, 0.6);
   // A degree-1 values curve with unequal weights: rational, so not linear in s.
   const Channel rational = channel({curve(1, {-30, 80, 20}, {}, {1, 4, 0.5})});
   // And a rational cubic points curve alone, integrated over its own parameter.
@@ -414,13 +414,13 @@ TEST(Bend, VerticesDoNotDependOnEachOther) {
   // The per-frame tables alone decide a vertex: any order (or thread) gives the same bits.
   const DomainMap map = domain({0, 0, 0}, {2, 1, 3}, {0.4, 0.5, 0.5}, kPi / 180);
   const Channel c = channel({curve(3, {0, 200, -150, 300, 90}), curve(1, {30, -40, 70})});
-  const BendFrame bend(0, 2, c, KeyBlend{0, 1, 0.4, 0.6}, map);
+  const BendFrame bend(0, 2, c, KeyBlend::pair(0, 1, 0.4, 0.6), map);
   std::mt19937 rng(13);
   std::uniform_real_distribution<double> wide(-0.3, 1.3);
   std::vector<Vec3> points(500), forward(500);
   for (Vec3& p : points) p = at(map, {wide(rng), wide(rng), wide(rng)});
   for (size_t i = 0; i < points.size(); ++i) forward[i] = bend.apply(points[i], nullptr);
-  const BendFrame again(0, 2, c, KeyBlend{0, 1, 0.4, 0.6}, map);
+  const BendFrame again(0, 2, c, KeyBlend::pair(0, 1, 0.4, 0.6), map);
   for (size_t i = points.size(); i-- > 0;) {
     Mat3 jacobian = Mat3::identity();
     EXPECT_EQ(again.apply(points[i], &jacobian), forward[i]) << i;
@@ -436,7 +436,7 @@ TEST(Bend, AngleTooFastToIntegrateIsRefused) {
     Channel c = channel({curve(3, values)});
     c.amplitude = 1e6;
     try {
-      const BendFrame bend(2, 0, c, KeyBlend{0, 0, c.amplitude, 0}, map);
+      const BendFrame bend(2, 0, c, KeyBlend::single(0, c.amplitude), map);
       FAIL() << "accepted with " << bend.spanCount() << " spans";
     } catch (const Error& e) {
       EXPECT_EQ(e.kind(), ErrorKind::DataInvalid);
