@@ -87,7 +87,7 @@ KeyBlend keyBlendAt(const Channel& channel, double frame, const FrameRange& rang
 
 CurveSample sampleChannel(const Channel& channel, const KeyBlend& blend, double s) {
   const double x = s - blend.shift;
-  double value[KeyBlend::kMaxTerms], slope[KeyBlend::kMaxTerms];
+  double value[KeyBlend::kMaxTerms] = {}, slope[KeyBlend::kMaxTerms] = {};
   for (int i = 0; i < blend.count; ++i) {
     const CurveSample c = evaluateExtended(channel.keys[blend.key[i]].curve, channel.extend, x);
     value[i] = c.value;

@@ -37,7 +37,7 @@ std::string withoutPositions(const std::string& text) {
   std::istringstream in(text);
   std::string line, out;
   while (std::getline(in, line))
-    if (line.rfind("v ", 0) != 0 && line.rfind("# fcdeform frame", 0) != 0) out += line + "\n";
+    if (line.rfind("v ", 0) != 0) out += line + "\n";
   return out;
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/frame_number.h"
 #include "io/formats/draco/draco_guard.h"
 #include "io/mesh_encoding.h"
 #include "io/mesh_limits.h"
@@ -177,7 +178,7 @@ class DracoEncoder final : public FrameEncoder {
     draco::EncoderBuffer buffer;
     const draco::Status status = encoder.EncodeMeshToBuffer(dm, &buffer);
     if (!status.ok())
-      fail(ErrorKind::DataInvalid, "frame " + std::to_string(frame.frame),
+      fail(ErrorKind::DataInvalid, "frame " + frameText(frame.frame),
            "Draco could not encode the mesh: " + status.error_msg_string());
     sink.append(std::string_view(buffer.data(), buffer.size()));
   }

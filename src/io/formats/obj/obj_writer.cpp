@@ -2,6 +2,7 @@
 // statements are formatted once and copied into every frame.
 #include <string>
 
+#include "core/frame_number.h"
 #include "io/common_options.h"
 #include "io/formats/obj/obj.h"
 #include "io/number_format.h"
@@ -18,7 +19,7 @@ class ObjEncoder final : public FrameEncoder {
   }
 
   void encode(const FrameView& frame, ByteSink& out) const override {
-    std::string first = "# fcdeform frame " + std::to_string(frame.frame) + "\n";
+    std::string first = "# fcdeform frame " + frameText(frame.frame) + "\n";
     out.append(first);
     out.append(head_);
     const bool colors = !rest_.colors.empty();

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/frame_number.h"
 #include "io/byte_order.h"
 #include "io/common_options.h"
 #include "io/formats/ply/ply_guard.h"
@@ -39,7 +40,7 @@ class PlyEncoder final : public FrameEncoder {
       widest = std::max(widest, rest_.face_offsets[f + 1] - rest_.face_offsets[f]);
     out += "ply\nformat ";
     out += ascii_ ? "ascii 1.0\n" : "binary_little_endian 1.0\n";
-    out += "comment fcdeform frame " + std::to_string(frame.frame) + "\n";
+    out += "comment fcdeform frame " + frameText(frame.frame) + "\n";
     out += "element vertex " + std::to_string(frame.positions.size()) + "\n";
     out += "property float x\nproperty float y\nproperty float z\n";
     if (!normals.empty()) out += "property float nx\nproperty float ny\nproperty float nz\n";

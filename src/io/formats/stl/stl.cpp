@@ -1,6 +1,7 @@
 #include "io/formats/stl/stl.h"
 
 #include "core/error.h"
+#include "core/frame_number.h"
 #include "io/byte_order.h"
 #include "io/mesh_encoding.h"
 
@@ -48,7 +49,7 @@ class StlEncoder final : public FrameEncoder {
 
   void encode(const FrameView& frame, ByteSink& sink) const override {
     std::string out;
-    std::string header = "fcdeform frame " + std::to_string(frame.frame);
+    std::string header = "fcdeform frame " + frameText(frame.frame);
     header.resize(80, ' ');
     out += header;
     const std::size_t count = triangles_.size() / 3;
