@@ -152,12 +152,16 @@ void timeRange(const Animation& anim, const std::vector<double>& frames, double&
   }
 }
 
-PanelData timePanelData(const Animation& anim, const Channel& ch,
-                        const std::vector<double>& frames) {
+// A function of the frame: the time curve f(t), or for |offset| the offset o(t).
+PanelData timePanelData(const Animation& anim, const Channel& ch, const std::vector<double>& frames,
+                        bool offset) {
   PanelData d;
   double lo = 0, hi = 0;
   timeRange(anim, frames, lo, hi);
-  const FactorCurve& tc = *ch.time_curve;
+  const FactorCurve& tc = offset ? *ch.offset : *ch.time_curve;
+  const auto at = [&](double f) {
+    return offset ? offsetAt(ch, f, anim.frames) : timeFactor(ch, f, anim.frames);
+  };
   std::vector<double> t;
   for (int i = 0; i <= kSamples; ++i) t.push_back(lo + (hi - lo) * i / kSamples);
   std::vector<double> breaks;
@@ -168,11 +172,11 @@ PanelData timePanelData(const Animation& anim, const Channel& ch,
   std::sort(t.begin(), t.end());
   t.erase(std::unique(t.begin(), t.end()), t.end());
   Polyline line;
-  for (const double f : t) line.points.push_back({f, timeFactor(ch, f, anim.frames)});
+  for (const double f : t) line.points.push_back({f, at(f)});
   d.keys.push_back(std::move(line));
   d.key_colors.push_back(kInk);
   for (const double f : frames) {
-    d.blends.push_back(Polyline{{{static_cast<double>(f), timeFactor(ch, f, anim.frames)}}});
+    d.blends.push_back(Polyline{{{f, at(f)}}});
     d.blend_colors.push_back(keyColor(keyPosition(anim, ch, f)));
   }
   return d;
@@ -198,7 +202,7 @@ PanelData panelData(const Animation& anim, const PanelLayout& p,
                     const std::vector<double>& frames) {
   const Channel& ch = channelAt(anim, p.channel);
   return p.kind == PanelKind::Keys ? keyPanelData(anim, ch, frames, p.value_scale)
-                                   : timePanelData(anim, ch, frames);
+                                   : timePanelData(anim, ch, frames, p.kind == PanelKind::Offset);
 }
 
 // The vertical range: the data and the neutral value (0 or 1; both for a time curve).
@@ -220,6 +224,7 @@ Ticks factorTicks(const PanelData& d, double neutral_lo, double neutral_hi) {
 
 std::string verticalLabel(const Animation& anim, const PanelLayout& p) {
   if (p.kind == PanelKind::TimeCurve) return "time factor f(t)";
+  if (p.kind == PanelKind::Offset) return "offset o(t) (coordinate units)";
   const Target& t = channelAt(anim, p.channel).target;
   const std::string axis(1, "xyz"[t.axis]);
   const std::string unit = deformerOf(anim, p.channel).radians ? " (radians)" : " (degrees)";
@@ -239,7 +244,7 @@ std::string verticalLabel(const Animation& anim, const PanelLayout& p) {
 }
 
 std::string horizontalLabel(const Animation& anim, const PanelLayout& p) {
-  if (p.kind == PanelKind::TimeCurve) return "frame";
+  if (p.kind != PanelKind::Keys) return "frame";
   const Target& t = channelAt(anim, p.channel).target;
   return std::string(1, "uvw"[t.coord]) + ": normalised " + "xyz"[t.coord] + " coordinate";
 }
@@ -248,10 +253,12 @@ std::string panelTitle(const Channel& ch, PanelKind kind) {
   std::string title = ch.target.name();
   if (!ch.name.empty()) title += "  " + ch.name;
   if (kind == PanelKind::TimeCurve) title += ": time curve";
+  if (kind == PanelKind::Offset) title += ": offset";
   return title;
 }
 
 std::string panelNote(const Channel& ch, PanelKind kind) {
+  if (kind == PanelKind::Offset) return "keys read at s \u2212 o(t)";
   if (kind == PanelKind::TimeCurve) {
     char buf[96];
     std::snprintf(buf, sizeof buf, "value = %g \u00d7 keys \u00d7 f(t)", ch.amplitude);
@@ -264,6 +271,7 @@ std::string panelNote(const Channel& ch, PanelKind kind) {
     note = buf;
   }
   if (ch.time_curve) note += std::string(note.empty() ? "" : ", ") + "f(t): next panel";
+  if (ch.offset) note += std::string(note.empty() ? "" : ", ") + "o(t): a panel after";
   if (ch.interpolation == Interpolation::Step)
     note += std::string(note.empty() ? "" : ", ") + "step";
   return note;
@@ -288,8 +296,9 @@ LegendPlan planLegend(const Animation& anim, const PanelLayout& p, const PanelDa
                       const std::vector<double>& frames, double available_h, const TextMeasure& m) {
   const Channel& ch = channelAt(anim, p.channel);
   LegendPlan plan;
-  if (p.kind == PanelKind::TimeCurve) {
-    plan.entries.push_back({LegendEntry::Line, kInk, "f(t)", 0});
+  if (p.kind != PanelKind::Keys) {
+    plan.entries.push_back(
+        {LegendEntry::Line, kInk, p.kind == PanelKind::Offset ? "o(t)" : "f(t)", 0});
     if (!frames.empty()) plan.entries.push_back({LegendEntry::Dot, kInk, "at --frames", 0});
   } else {
     for (size_t k = 0; k < ch.keys.size(); ++k)
@@ -428,7 +437,7 @@ void drawCurves(cairo_t* cr, const Animation& anim, const PanelLayout& p, const 
     linePath(cr, p, d.keys[k].points);
     cairo_stroke(cr);
   }
-  if (p.kind == PanelKind::TimeCurve) {
+  if (p.kind != PanelKind::Keys) {
     for (size_t i = 0; i < d.blends.size(); ++i) {
       const Vec2 q = d.blends[i].points.front();
       cairo_arc(cr, p.xAt(q.x), p.yAt(q.y), 4, 0, 2 * std::numbers::pi);
@@ -557,6 +566,11 @@ PlotLayout layoutCurvePlot(const Animation& anim, const PlotOptions& options) {
       p.value_scale = 1;
       layout.panels.push_back(p);
     }
+    if (channels[c]->offset) {
+      p.kind = PanelKind::Offset;
+      p.value_scale = 1;
+      layout.panels.push_back(p);
+    }
   }
   const int n = static_cast<int>(layout.panels.size());
   const int cols = std::min(n, kPlotColumns), rows = (n + cols - 1) / cols;
@@ -579,7 +593,8 @@ PlotLayout layoutCurvePlot(const Animation& anim, const PlotOptions& options) {
       double lo = 0, hi = 0;
       timeRange(anim, options.frames, lo, hi);
       p.s_ticks = niceTicks(lo, hi, 5);
-      p.f_ticks = factorTicks(data.back(), 0, 1);
+      p.f_ticks = p.kind == PanelKind::Offset ? factorTicks(data.back(), 0, 0)
+                                              : factorTicks(data.back(), 0, 1);
     }
     for (const double v : p.f_ticks.values)
       tick_w = std::max(tick_w, m.width(tickLabel(v, p.f_ticks.step), kTickFont));

@@ -32,6 +32,7 @@ inline constexpr int kPlotColumns = 3;  // panels per row at most
 enum class PanelKind {
   Keys,       // the key curves (and blends) of a channel, against its coordinate
   TimeCurve,  // a channel's time curve f(t), against the frame
+  Offset,     // a channel's offset o(t) (version 2: its keys travel), against the frame
 };
 
 // More keys than this get a colour bar instead of one legend line each.

@@ -394,6 +394,36 @@ TEST(CurvePlot, TimeCurveHasItsOwnPanel) {
               k.yAt(4), 1.0);
 }
 
+// A travelling channel's offset gets a panel of its own too: o(t) of points [[1, 0], [21, 0.5]]
+// is the line from (1, 0) to (21, 0.5), drawn where that line is.
+TEST(CurvePlot, OffsetHasItsOwnPanel) {
+  const Animation anim = parseAnimation(
+      R"js({"version": 2, "frames": {"start": 1, "end": 21}, "channels": [
+      {"target": "Tx(u)", "offset": {"degree": 1, "points": [[1, 0], [21, 0.5]]},
+       "keys": [{"frame": 1, "curve": {"degree": 2, "values": [0, 1, 0]}}]}]})js",
+      "offset.json");
+  PlotOptions options;
+  options.frames = {11};
+  const PlotLayout layout = layoutCurvePlot(anim, options);
+  ASSERT_EQ(layout.panels.size(), 2u);
+  EXPECT_EQ(layout.panels[0].kind, PanelKind::Keys);
+  EXPECT_EQ(layout.panels[1].kind, PanelKind::Offset);
+  const PanelLayout& o = layout.panels[1];
+  EXPECT_EQ(o.h_label, "frame");
+  EXPECT_EQ(o.v_label, "offset o(t) (coordinate units)");
+  EXPECT_EQ(o.title, "Tx(u): offset");
+  EXPECT_LE(o.f_ticks.lo, 0);
+  EXPECT_GE(o.f_ticks.hi, 0.5);
+  const Image img = test::readPng(renderCurvePlot(anim, options, PictureFormat::Png));
+  const Rgb ink{0.15, 0.15, 0.17};
+  for (const double frame : {3.0, 9.0, 17.0}) {
+    const int x = static_cast<int>(std::lround(o.xAt(frame)));
+    EXPECT_NEAR(rowOf(img, x, static_cast<int>(o.y) + 2, static_cast<int>(o.y + o.h) - 2, ink, 30),
+                o.yAt(0.5 * (frame - 1) / 20), 1.5)
+        << "frame " << frame;
+  }
+}
+
 // More than kMaxListedKeys keys: the key colours run along one colour map by frame, shown by a
 // colour bar from the first key's frame (bottom, keyColor(0)) to the last's (top, keyColor(1)).
 TEST(CurvePlot, ManyKeysGetAColourBar) {
