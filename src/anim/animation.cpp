@@ -214,7 +214,9 @@ class Parser {
                                            : LatticeInterpolation::Bernstein;
     }
     if (j.contains("blend"))
-      s.blend = j["blend"] == "step" ? LatticeBlend::Step : LatticeBlend::Linear;
+      s.blend = j["blend"] == "step"     ? LatticeBlend::Step
+                : j["blend"] == "smooth" ? LatticeBlend::Smooth
+                                         : LatticeBlend::Linear;
     if (!j.contains("keys")) return s;
     const json& keys = j["keys"];
     if (keys.size() > kMaxKeysPerChannel)

@@ -16,11 +16,21 @@ double readTimeCurve(const FactorCurve& tc, double frame, const FrameRange& rang
   return tc.evaluate(s).value;
 }
 
-// The Hermite blend of keys k and k+1 at |frame| in (t_k, t_k+1), expanded over the keys the
-// Catmull-Rom tangents read: m_j = (f_j+1 − f_j−1) / (t_j+1 − t_j−1) inside, 0 at the ends.
+// Smooth key curves: the Hermite weights of their frames.
 KeyBlend smoothWeights(const std::vector<Key>& keys, int k, double frame) {
-  const int last = static_cast<int>(keys.size()) - 1;
-  const double t0 = keys[k].frame, t1 = keys[k + 1].frame, h = t1 - t0;
+  std::vector<double> frames;
+  frames.reserve(keys.size());
+  for (const Key& key : keys) frames.push_back(key.frame);
+  return hermiteKeyWeights(frames, k, frame);
+}
+
+}  // namespace
+
+// Keys k and k+1 at |frame| in (t_k, t_k+1), expanded over the keys the Catmull-Rom tangents
+// read: m_j = (f_j+1 − f_j−1) / (t_j+1 − t_j−1) inside, 0 at the ends.
+KeyBlend hermiteKeyWeights(const std::vector<double>& frames, int k, double frame) {
+  const int last = static_cast<int>(frames.size()) - 1;
+  const double t0 = frames[k], t1 = frames[k + 1], h = t1 - t0;
   const double x = (frame - t0) / h, x2 = x * x, x3 = x2 * x;
   const double h00 = 2 * x3 - 3 * x2 + 1, h10 = x3 - 2 * x2 + x;
   const double h01 = -2 * x3 + 3 * x2, h11 = x3 - x2;
@@ -31,16 +41,14 @@ KeyBlend smoothWeights(const std::vector<Key>& keys, int k, double frame) {
     b.weight[b.count++] = w;
   };
   const bool inner0 = k > 0, inner1 = k + 1 < last;
-  const double a = inner0 ? h10 * h / (t1 - keys[k - 1].frame) : 0.0;
-  const double c = inner1 ? h11 * h / (keys[k + 2].frame - t0) : 0.0;
+  const double a = inner0 ? h10 * h / (t1 - frames[k - 1]) : 0.0;
+  const double c = inner1 ? h11 * h / (frames[k + 2] - t0) : 0.0;
   if (inner0) add(k - 1, -a);
   add(k, h00 - c);
   add(k + 1, h01 + a);
   if (inner1) add(k + 2, c);
   return b;
 }
-
-}  // namespace
 
 double timeFactor(const Channel& channel, double frame, const FrameRange& range) {
   return channel.time_curve ? readTimeCurve(*channel.time_curve, frame, range) : 1.0;

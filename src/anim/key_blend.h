@@ -36,6 +36,11 @@ double timeFactor(const Channel& channel, double frame, const FrameRange& range)
 // The channel's offset at |frame| (0 where there is none), read like the time curve.
 double offsetAt(const Channel& channel, double frame, const FrameRange& range);
 
+// The smooth blend's weights at |frame| in (frames[k], frames[k+1]) over the keys it reads
+// (k−1 to k+2): the cubic Hermite blend with non-uniform Catmull–Rom tangents, 0 at the ends.
+// Key curves and a lattice's keyed offsets both blend by it.
+KeyBlend hermiteKeyWeights(const std::vector<double>& frames, int k, double frame);
+
 // The weights of the keyed factor alone (amplitude and time left out), Σ = 1 between keys.
 KeyBlend keyWeightsAt(const Channel& channel, double frame);
 

@@ -17,7 +17,7 @@ namespace fcd {
 enum class LatticeInterpolation { Bernstein, BSpline, Linear };
 
 // How keyed offsets combine in time.
-enum class LatticeBlend { Linear, Step };
+enum class LatticeBlend { Linear, Step, Smooth };
 
 struct LatticeKey {
   double frame = 0;

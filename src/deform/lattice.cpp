@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "anim/key_blend.h"
+
 namespace fcd {
 
 int latticeSupport(LatticeInterpolation kind, int points) {
@@ -103,6 +105,17 @@ void latticeOffsetsAt(const LatticeSpec& spec, double frame, std::vector<Vec3>& 
                          [](double f, const LatticeKey& k) { return f < k.frame; }) -
         keys.begin());
     k0 = k1 - 1;
+    if (spec.blend == LatticeBlend::Smooth) {
+      std::vector<double> frames;
+      for (const LatticeKey& k : keys) frames.push_back(k.frame);
+      const KeyBlend b = hermiteKeyWeights(frames, static_cast<int>(k0), frame);
+      for (std::size_t i = 0; i < n; ++i) {
+        Vec3 sum = b.weight[0] * keys[b.key[0]].offsets[i];
+        for (int t = 1; t < b.count; ++t) sum = sum + b.weight[t] * keys[b.key[t]].offsets[i];
+        out[i] = sum;
+      }
+      return;
+    }
     if (spec.blend == LatticeBlend::Linear)
       w1 = (frame - keys[k0].frame) / (keys[k1].frame - keys[k0].frame);
   }

@@ -337,6 +337,50 @@ TEST(Lattice, KeyedOffsetsBlendLinearlyOrStepInTime) {
   }
 }
 
+// "smooth": the keyed offsets follow the cubic Hermite blend with Catmull–Rom tangents (the
+// middle key's m = (o3 − o1) / (t3 − t1), the ends' m = 0), written out here.
+TEST(Lattice, KeyedOffsetsBlendSmoothly) {
+  const std::array<int, 3> pts{2, 2, 3};
+  const json o1 = randomOffsets(pts, 21, 0.5), o2 = randomOffsets(pts, 22, 0.5),
+             o3 = randomOffsets(pts, 23, 0.5);
+  const std::vector<Vec3> v1 = asVec3(o1), v2 = asVec3(o2), v3 = asVec3(o3);
+  const Animation a = parseAnimation(description({{"points", pts},
+                                                  {"interpolation", "linear"},
+                                                  {"blend", "smooth"},
+                                                  {"keys",
+                                                   {{{"frame", 2}, {"offsets", o1}},
+                                                    {{"frame", 6}, {"offsets", o2}},
+                                                    {{"frame", 12}, {"offsets", o3}}}}},
+                                                 json::array())
+                                         .dump(),
+                                     "t.json");
+  const Vec3 p = fromUnit({0.3, 0.6, 0.8});
+  for (double frame : {1.0, 3.0, 5.5, 6.0, 7.25, 11.0, 13.0}) {
+    std::vector<Vec3> off;
+    for (std::size_t i = 0; i < v1.size(); ++i) {
+      const Vec3 m2 = (1.0 / 10) * (v3[i] - v1[i]);  // the tangent at the middle key
+      Vec3 o;
+      if (frame <= 2) {
+        o = v1[i];
+      } else if (frame >= 12) {
+        o = v3[i];
+      } else {
+        const bool first = frame < 6;
+        const double t0 = first ? 2 : 6, h = first ? 4 : 6, x = (frame - t0) / h;
+        const double h00 = 2 * x * x * x - 3 * x * x + 1, h10 = x * x * x - 2 * x * x + x;
+        const double h01 = -2 * x * x * x + 3 * x * x, h11 = x * x * x - x * x;
+        const Vec3 f0 = first ? v1[i] : v2[i], f1 = first ? v2[i] : v3[i];
+        const Vec3 m0 = first ? Vec3{0, 0, 0} : m2, m1 = first ? m2 : Vec3{0, 0, 0};
+        o = h00 * f0 + (h10 * h) * m0 + h01 * f1 + (h11 * h) * m1;
+      }
+      off.push_back(o);
+    }
+    const Vec3 want = p + referenceDisplacement("linear", pts, off, unitOf(p));
+    const Vec3 got = deformAll(a, {p}, frame)[0];
+    for (int c = 0; c < 3; ++c) ASSERT_NEAR(got[c], want[c], 1e-14) << frame;
+  }
+}
+
 // A lattice with channels and keys, in a turned space, at frame 4.
 Animation busyLattice(const std::string& kind, std::array<int, 3> pts) {
   json d = description(
