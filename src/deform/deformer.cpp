@@ -391,7 +391,7 @@ void Deformer::evaluateRange(double frame, std::size_t begin, std::size_t end,
     run<true>(plan, begin, end, positions.data(), jacobians.data());
 }
 
-Vec3 Deformer::deformPoint(double frame, Vec3 p, Mat3* jacobian) const {
+std::vector<Box> Deformer::inputBoxes(double frame) const {
   // A deformer that measures its input ("domain": "input") needs the whole mesh's positions.
   std::vector<Box> boxes;
   if (std::any_of(stages_.begin() + 1, stages_.end(),
@@ -404,11 +404,25 @@ Vec3 Deformer::deformPoint(double frame, Vec3 p, Mat3* jacobian) const {
     });
     runLaterStages(frame, all, {}, &boxes);
   }
-  for (std::size_t k = 0; k < stages_.size(); ++k) {
-    const StageFrame plan = planStageFrame(stages_[k], anim_.frames, frame,
-                                           k > 0 && k < boxes.size() ? &boxes[k] : nullptr);
-    p = stagePoint(stages_[k], plan, p, jacobian, k > 0);
-  }
+  return boxes;
+}
+
+StageFrame Deformer::stageFrame(std::size_t k, double frame, const std::vector<Box>& boxes) const {
+  return planStageFrame(stages_[k], anim_.frames, frame,
+                        k > 0 && k < boxes.size() ? &boxes[k] : nullptr);
+}
+
+std::vector<DomainMap> Deformer::domainMaps(double frame) const {
+  const std::vector<Box> boxes = inputBoxes(frame);
+  std::vector<DomainMap> maps;
+  for (std::size_t k = 0; k < stages_.size(); ++k) maps.push_back(stageFrame(k, frame, boxes).map);
+  return maps;
+}
+
+Vec3 Deformer::deformPoint(double frame, Vec3 p, Mat3* jacobian) const {
+  const std::vector<Box> boxes = inputBoxes(frame);
+  for (std::size_t k = 0; k < stages_.size(); ++k)
+    p = stagePoint(stages_[k], stageFrame(k, frame, boxes), p, jacobian, k > 0);
   return p;
 }
 

@@ -57,6 +57,8 @@ class Deformer {
   // The first deformer's domain map (its local coordinates), and every deformer's.
   const DomainMap& domain() const { return stages_.front().map; }
   const std::vector<Stage>& stages() const { return stages_; }
+  // Each deformer's domain map at |frame| (for "domain": "input", measured on its input then).
+  std::vector<DomainMap> domainMaps(double frame) const;
   bool usesTables() const;
   // How many key tables have been computed so far (each once unless evicted and needed again).
   std::size_t tablesBuilt() const;
@@ -68,6 +70,9 @@ class Deformer {
   template <bool kJacobian>
   void run(const FramePlan& plan, std::size_t begin, std::size_t end, Vec3* positions,
            Mat3* jacobians) const;
+  // The input box of each deformer that measures its input, at |frame| (empty when none does).
+  std::vector<Box> inputBoxes(double frame) const;
+  StageFrame stageFrame(std::size_t k, double frame, const std::vector<Box>& boxes) const;
   // Deformers after the first, on the whole frame in place; |boxes| (when given) gets the input
   // box of each deformer that measures its input.
   void runLaterStages(double frame, std::span<Vec3> positions, std::span<Mat3> jacobians,

@@ -93,20 +93,11 @@ PreviewLayout::Domain worldDomain(const Stage& stage, const DomainMap& map) {
   return d;
 }
 
-std::vector<PreviewLayout::Domain> worldDomains(const Deformer& deformer, const Animation& anim,
-                                                const Mesh& rest, double frame) {
+std::vector<PreviewLayout::Domain> worldDomains(const Deformer& deformer, double frame) {
   std::vector<PreviewLayout::Domain> out;
-  const std::vector<Stage>& stages = deformer.stages();
-  // The input of each deformer, for those that measure it.
-  std::vector<Vec3> input(rest.positions.begin(), rest.positions.end());
-  for (std::size_t k = 0; k < stages.size(); ++k) {
-    const Stage& stage = stages[k];
-    const Box box = localBoundingBox(stage.spec->space, input);
-    const StageFrame plan = planStageFrame(stage, anim.frames, frame, &box);
-    out.push_back(worldDomain(stage, plan.map));
-    if (k + 1 < stages.size())
-      for (Vec3& p : input) p = stagePoint(stage, plan, p, nullptr, false);
-  }
+  const std::vector<DomainMap> maps = deformer.domainMaps(frame);
+  for (std::size_t k = 0; k < maps.size(); ++k)
+    out.push_back(worldDomain(deformer.stages()[k], maps[k]));
   return out;
 }
 
@@ -118,7 +109,7 @@ std::vector<ViewPositions> evaluateFrames(const Animation& anim, const Mesh& res
                                           int threads, Diagnostics& diag,
                                           std::vector<PreviewLayout::Domain>& domains) {
   const Deformer deformer(anim, rest.positions, DeformerOptions{}, diag);
-  domains = worldDomains(deformer, anim, rest, frames.empty() ? anim.frames.start : frames.front());
+  domains = worldDomains(deformer, frames.empty() ? anim.frames.start : frames.front());
   std::vector<ViewPositions> out(frames.size() + 1);
   inParallel(out.size(), threads, [&](size_t i) {
     if (i == 0) {
