@@ -1,162 +1,256 @@
 #!/usr/bin/env python3
-"""Turns bench/run.sh's results.txt ("key value" lines) into the Markdown table and ratios of
-docs/benchmark.md. Per-frame times of fcdeform runs are marginal: (T(N frames) - T(1 frame)) /
-(N - 1), so that reading the mesh, paid once per run, is not counted as per-frame work; the
-Blender script times its frame loop only, after the import, which is the same treatment."""
+"""Turns bench/run.sh's results.txt into the tables of docs/benchmark.md.
+
+results.txt holds "key value" lines; a measured key carries its round, "575k.pc2.light.48#2.wall".
+Every figure is computed within one round, from runs made side by side, and then summarised
+over the rounds by its minimum and its median: a target is met only when both meet it.
+Per-frame times of fcdeform runs are marginal, (T(N frames) - T(1 frame)) / (N - 1), so that
+reading the mesh, paid once per run, is not counted as work per frame; the Blender script
+times its frame loop only, after the import, which is the same treatment."""
+import statistics
 import sys
 
 
 def load(path):
-    r = {}
+    scalars, rounds = {}, {}
     for line in open(path):
         k, _, v = line.strip().partition(" ")
-        if k:
-            try:
-                r[k] = float(v)
-            except ValueError:
-                r[k] = v
-    return r
+        if not k:
+            continue
+        try:
+            v = float(v)
+        except ValueError:
+            pass
+        if "#" in k:
+            base, _, rest = k.partition("#")
+            rnd, _, field = rest.partition(".")
+            rounds.setdefault(f"{base}.{field}", {})[int(rnd)] = v
+        else:
+            scalars[k] = v
+    return scalars, rounds
+
+
+S, RD = load(sys.argv[1])
+ROUNDS = sorted({n for per in RD.values() for n in per})
+
+
+def per_round(fn):
+    """fn(round) for every round where all the figures it needs exist."""
+    out = []
+    for n in ROUNDS:
+        try:
+            out.append(fn(lambda key: RD[key][n]))
+        except (KeyError, ZeroDivisionError):
+            pass
+    return out
+
+
+def has(key):
+    return key in RD
+
+
+def summary(values):
+    return (min(values), statistics.median(values)) if values else None
+
+
+rows, targets, notes = [], [], []
+
+
+def marginal(m, one, many, n, field="wall"):
+    """Per-frame figure of the runs |one| (1 frame) and |many| (n frames), a list over rounds."""
+    return per_round(lambda g: (g(f"{m}.{many}.{field}") - g(f"{m}.{one}.{field}")) / (n - 1))
+
+
+def row(m, frames, fmt, what, threads, spf, cpf, peak):
+    if not spf:
+        return
+    v = int(S[f"{m}.vertices"])
+    lo, med = summary(spf)
+    cpu = summary(cpf)[1] if cpf else None
+    rows.append((m, v, int(frames), fmt, what, threads, lo, med, cpu, v / med if med > 0 else 0,
+                 max(peak) if peak else None))
+
+
+def target(number, name, values, op, limit, unit=""):
+    """A target: |values| over the rounds, met when both their minimum and median are |op| |limit|."""
+    if not values:
+        return
+    lo, med = summary(values)
+    ok = all((x <= limit) if op == "<=" else (x >= limit) for x in (lo, med))
+    targets.append((number, name, lo, med, f"{op} {limit:g}{unit}", "met" if ok else "missed"))
+
+
+def peaks(key):
+    return list(RD.get(key, {}).values())
 
 
 def main():
-    r = load(sys.argv[1])
-    rows, ratios, notes = [], [], []
-    meshes = [m for m in ("30k", "1m") if f"{m}.vertices" in r]
-
-    def marginal(m, a, b, n):
-        if n <= 1:
-            return r[f"{m}.{b}.wall"], r[f"{m}.{b}.cpu"]
-        return ((r[f"{m}.{b}.wall"] - r[f"{m}.{a}.wall"]) / (n - 1),
-                (r[f"{m}.{b}.cpu"] - r[f"{m}.{a}.cpu"]) / (n - 1))
-
-    def row(m, frames, fmt, what, threads, spf, cpf, peak):
-        v = int(r[f"{m}.vertices"])
-        rows.append((m, v, int(frames), fmt, what, threads, spf, cpf, v / spf if spf > 0 else 0,
-                     peak))
-        return spf
-
-    def ratio(name, value, target, ok, cpu=None):
-        ratios.append((name, value, cpu, target, "met" if ok else "missed"))
-
+    meshes = [m for m in ("30k", "575k", "1m", "10m") if f"{m}.vertices" in S]
     for m in meshes:
-        n_obj, n_seq = int(r[f"{m}.obj.frames"]), int(r[f"{m}.seq.frames"])
-        cpu_of = {}
-        obj, obj_cpu = marginal(m, "obj1", "obj", n_obj)
-        cpu_of["obj"] = obj_cpu
-        row(m, n_obj, "OBJ", "fcdeform", 1, obj, obj_cpu, r[f"{m}.obj.peak"])
-        obj2 = None
-        if f"{m}.obj.t2.wall" in r:
-            obj2, obj2_cpu = marginal(m, "obj1", "obj.t2", n_obj)
-            row(m, n_obj, "OBJ", "fcdeform --threads 2", 2, obj2, obj2_cpu, r[f"{m}.obj.t2.peak"])
-        cat = r[f"{m}.cat.wall"] / n_obj
-        row(m, n_obj, "OBJ bytes", "cat", 1, cat, r[f"{m}.cat.cpu"] / n_obj, r[f"{m}.cat.peak"])
-        ddobj = r.get(f"{m}.ddobj.wall")
-        if ddobj:
-            ddobj /= n_obj
-            row(m, n_obj, "OBJ bytes", "dd, 1 MB writes, a file a frame", 1, ddobj,
-                r[f"{m}.ddobj.cpu"] / n_obj, r[f"{m}.ddobj.peak"])
-        bl_exp = r.get(f"{m}.blender.export.per_frame")
+        n_obj = int(S.get(f"{m}.obj.frames", 0))
+        n_seq = int(S[f"{m}.seq.frames"])
+        mb = S[f"{m}.obj.size"] / 1e6
+        read = per_round(lambda g: mb / g(f"{m}.info.obj.wall"))
+        big = m in ("575k", "1m")
+        if big or m == "10m":
+            target(1, f"{m}: OBJ read and checked ({mb:.0f} MB), MB/s", read, ">=", 200)
+        if has(f"{m}.info.ply.wall"):
+            pmb = S[f"{m}.ply.size"] / 1e6
+            ply = per_round(lambda g: pmb / g(f"{m}.info.ply.wall"))
+            if big:
+                target(1, f"{m}: binary PLY read and checked ({pmb:.0f} MB), MB/s", ply, ">=", 1000)
+
+        if has(f"{m}.obj.wall"):
+            obj = marginal(m, "obj1", "obj", n_obj)
+            row(m, n_obj, "OBJ", "fcdeform", 1, obj, marginal(m, "obj1", "obj", n_obj, "cpu"),
+                peaks(f"{m}.obj.peak"))
+            obj2 = marginal(m, "obj1.t2", "obj.t2", n_obj)
+            row(m, n_obj, "OBJ", "fcdeform --threads 2", 2, obj2,
+                marginal(m, "obj1.t2", "obj.t2", n_obj, "cpu"), peaks(f"{m}.obj.t2.peak"))
+            row(m, n_obj, "OBJ bytes", "cat", 1, per_round(lambda g: g(f"{m}.cat.wall") / n_obj),
+                per_round(lambda g: g(f"{m}.cat.cpu") / n_obj), peaks(f"{m}.cat.peak"))
+            row(m, n_obj, "OBJ bytes", "dd, 1 MB writes, a file a frame", 1,
+                per_round(lambda g: g(f"{m}.ddobj.wall") / n_obj),
+                per_round(lambda g: g(f"{m}.ddobj.cpu") / n_obj), peaks(f"{m}.ddobj.peak"))
+            if m == "575k":
+                job = per_round(lambda g: g(f"{m}.obj.t2.wall"))
+                target(2, f"{m}: a {n_obj}-frame OBJ chunk, whole job, --threads 2, s", job, "<=",
+                       0.5)
+                steady = lambda g: (g(f"{m}.obj.t2.wall") - g(f"{m}.obj1.t2.wall")) / (n_obj - 1)
+                setup = per_round(lambda g: (g(f"{m}.obj1.t2.wall") - g(f"{m}.info.obj.wall") -
+                                             steady(g)) / steady(g))
+                target(2, f"{m}: set-up before the first frame, in steady frames", setup, "<=", 2)
+                if has(f"{m}.blender.export.process.wall"):
+                    target(2, f"{m}: Blender's whole job / fcdeform's (same {n_obj} frames)",
+                           per_round(lambda g: g(f"{m}.blender.export.process.wall") /
+                                     g(f"{m}.obj.t2.wall")), ">=", 40)
+        bl_exp = per_round(lambda g: g(f"{m}.blender.export.per_frame"))
         if bl_exp:
-            row(m, r[f"{m}.blender.export.frames"], "OBJ", "Blender 3.4 export", "auto", bl_exp, 0,
-                r[f"{m}.blender.export.process.peak"])
-        pc2_name = "fcdeform" if r.get("has_pc2") == 1 else "PC2 stand-in (fcd_bench)"
-        pc2_threads = 2 if r.get("has_pc2") == 1 and r.get("has_threads") == 1 else 1
+            row(m, RD[f"{m}.blender.export.frames"][ROUNDS[0]], "OBJ", "Blender 3.4 export",
+                "auto", bl_exp, None, peaks(f"{m}.blender.export.process.peak"))
+
         pc2 = {}
         for kind in ("light", "heavy"):
-            pc2[kind], cpu = marginal(m, f"pc2.{kind}.1", f"pc2.{kind}.{n_seq}", n_seq)
-            cpu_of[f"pc2.{kind}"] = cpu
-            row(m, n_seq, "PC2", f"{pc2_name}, {kind}", pc2_threads, pc2[kind], cpu,
-                r[f"{m}.pc2.{kind}.{n_seq}.peak"])
-        dd = r[f"{m}.dd.wall"] / n_seq
-        row(m, n_seq, "PC2 bytes", "dd", 1, dd, r[f"{m}.dd.cpu"] / n_seq, r[f"{m}.dd.peak"])
+            if has(f"{m}.pc2.{kind}.{n_seq}.wall"):
+                pc2[kind] = marginal(m, f"pc2.{kind}.1", f"pc2.{kind}.{n_seq}", n_seq)
+                row(m, n_seq, "PC2", f"fcdeform, {kind}", 2, pc2[kind],
+                    marginal(m, f"pc2.{kind}.1", f"pc2.{kind}.{n_seq}", n_seq, "cpu"),
+                    peaks(f"{m}.pc2.{kind}.{n_seq}.peak"))
+        if has(f"{m}.pc2sync.light.{n_seq}.wall"):
+            row(m, n_seq, "PC2", f"fcdeform, light, {S.get('sync_option')}", 2,
+                marginal(m, "pc2sync.light.1", f"pc2sync.light.{n_seq}", n_seq),
+                marginal(m, "pc2sync.light.1", f"pc2sync.light.{n_seq}", n_seq, "cpu"),
+                peaks(f"{m}.pc2sync.light.{n_seq}.peak"))
+        if has(f"{m}.mdd.light.{n_seq}.wall"):
+            row(m, n_seq, "MDD", "fcdeform, light", 2,
+                marginal(m, "mdd.light.1", f"mdd.light.{n_seq}", n_seq),
+                marginal(m, "mdd.light.1", f"mdd.light.{n_seq}", n_seq, "cpu"),
+                peaks(f"{m}.mdd.light.{n_seq}.peak"))
+        dd = per_round(lambda g: g(f"{m}.dd.wall") / n_seq)
+        row(m, n_seq, "PC2 bytes", "dd", 1, dd, per_round(lambda g: g(f"{m}.dd.cpu") / n_seq),
+            peaks(f"{m}.dd.peak"))
+        per_frame = lambda g, run: (g(f"{m}.{run}.{n_seq}.wall") - g(f"{m}.{run}.1.wall")) / (
+            n_seq - 1)
+        if big:
+            target(3, f"{m}: PC2 per frame / dd of the same bytes", per_round(
+                lambda g: per_frame(g, "pc2.light") / (g(f"{m}.dd.wall") / n_seq)), "<=", 1.5)
+            target(3, f"{m}: MDD per frame / dd of the same bytes", per_round(
+                lambda g: per_frame(g, "mdd.light") / (g(f"{m}.dd.wall") / n_seq)), "<=", 1.5)
+            target(5, f"{m}: heavy / light, PC2 per frame, tables included", per_round(
+                lambda g: per_frame(g, "pc2.heavy") / per_frame(g, "pc2.light")), "<=", 1.5)
+
         ev = {}
         for kind in ("light", "heavy"):
             for t in (1, 2):
-                ev[kind, t] = r[f"{m}.eval.{kind}.t{t}.steady"]
-                row(m, n_seq, "positions only", f"fcdeform kernel, {kind}", t, ev[kind, t],
-                    r[f"{m}.eval.{kind}.t{t}.cpu"], r[f"{m}.eval.{kind}.t{t}.peak"])
-        bl_ev = r.get(f"{m}.blender.eval.per_frame")
+                key = f"{m}.eval.{kind}.t{t}"
+                if has(f"{key}.steady"):
+                    ev[kind, t] = per_round(lambda g: g(f"{key}.steady"))
+                    row(m, n_seq, "positions only", f"fcdeform kernel, {kind}", t, ev[kind, t],
+                        per_round(lambda g: g(f"{key}.cpu")), peaks(f"{key}.peak"))
+        for p in str(S.get("kernels", "none")).split():
+            key = f"{m}.eval.light.t2.{p}"
+            if has(f"{key}.steady"):
+                row(m, n_seq, "positions only", f"fcdeform kernel, light, {p} path", 2,
+                    per_round(lambda g: g(f"{key}.steady")), per_round(lambda g: g(f"{key}.cpu")),
+                    peaks(f"{key}.peak"))
+        bl_ev = per_round(lambda g: g(f"{m}.blender.eval.per_frame"))
         if bl_ev:
-            row(m, r[f"{m}.blender.eval.frames"], "positions only", "Blender 3.4 depsgraph", "auto",
-                bl_ev, 0, r[f"{m}.blender.eval.process.peak"])
+            row(m, RD[f"{m}.blender.eval.frames"][ROUNDS[0]], "positions only",
+                "Blender 3.4 depsgraph", "auto", bl_ev, None, peaks(f"{m}.blender.eval.process.peak"))
+        if m == "1m" and ev:
+            target(4, f"{m}: light kernel, 2 threads, ms a frame",
+                   [x * 1e3 for x in ev["light", 2]], "<=", 4)
+            if bl_ev:
+                target(4, f"{m}: Blender's evaluation / the kernel's (2 threads)", per_round(
+                    lambda g: g(f"{m}.blender.eval.per_frame") / g(f"{m}.eval.light.t2.steady")),
+                       ">=", 75)
+        if has(f"{m}.eval.lattice337.t1.steady") and big:
+            target("15", f"{m}: 3x3x7 lattice / plain taper-twist, kernel per frame, 1 thread",
+                   per_round(lambda g: g(f"{m}.eval.lattice337.t1.steady") /
+                             g(f"{m}.eval.light.t1.steady")), "<=", 3)
+        if m == "1m":
+            target(6, f"{m}: PC2 run, peak MB", peaks(f"{m}.pc2.light.{n_seq}.peak"), "<=", 300)
+        if m == "10m":
+            target(6, f"{m}: OBJ read and PC2 ({n_seq} frames), peak MB",
+                   peaks(f"{m}.pc2.light.{n_seq}.peak"), "<=", 3000)
 
-        big = m == "1m" or len(meshes) == 1
-        if bl_exp:
-            x = bl_exp / min(obj, obj2 or obj)
-            ratio(f"{m}: Blender OBJ export / fcdeform OBJ", x, ">= 20 (1M)", x >= 20 or not big)
-        x = min(obj, obj2 or obj) / cat
-        ratio(f"{m}: fcdeform OBJ / cat of its bytes", x, "<= 1.5", x <= 1.5,
-              cpu_of["obj"] / (r[f"{m}.cat.cpu"] / n_obj))
-        if ddobj:
-            x = min(obj, obj2 or obj) / ddobj
-            ratio(f"{m}: fcdeform OBJ / dd of its bytes (write(), a file a frame)", x,
-                  "(<= 1.5 against cat)", x <= 1.5)
-        x = pc2["light"] / dd
-        ratio(f"{m}: PC2 / dd of the same bytes", x, "<= 1.5", x <= 1.5,
-              cpu_of["pc2.light"] / (r[f"{m}.dd.cpu"] / n_seq))
-        if bl_ev:
-            x = bl_ev / min(ev["light", 1], ev["light", 2])
-            ratio(f"{m}: Blender positions / fcdeform kernel", x, ">= 30", x >= 30)
-        x = ev["light", 1] / ev["light", 2]
-        ratio(f"{m}: kernel 1 thread / 2 threads", x, ">= 1.8", x >= 1.8)
-        if obj2:
-            x = obj / obj2
-            ratio(f"{m}: OBJ 1 thread / --threads 2", x, ">= 1.8", x >= 1.8)
-        x = ev["heavy", 1] / ev["light", 1]
-        ratio(f"{m}: heavy / light, kernel per frame after the first", x, "<= 1.2", x <= 1.2,
-              r[f"{m}.eval.heavy.t1.cpu"] / r[f"{m}.eval.light.t1.cpu"])
-        x = pc2["heavy"] / pc2["light"]
-        ratio(f"{m}: heavy / light, PC2 per frame (tables built on the way)", x, "<= 1.2", x <= 1.2,
-              cpu_of["pc2.heavy"] / cpu_of["pc2.light"])
-        notes.append(f"{m}: heavy description, first pass (builds its "
-                     f"{r[f'{m}.eval.heavy.t1.tables']:.0f} key tables): "
-                     f"{r[f'{m}.eval.heavy.t1.first']:.3f} s/frame, then "
-                     f"{ev['heavy', 1]:.4f}; resident after loading: light "
-                     f"{r[f'{m}.eval.light.t1.rss']:.0f} MB, heavy "
-                     f"{r[f'{m}.eval.heavy.t1.rss']:.0f} MB (peak while reading the mesh "
-                     f"{r[f'{m}.eval.light.t1.peak']:.0f} MB)")
-        # Version 2: what a space and each further deformer of a stack add per frame.
-        if f"{m}.eval.stack3.t1.steady" in r:
-            base = ev["light", 1]
-            sp, s2, s3 = (r[f"{m}.eval.{k}.t1.steady"] for k in ("space", "stack2", "stack3"))
-            notes.append(f"{m}: version 2, kernel per frame on one thread: light {base:.4f} s, "
-                         f"in a tilted space {sp:.4f} s ({sp / base:.2f}x), with a second "
-                         f"deformer {s2:.4f} s (+{s2 - base:.4f}), with a third measuring its "
-                         f"input {s3:.4f} s (+{s3 - s2:.4f}); later deformers evaluate their "
-                         f"curves at every vertex and frame")
-        p1, pn = r[f"{m}.pc2.light.1.peak"], r[f"{m}.pc2.light.{n_seq}.peak"]
-        ratio(f"{m}: PC2 peak MB, 1 frame -> {n_seq} frames", f"{p1:.0f} -> {pn:.0f}", "< 400",
-              pn < 400 and pn <= p1 * 1.05 + 5)
+        if has(f"{m}.eval.heavy.t1.first"):
+            first = summary(per_round(lambda g: g(f"{m}.eval.heavy.t1.first")))[1]
+            tables = RD[f"{m}.eval.heavy.t1.tables"][ROUNDS[0]]
+            rss = {k: summary(per_round(lambda g: g(f"{m}.eval.{k}.t1.rss")))[1]
+                   for k in ("light", "heavy")}
+            notes.append(f"{m}: heavy description, first pass (builds its {tables:.0f} key "
+                         f"tables): {first:.4f} s/frame (median); resident after loading: "
+                         f"light {rss['light']:.0f} MB, heavy {rss['heavy']:.0f} MB")
+        if has(f"{m}.eval.stack3.t1.steady"):
+            base = summary(ev["light", 1])[1]
+            sp, s2, s3 = (summary(per_round(lambda g: g(f"{m}.eval.{k}.t1.steady")))[1]
+                          for k in ("space", "stack2", "stack3"))
+            notes.append(f"{m}: version 2, kernel per frame on one thread (medians): light "
+                         f"{base:.4f} s, in a tilted space {sp:.4f} s ({sp / base:.2f}x), with a "
+                         f"second deformer {s2:.4f} s (+{s2 - base:.4f}), with a third measuring "
+                         f"its input {s3:.4f} s (+{s3 - s2:.4f})")
+        if has(f"{m}.eval.lattice16.t1.steady"):
+            l337, l16 = (summary(per_round(lambda g: g(f"{m}.eval.{k}.t1.steady")))[1]
+                         for k in ("lattice337", "lattice16"))
+            notes.append(f"{m}: lattices, kernel per frame on one thread (medians): 3x3x7 "
+                         f"{l337:.4f} s, 16x16x16 {l16:.4f} s")
 
-    # Linear fit of the PC2 runs: T = a + b V + c V F.
+    # Linear fit of the light PC2 runs over every mesh: T = a + b V + c V F (medians).
     pts = []
     for m in meshes:
-        v = r[f"{m}.vertices"]
-        for n in (1, int(r[f"{m}.seq.frames"])):
-            pts.append((v, n, r[f"{m}.pc2.light.{n}.wall"]))
+        for n in (1, int(S[f"{m}.seq.frames"])):
+            walls = list(RD.get(f"{m}.pc2.light.{n}.wall", {}).values())
+            if walls:
+                pts.append((S[f"{m}.vertices"], n, statistics.median(walls)))
     fit = fitLinear(pts)
-
-    print(f"Load average at start: {r.get('load')} (2 cores). s/frame is wall time; CPU s/frame "
-          "counts all threads.\n")
-    print("| mesh | vertices | frames | format | program | threads | s/frame | CPU s/frame "
-          "| vertex-frames/s | peak MB |")
-    print("|---|---:|---:|---|---|---:|---:|---:|---:|---:|")
-    for m, v, f, fmt, what, t, spf, cpf, vfs, peak in rows:
-        cpu = f"{cpf:.4f}" if cpf else "-"
-        print(f"| {m} | {v} | {f} | {fmt} | {what} | {t} | {spf:.4f} | {cpu} | {vfs:.3g} "
-              f"| {peak:.0f} |")
-    print("\n| ratio | measured (wall) | same in CPU time | target | |\n|---|---:|---:|---|---|")
-    for name, value, cpu, target, verdict in ratios:
-        val = f"{value:.2f}" if isinstance(value, float) else value
-        c = f"{cpu:.2f}" if cpu else "-"
-        print(f"| {name} | {val} | {c} | {target} | {verdict} (wall) |")
-    for note in notes:
-        print(f"\n{note}.")
     if fit:
         a, b, c, worst = fit
-        print(f"\nLinear fit of the PC2 runs, T = a + b*V + c*V*F: a = {a:.3f} s, "
-              f"b = {b * 1e9:.0f} ns per vertex (reading the mesh), c = {c * 1e9:.1f} ns per "
-              f"vertex-frame; largest residual {worst:.1%} of T.")
+        notes.append(f"Linear fit of the light PC2 runs (medians), T = a + b*V + c*V*F: "
+                     f"a = {a:.3f} s, b = {b * 1e9:.0f} ns per vertex (reading the mesh), "
+                     f"c = {c * 1e9:.1f} ns per vertex-frame; largest residual {worst:.1%} of T")
+        if "10m" in meshes:
+            target(6, "linear fit T = a + b V + c V F up to 10M vertices, largest residual %",
+                   [worst * 100], "<=", 10)
+
+    dirty = [v for k, per in RD.items() if k.endswith(".dirty") for v in per.values()]
+    print(f"Rounds: {len(ROUNDS)}, interleaved. Load average at start: {S.get('load')} "
+          f"(2 cores); dirty + writeback at start: {S.get('dirty_start', 0):.0f} kB, before "
+          f"each run (after sync) at most {max(dirty) if dirty else 0:.0f} kB. CPU: "
+          f"{str(S.get('cpu', '?')).replace('_', ' ')}.\n")
+    print("| mesh | vertices | frames | format | program | threads | s/frame min | median "
+          "| CPU s/frame | vertex-frames/s | peak MB |")
+    print("|---|---:|---:|---|---|---:|---:|---:|---:|---:|---:|")
+    for m, v, f, fmt, what, t, lo, med, cpf, vfs, peak in rows:
+        cpu = f"{cpf:.4f}" if cpf else "-"
+        pk = f"{peak:.0f}" if peak else "-"
+        print(f"| {m} | {v} | {f} | {fmt} | {what} | {t} | {lo:.4f} | {med:.4f} | {cpu} "
+              f"| {vfs:.3g} | {pk} |")
+    print("\n| # | target | min | median | target | |\n|---|---|---:|---:|---|---|")
+    for number, name, lo, med, limit, verdict in targets:
+        print(f"| {number} | {name} | {lo:.3g} | {med:.3g} | {limit} | {verdict} |")
+    for note in notes:
+        print(f"\n{note}.")
 
 
 def fitLinear(pts):
@@ -165,9 +259,9 @@ def fitLinear(pts):
     cols = (lambda v, f: [1.0, v * f]) if one_mesh else (lambda v, f: [1.0, v, v * f])
     a = [cols(v, f) for v, f, _ in pts]
     y = [t for _, _, t in pts]
-    k = len(a[0])
-    if len(pts) < k:
+    if not a or len(pts) < len(a[0]):
         return None
+    k = len(a[0])
     # Normal equations, solved by Gaussian elimination.
     ata = [[sum(a[i][p] * a[i][q] for i in range(len(a))) for q in range(k)] for p in range(k)]
     aty = [sum(a[i][p] * y[i] for i in range(len(a))) for p in range(k)]
