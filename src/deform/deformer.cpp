@@ -177,7 +177,11 @@ Deformer::Deformer(const Animation& anim, std::span<const Vec3> rest,
     // Its curves act on the control points only; the vertices need just their weights, when
     // they fit in the budget (the same doubles are computed on the fly otherwise).
     const LatticeSpec& lattice = *first.spec->lattice;
-    if (LatticeWeights::bytes(lattice, coords_.size(), jacobians_) <= options.table_budget) {
+    // Bernstein positions alone need none (bernsteinDisplacements computes them on the spot).
+    const bool needs_weights =
+        jacobians_ || lattice.interpolation != LatticeInterpolation::Bernstein;
+    if (needs_weights &&
+        LatticeWeights::bytes(lattice, coords_.size(), jacobians_) <= options.table_budget) {
       impl_->lattice = std::make_unique<LatticeWeights>(lattice, coords_, jacobians_);
       Impl::forRange(impl_->table_arena.get(), coords_.size(),
                      [&](std::size_t b, std::size_t e) { impl_->lattice->fill(coords_, b, e); });
@@ -270,6 +274,15 @@ void Deformer::run(const FramePlan& plan, std::size_t begin, std::size_t end, Ve
     const LatticeSpec& lattice = *first.spec->lattice;
     const std::span<const Vec3> delta = plan.first.lattice_delta;
     const Vec3 inv_extent = plan.first.map.inv_extent;
+    if (!kJacobian && lattice.interpolation == LatticeInterpolation::Bernstein) {
+      // Several vertices at a time, their weights computed on the spot (no table to read).
+      const std::span<Vec3> d(positions, end - begin);
+      bernsteinDisplacements(lattice, delta, std::span(coords_).subspan(begin, end - begin), d,
+                             true);
+      for (std::size_t i = begin; i < end; ++i)
+        positions[i - begin] = stageToWorld(first, local_rest_[i] + d[i - begin], nullptr);
+      return;
+    }
     for (std::size_t i = begin; i < end; ++i) {
       Mat3* J = kJacobian ? jacobians + (i - begin) : nullptr;
       const Vec3 d =

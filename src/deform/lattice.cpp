@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "anim/key_blend.h"
+#include "deform/lattice_lanes.h"
 
 namespace fcd {
 
@@ -216,6 +217,25 @@ Vec3 latticeDisplacementAt(const LatticeSpec& spec, std::span<const Vec3> delta,
     basis.dw[a] = jacobian ? dw[a] : nullptr;
   }
   return latticeDisplacement(spec.points, delta, basis, inv_extent, jacobian);
+}
+
+bool latticeHasAvx2() {
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
+}
+
+void bernsteinDisplacements(const LatticeSpec& spec, std::span<const Vec3> delta,
+                            std::span<const Vec3> coords, std::span<Vec3> out, bool avx2) {
+  static_assert(kMaxLatticePointsPerAxis <= lattice_lanes::kMaxPoints);
+  const int points[3] = {spec.points[0], spec.points[1], spec.points[2]};
+  const std::size_t n = coords.size();
+  const std::size_t done = avx2 && latticeHasAvx2()
+                               ? lattice_lanes::bernsteinDisplacementsAvx2(
+                                     points, delta.data(), coords.data(), n, out.data())
+                               : lattice_lanes::bernsteinDisplacements<lattice_lanes::Lanes2>(
+                                     points, delta.data(), coords.data(), n, out.data());
+  for (std::size_t i = done; i < n; ++i)
+    out[i] = latticeDisplacementAt(spec, delta, coords[i], Vec3{}, nullptr);
 }
 
 std::size_t LatticeWeights::bytes(const LatticeSpec& spec, std::size_t vertices, bool slopes) {

@@ -53,6 +53,15 @@ Vec3 latticeDisplacement(const std::array<int, 3>& points, std::span<const Vec3>
 Vec3 latticeDisplacementAt(const LatticeSpec& spec, std::span<const Vec3> delta, Vec3 coords,
                            Vec3 inv_extent, Mat3* jacobian);
 
+// Whether bernsteinDisplacements can take 4 vertices at a time (AVX2, asked of the CPU once).
+bool latticeHasAvx2();
+
+// latticeDisplacementAt without a Jacobian for a Bernstein lattice at every point of |coords|,
+// into |out|: 4 vertices at a time with |avx2| (where latticeHasAvx2()), else 2 (SSE2, every
+// x86-64), the rest one at a time. The very doubles latticeDisplacementAt gives.
+void bernsteinDisplacements(const LatticeSpec& spec, std::span<const Vec3> delta,
+                            std::span<const Vec3> coords, std::span<Vec3> out, bool avx2);
+
 // Every vertex's basis, computed once per job from its rest coordinates (they do not change
 // between frames): per direction, latticeSupport() values per vertex, and their derivatives
 // when |slopes|. latticeDisplacement on these gives the very doubles of latticeDisplacementAt.

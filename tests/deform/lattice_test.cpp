@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <nlohmann/json.hpp>
 #include <random>
 
@@ -450,6 +451,38 @@ TEST(Lattice, EvaluateEqualsPerPointBitForBitWithOneAndTwoThreads) {
           ASSERT_EQ(plain[n], p) << kind << " " << n;
           for (int r = 0; r < 3; ++r)
             for (int c = 0; c < 3; ++c) ASSERT_EQ(jac[n].m[r][c], J.m[r][c]);
+        }
+      }
+    }
+  }
+}
+
+TEST(Lattice, BernsteinLanesGiveThePerPointDoublesOnEveryPath) {
+  // Coordinates in, on and outside the box, signed zeros among them, for lattices from the
+  // smallest to the largest support, and counts that leave every possible tail.
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> d(-0.3, 1.3);
+  const std::vector<std::array<int, 3>> sizes = {{2, 2, 2}, {3, 3, 7}, {5, 2, 4}, {64, 2, 3}};
+  for (const auto& pts : sizes) {
+    LatticeSpec spec;
+    spec.points = pts;
+    spec.interpolation = LatticeInterpolation::Bernstein;
+    std::vector<Vec3> delta(spec.count());
+    for (Vec3& v : delta) v = {d(rng), d(rng), d(rng)};
+    for (std::size_t n : {0, 1, 2, 3, 5, 8, 9, 103}) {
+      std::vector<Vec3> coords(n);
+      for (Vec3& c : coords) c = {d(rng), d(rng), d(rng)};
+      const double edges[] = {-0.0, 0.0, 1.0, -1e-300, 1.0 + 1e-16};
+      for (std::size_t i = 0; i < n && i < 5; ++i) coords[i] = {edges[i], edges[(i + 1) % 5], 0.5};
+      for (bool avx2 : {false, true}) {
+        if (avx2 && !latticeHasAvx2()) continue;
+        std::vector<Vec3> out(n, Vec3{7, 7, 7});
+        bernsteinDisplacements(spec, delta, coords, out, avx2);
+        for (std::size_t i = 0; i < n; ++i) {
+          const Vec3 want = latticeDisplacementAt(spec, delta, coords[i], Vec3{1, 1, 1}, nullptr);
+          ASSERT_EQ(std::memcmp(&out[i], &want, sizeof(Vec3)), 0)
+              << "avx2 " << avx2 << " lattice " << pts[0] << "x" << pts[1] << "x" << pts[2]
+              << " point " << i << " of " << n;
         }
       }
     }
