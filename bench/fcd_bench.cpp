@@ -1,6 +1,7 @@
 // fcd_bench: the helper behind bench/run.sh (see docs/benchmark.md). Subcommands:
-//   mesh IN.obj N OUT.obj          split every triangle of IN into N×N (midpoint subdivision
-//                                  for N = 2), deterministic; writes v, vt, vn (area-weighted)
+//   mesh IN.obj N OUT.obj [plain]  split every triangle of IN into N×N (midpoint subdivision
+//                                  for N = 2), deterministic; writes v, vt, vn (area-weighted),
+//                                  or with plain only v and f (as a scan such as the bunny)
 //   anim light|heavy|heavy_smooth|lattice337|lattice16 MESH OUT.json
 //                                  the benchmark descriptions, pivot on the object's origin;
 //                                  heavy_smooth is heavy with smooth keys (version 2), to
@@ -137,10 +138,10 @@ void appendNum(std::string& out, double v) {
   fcd::appendFixed(out, v, 6);
 }
 
-int cmdMesh(const std::string& in, int n, const std::string& out_path) {
+int cmdMesh(const std::string& in, int n, const std::string& out_path, bool plain) {
   const fcd::Mesh m = load(in);
   std::vector<Vec3> pos = m.positions;
-  std::vector<Vec2> uv = m.texcoords;
+  std::vector<Vec2> uv = plain ? std::vector<Vec2>{} : m.texcoords;
   const bool has_uv = !uv.empty();
   EdgeSplitter<Vec3> split_p(pos, n);
   EdgeSplitter<Vec2> split_t(uv, n);
@@ -185,6 +186,7 @@ int cmdMesh(const std::string& in, int n, const std::string& out_path) {
     s += "vt ";
     appendNum(s, t.x), s += ' ', appendNum(s, t.y), s += '\n';
   }
+  if (plain) nrm.clear();
   for (Vec3 q : nrm) {
     const double len = fcd::length(q);
     q = len > 0 ? (1.0 / len) * q : Vec3{0, 0, 1};
@@ -196,6 +198,7 @@ int cmdMesh(const std::string& in, int n, const std::string& out_path) {
     for (int k = 0; k < 3; ++k) {
       s += ' ';
       fcd::appendInt(s, t[k] + 1);
+      if (plain) continue;
       s += '/';
       if (has_uv) fcd::appendInt(s, t[3 + k] + 1);
       s += '/';
@@ -395,7 +398,8 @@ int cmdTime(const std::string& out, char** argv) {
 int main(int argc, char** argv) {
   const std::vector<std::string> a(argv + 1, argv + argc);
   try {
-    if (a.size() == 4 && a[0] == "mesh") return cmdMesh(a[1], std::stoi(a[2]), a[3]);
+    if ((a.size() == 4 || (a.size() == 5 && a[4] == "plain")) && a[0] == "mesh")
+      return cmdMesh(a[1], std::stoi(a[2]), a[3], a.size() == 5);
     if (a.size() == 4 && a[0] == "anim") return cmdAnim(a[1], a[2], a[3]);
     if ((a.size() == 5 || a.size() == 6) && a[0] == "eval")
       return cmdEval(a[1], a[2], std::stoi(a[3]), std::stoi(a[4]), a.size() == 6);

@@ -82,12 +82,15 @@ put kernels "${PATHS:-none}"
 put load "$(cut -d' ' -f1 /proc/loadavg)"; put dirty_start "$(dirty_kb)"
 put cpu "$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//; s/ /_/g')"
 
-# Meshes: spot split n x n (fcd_bench mesh): 30k (n 3), 575k (n 14, the size of issue 17's
-# 556k bunny), 1m (n 18), 10m (n 58, the scale test: one round).
+# Meshes: spot split n x n (fcd_bench mesh): 30k (n 3), 575k (n 14, positions and faces only:
+# the size and make of issue 17's 556k-vertex bunny), 1m (n 18), 10m (n 58, the scale test: one
+# round). All but 575k carry v, vt, vn and f v/vt/vn, as Blender's export does.
 if [ $QUICK = 1 ]; then MESHES="30k"; else MESHES="30k 575k 1m"; [ $BIG = 1 ] && MESHES="$MESHES 10m"; fi
 split_of() { case $1 in 30k) echo 3 ;; 575k) echo 14 ;; 1m) echo 18 ;; 10m) echo 58 ;; esac; }
 for m in $MESHES; do
-  [ -s "spot$m.obj" ] || "$FB" mesh "$ROOT/testdata/meshes/spot.obj" "$(split_of $m)" "spot$m.obj" >/dev/null
+  # 575k stands for issue 17's bunny, a scan: positions and triangles only (43 MB of OBJ).
+  plain=(); [ "$m" = 575k ] && plain=(plain)
+  [ -s "spot$m.obj" ] || "$FB" mesh "$ROOT/testdata/meshes/spot.obj" "$(split_of $m)" "spot$m.obj" "${plain[@]}" >/dev/null
   for kind in light heavy lattice337 lattice16 space stack2 stack3; do
     "$FB" anim $kind "spot$m.obj" "$kind$m.json"
   done
