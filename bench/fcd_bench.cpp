@@ -8,7 +8,7 @@
 //   anim space|stack2|stack3 MESH OUT.json
 //                                  version 2: light in a tilted space; light then one or two
 //                                  more deformers (a stack's later deformers read no tables)
-//   eval ANIM MESH FRAMES THREADS [jacobians]
+//   eval ANIM MESH FRAMES THREADS [jacobians] [kernel=scalar|sse2|avx2|auto]
 //                                  times Deformer::evaluate alone, first pass and steady state
 //   pc2 ANIM MESH FRAMES OUT.pc2   deform and write a PC2 file (stand-in until fcdeform has a
 //                                  PC2 writer): float32 xyz, one large write per frame
@@ -305,14 +305,17 @@ int cmdAnim(const std::string& kind, const std::string& mesh_path, const std::st
 }
 
 int cmdEval(const std::string& anim_path, const std::string& mesh_path, int frames, int threads,
-            bool jacobians) {
+            bool jacobians, fcd::KernelPath kernel) {
   const fcd::Animation anim = fcd::loadAnimation(anim_path);
   const fcd::Mesh m = load(mesh_path);
   fcd::Diagnostics diag;
   // A budget large enough to keep every table, so that the second pass is the steady state.
-  const fcd::Deformer deformer(
-      anim, m.positions,
-      {.jacobians = jacobians, .table_budget = size_t{2} << 30, .threads = threads}, diag);
+  const fcd::Deformer deformer(anim, m.positions,
+                               {.jacobians = jacobians,
+                                .table_budget = size_t{2} << 30,
+                                .threads = threads,
+                                .kernel = kernel},
+                               diag);
   std::vector<Vec3> pos(m.positions.size());
   std::vector<fcd::Mat3> jac(jacobians ? m.positions.size() : 0);
   const auto frameAt = [&](int i) { return 1 + (frames > 1 ? (47.0 * i) / (frames - 1) : 0.0); };
@@ -397,8 +400,17 @@ int main(int argc, char** argv) {
   try {
     if (a.size() == 4 && a[0] == "mesh") return cmdMesh(a[1], std::stoi(a[2]), a[3]);
     if (a.size() == 4 && a[0] == "anim") return cmdAnim(a[1], a[2], a[3]);
-    if ((a.size() == 5 || a.size() == 6) && a[0] == "eval")
-      return cmdEval(a[1], a[2], std::stoi(a[3]), std::stoi(a[4]), a.size() == 6);
+    if (a.size() >= 5 && a.size() <= 7 && a[0] == "eval") {
+      bool jacobians = false;
+      fcd::KernelPath kernel = fcd::KernelPath::automatic;
+      for (std::size_t i = 5; i < a.size(); ++i) {
+        if (a[i].rfind("kernel=", 0) == 0)
+          kernel = fcd::parseKernelName(a[i].substr(7));
+        else
+          jacobians = true;
+      }
+      return cmdEval(a[1], a[2], std::stoi(a[3]), std::stoi(a[4]), jacobians, kernel);
+    }
     if (a.size() == 5 && a[0] == "pc2") return cmdPc2(a[1], a[2], std::stoi(a[3]), a[4]);
     if (a.size() >= 4 && a[0] == "time" && a[2] == "--") return cmdTime(a[1], argv + 4);
   } catch (const std::exception& e) {

@@ -25,6 +25,7 @@ add_executable(fcdeform_tests
   deform/combine_test.cpp
   deform/deformer_fast_path_test.cpp
   deform/deformer_test.cpp
+  deform/kernel_paths_test.cpp
   deform/lattice_test.cpp
   deform/stage_test.cpp
   fsys/dir_test.cpp

@@ -17,27 +17,33 @@ struct SinCos {
   double sin, cos;
 };
 
+// The constants of sinCos, shared with the vector kernels (deform/kernel_lanes.h), which apply
+// the same operations lane by lane.
+namespace trig {
+// k·kP1 is exact while |k| < 2^20 (kP1 has 33 bits); beyond 2^19 quarter turns (over
+// 800,000 radians) the C library takes over.
+constexpr double kMaxReduced = 823549.0;
+constexpr double kTwoOverPi = 0x1.45f306dc9c883p-1;
+// π/2 = kP1 + kP2 + kP3 to about 2^-120: 33, 33 and 53 significant bits.
+constexpr double kP1 = 0x1.921fb544p+0, kP2 = 0x1.0b4611a6p-34, kP3 = 0x1.3198a2e037073p-69;
+// Round to the nearest integer by adding and removing 1.5·2^52 (exact for |v| < 2^51).
+constexpr double kRound = 0x1.8p52;
+// Taylor coefficients 1/n!; n! is exact in a double up to 18!.
+constexpr double s3 = 1.0 / 6, s5 = 1.0 / 120, s7 = 1.0 / 5040, s9 = 1.0 / 362880,
+                 s11 = 1.0 / 39916800, s13 = 1.0 / 6227020800, s15 = 1.0 / 1307674368000,
+                 s17 = 1.0 / 355687428096000;
+constexpr double c4 = 1.0 / 24, c6 = 1.0 / 720, c8 = 1.0 / 40320, c10 = 1.0 / 3628800,
+                 c12 = 1.0 / 479001600, c14 = 1.0 / 87178291200, c16 = 1.0 / 20922789888000,
+                 c18 = 1.0 / 6402373705728000;
+}  // namespace trig
+
 inline SinCos sinCos(double x) {
+  using namespace trig;
   if (x == 0.0) return {x, 1.0};  // sin(±0) = ±0
-  // k·kP1 is exact while |k| < 2^20 (kP1 has 33 bits); beyond 2^19 quarter turns (over
-  // 800,000 radians) the C library takes over.
-  constexpr double kMaxReduced = 823549.0;
   if (!(std::fabs(x) <= kMaxReduced)) return {std::sin(x), std::cos(x)};
-  constexpr double kTwoOverPi = 0x1.45f306dc9c883p-1;
-  // π/2 = kP1 + kP2 + kP3 to about 2^-120: 33, 33 and 53 significant bits.
-  constexpr double kP1 = 0x1.921fb544p+0, kP2 = 0x1.0b4611a6p-34, kP3 = 0x1.3198a2e037073p-69;
-  // Round to the nearest integer by adding and removing 1.5·2^52 (exact for |v| < 2^51).
-  constexpr double kRound = 0x1.8p52;
   const double k = (x * kTwoOverPi + kRound) - kRound;
   const double r = ((x - k * kP1) - k * kP2) - k * kP3;
   const double z = r * r;
-  // Taylor coefficients 1/n!; n! is exact in a double up to 18!.
-  constexpr double s3 = 1.0 / 6, s5 = 1.0 / 120, s7 = 1.0 / 5040, s9 = 1.0 / 362880,
-                   s11 = 1.0 / 39916800, s13 = 1.0 / 6227020800, s15 = 1.0 / 1307674368000,
-                   s17 = 1.0 / 355687428096000;
-  constexpr double c4 = 1.0 / 24, c6 = 1.0 / 720, c8 = 1.0 / 40320, c10 = 1.0 / 3628800,
-                   c12 = 1.0 / 479001600, c14 = 1.0 / 87178291200, c16 = 1.0 / 20922789888000,
-                   c18 = 1.0 / 6402373705728000;
   const double sin_r =
       r +
       (r * z) *

@@ -130,6 +130,9 @@ struct Deformer::FramePlan {
   };
   bool tables = false;
   int count = 0;
+  // The vector kernel for this frame's positions, when it covers it (null: scalar).
+  LaneKernel lanes = nullptr;
+  LaneFrame lane_frame;
   StageFrame first;  // the first deformer at this frame, for its steps after the combine
   Source sources[kTargetCount];
   std::shared_ptr<const KeyTable> held[KeyBlend::kMaxTerms * kTargetCount];  // the tables read
@@ -137,7 +140,11 @@ struct Deformer::FramePlan {
 
 Deformer::Deformer(const Animation& anim, std::span<const Vec3> rest,
                    const DeformerOptions& options, Diagnostics& diag)
-    : anim_(anim), rest_(rest), jacobians_(options.jacobians), impl_(std::make_unique<Impl>()) {
+    : anim_(anim),
+      rest_(rest),
+      jacobians_(options.jacobians),
+      kernel_(resolveKernel(options.kernel)),
+      impl_(std::make_unique<Impl>()) {
   for (const DeformerSpec& spec : anim.deformers) stages_.push_back(makeStage(spec, rest, &diag));
   const Stage& first = stages_.front();
   local_rest_ = rest;
@@ -253,6 +260,44 @@ void Deformer::planFrame(double frame, bool jacobians, FramePlan& plan) const {
       src.sl[i] = jacobians ? t->slope.data() : nullptr;
     }
   }
+  if (!jacobians) planLanes(plan);
+}
+
+void Deformer::planLanes(FramePlan& plan) const {
+  // The vector kernel covers a frame read wholly from key tables whose rotation has one turning
+  // axis or none: the light and T/S-only descriptions. The rest stays scalar.
+  const LaneKernel lanes = laneKernel(kernel_);
+  if (!lanes || !plan.tables || !(combine_.single_turn >= 0 || combine_.all_constant)) return;
+  LaneFrame& lf = plan.lane_frame;
+  VertexFactors reset;
+  reset.reset();
+  for (int s = 0; s < kTargetCount; ++s) lf.consts[s] = reset.value[s];
+  lf.count = plan.count;
+  for (int j = 0; j < plan.count; ++j) {
+    const FramePlan::Source& src = plan.sources[j];
+    if (src.direct || src.blend.count < 1 || src.blend.count > KeyBlend::kMaxTerms) return;
+    LaneFrame::Source& ls = lf.sources[j];
+    ls.slot = src.slot;
+    ls.terms = src.blend.count;
+    ls.bias = src.blend.bias;
+    for (int t = 0; t < KeyBlend::kMaxTerms; ++t) {
+      ls.weight[t] = src.blend.weight[t];
+      ls.table[t] = t < ls.terms ? src.v[t] : nullptr;
+    }
+  }
+  const DomainMap& map = stages_.front().map;
+  for (int a = 0; a < 3; ++a) lf.pivot[a] = map.pivot[a];
+  lf.angle_scale = map.angle_scale;
+  const auto flat = [](const Mat3& m, double* out) {
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) out[3 * i + j] = m.m[i][j];
+  };
+  lf.step = combine_.single_turn;
+  lf.axis = lf.step >= 0 ? map.rotation_order[lf.step] : 0;
+  for (int k = 0; k < 3; ++k) flat(combine_.factor[k], lf.factor[k]);
+  flat(combine_.f10, lf.f10);
+  flat(combine_.rot, lf.rot);
+  plan.lanes = lanes;
 }
 
 // Vertices whose factors are gathered before they are combined in one batch: the batch's
@@ -279,6 +324,26 @@ void Deformer::run(const FramePlan& plan, std::size_t begin, std::size_t end, Ve
       positions[i - begin] = stageToWorld(first, local_rest_[i] + d, J);
     }
     return;
+  }
+  if constexpr (!kJacobian) {
+    if (plan.lanes) {
+      // Whole groups of lanes by the vector kernel, the few left over by the scalar loop below.
+      const std::size_t lanes = static_cast<std::size_t>(kernelLanes(kernel_));
+      const std::size_t n = (end - begin) / lanes * lanes;
+      static_assert(sizeof(Vec3) == 3 * sizeof(double));
+      plan.lanes(plan.lane_frame, reinterpret_cast<const double*>(local_rest_.data()), begin, n,
+                 reinterpret_cast<double*>(positions));
+      if (first.after_combine) {
+        for (std::size_t k = 0; k < n; ++k) {
+          const std::size_t i = begin + k;
+          positions[k] =
+              finishStage(first, plan.first, local_rest_[i], coords_[i], positions[k], nullptr);
+          positions[k] = stageToWorld(first, positions[k], nullptr);
+        }
+      }
+      begin += n;
+      positions += n;
+    }
   }
   VertexFactors f[kBatch];
   for (VertexFactors& v : f) v.reset();  // inactive slots keep these values

@@ -18,6 +18,7 @@
 #include "core/diagnostics.h"
 #include "deform/combine.h"
 #include "deform/domain.h"
+#include "deform/kernel_simd.h"
 #include "deform/stage.h"
 
 namespace fcd {
@@ -30,6 +31,9 @@ struct DeformerOptions {
   // in parallel, one thread each, still builds a table with every core while the frames that
   // need it wait for it.
   int table_threads = 0;
+  // The vector kernel for the frames it covers (kernel_simd.h); every path gives the same
+  // doubles. Asking for one the machine lacks throws fcd::Error.
+  KernelPath kernel = KernelPath::automatic;
 };
 
 class Deformer {
@@ -60,6 +64,8 @@ class Deformer {
   // Each deformer's domain map at |frame| (for "domain": "input", measured on its input then).
   std::vector<DomainMap> domainMaps(double frame) const;
   bool usesTables() const;
+  // The kernel path in use (never automatic).
+  KernelPath kernel() const { return kernel_; }
   // How many key tables have been computed so far (each once unless evicted and needed again).
   std::size_t tablesBuilt() const;
 
@@ -67,6 +73,8 @@ class Deformer {
   struct FramePlan;
   struct Impl;
   void planFrame(double frame, bool jacobians, FramePlan& plan) const;
+  // Sets plan.lanes (and plan.lane_frame) when the vector kernel covers the frame.
+  void planLanes(FramePlan& plan) const;
   template <bool kJacobian>
   void run(const FramePlan& plan, std::size_t begin, std::size_t end, Vec3* positions,
            Mat3* jacobians) const;
@@ -82,6 +90,7 @@ class Deformer {
   std::span<const Vec3> rest_;
   std::vector<Stage> stages_;
   bool jacobians_ = false;
+  KernelPath kernel_ = KernelPath::scalar;
   // The first deformer's input: the rest positions in its local space (|rest_| itself when
   // that is the world) and their normalised (u, v, w), from which the key tables are built.
   std::vector<Vec3> local_rest_storage_;

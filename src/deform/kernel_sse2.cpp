@@ -1,0 +1,69 @@
+// The light kernel on SSE2, two lanes (the x86-64 baseline: no extra compiler flags).
+#include "deform/kernel_simd.h"
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+
+namespace fcd::kernel_detail {
+namespace {
+
+struct V {
+  using D = __m128d;
+  static constexpr int N = 2;
+  static D set1(double x) { return _mm_set1_pd(x); }
+  static D load(const double* p) { return _mm_loadu_pd(p); }
+  static void store(double* p, D v) { _mm_storeu_pd(p, v); }
+  static D add(D a, D b) { return _mm_add_pd(a, b); }
+  static D sub(D a, D b) { return _mm_sub_pd(a, b); }
+  static D mul(D a, D b) { return _mm_mul_pd(a, b); }
+  static D neg(D a) { return _mm_xor_pd(a, _mm_set1_pd(-0.0)); }
+  static D abs(D a) { return _mm_andnot_pd(_mm_set1_pd(-0.0), a); }
+  static D xorSign(D a, D sign) { return _mm_xor_pd(a, sign); }
+  static D eq(D a, D b) { return _mm_cmpeq_pd(a, b); }
+  static D notLessEqual(D a, D b) { return _mm_cmpnle_pd(a, b); }  // true for NaN
+  static D select(D mask, D a, D b) {
+    return _mm_or_pd(_mm_and_pd(mask, a), _mm_andnot_pd(mask, b));
+  }
+  static int movemask(D m) { return _mm_movemask_pd(m); }
+  // All ones in lanes whose quadrant (the low bits of t) is odd.
+  static D quadrantOdd(D t) {
+    const __m128i one = _mm_set1_epi64x(1);
+    const __m128i low = _mm_cmpeq_epi32(_mm_and_si128(_mm_castpd_si128(t), one), one);
+    return _mm_castsi128_pd(_mm_shuffle_epi32(low, _MM_SHUFFLE(2, 2, 0, 0)));
+  }
+  // The sign bit set where sin is negated (q = 2, 3) and where cos is (q = 1, 2).
+  static D quadrantSinSign(D t) {
+    const __m128i q = _mm_castpd_si128(t);
+    return _mm_castsi128_pd(_mm_slli_epi64(_mm_and_si128(q, _mm_set1_epi64x(2)), 62));
+  }
+  static D quadrantCosSign(D t) {
+    const __m128i q = _mm_add_epi64(_mm_castpd_si128(t), _mm_set1_epi64x(1));
+    return _mm_castsi128_pd(_mm_slli_epi64(_mm_and_si128(q, _mm_set1_epi64x(2)), 62));
+  }
+  // Coordinate c of vertices 0, 1 from p = &rest[vertex 0].c (x, y, z interleaved).
+  static D loadStrided3(const double* p) { return _mm_set_pd(p[3], p[0]); }
+  static void storeStrided3(double* p, D v) {
+    _mm_storel_pd(p, v);
+    _mm_storeh_pd(p + 3, v);
+  }
+};
+
+}  // namespace
+}  // namespace fcd::kernel_detail
+
+#define FCD_LANES_NS sse2
+#include "deform/kernel_lanes.h"
+
+namespace fcd::kernel_detail {
+
+void deformLanesSse2(const LaneFrame& f, const double* rest, std::size_t begin, std::size_t n,
+                     double* out) {
+  sse2::deformLanes(f, rest, begin, n, out);
+}
+
+void sinCosLanesSse2(const double* x, std::size_t n, double* s, double* c) {
+  sse2::sinCosLanes(x, n, s, c);
+}
+
+}  // namespace fcd::kernel_detail
+#endif
