@@ -263,11 +263,19 @@ void Deformer::planFrame(double frame, bool jacobians, FramePlan& plan) const {
   if (!jacobians) planLanes(plan);
 }
 
+bool Deformer::vectorised(double frame) const {
+  FramePlan plan;
+  planFrame(frame, false, plan);
+  return plan.lanes != nullptr;
+}
+
 void Deformer::planLanes(FramePlan& plan) const {
   // The vector kernel covers a frame read wholly from key tables whose rotation has one turning
   // axis or none: the light and T/S-only descriptions. The rest stays scalar.
   const LaneKernel lanes = laneKernel(kernel_);
-  if (!lanes || !plan.tables || !(combine_.single_turn >= 0 || combine_.all_constant)) return;
+  if (!lanes || (!plan.tables && plan.count > 0) ||
+      !(combine_.single_turn >= 0 || combine_.all_constant))
+    return;
   LaneFrame& lf = plan.lane_frame;
   VertexFactors reset;
   reset.reset();

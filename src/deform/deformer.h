@@ -64,8 +64,10 @@ class Deformer {
   // Each deformer's domain map at |frame| (for "domain": "input", measured on its input then).
   std::vector<DomainMap> domainMaps(double frame) const;
   bool usesTables() const;
-  // The kernel path in use (never automatic).
+  // The kernel path in use (never automatic), and whether evaluate() at |frame| without
+  // Jacobians runs the first deformer's combine on it (for tests).
   KernelPath kernel() const { return kernel_; }
+  bool vectorised(double frame) const;
   // How many key tables have been computed so far (each once unless evicted and needed again).
   std::size_t tablesBuilt() const;
 

@@ -229,22 +229,37 @@ const char* kSmoothBias = R"json({
   ]
 })json";
 
+// Which frames the vector kernel takes: none (several turning axes, a lattice, a travelling
+// channel), those read from key tables, or all (the first deformer has no factor channels).
+enum class Cover { none, tables, always };
+
 struct Case {
   const char* name;
   Animation anim;
+  Cover cover;
 };
 
 std::vector<Case> cases() {
   std::vector<Case> out;
-  out.push_back({"light", parseAnimation(kLight, "light")});
-  out.push_back({"three axes", parseAnimation(kThreeAxes, "three axes")});
-  out.push_back({"first step turns", parseAnimation(kFirstStepTurns, "first step turns")});
-  out.push_back({"smooth keys and bias", parseAnimation(kSmoothBias, "smooth keys and bias")});
-  for (const char* file :
-       {"taper.json", "twist.json", "taper_twist.json", "wave.json", "weighted_knots.json",
-        "v2_smooth_keys.json", "v2_bend.json", "v2_masked_taper.json", "v2_oriented_twist.json",
-        "v2_stack.json", "hopping_spoon_lattice.json"})
-    out.push_back({file, loadAnimation(test::testdata(std::string("anim/") + file))});
+  out.push_back({"light", parseAnimation(kLight, "light"), Cover::tables});
+  out.push_back({"three axes", parseAnimation(kThreeAxes, "three axes"), Cover::none});
+  out.push_back(
+      {"first step turns", parseAnimation(kFirstStepTurns, "first step turns"), Cover::tables});
+  out.push_back(
+      {"smooth keys and bias", parseAnimation(kSmoothBias, "smooth keys and bias"), Cover::tables});
+  const std::pair<const char*, Cover> files[] = {{"taper.json", Cover::tables},
+                                                 {"twist.json", Cover::tables},
+                                                 {"taper_twist.json", Cover::tables},
+                                                 {"wave.json", Cover::tables},
+                                                 {"weighted_knots.json", Cover::tables},
+                                                 {"v2_smooth_keys.json", Cover::none},  // offset
+                                                 {"v2_bend.json", Cover::always},
+                                                 {"v2_masked_taper.json", Cover::tables},
+                                                 {"v2_oriented_twist.json", Cover::tables},
+                                                 {"v2_stack.json", Cover::always},
+                                                 {"hopping_spoon_lattice.json", Cover::none}};
+  for (const auto& [file, cover] : files)
+    out.push_back({file, loadAnimation(test::testdata(std::string("anim/") + file)), cover});
   return out;
 }
 
@@ -283,6 +298,10 @@ TEST(KernelPaths, EveryPathEqualsDeformPointOnEveryKindOfDescription) {
                                 .kernel = path},
                                diag);
               ASSERT_EQ(d.kernel(), path);
+              const bool vector =
+                  path != KernelPath::scalar &&
+                  (c.cover == Cover::always || (c.cover == Cover::tables && budget));
+              EXPECT_EQ(d.vectorised(frame), vector);
               std::vector<Vec3> pos(n);
               std::vector<Mat3> jac(jacobians ? n : 0);
               d.evaluate(frame, pos, jac);
@@ -292,6 +311,11 @@ TEST(KernelPaths, EveryPathEqualsDeformPointOnEveryKindOfDescription) {
                 if (jacobians) {
                   ASSERT_TRUE(sameBits(&jac[i], &ref_j[i], sizeof(Mat3))) << i;
                 }
+              }
+              if (jacobians) {  // positions alone from a deformer that could give Jacobians
+                std::vector<Vec3> alone(n);
+                d.evaluate(frame, alone, {});
+                ASSERT_TRUE(sameBits(alone.data(), ref.data(), n * sizeof(Vec3)));
               }
               // A range that starts and ends off the lane boundaries: the scalar tail.
               if (c.anim.deformers.size() == 1) {
