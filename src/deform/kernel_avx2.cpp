@@ -40,13 +40,24 @@ struct V {
     const __m256i q = _mm256_add_epi64(_mm256_castpd_si256(t), _mm256_set1_epi64x(1));
     return _mm256_castsi256_pd(_mm256_slli_epi64(_mm256_and_si256(q, _mm256_set1_epi64x(2)), 62));
   }
-  static D loadStrided3(const double* p) { return _mm256_set_pd(p[9], p[6], p[3], p[0]); }
-  static void storeStrided3(double* p, D v) {
-    const __m128d lo = _mm256_castpd256_pd128(v), hi = _mm256_extractf128_pd(v, 1);
-    _mm_storel_pd(p, lo);
-    _mm_storeh_pd(p + 3, lo);
-    _mm_storel_pd(p + 6, hi);
-    _mm_storeh_pd(p + 9, hi);
+  // x, y, z of vertices 0 to 3 from p (x, y, z interleaved), and back.
+  static void loadXYZ(const double* p, D& x, D& y, D& z) {
+    const D m03 =
+        _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p)), _mm_loadu_pd(p + 6), 1);
+    const D m14 =
+        _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p + 2)), _mm_loadu_pd(p + 8), 1);
+    const D m25 =
+        _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p + 4)), _mm_loadu_pd(p + 10), 1);
+    x = _mm256_shuffle_pd(m03, m14, 0xA);
+    y = _mm256_shuffle_pd(m03, m25, 0x5);
+    z = _mm256_shuffle_pd(m14, m25, 0xA);
+  }
+  static void storeXYZ(double* p, D x, D y, D z) {
+    const D m03 = _mm256_shuffle_pd(x, y, 0x0), m14 = _mm256_shuffle_pd(z, x, 0xA),
+            m25 = _mm256_shuffle_pd(y, z, 0xF);
+    _mm256_storeu_pd(p, _mm256_permute2f128_pd(m03, m14, 0x20));
+    _mm256_storeu_pd(p + 4, _mm256_permute2f128_pd(m25, m03, 0x30));
+    _mm256_storeu_pd(p + 8, _mm256_permute2f128_pd(m14, m25, 0x31));
   }
 };
 

@@ -97,83 +97,134 @@ inline void mul3(const D* a, const D* b, D* r) {
           add(add(mul(a[3 * i], b[j]), mul(a[3 * i + 1], b[3 + j])), mul(a[3 * i + 2], b[6 + j]));
 }
 
+// The frame's constants, broadcast once per call.
+struct Consts {
+  D consts[27];
+  D weight[27][4], bias[27];
+  D pivot[3], angle_scale;
+  D factor[3][9], f10[9], rot[9], ident[9];
+  // For kStep 2, R = T F10: row kAxis of T is the identity's, so that row of R is constant,
+  // and T's other rows have 0 in column kAxis, a constant term 0 · F10[kAxis][j].
+  D r_axis_row[3], zero_term[3];
+};
+
+inline void makeConsts(const LaneFrame& f, Consts& k) {
+  for (int s = 0; s < 27; ++s) k.consts[s] = set1(f.consts[s]);
+  for (int j = 0; j < f.count; ++j) {
+    for (int t = 0; t < 4; ++t) k.weight[j][t] = set1(f.sources[j].weight[t]);
+    k.bias[j] = set1(f.sources[j].bias);
+  }
+  for (int a = 0; a < 3; ++a) k.pivot[a] = set1(f.pivot[a]);
+  k.angle_scale = set1(f.angle_scale);
+  for (int e = 0; e < 9; ++e) {
+    for (int s = 0; s < 3; ++s) k.factor[s][e] = set1(f.factor[s][e]);
+    k.f10[e] = set1(f.f10[e]);
+    k.rot[e] = set1(f.rot[e]);
+    k.ident[e] = set1(e % 4 == 0 ? 1.0 : 0.0);
+  }
+  const int a = f.axis;
+  const double* m = f.f10;
+  for (int j = 0; j < 3; ++j) {
+    // The scalar product's terms for T's identity row: (e0·m0j + e1·m1j) + e2·m2j.
+    const double e0 = a == 0 ? 1.0 : 0.0, e1 = a == 1 ? 1.0 : 0.0, e2 = a == 2 ? 1.0 : 0.0;
+    k.r_axis_row[j] = set1((e0 * m[j] + e1 * m[3 + j]) + e2 * m[6 + j]);
+    const double zero = 0.0;  // T[i][axis] for i ≠ axis
+    k.zero_term[j] = set1(zero * m[3 * a + j]);
+  }
+}
+
+// One group of N vertices starting at vertex v, into q (x, y, z interleaved).
+template <int kStep, int kAxis>
+inline void deformGroup(const LaneFrame& f, const Consts& k, const double* rest, std::size_t v,
+                        double* q) {
+  D val[27];
+  for (int s = 0; s < 27; ++s) val[s] = k.consts[s];
+  for (int j = 0; j < f.count; ++j) {
+    const LaneFrame::Source& src = f.sources[j];
+    D a = mul(k.weight[j][0], V::load(src.table[0] + v));
+    if (src.terms > 1) a = add(a, mul(k.weight[j][1], V::load(src.table[1] + v)));
+    if (src.terms > 2) a = add(a, mul(k.weight[j][2], V::load(src.table[2] + v)));
+    if (src.terms > 3) a = add(a, mul(k.weight[j][3], V::load(src.table[3] + v)));
+    if (src.bias != 0.0) a = add(k.bias[j], a);
+    val[src.slot] = a;
+  }
+  // combineFactors: t, s by axis; r only for the turning axis (the others are not read).
+  D t[3], s[3];
+  for (int a = 0; a < 3; ++a) {
+    t[a] = add(add(val[3 * a], val[3 * a + 1]), val[3 * a + 2]);
+    s[a] = mul(mul(val[9 + 3 * a], val[9 + 3 * a + 1]), val[9 + 3 * a + 2]);
+  }
+  D px, py, pz;
+  V::loadXYZ(rest + 3 * v, px, py, pz);
+  const D g[3] = {mul(s[0], sub(px, k.pivot[0])), mul(s[1], sub(py, k.pivot[1])),
+                  mul(s[2], sub(pz, k.pivot[2]))};
+  D r_all[9];
+  const D* R = k.rot;
+  if constexpr (kStep >= 0) {
+    constexpr int pi = (kAxis + 1) % 3, pj = (kAxis + 2) % 3;  // the plane turned about kAxis
+    const int b = 18 + 3 * kAxis;
+    const D angle = mul(add(add(val[b], val[b + 1]), val[b + 2]), k.angle_scale);
+    D sn, cs;
+    sinCosV(angle, sn, cs);
+    D turned[9];
+    for (int e = 0; e < 9; ++e) turned[e] = k.ident[e];
+    turned[3 * pi + pi] = cs;
+    turned[3 * pi + pj] = V::neg(sn);
+    turned[3 * pj + pi] = sn;
+    turned[3 * pj + pj] = cs;
+    if constexpr (kStep == 2) {
+      // R = T F10 as mul3 computes it, with the constant row and terms taken from k.
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) {
+          if (i == kAxis) {
+            r_all[3 * i + j] = k.r_axis_row[j];
+            continue;
+          }
+          D term[3];
+          for (int c = 0; c < 3; ++c)
+            term[c] = c == kAxis ? k.zero_term[j] : mul(turned[3 * i + c], k.f10[3 * c + j]);
+          r_all[3 * i + j] = add(add(term[0], term[1]), term[2]);
+        }
+      }
+    } else {
+      D r10[9];
+      const D* F0 = kStep == 0 ? turned : k.factor[0];
+      const D* F1 = kStep == 1 ? turned : k.factor[1];
+      mul3(F1, F0, r10);
+      mul3(k.factor[2], r10, r_all);
+    }
+    R = r_all;
+  }
+  D o[3];
+  for (int a = 0; a < 3; ++a) {
+    const D rg = add(add(mul(R[3 * a], g[0]), mul(R[3 * a + 1], g[1])), mul(R[3 * a + 2], g[2]));
+    o[a] = add(add(k.pivot[a], rg), t[a]);
+  }
+  V::storeXYZ(q, o[0], o[1], o[2]);
+}
+
+template <int kStep, int kAxis>
+void deformRange(const LaneFrame& f, const Consts& k, const double* rest, std::size_t begin,
+                 std::size_t n, double* out) {
+  for (std::size_t i = 0; i < n; i += N)
+    deformGroup<kStep, kAxis>(f, k, rest, begin + i, out + 3 * i);
+}
+
 inline void deformLanes(const LaneFrame& f, const double* rest, std::size_t begin, std::size_t n,
                         double* out) {
-  // Broadcast once per call: the constant slots, weights, pivot and matrices.
-  D consts[27];
-  for (int s = 0; s < 27; ++s) consts[s] = set1(f.consts[s]);
-  D weight[27][4], bias[27];
-  for (int j = 0; j < f.count; ++j) {
-    for (int t = 0; t < 4; ++t) weight[j][t] = set1(f.sources[j].weight[t]);
-    bias[j] = set1(f.sources[j].bias);
-  }
-  const D pivot[3] = {set1(f.pivot[0]), set1(f.pivot[1]), set1(f.pivot[2])};
-  const D angle_scale = set1(f.angle_scale);
-  D factor[3][9], f10[9], rot[9], ident[9];
-  for (int e = 0; e < 9; ++e) {
-    for (int k = 0; k < 3; ++k) factor[k][e] = set1(f.factor[k][e]);
-    f10[e] = set1(f.f10[e]);
-    rot[e] = set1(f.rot[e]);
-    ident[e] = set1(e % 4 == 0 ? 1.0 : 0.0);
-  }
-  const int step = f.step, axis = f.axis;
-  const int pi = (axis + 1) % 3, pj = (axis + 2) % 3;  // the plane turned about |axis|
-  for (std::size_t i = 0; i < n; i += N) {
-    const std::size_t v = begin + i;
-    D val[27];
-    for (int s = 0; s < 27; ++s) val[s] = consts[s];
-    for (int j = 0; j < f.count; ++j) {
-      const LaneFrame::Source& src = f.sources[j];
-      D a = mul(weight[j][0], V::load(src.table[0] + v));
-      if (src.terms > 1) a = add(a, mul(weight[j][1], V::load(src.table[1] + v)));
-      if (src.terms > 2) a = add(a, mul(weight[j][2], V::load(src.table[2] + v)));
-      if (src.terms > 3) a = add(a, mul(weight[j][3], V::load(src.table[3] + v)));
-      if (src.bias != 0.0) a = add(bias[j], a);
-      val[src.slot] = a;
-    }
-    // combineFactors: t, s by axis; r only for the turning axis (the others are not read).
-    D t[3], s[3];
-    for (int a = 0; a < 3; ++a) {
-      t[a] = add(add(val[3 * a], val[3 * a + 1]), val[3 * a + 2]);
-      s[a] = mul(mul(val[9 + 3 * a], val[9 + 3 * a + 1]), val[9 + 3 * a + 2]);
-    }
-    const double* p = rest + 3 * v;
-    const D g[3] = {mul(s[0], sub(V::loadStrided3(p), pivot[0])),
-                    mul(s[1], sub(V::loadStrided3(p + 1), pivot[1])),
-                    mul(s[2], sub(V::loadStrided3(p + 2), pivot[2]))};
-    D turned[9], r10[9], r_all[9];
-    const D* R = rot;
-    if (step >= 0) {
-      const int b = 18 + 3 * axis;
-      const D angle = mul(add(add(val[b], val[b + 1]), val[b + 2]), angle_scale);
-      D sn, cs;
-      sinCosV(angle, sn, cs);
-      for (int e = 0; e < 9; ++e) turned[e] = ident[e];
-      turned[3 * pi + pi] = cs;
-      turned[3 * pi + pj] = V::neg(sn);
-      turned[3 * pj + pi] = sn;
-      turned[3 * pj + pj] = cs;
-      const D* F0 = step == 0 ? turned : factor[0];
-      const D* F1 = step == 1 ? turned : factor[1];
-      const D* F2 = step == 2 ? turned : factor[2];
-      const D* F10 = f10;
-      if (step != 2) {
-        mul3(F1, F0, r10);
-        F10 = r10;
-      }
-      mul3(F2, F10, r_all);
-      R = r_all;
-    }
-    D o[3];
-    for (int a = 0; a < 3; ++a) {
-      const D rg = add(add(mul(R[3 * a], g[0]), mul(R[3 * a + 1], g[1])), mul(R[3 * a + 2], g[2]));
-      o[a] = add(add(pivot[a], rg), t[a]);
-    }
-    double* q = out + 3 * i;
-    V::storeStrided3(q, o[0]);
-    V::storeStrided3(q + 1, o[1]);
-    V::storeStrided3(q + 2, o[2]);
-  }
+  Consts k;
+  makeConsts(f, k);
+  using Range =
+      void (*)(const LaneFrame&, const Consts&, const double*, std::size_t, std::size_t, double*);
+  // Which step and axis turn is fixed for the frame: chosen once, not per group.
+  static constexpr Range kRanges[3][3] = {
+      {deformRange<0, 0>, deformRange<0, 1>, deformRange<0, 2>},
+      {deformRange<1, 0>, deformRange<1, 1>, deformRange<1, 2>},
+      {deformRange<2, 0>, deformRange<2, 1>, deformRange<2, 2>}};
+  if (f.step < 0)
+    deformRange<-1, 0>(f, k, rest, begin, n, out);
+  else
+    kRanges[f.step][f.axis](f, k, rest, begin, n, out);
 }
 
 }  // namespace FCD_LANES_NS

@@ -40,11 +40,17 @@ struct V {
     const __m128i q = _mm_add_epi64(_mm_castpd_si128(t), _mm_set1_epi64x(1));
     return _mm_castsi128_pd(_mm_slli_epi64(_mm_and_si128(q, _mm_set1_epi64x(2)), 62));
   }
-  // Coordinate c of vertices 0, 1 from p = &rest[vertex 0].c (x, y, z interleaved).
-  static D loadStrided3(const double* p) { return _mm_set_pd(p[3], p[0]); }
-  static void storeStrided3(double* p, D v) {
-    _mm_storel_pd(p, v);
-    _mm_storeh_pd(p + 3, v);
+  // x, y, z of vertices 0, 1 from p (x, y, z interleaved), and back.
+  static void loadXYZ(const double* p, D& x, D& y, D& z) {
+    const D a = _mm_loadu_pd(p), b = _mm_loadu_pd(p + 2), c = _mm_loadu_pd(p + 4);
+    x = _mm_shuffle_pd(a, b, 0x2);
+    y = _mm_shuffle_pd(a, c, 0x1);
+    z = _mm_shuffle_pd(b, c, 0x2);
+  }
+  static void storeXYZ(double* p, D x, D y, D z) {
+    _mm_storeu_pd(p, _mm_shuffle_pd(x, y, 0x0));
+    _mm_storeu_pd(p + 2, _mm_shuffle_pd(z, x, 0x2));
+    _mm_storeu_pd(p + 4, _mm_shuffle_pd(y, z, 0x3));
   }
 };
 

@@ -207,6 +207,16 @@ const char* kFirstStepTurns = R"json({
   ]
 })json";
 
+// Ry in the default order xyz: the turning step is the middle one.
+const char* kMiddleStepTurns = R"json({
+  "version": 1, "frames": {"start": 1, "end": 20}, "pivot": [0, 0.5, 0],
+  "channels": [
+    {"target": "Ry(u)", "keys": [{"frame": 1, "curve": {"values": [-60, 30, 90, 0]}},
+                                 {"frame": 20, "curve": {"values": [45, -90, 10, 270]}}]},
+    {"target": "Tx(v)", "keys": [{"frame": 1, "curve": {"values": [0, 0.1, -0.2, 0.05]}}]}
+  ]
+})json";
+
 // Version 2 S channels with amplitude and time curves (a bias on the blend) and smooth keys
 // (four terms) without an offset, so that they are read from key tables.
 const char* kSmoothBias = R"json({
@@ -245,6 +255,8 @@ std::vector<Case> cases() {
   out.push_back({"three axes", parseAnimation(kThreeAxes, "three axes"), Cover::none});
   out.push_back(
       {"first step turns", parseAnimation(kFirstStepTurns, "first step turns"), Cover::tables});
+  out.push_back(
+      {"middle step turns", parseAnimation(kMiddleStepTurns, "middle step turns"), Cover::tables});
   out.push_back(
       {"smooth keys and bias", parseAnimation(kSmoothBias, "smooth keys and bias"), Cover::tables});
   const std::pair<const char*, Cover> files[] = {{"taper.json", Cover::tables},
