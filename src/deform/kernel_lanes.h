@@ -133,12 +133,11 @@ inline void makeConsts(const LaneFrame& f, Consts& k) {
   }
 }
 
-// One group of N vertices starting at vertex v, into q (x, y, z interleaved).
+// One group of N vertices starting at vertex v, into q (x, y, z interleaved). The sources'
+// values go to sv; slot[s] points at slot s's value, there or at its constant (no copying).
 template <int kStep, int kAxis>
-inline void deformGroup(const LaneFrame& f, const Consts& k, const double* rest, std::size_t v,
-                        double* q) {
-  D val[27];
-  for (int s = 0; s < 27; ++s) val[s] = k.consts[s];
+inline void deformGroup(const LaneFrame& f, const Consts& k, const D* const* slot, D* sv,
+                        const double* rest, std::size_t v, double* q) {
   for (int j = 0; j < f.count; ++j) {
     const LaneFrame::Source& src = f.sources[j];
     D a = mul(k.weight[j][0], V::load(src.table[0] + v));
@@ -146,13 +145,14 @@ inline void deformGroup(const LaneFrame& f, const Consts& k, const double* rest,
     if (src.terms > 2) a = add(a, mul(k.weight[j][2], V::load(src.table[2] + v)));
     if (src.terms > 3) a = add(a, mul(k.weight[j][3], V::load(src.table[3] + v)));
     if (src.bias != 0.0) a = add(k.bias[j], a);
-    val[src.slot] = a;
+    sv[j] = a;
   }
+  const auto val = [slot](int s) { return *slot[s]; };
   // combineFactors: t, s by axis; r only for the turning axis (the others are not read).
   D t[3], s[3];
   for (int a = 0; a < 3; ++a) {
-    t[a] = add(add(val[3 * a], val[3 * a + 1]), val[3 * a + 2]);
-    s[a] = mul(mul(val[9 + 3 * a], val[9 + 3 * a + 1]), val[9 + 3 * a + 2]);
+    t[a] = add(add(val(3 * a), val(3 * a + 1)), val(3 * a + 2));
+    s[a] = mul(mul(val(9 + 3 * a), val(9 + 3 * a + 1)), val(9 + 3 * a + 2));
   }
   D px, py, pz;
   V::loadXYZ(rest + 3 * v, px, py, pz);
@@ -163,7 +163,7 @@ inline void deformGroup(const LaneFrame& f, const Consts& k, const double* rest,
   if constexpr (kStep >= 0) {
     constexpr int pi = (kAxis + 1) % 3, pj = (kAxis + 2) % 3;  // the plane turned about kAxis
     const int b = 18 + 3 * kAxis;
-    const D angle = mul(add(add(val[b], val[b + 1]), val[b + 2]), k.angle_scale);
+    const D angle = mul(add(add(val(b), val(b + 1)), val(b + 2)), k.angle_scale);
     D sn, cs;
     sinCosV(angle, sn, cs);
     D turned[9];
@@ -206,8 +206,12 @@ inline void deformGroup(const LaneFrame& f, const Consts& k, const double* rest,
 template <int kStep, int kAxis>
 void deformRange(const LaneFrame& f, const Consts& k, const double* rest, std::size_t begin,
                  std::size_t n, double* out) {
+  D sv[27];
+  const D* slot[27];
+  for (int s = 0; s < 27; ++s) slot[s] = &k.consts[s];
+  for (int j = 0; j < f.count; ++j) slot[f.sources[j].slot] = &sv[j];
   for (std::size_t i = 0; i < n; i += N)
-    deformGroup<kStep, kAxis>(f, k, rest, begin + i, out + 3 * i);
+    deformGroup<kStep, kAxis>(f, k, slot, sv, rest, begin + i, out + 3 * i);
 }
 
 inline void deformLanes(const LaneFrame& f, const double* rest, std::size_t begin, std::size_t n,
