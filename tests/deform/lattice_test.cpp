@@ -474,14 +474,14 @@ TEST(Lattice, BernsteinLanesGiveThePerPointDoublesOnEveryPath) {
       for (Vec3& c : coords) c = {d(rng), d(rng), d(rng)};
       const double edges[] = {-0.0, 0.0, 1.0, -1e-300, 1.0 + 1e-16};
       for (std::size_t i = 0; i < n && i < 5; ++i) coords[i] = {edges[i], edges[(i + 1) % 5], 0.5};
-      for (bool avx2 : {false, true}) {
-        if (avx2 && !latticeHasAvx2()) continue;
+      for (KernelPath path : {KernelPath::scalar, KernelPath::sse2, KernelPath::avx2}) {
+        if (!kernelAvailable(path)) continue;
         std::vector<Vec3> out(n, Vec3{7, 7, 7});
-        bernsteinDisplacements(spec, delta, coords, out, avx2);
+        bernsteinDisplacements(spec, delta, coords, out, path);
         for (std::size_t i = 0; i < n; ++i) {
           const Vec3 want = latticeDisplacementAt(spec, delta, coords[i], Vec3{1, 1, 1}, nullptr);
           ASSERT_EQ(std::memcmp(&out[i], &want, sizeof(Vec3)), 0)
-              << "avx2 " << avx2 << " lattice " << pts[0] << "x" << pts[1] << "x" << pts[2]
+              << kernelName(path) << " lattice " << pts[0] << "x" << pts[1] << "x" << pts[2]
               << " point " << i << " of " << n;
         }
       }
