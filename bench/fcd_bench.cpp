@@ -11,6 +11,7 @@
 //                                  more deformers (a stack's later deformers read no tables)
 //   eval ANIM MESH FRAMES THREADS [jacobians] [kernel=scalar|sse2|avx2|auto]
 //                                  times Deformer::evaluate alone, first pass and steady state
+//   kernels                        the kernel paths this CPU runs (scalar, sse2, avx2)
 //   pc2 ANIM MESH FRAMES OUT.pc2   deform and write a PC2 file (stand-in until fcdeform has a
 //                                  PC2 writer): float32 xyz, one large write per frame
 //   time OUT -- CMD ARGS...        runs CMD, writes "wall_s peak_rss_mb cpu_s" to OUT
@@ -414,6 +415,13 @@ int main(int argc, char** argv) {
           jacobians = true;
       }
       return cmdEval(a[1], a[2], std::stoi(a[3]), std::stoi(a[4]), jacobians, kernel);
+    }
+    if (a.size() == 1 && a[0] == "kernels") {
+      // The kernel paths this CPU runs, for bench/run.sh to time each.
+      for (fcd::KernelPath p : {fcd::KernelPath::scalar, fcd::KernelPath::sse2,
+                                fcd::KernelPath::avx2})
+        if (fcd::kernelAvailable(p)) std::printf("%s\n", fcd::kernelName(p));
+      return 0;
     }
     if (a.size() == 5 && a[0] == "pc2") return cmdPc2(a[1], a[2], std::stoi(a[3]), a[4]);
     if (a.size() >= 4 && a[0] == "time" && a[2] == "--") return cmdTime(a[1], argv + 4);

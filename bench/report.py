@@ -168,11 +168,12 @@ def main():
                     row(m, n_seq, "positions only", f"fcdeform kernel, {kind}", t, ev[kind, t],
                         per_round(lambda g: g(f"{key}.cpu")), peaks(f"{key}.peak"))
         for p in str(S.get("kernels", "none")).split():
-            key = f"{m}.eval.light.t2.{p}"
-            if has(f"{key}.steady"):
-                row(m, n_seq, "positions only", f"fcdeform kernel, light, {p} path", 2,
-                    per_round(lambda g: g(f"{key}.steady")), per_round(lambda g: g(f"{key}.cpu")),
-                    peaks(f"{key}.peak"))
+            for t in (1, 2):
+                key = f"{m}.eval.light.t{t}.{p}"
+                if has(f"{key}.steady"):
+                    row(m, n_seq, "positions only", f"fcdeform kernel, light, {p} path", t,
+                        per_round(lambda g: g(f"{key}.steady")),
+                        per_round(lambda g: g(f"{key}.cpu")), peaks(f"{key}.peak"))
         bl_ev = per_round(lambda g: g(f"{m}.blender.eval.per_frame"))
         if bl_ev:
             row(m, RD[f"{m}.blender.eval.frames"][ROUNDS[0]], "positions only",

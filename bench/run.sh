@@ -76,7 +76,7 @@ for opt in --sync --durable; do
   "$FCD" deform --help 2>/dev/null | grep -q -- "$opt\b" && SYNC=$opt && break
 done
 # Kernel paths fcd_bench eval can be held to (scalar, sse2, avx2), where it can.
-PATHS=$("$FB" kernels 2>/dev/null || true)
+PATHS=$("$FB" kernels 2>/dev/null | tr '\n' ' ' || true)
 put has_blender $HAS_BLENDER; put rounds "$ROUNDS"; put sync_option "${SYNC:-none}"
 put kernels "${PATHS:-none}"
 put load "$(cut -d' ' -f1 /proc/loadavg)"; put dirty_start "$(dirty_kb)"
@@ -158,7 +158,9 @@ round() {
     for kind in light heavy; do
       for t in 1 2; do evaluated "$m.eval.$kind.t$t" "$kind$m.json" "spot$m.obj" $SEQN $t; done
     done
-    for p in $PATHS; do evaluated "$m.eval.light.t2.$p" "light$m.json" "spot$m.obj" $SEQN 2 "$p"; done
+    for p in $PATHS; do
+      for t in 1 2; do evaluated "$m.eval.light.t$t.$p" "light$m.json" "spot$m.obj" $SEQN $t "kernel=$p"; done
+    done
     for kind in space stack2 stack3 lattice337 lattice16; do
       evaluated "$m.eval.$kind.t1" "$kind$m.json" "spot$m.obj" $SEQN 1
     done
