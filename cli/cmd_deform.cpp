@@ -200,6 +200,9 @@ void setupDeform(CLI::App& app, Context& ctx) {
   cmd->add_flag("--resume", o.resume,
                 "Write only the frames that are not whole (the manifest's records are checked "
                 "against the files)");
+  cmd->add_flag("--durable", o.durable,
+                "Flush each point cache or glb to disk before it gets its name, so that a "
+                "finished job survives a power loss too (slower; any kill is safe without it)");
   cmd->add_flag("--no-manifest", args->no_manifest,
                 "Do not write OUT_DIR/<stem>.<format>.manifest.json");
   cmd->add_flag("--dry-run", args->dry_run,

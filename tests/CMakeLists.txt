@@ -120,6 +120,13 @@ foreach(script chunks_parallel chunks_point_cache signals slurm_array journal_ki
   set_tests_properties(farm.${script} PROPERTIES SKIP_RETURN_CODE 77 LABELS farm TIMEOUT 300)
 endforeach()
 set_tests_properties(farm.slurm_array PROPERTIES LABELS "farm;slurm")
+# What reaches the disk when: an LD_PRELOAD spy logs the program's fsyncs and pwrites.
+add_library(fcd_sync_spy MODULE farm/sync_spy.cpp)
+target_link_libraries(fcd_sync_spy PRIVATE ${CMAKE_DL_LIBS})
+add_test(NAME farm.durability
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/farm/durability.sh $<TARGET_FILE:fcdeform>
+                 ${PROJECT_SOURCE_DIR}/testdata $<TARGET_FILE:fcd_sync_spy>)
+set_tests_properties(farm.durability PROPERTIES SKIP_RETURN_CODE 77 LABELS farm TIMEOUT 300)
 
 # Blender reads the point caches and the glb back (label interop; skipped without Blender).
 add_test(NAME interop_blender

@@ -41,7 +41,10 @@ struct DeformOptions {
   bool overwrite = false;        // replace existing outputs, or another job's, instead of refusing
   bool resume = false;           // skip frames the manifest vouches for (checked); write the rest
   bool manifest = true;          // keep OUT_DIR/<stem>.<format>.manifest.json
-  int threads = 0;               // 0: one per core
+  // Flush a point cache or glb to disk before its rename into place, so that a finished job
+  // also survives a power loss (a kill never needs it: docs/robustness.md).
+  bool durable = false;
+  int threads = 0;  // 0: one per core
   // Set (by a signal handler) to stop; the run then throws ErrorKind::Interrupted.
   const std::atomic<int>* cancel = nullptr;
   // Called once everything is read and checked, before the first file is touched.

@@ -5,8 +5,15 @@
 // back, checks each frame against its claim, records the whole file's checksum and renames it
 // into place. So the final name only ever holds a whole, verified sequence, N chunks give the
 // bytes of one run, and a claim left by a kill is checked before it is believed.
+//
+// A run that writes every frame of the job itself, in order, sums the file as it writes it and
+// needs no reading back: each frame of the job has one set of bytes, so whatever another chunk
+// claimed or half-wrote there meanwhile is what this run wrote. The data is fsynced only with
+// --durable (docs/robustness.md: a kill never needs it; after a power loss the checksums send
+// the frames that did not reach the disk back to be written).
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <memory>
 #include <optional>
 
@@ -81,6 +88,13 @@ class PointCacheTarget final : public OutputTarget {
       if (!done[i]) records.push_back(JournalRecord::drop(plan_.frames[i]));
     }
     journal_.append(records);
+    // Summed as written when this run writes the whole job (no chunk, nothing skipped).
+    const bool all = plan_.frames == plan_.all_frames &&
+                     std::none_of(done.begin(), done.end(), [](bool b) { return b; });
+    if (all) {
+      written_.emplace();
+      written_->whole.update(header_);
+    }
     return done;
   }
 
@@ -108,7 +122,18 @@ class PointCacheTarget final : public OutputTarget {
       records.push_back(
           JournalRecord::frame({s->frame, final_, s->size, s->checksum, offsetOf(s->frame)}));
     journal_.append(records);  // claimed first: a kill between the two is caught by --resume
-    for (const FrameSlot* s : slots) file_->writeAt(offsetOf(s->frame), s->bytes);
+    for (const FrameSlot* s : slots) {
+      file_->writeAt(offsetOf(s->frame), s->bytes);
+      if (!written_) continue;
+      // The frame loop hands the frames on in order; any other order reads the file back.
+      if (written_->checksums.size() < plan_.all_frames.size() &&
+          plan_.all_frames[written_->checksums.size()] == s->frame) {
+        written_->whole.update(s->bytes);
+        written_->checksums.push_back(s->checksum);
+      } else {
+        written_.reset();
+      }
+    }
   }
 
   std::vector<std::string> finish() override {
@@ -223,6 +248,12 @@ class PointCacheTarget final : public OutputTarget {
       const ManifestEntry* e = state.find(f);
       if (!e || e->file != final_) return false;
     }
+    if (written_ && written_->checksums.size() == plan_.all_frames.size()) {
+      bool claimed = true;  // every claim is of the bytes this run wrote
+      for (std::size_t i = 0; i < plan_.all_frames.size() && claimed; ++i)
+        claimed = state.find(plan_.all_frames[i])->checksum == written_->checksums[i];
+      if (claimed) return publishWhole(written_->whole.hex());
+    }
     Checksum whole;
     const std::string head = file_->readAt(0, header_.size());
     whole.update(head);
@@ -243,10 +274,16 @@ class PointCacheTarget final : public OutputTarget {
       return false;
     }
     if (!ok) return completeIfWhole();
-    file_->sync();  // the final name only ever holds bytes that are on disk
-    journal_.append({JournalRecord::completed({0, final_, fileBytes(), whole.hex(), {}})});
+    return publishWhole(whole.hex());
+  }
+
+  // Records the whole file's |checksum| and renames it into place; with --durable its bytes
+  // reach the disk first and the rename after, so that a power loss keeps a finished job.
+  bool publishWhole(const std::string& checksum) {
+    if (o_.durable) file_->sync();
+    journal_.append({JournalRecord::completed({0, final_, fileBytes(), checksum, {}})});
     dir_.rename(partial_, final_);
-    dir_.sync();
+    if (o_.durable) dir_.sync();
     return true;
   }
 
@@ -261,6 +298,12 @@ class PointCacheTarget final : public OutputTarget {
   std::size_t frame_bytes_ = 0;
   std::unique_ptr<SharedFile> file_;
   bool created_ = false, recorded_ = false;
+  // What this run wrote, while it is the whole job from the header on, in order.
+  struct Written {
+    Checksum whole;
+    std::vector<std::string> checksums;  // of the frames of plan_.all_frames written so far
+  };
+  std::optional<Written> written_;
 };
 
 }  // namespace

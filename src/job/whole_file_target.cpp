@@ -71,11 +71,12 @@ class WholeFileTarget final : public OutputTarget {
       sum.update(piece);
     });
     writer_->finish(sink);
-    file.close();
+    file.close(o_.durable);
     FolderLock lock(dir_);
     if (journal_)
       journal_->append({JournalRecord::completed({0, name_, sink.size(), sum.hex(), {}})});
     file.publish();
+    if (o_.durable) dir_.sync();
     if (journal_) journal_->compact();
     return {dir_.pathOf(name_)};
   }

@@ -159,8 +159,8 @@ TEST(PointCacheTarget, ClaimsTheFileDoesNotHoldAreNotCompletedButResumed) {
     const FolderLock lock(dir);
     std::vector<JournalRecord> claims;
     for (int f = 7; f <= 12; ++f)
-      claims.push_back(JournalRecord::frame(
-          {static_cast<double>(f), "spot.pc2", 2930 * 12, "0123456789abcdef", 32u + (f - 1) * 2930u * 12u}));
+      claims.push_back(JournalRecord::frame({static_cast<double>(f), "spot.pc2", 2930 * 12,
+                                             "0123456789abcdef", 32u + (f - 1) * 2930u * 12u}));
     journal.append(claims);
   }
   DeformOptions again = first;  // a run that finds every frame claimed
@@ -225,6 +225,50 @@ TEST(PointCacheTarget, ARunOfOwnFramesAlreadyInTheFileIsRefused) {
     EXPECT_EQ(e.kind(), ErrorKind::CannotCreate);
     EXPECT_NE(std::string(e.what()).find("--resume"), std::string::npos) << e.what();
   }
+}
+
+// A whole run sums the file as it writes it instead of reading it back: the manifest's
+// checksum is still that of the file's bytes, summed here independently, for both formats.
+TEST(PointCacheTarget, AWholeRunRecordsTheChecksumOfItsBytes) {
+  for (const char* format : {"pc2", "mdd"}) {
+    ScratchDir out("pc-whole");
+    const DeformResult r = run(cacheJob(out.str(), format));
+    const std::string name = std::string("spot.") + format;
+    ASSERT_EQ(r.files.size(), 1u);
+    const std::string bytes = readText(out / name);
+    EXPECT_EQ(bytes, std::string(format) == "pc2" ? reference().pc2 : reference().mdd);
+    const Manifest m = readJobRecord(out / (name + ".manifest.json"));
+    ASSERT_TRUE(m.complete);
+    EXPECT_EQ(m.complete->bytes, bytes.size());
+    EXPECT_EQ(m.complete->checksum, checksumHex(bytes));
+  }
+}
+
+// ... but it still believes only claims of the bytes it wrote: a claim made meanwhile (by a
+// chunk killed before its write) that the file does not hold keeps the file from completing.
+TEST(PointCacheTarget, AWholeRunDoesNotCompleteOverAClaimItDidNotWrite) {
+  ScratchDir out("pc-whole-claim");
+  DeformOptions o = cacheJob(out.str());
+  Diagnostics diag;
+  bool claimed = false;
+  const DeformResult r = runDeform(o, builtinFormats(), diag, [&](const FrameWritten& f) {
+    if (claimed || f.frame != 12) return;
+    claimed = true;
+    const Dir dir(out.str());
+    const Manifest identity = readJobRecord(out / "spot.pc2.manifest.json");
+    Journal journal(dir, "spot.pc2.manifest.json", identity);
+    const FolderLock lock(dir);
+    journal.append({JournalRecord::frame(
+        {5, "spot.pc2", 2930 * 12, "0123456789abcdef", 32u + 4u * 2930u * 12u})});
+  });
+  ASSERT_TRUE(claimed);
+  EXPECT_TRUE(r.files.empty());
+  EXPECT_FALSE(fs::exists(out / "spot.pc2")) << "completed over a claim the file does not hold";
+  o.resume = true;
+  std::vector<double> written;
+  run(o, &written);
+  EXPECT_EQ(written, std::vector<double>{5});
+  EXPECT_EQ(readText(out / "spot.pc2"), reference().pc2);
 }
 
 }  // namespace
