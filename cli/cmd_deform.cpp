@@ -201,8 +201,9 @@ void setupDeform(CLI::App& app, Context& ctx) {
                 "Write only the frames that are not whole (the manifest's records are checked "
                 "against the files)");
   cmd->add_flag("--durable", o.durable,
-                "Flush each point cache or glb to disk before it gets its name, so that a "
-                "finished job survives a power loss too (slower; any kill is safe without it)");
+                "Flush the outputs to disk (a point cache or glb before it gets its name, frame "
+                "files when the run ends), so that a finished job survives a power loss too "
+                "(slower; any kill is safe without it)");
   cmd->add_flag("--no-manifest", args->no_manifest,
                 "Do not write OUT_DIR/<stem>.<format>.manifest.json");
   cmd->add_flag("--dry-run", args->dry_run,

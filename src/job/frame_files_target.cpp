@@ -95,7 +95,9 @@ class FrameFilesTarget final : public OutputTarget {
       FolderLock lock(dir_);
       journal_->compact();
     }
-    dir_.syncAll();
+    // As for point caches (docs/robustness.md): a kill loses nothing written; after a power
+    // loss --resume checks every frame against its record. --durable waits for the disk.
+    if (o_.durable) dir_.syncAll();
     return {};
   }
 

@@ -78,4 +78,11 @@ spied -o "$out" --frames 1-3 --format glb
 spied -o "$out" --frames 1-3 --format glb --durable --overwrite
 grep -qE "^fsync 0 $out/\.spot\.glb\.tmp-" "$T/log" ||
   fail "glb: --durable did not fsync it: $(grep -v pwrite "$T/log")"
+# --- per-frame files: no flush by default; with --durable the file system is written back at the
+# end (syncfs), after every frame and the manifest.
+out="$T/seq" && mkdir "$out"
+spied -o "$out" --frames 1-3 --format obj
+[ -z "$(whole_fs_flushes)$(flushes_of "[0-9]\.obj")" ] || fail "obj: the default run flushed: $(grep -v pwrite "$T/log")"
+spied -o "$out" --frames 1-3 --format obj --durable --overwrite
+[ -n "$(whole_fs_flushes)" ] || fail "obj: --durable did not write the file system back"
 echo "durability: ok"
