@@ -78,12 +78,31 @@ FactorCurve FactorCurve::build(const CurveSpec& spec, const std::string& where) 
            "the knots of a \"values\" curve must run from 0 to 1 (its parameter is the "
            "coordinate)");
   }
-  // Greville abscissas: parameter values that sit under each control point.
-  c.greville_.resize(count);
-  for (size_t i = 0; i < count; ++i) {
-    double sum = 0;
-    for (int j = 1; j <= p; ++j) sum += c.knots_[i + j];
-    c.greville_[i] = sum / p;
+  if (points) {
+    // The solve's table. A sample whose computed s does not exceed the previous one (spans so
+    // flat that rounding wins) is left out: the table must stay sorted to bracket.
+    for (int span = p; span < n; ++span) {
+      const double a = c.knots_[span], b = c.knots_[span + 1];
+      if (!(b > a)) continue;
+      for (int m = 0; m < kSolveSamples; ++m) {
+        const double t = a + (b - a) * (static_cast<double>(m) / kSolveSamples);
+        const ParamSample ps = c.atParameter(t);
+        if (!c.sample_s_.empty() && !(ps.s > c.sample_s_.back())) continue;
+        c.sample_t_.push_back(t);
+        c.sample_s_.push_back(ps.s);
+        c.sample_ds_.push_back(ps.ds);
+      }
+    }
+    const double t_end = c.knots_.back();
+    const ParamSample ps = c.atParameter(t_end);
+    if (!c.sample_s_.empty() && !(ps.s > c.sample_s_.back())) {
+      c.sample_t_.pop_back();
+      c.sample_s_.pop_back();
+      c.sample_ds_.pop_back();
+    }
+    c.sample_t_.push_back(t_end);
+    c.sample_s_.push_back(ps.s);
+    c.sample_ds_.push_back(ps.ds);
   }
   return c;
 }
@@ -121,34 +140,56 @@ FactorCurve::ParamSample FactorCurve::atParameter(double t) const {
   return r;
 }
 
-double FactorCurve::solveParameter(double s) const {
+FactorCurve::Solved FactorCurve::solve(double s) const {
   double lo = knots_.front(), hi = knots_.back();
   const double s0 = abscissas_.front(), sn = abscissas_.back();
-  if (s <= s0) return lo;
-  if (s >= sn) return hi;
-  // Start from the Greville abscissa interpolated between the control points around s.
-  const size_t k = static_cast<size_t>(
-      std::upper_bound(abscissas_.begin(), abscissas_.end(), s) - abscissas_.begin());
-  const double a = abscissas_[k - 1], b = abscissas_[k];
-  double t = greville_[k - 1] + (greville_[k] - greville_[k - 1]) * ((s - a) / (b - a));
+  if (s <= s0) return {lo, atParameter(lo)};
+  if (s >= sn) return {hi, atParameter(hi)};
+  // The samples around s bracket t (a bracket of the computed s(t), as the table is sorted);
+  // where s falls outside the table's first or last sample, the bracket runs to the range's end.
+  const std::size_t count = sample_s_.size();
+  const std::size_t k = static_cast<std::size_t>(
+      std::upper_bound(sample_s_.begin(), sample_s_.end(), s) - sample_s_.begin());
+  double t;
+  if (k == 0) {
+    hi = sample_t_[0];
+    t = 0.5 * (lo + hi);
+  } else if (k == count) {
+    lo = sample_t_[count - 1];
+    t = 0.5 * (lo + hi);
+  } else {
+    lo = sample_t_[k - 1];
+    hi = sample_t_[k];
+    // Start from the cubic Hermite interpolant of the inverse t(s) through both samples (slopes
+    // dt/ds = 1 / (ds/dt)): off by O(h^4), so one or two Newton steps reach the tolerance.
+    const double sa = sample_s_[k - 1], sb = sample_s_[k], h = sb - sa;
+    const double x = (s - sa) / h, y = 1 - x;
+    const double ma = sample_ds_[k - 1] > 0 ? h / sample_ds_[k - 1] : hi - lo;
+    const double mb = sample_ds_[k] > 0 ? h / sample_ds_[k] : hi - lo;
+    t = lo * (y * y * (1 + 2 * x)) + hi * (x * x * (1 + 2 * y)) + ma * (x * y * y) -
+        mb * (x * x * y);
+    if (!(t > lo && t < hi)) t = lo + (hi - lo) * x;
+    if (!(t >= lo && t <= hi)) t = 0.5 * (lo + hi);
+  }
   const double tol = 1e-13 * std::max(1.0, std::fabs(s));
-  double best_t = t, best_err = std::numeric_limits<double>::infinity();
+  Solved best{t, {}};
+  double best_err = std::numeric_limits<double>::infinity();
   double last_width = hi - lo;
   for (int iter = 0; iter < 400; ++iter) {
     const ParamSample ps = atParameter(t);
     const double err = ps.s - s;
     if (std::fabs(err) < best_err) {
       best_err = std::fabs(err);
-      best_t = t;
+      best = {t, ps};
     }
-    if (std::fabs(err) <= tol) return t;
+    if (std::fabs(err) <= tol) return {t, ps};
     if (err < 0)
       lo = t;
     else
       hi = t;
     const double width = hi - lo;
     if (width <= 2 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::fabs(t)))
-      return best_t;
+      return best;
     // Newton inside the bracket; bisect when Newton leaves it or stalls.
     double next = ps.ds > 0 ? t - err / ps.ds : lo - 1;
     const bool stalled = iter % 4 == 3 && width > 0.5 * last_width;
@@ -156,7 +197,11 @@ double FactorCurve::solveParameter(double s) const {
     if (!(next > lo && next < hi) || stalled) next = 0.5 * (lo + hi);
     t = next;
   }
-  return best_t;  // unreachable in practice: bisection halves the bracket at least every 4 steps
+  return best;  // unreachable in practice: bisection halves the bracket at least every 4 steps
+}
+
+double FactorCurve::solveParameter(double s) const {
+  return solve(s).t;
 }
 
 CurveSample FactorCurve::evaluate(double s) const {
@@ -167,7 +212,7 @@ CurveSample FactorCurve::evaluate(double s) const {
     return {ps.f, outside ? 0.0 : ps.df};
   }
   const bool outside = s < abscissas_.front() || s > abscissas_.back();
-  const ParamSample ps = atParameter(solveParameter(s));
+  const ParamSample ps = solve(s).at;
   return {ps.f, outside ? 0.0 : ps.df / ps.ds};
 }
 

@@ -4,7 +4,9 @@
 //  - values form: f(s) = Σ w_i f_i N_i,p(s) / Σ w_i N_i,p(s), the curve's parameter is the
 //    coordinate itself, knots over [0, 1];
 //  - points form: a planar NURBS (s(t), f(t)) with strictly increasing abscissas s_i; the factor
-//    at s is f(t*) where s(t*) = s, t* found by a safeguarded Newton iteration. Strictly
+//    at s is f(t*) where s(t*) = s, t* found by a safeguarded Newton iteration that starts
+//    inside a tight bracket taken from a table of samples of s(t) (so a few steps suffice, and
+//    the answer is a function of s alone, whoever asks). Strictly
 //    increasing abscissas and positive weights make s(t) strictly increasing (the variation
 //    diminishing property), so t* exists and is unique.
 // Outside the curve's range the end value holds (slope 0).
@@ -50,6 +52,9 @@ class FactorCurve {
   // Converges to |s(t) - s| <= 1e-13 * max(1, |s|) or to adjacent doubles.
   double solveParameter(double s) const;
 
+  // Samples per non-empty knot span in the table that brackets the parameter solve.
+  static constexpr int kSolveSamples = 16;
+
   int degree() const { return degree_; }
   bool isPointsForm() const { return !abscissas_.empty(); }
   const std::vector<double>& knots() const { return knots_; }
@@ -72,7 +77,15 @@ class FactorCurve {
   std::vector<double> weights_;
   std::vector<double> abscissas_;
   std::vector<double> values_;
-  std::vector<double> greville_;  // start guesses for the parameter solve
+  // Points form: samples of s(t) at kSolveSamples points per span (strictly increasing in s),
+  // their parameters and ds/dt, to bracket and start the parameter solve.
+  std::vector<double> sample_t_, sample_s_, sample_ds_;
+
+  struct Solved {
+    double t;
+    ParamSample at;  // atParameter(t)
+  };
+  Solved solve(double s) const;
 };
 
 }  // namespace fcd
