@@ -29,14 +29,17 @@ int findSpan(int n, int p, double t, std::span<const double> knots) {
   return mid;
 }
 
-void basisFunctions(int span, double t, int p, std::span<const double> knots,
-                    std::span<double> values, std::span<double> slopes) {
-  assert(p >= 0 && p <= kMaxDegree);
+namespace {
+
+// A2.2/A2.3 for a fixed degree: the compiler unrolls the loops (the curve solve calls this a few
+// times per vertex and key). The arithmetic is the same, in the same order, for every degree.
+template <int P>
+void basisFunctionsOf(int span, double t, const double* knots, double* values, double* slopes) {
   // ndu[j][r]: basis functions of degree j (upper triangle) and knot differences (lower).
-  double ndu[kMaxDegree + 1][kMaxDegree + 1];
-  double left[kMaxDegree + 1], right[kMaxDegree + 1];
+  double ndu[P + 1][P + 1];
+  double left[P + 1], right[P + 1];
   ndu[0][0] = 1.0;
-  for (int j = 1; j <= p; ++j) {
+  for (int j = 1; j <= P; ++j) {
     left[j] = t - knots[span + 1 - j];
     right[j] = knots[span + j] - t;
     double saved = 0.0;
@@ -48,18 +51,42 @@ void basisFunctions(int span, double t, int p, std::span<const double> knots,
     }
     ndu[j][j] = saved;
   }
-  for (int j = 0; j <= p; ++j) values[j] = ndu[j][p];
-  if (slopes.empty()) return;
-  if (p == 0) {
+  for (int j = 0; j <= P; ++j) values[j] = ndu[j][P];
+  if (slopes == nullptr) return;
+  if constexpr (P == 0) {
     slopes[0] = 0.0;
-    return;
+  } else {
+    // First derivative: N'_{i,p} = p (N_{i,p-1}/(u_{i+p}-u_i) - N_{i+1,p-1}/(u_{i+p+1}-u_{i+1})).
+    for (int r = 0; r <= P; ++r) {
+      double d = 0.0;
+      if (r >= 1) d += ndu[r - 1][P - 1] / ndu[P][r - 1];
+      if (r <= P - 1) d -= ndu[r][P - 1] / ndu[P][r];
+      slopes[r] = P * d;
+    }
   }
-  // First derivative: N'_{i,p} = p (N_{i,p-1}/(u_{i+p}-u_i) - N_{i+1,p-1}/(u_{i+p+1}-u_{i+1})).
-  for (int r = 0; r <= p; ++r) {
-    double d = 0.0;
-    if (r >= 1) d += ndu[r - 1][p - 1] / ndu[p][r - 1];
-    if (r <= p - 1) d -= ndu[r][p - 1] / ndu[p][r];
-    slopes[r] = p * d;
+}
+
+}  // namespace
+
+void basisFunctions(int span, double t, int p, std::span<const double> knots,
+                    std::span<double> values, std::span<double> slopes) {
+  assert(p >= 0 && p <= kMaxDegree);
+  static_assert(kMaxDegree == 5, "one case per degree below");
+  double* const sl = slopes.empty() ? nullptr : slopes.data();
+  const double* const k = knots.data();
+  switch (p) {
+    case 0:
+      return basisFunctionsOf<0>(span, t, k, values.data(), sl);
+    case 1:
+      return basisFunctionsOf<1>(span, t, k, values.data(), sl);
+    case 2:
+      return basisFunctionsOf<2>(span, t, k, values.data(), sl);
+    case 3:
+      return basisFunctionsOf<3>(span, t, k, values.data(), sl);
+    case 4:
+      return basisFunctionsOf<4>(span, t, k, values.data(), sl);
+    default:
+      return basisFunctionsOf<5>(span, t, k, values.data(), sl);
   }
 }
 

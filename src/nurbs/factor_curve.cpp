@@ -44,13 +44,13 @@ FactorCurve FactorCurve::build(const CurveSpec& spec, const std::string& where) 
   }
   if (points) {
     // Abscissas closer than this make the slope df/ds overflow.
-    const double extent = std::max({1.0, std::fabs(spec.abscissas.front()),
-                                    std::fabs(spec.abscissas.back())});
+    const double extent =
+        std::max({1.0, std::fabs(spec.abscissas.front()), std::fabs(spec.abscissas.back())});
     for (size_t i = 1; i < count; ++i)
       if (spec.abscissas[i] - spec.abscissas[i - 1] < kMinRelativeSpacing * extent)
         fail(ErrorKind::DataInvalid, index(where, key, i),
              "abscissa is too close to the previous one (they must be at least 1e-9 * "
-                 "max(1, |first|, |last|) apart)");
+             "max(1, |first|, |last|) apart)");
   }
   c.degree_ = p;
   c.values_ = spec.values;

@@ -53,7 +53,7 @@ class FactorCurve {
   double solveParameter(double s) const;
 
   // Samples per non-empty knot span in the table that brackets the parameter solve.
-  static constexpr int kSolveSamples = 16;
+  static constexpr int kSolveSamples = 64;
 
   int degree() const { return degree_; }
   bool isPointsForm() const { return !abscissas_.empty(); }
