@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -238,6 +239,105 @@ TEST(FactorCurve, PointsFormMatchesBisectionReference) {
   for (int i = 0; i <= 100; ++i) {
     const double s = i / 100.0;
     EXPECT_NEAR(c.evaluate(s).value, test::refPointsCurve(x, f, w, 2, k, s), 1e-12);
+  }
+}
+
+// The slow reference: bisection of the computed s(t) down to adjacent doubles, from the whole
+// knot range. Returns the bracket [lo, hi] with s(lo) < s <= s(hi) (as computed).
+std::pair<double, double> bisectToAdjacentDoubles(const FactorCurve& c, double s) {
+  double lo = c.knots().front(), hi = c.knots().back();
+  for (;;) {
+    const double mid = lo + 0.5 * (hi - lo);
+    if (!(mid > lo && mid < hi)) return {lo, hi};
+    (c.atParameter(mid).s < s ? lo : hi) = mid;
+  }
+}
+
+// Random points curves: degrees 1 to 5, weights over six decades, abscissa gaps from 2e-9 of
+// the extent (near the kMinRelativeSpacing limit) up, random interior knots.
+FactorCurve randomPointsCurve(std::mt19937& rng, int p) {
+  std::uniform_real_distribution<double> u(0, 1), val(-2, 2);
+  const int count = p + 1 + static_cast<int>(rng() % 6);
+  std::vector<double> x(count), f(count), w(count);
+  const double origin = rng() % 2 ? -300.0 : 0.25;
+  for (int i = 0; i < count; ++i) {
+    const double gap = rng() % 5 == 0 ? 2e-9 * 600 : std::pow(10.0, -3 + 4 * u(rng));
+    x[i] = i == 0 ? origin : x[i - 1] + gap;
+    f[i] = val(rng);
+    w[i] = std::pow(10.0, -3 + 6 * u(rng));
+  }
+  std::vector<double> k;
+  if (rng() % 2) {
+    k.assign(p + 1, 0.0);
+    std::vector<double> inner(count - p - 1);
+    for (double& v : inner) v = 0.05 + 0.9 * u(rng);
+    std::sort(inner.begin(), inner.end());
+    for (size_t i = 1; i < inner.size(); ++i) inner[i] = std::max(inner[i], inner[i - 1] + 1e-3);
+    k.insert(k.end(), inner.begin(), inner.end());
+    k.insert(k.end(), p + 1, std::max(1.0, inner.empty() ? 1.0 : inner.back() + 1e-3));
+  }
+  return pointsCurve(x, f, p, w, k);
+}
+
+TEST(FactorCurve, ParameterSolveAgreesWithBisectionToAdjacentDoubles) {
+  std::mt19937 rng(2026);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int trial = 0; trial < 60; ++trial) {
+    const int p = 1 + trial % 5;
+    const FactorCurve c = randomPointsCurve(rng, p);
+    const double s0 = c.rangeMin(), sn = c.rangeMax();
+    for (int i = 0; i < 150; ++i) {
+      double s = s0 + (sn - s0) * u(rng);
+      if (i == 0) s = std::nextafter(s0, sn);
+      if (i == 1) s = std::nextafter(sn, s0);
+      if (i == 2) s = s0;
+      if (i == 3) s = sn;
+      if (i >= 4 && i < 4 + static_cast<int>(c.abscissas().size()))
+        s = c.abscissas()[i - 4];  // at the control points' abscissas
+      const double t = c.solveParameter(s);
+      ASSERT_GE(t, c.knots().front());
+      ASSERT_LE(t, c.knots().back());
+      const auto [lo, hi] = bisectToAdjacentDoubles(c, s);
+      const double res = std::fabs(c.atParameter(t).s - s);
+      const double tol = 1e-13 * std::max(1.0, std::fabs(s));
+      // Within the tolerance, or no worse than the reference bracket of adjacent doubles.
+      const double ref_res =
+          std::min(std::fabs(c.atParameter(lo).s - s), std::fabs(c.atParameter(hi).s - s));
+      EXPECT_TRUE(res <= tol || res <= ref_res)
+          << "trial " << trial << " p=" << p << " s=" << s << " res=" << res;
+      // The factor agrees with the reference's, to the slope times the allowed error in s.
+      const FactorCurve::ParamSample ref = c.atParameter(hi);
+      const double slope = ref.ds > 0 ? std::fabs(ref.df / ref.ds) : 0.0;
+      const CurveSample got = c.evaluate(s);
+      EXPECT_NEAR(got.value, ref.f,
+                  (slope + 1) * (tol + ref_res) * 4 + 1e-15 * (1 + std::fabs(ref.f)) +
+                      std::fabs(c.atParameter(lo).f - ref.f))
+          << "trial " << trial << " p=" << p << " s=" << s;
+    }
+  }
+}
+
+TEST(FactorCurve, EvaluateIsTheSampleAtTheSolvedParameterBitForBit) {
+  // evaluate() reuses the solve's last sample: it must equal a fresh atParameter at that t, for
+  // every s, in any order (key tables and single points read the curve the same way).
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int p = 1; p <= 5; ++p) {
+    const FactorCurve c = randomPointsCurve(rng, p);
+    std::vector<double> s(500);
+    for (double& v : s) v = c.rangeMin() + (c.rangeMax() - c.rangeMin()) * u(rng);
+    std::vector<CurveSample> first;
+    for (double v : s) {
+      const CurveSample got = c.evaluate(v);
+      const FactorCurve::ParamSample at = c.atParameter(c.solveParameter(v));
+      EXPECT_EQ(got.value, at.f);
+      EXPECT_EQ(got.slope, at.df / at.ds);
+      first.push_back(got);
+    }
+    std::sort(s.begin(), s.end());  // another order, another history: the same bits
+    std::vector<double> again(s.size());
+    for (size_t i = 0; i < s.size(); ++i) again[i] = c.evaluate(s[i]).value;
+    for (size_t i = 0; i < s.size(); ++i) EXPECT_EQ(again[i], c.evaluate(s[i]).value);
   }
 }
 
