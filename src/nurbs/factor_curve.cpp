@@ -91,6 +91,7 @@ FactorCurve FactorCurve::build(const CurveSpec& spec, const std::string& where) 
         c.sample_t_.push_back(t);
         c.sample_s_.push_back(ps.s);
         c.sample_ds_.push_back(ps.ds);
+        c.sample_span_.push_back(span);
       }
     }
     const double t_end = c.knots_.back();
@@ -99,12 +100,53 @@ FactorCurve FactorCurve::build(const CurveSpec& spec, const std::string& where) 
       c.sample_t_.pop_back();
       c.sample_s_.pop_back();
       c.sample_ds_.pop_back();
+      c.sample_span_.pop_back();
     }
     c.sample_t_.push_back(t_end);
     c.sample_s_.push_back(ps.s);
     c.sample_ds_.push_back(ps.ds);
+    c.sample_span_.push_back(c.sample_span_.empty() ? p : c.sample_span_.back());
+    c.buildSpanPolynomials();
   }
   return c;
+}
+
+void FactorCurve::buildSpanPolynomials() {
+  // X(u) = sum w_i s_i N_i and W(u) = sum w_i N_i on each span, u = (t - a) / (b - a) in
+  // [0, 1]: interpolated at p + 1 equally spaced u (Newton's divided differences), then expanded
+  // to powers of u. Only the solve's Newton steps use them; every answer is checked with
+  // atParameter.
+  const int p = degree_;
+  const int n = static_cast<int>(values_.size());
+  poly_.assign(static_cast<std::size_t>(n - p) * 2 * (p + 1), 0.0);
+  for (int span = p; span < n; ++span) {
+    const double a = knots_[span], b = knots_[span + 1];
+    if (!(b > a)) continue;
+    double* out = &poly_[static_cast<std::size_t>(span - p) * 2 * (p + 1)];
+    double nodes[kMaxDegree + 1], x[kMaxDegree + 1], w[kMaxDegree + 1];
+    for (int m = 0; m <= p; ++m) {
+      nodes[m] = static_cast<double>(m) / p;
+      double nv[kMaxDegree + 1];
+      basisFunctions(span, a + (b - a) * nodes[m], p, knots_, std::span<double>(nv, p + 1), {});
+      x[m] = w[m] = 0;
+      for (int j = 0; j <= p; ++j) {
+        const int i = span - p + j;
+        x[m] += weights_[i] * abscissas_[i] * nv[j];
+        w[m] += weights_[i] * nv[j];
+      }
+    }
+    for (double* d : {x, w}) {
+      for (int j = 1; j <= p; ++j)
+        for (int m = p; m >= j; --m) d[m] = (d[m] - d[m - 1]) / (nodes[m] - nodes[m - j]);
+      double mono[kMaxDegree + 1] = {d[p]};
+      for (int m = p - 1; m >= 0; --m) {
+        for (int k = p - m; k >= 1; --k) mono[k] = mono[k - 1] - nodes[m] * mono[k];
+        mono[0] = d[m] - nodes[m] * mono[0];
+      }
+      for (int k = 0; k <= p; ++k) out[k] = mono[k];
+      out += p + 1;
+    }
+  }
 }
 
 FactorCurve::ParamSample FactorCurve::atParameter(double t) const {
@@ -170,6 +212,26 @@ FactorCurve::Solved FactorCurve::solve(double s) const {
         mb * (x * x * y);
     if (!(t > lo && t < hi)) t = lo + (hi - lo) * x;
     if (!(t >= lo && t <= hi)) t = 0.5 * (lo + hi);
+    // Newton steps on X(u) - s W(u) in the span's power form (cheap, no divisions but one):
+    // usually the first atParameter below then meets the tolerance.
+    const int p = degree_, span = sample_span_[k - 1];
+    const double a = knots_[span], len = knots_[span + 1] - a;
+    const double* cx = &poly_[static_cast<std::size_t>(span - p) * 2 * (p + 1)];
+    const double* cw = cx + p + 1;
+    double u = (t - a) / len;
+    for (int step = 0; step < 3; ++step) {
+      double g = cx[p] - s * cw[p], dg = 0;
+      for (int j = p - 1; j >= 0; --j) {
+        dg = dg * u + g;
+        g = g * u + (cx[j] - s * cw[j]);
+      }
+      if (!(dg > 0)) break;
+      const double du = g / dg, next = a + len * (u - du);
+      if (!(next > lo && next < hi)) break;
+      u -= du;
+      t = next;
+      if (std::fabs(du) <= 1e-15) break;
+    }
   }
   const double tol = 1e-13 * std::max(1.0, std::fabs(s));
   Solved best{t, {}};

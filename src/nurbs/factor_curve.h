@@ -80,6 +80,11 @@ class FactorCurve {
   // Points form: samples of s(t) at kSolveSamples points per span (strictly increasing in s),
   // their parameters and ds/dt, to bracket and start the parameter solve.
   std::vector<double> sample_t_, sample_s_, sample_ds_;
+  std::vector<int> sample_span_;  // the knot span each sample starts
+  // Per knot span (from span p), the power-form coefficients of sum w_i s_i N_i and of
+  // sum w_i N_i in the span's local parameter, p + 1 each.
+  std::vector<double> poly_;
+  void buildSpanPolynomials();
 
   struct Solved {
     double t;
