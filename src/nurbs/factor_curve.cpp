@@ -44,13 +44,13 @@ FactorCurve FactorCurve::build(const CurveSpec& spec, const std::string& where) 
   }
   if (points) {
     // Abscissas closer than this make the slope df/ds overflow.
-    const double extent = std::max({1.0, std::fabs(spec.abscissas.front()),
-                                    std::fabs(spec.abscissas.back())});
+    const double extent =
+        std::max({1.0, std::fabs(spec.abscissas.front()), std::fabs(spec.abscissas.back())});
     for (size_t i = 1; i < count; ++i)
       if (spec.abscissas[i] - spec.abscissas[i - 1] < kMinRelativeSpacing * extent)
         fail(ErrorKind::DataInvalid, index(where, key, i),
              "abscissa is too close to the previous one (they must be at least 1e-9 * "
-                 "max(1, |first|, |last|) apart)");
+             "max(1, |first|, |last|) apart)");
   }
   c.degree_ = p;
   c.values_ = spec.values;
@@ -78,14 +78,75 @@ FactorCurve FactorCurve::build(const CurveSpec& spec, const std::string& where) 
            "the knots of a \"values\" curve must run from 0 to 1 (its parameter is the "
            "coordinate)");
   }
-  // Greville abscissas: parameter values that sit under each control point.
-  c.greville_.resize(count);
-  for (size_t i = 0; i < count; ++i) {
-    double sum = 0;
-    for (int j = 1; j <= p; ++j) sum += c.knots_[i + j];
-    c.greville_[i] = sum / p;
+  if (points) {
+    // The solve's table. A sample whose computed s does not exceed the previous one (spans so
+    // flat that rounding wins) is left out: the table must stay sorted to bracket.
+    for (int span = p; span < n; ++span) {
+      const double a = c.knots_[span], b = c.knots_[span + 1];
+      if (!(b > a)) continue;
+      for (int m = 0; m < kSolveSamples; ++m) {
+        const double t = a + (b - a) * (static_cast<double>(m) / kSolveSamples);
+        const ParamSample ps = c.atParameter(t);
+        if (!c.sample_s_.empty() && !(ps.s > c.sample_s_.back())) continue;
+        c.sample_t_.push_back(t);
+        c.sample_s_.push_back(ps.s);
+        c.sample_ds_.push_back(ps.ds);
+        c.sample_span_.push_back(span);
+      }
+    }
+    const double t_end = c.knots_.back();
+    const ParamSample ps = c.atParameter(t_end);
+    if (!c.sample_s_.empty() && !(ps.s > c.sample_s_.back())) {
+      c.sample_t_.pop_back();
+      c.sample_s_.pop_back();
+      c.sample_ds_.pop_back();
+      c.sample_span_.pop_back();
+    }
+    c.sample_t_.push_back(t_end);
+    c.sample_s_.push_back(ps.s);
+    c.sample_ds_.push_back(ps.ds);
+    c.sample_span_.push_back(c.sample_span_.empty() ? p : c.sample_span_.back());
+    c.buildSpanPolynomials();
   }
   return c;
+}
+
+void FactorCurve::buildSpanPolynomials() {
+  // X(u) = sum w_i s_i N_i and W(u) = sum w_i N_i on each span, u = (t - a) / (b - a) in
+  // [0, 1]: interpolated at p + 1 equally spaced u (Newton's divided differences), then expanded
+  // to powers of u. Only the solve's Newton steps use them; every answer is checked with
+  // atParameter.
+  const int p = degree_;
+  const int n = static_cast<int>(values_.size());
+  poly_.assign(static_cast<std::size_t>(n - p) * 2 * (p + 1), 0.0);
+  for (int span = p; span < n; ++span) {
+    const double a = knots_[span], b = knots_[span + 1];
+    if (!(b > a)) continue;
+    double* out = &poly_[static_cast<std::size_t>(span - p) * 2 * (p + 1)];
+    double nodes[kMaxDegree + 1], x[kMaxDegree + 1], w[kMaxDegree + 1];
+    for (int m = 0; m <= p; ++m) {
+      nodes[m] = static_cast<double>(m) / p;
+      double nv[kMaxDegree + 1];
+      basisFunctions(span, a + (b - a) * nodes[m], p, knots_, std::span<double>(nv, p + 1), {});
+      x[m] = w[m] = 0;
+      for (int j = 0; j <= p; ++j) {
+        const int i = span - p + j;
+        x[m] += weights_[i] * abscissas_[i] * nv[j];
+        w[m] += weights_[i] * nv[j];
+      }
+    }
+    for (double* d : {x, w}) {
+      for (int j = 1; j <= p; ++j)
+        for (int m = p; m >= j; --m) d[m] = (d[m] - d[m - 1]) / (nodes[m] - nodes[m - j]);
+      double mono[kMaxDegree + 1] = {d[p]};
+      for (int m = p - 1; m >= 0; --m) {
+        for (int k = p - m; k >= 1; --k) mono[k] = mono[k - 1] - nodes[m] * mono[k];
+        mono[0] = d[m] - nodes[m] * mono[0];
+      }
+      for (int k = 0; k <= p; ++k) out[k] = mono[k];
+      out += p + 1;
+    }
+  }
 }
 
 FactorCurve::ParamSample FactorCurve::atParameter(double t) const {
@@ -121,34 +182,76 @@ FactorCurve::ParamSample FactorCurve::atParameter(double t) const {
   return r;
 }
 
-double FactorCurve::solveParameter(double s) const {
+FactorCurve::Solved FactorCurve::solve(double s) const {
   double lo = knots_.front(), hi = knots_.back();
   const double s0 = abscissas_.front(), sn = abscissas_.back();
-  if (s <= s0) return lo;
-  if (s >= sn) return hi;
-  // Start from the Greville abscissa interpolated between the control points around s.
-  const size_t k = static_cast<size_t>(
-      std::upper_bound(abscissas_.begin(), abscissas_.end(), s) - abscissas_.begin());
-  const double a = abscissas_[k - 1], b = abscissas_[k];
-  double t = greville_[k - 1] + (greville_[k] - greville_[k - 1]) * ((s - a) / (b - a));
+  if (s <= s0) return {lo, atParameter(lo)};
+  if (s >= sn) return {hi, atParameter(hi)};
+  // The samples around s bracket t (a bracket of the computed s(t), as the table is sorted);
+  // where s falls outside the table's first or last sample, the bracket runs to the range's end.
+  const std::size_t count = sample_s_.size();
+  const std::size_t k = static_cast<std::size_t>(
+      std::upper_bound(sample_s_.begin(), sample_s_.end(), s) - sample_s_.begin());
+  double t;
+  if (k == 0) {
+    hi = sample_t_[0];
+    t = 0.5 * (lo + hi);
+  } else if (k == count) {
+    lo = sample_t_[count - 1];
+    t = 0.5 * (lo + hi);
+  } else {
+    lo = sample_t_[k - 1];
+    hi = sample_t_[k];
+    // Start from the cubic Hermite interpolant of the inverse t(s) through both samples (slopes
+    // dt/ds = 1 / (ds/dt)): off by O(h^4), so one or two Newton steps reach the tolerance.
+    const double sa = sample_s_[k - 1], sb = sample_s_[k], h = sb - sa;
+    const double x = (s - sa) / h, y = 1 - x;
+    const double ma = sample_ds_[k - 1] > 0 ? h / sample_ds_[k - 1] : hi - lo;
+    const double mb = sample_ds_[k] > 0 ? h / sample_ds_[k] : hi - lo;
+    t = lo * (y * y * (1 + 2 * x)) + hi * (x * x * (1 + 2 * y)) + ma * (x * y * y) -
+        mb * (x * x * y);
+    if (!(t > lo && t < hi)) t = lo + (hi - lo) * x;
+    if (!(t >= lo && t <= hi)) t = 0.5 * (lo + hi);
+    // Newton steps on X(u) - s W(u) in the span's power form (cheap, no divisions but one):
+    // usually the first atParameter below then meets the tolerance.
+    const int p = degree_, span = sample_span_[k - 1];
+    const double a = knots_[span], len = knots_[span + 1] - a;
+    const double* cx = &poly_[static_cast<std::size_t>(span - p) * 2 * (p + 1)];
+    const double* cw = cx + p + 1;
+    double u = (t - a) / len;
+    for (int step = 0; step < 3; ++step) {
+      double g = cx[p] - s * cw[p], dg = 0;
+      for (int j = p - 1; j >= 0; --j) {
+        dg = dg * u + g;
+        g = g * u + (cx[j] - s * cw[j]);
+      }
+      if (!(dg > 0)) break;
+      const double du = g / dg, next = a + len * (u - du);
+      if (!(next > lo && next < hi)) break;
+      u -= du;
+      t = next;
+      if (std::fabs(du) <= 1e-15) break;
+    }
+  }
   const double tol = 1e-13 * std::max(1.0, std::fabs(s));
-  double best_t = t, best_err = std::numeric_limits<double>::infinity();
+  Solved best{t, {}};
+  double best_err = std::numeric_limits<double>::infinity();
   double last_width = hi - lo;
   for (int iter = 0; iter < 400; ++iter) {
     const ParamSample ps = atParameter(t);
     const double err = ps.s - s;
     if (std::fabs(err) < best_err) {
       best_err = std::fabs(err);
-      best_t = t;
+      best = {t, ps};
     }
-    if (std::fabs(err) <= tol) return t;
+    if (std::fabs(err) <= tol) return {t, ps};
     if (err < 0)
       lo = t;
     else
       hi = t;
     const double width = hi - lo;
     if (width <= 2 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::fabs(t)))
-      return best_t;
+      return best;
     // Newton inside the bracket; bisect when Newton leaves it or stalls.
     double next = ps.ds > 0 ? t - err / ps.ds : lo - 1;
     const bool stalled = iter % 4 == 3 && width > 0.5 * last_width;
@@ -156,7 +259,11 @@ double FactorCurve::solveParameter(double s) const {
     if (!(next > lo && next < hi) || stalled) next = 0.5 * (lo + hi);
     t = next;
   }
-  return best_t;  // unreachable in practice: bisection halves the bracket at least every 4 steps
+  return best;  // unreachable in practice: bisection halves the bracket at least every 4 steps
+}
+
+double FactorCurve::solveParameter(double s) const {
+  return solve(s).t;
 }
 
 CurveSample FactorCurve::evaluate(double s) const {
@@ -167,7 +274,7 @@ CurveSample FactorCurve::evaluate(double s) const {
     return {ps.f, outside ? 0.0 : ps.df};
   }
   const bool outside = s < abscissas_.front() || s > abscissas_.back();
-  const ParamSample ps = atParameter(solveParameter(s));
+  const ParamSample ps = solve(s).at;
   return {ps.f, outside ? 0.0 : ps.df / ps.ds};
 }
 
