@@ -36,6 +36,7 @@ add_executable(fcdeform_tests
   io/formats/draco_test.cpp
   io/formats/glb_test.cpp
   io/number_format_test.cpp
+  io/formats/obj_parse_test.cpp
   io/formats/obj_test.cpp
   io/formats/off_test.cpp
   io/formats/ply_test.cpp
@@ -82,7 +83,7 @@ add_dependencies(fcdeform_tests fcdeform)  # subprocess tests run the real binar
 # The tests read fcdeform's output with the real libraries. TinyGLTF and draco come only through
 # fcd_io, so that their link order here is src/'s (tests/io/formats/glb_test checks it).
 target_link_libraries(fcdeform_tests PRIVATE fcdeform_cli GTest::gtest
-                      tinyobjloader::tinyobjloader_double nlohmann_json::nlohmann_json
+                      tinyobjloader::tinyobjloader_double nlohmann_json::nlohmann_json TBB::tbb
                       OpenMeshCore EXPAT::EXPAT PkgConfig::CAIRO valijson ${CMAKE_DL_LIBS})
 target_include_directories(fcdeform_tests PRIVATE
   $<TARGET_PROPERTY:TinyGLTF::TinyGLTF,INTERFACE_INCLUDE_DIRECTORIES>

@@ -1,6 +1,7 @@
 #include "core/file_read.h"
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -20,6 +21,14 @@ struct FileCloser {
 };
 
 }  // namespace
+
+void adviseHugePages(const void* data, std::size_t bytes) {
+  constexpr std::uintptr_t kHuge = std::uintptr_t{1} << 21;
+  const auto begin = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kHuge - 1);
+  // Only advice: where the kernel has no huge pages, nothing changes but the speed.
+  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+}
 
 void requireRegularFile(const std::string& path) {
   if (path.empty()) fail(ErrorKind::InputMissing, "(empty path)", "no file name given");
@@ -44,7 +53,10 @@ std::string readFile(const std::string& path, std::uint64_t max_bytes) {
     fail(ErrorKind::DataInvalid, path,
          "file is too large (" + std::to_string(st.st_size) + " bytes, limit " +
              std::to_string(max_bytes) + ")");
-  std::string data(static_cast<size_t>(st.st_size), '\0');
+  std::string data;
+  data.reserve(static_cast<size_t>(st.st_size));
+  adviseHugePages(data.data(), data.capacity());  // before the first touch: 512 times fewer faults
+  data.resize(static_cast<size_t>(st.st_size));
   size_t got = 0;
   while (got < data.size()) {
     const ssize_t n = ::read(fd, data.data() + got, data.size() - got);

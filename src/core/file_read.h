@@ -2,6 +2,7 @@
 // a device named like a mesh never blocks the run.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <istream>
 #include <string>
@@ -12,6 +13,11 @@ namespace fcd {
 // and (DataInvalid) when it is larger than |max_bytes|.
 void requireRegularFile(const std::string& path);
 std::string readFile(const std::string& path, std::uint64_t max_bytes = 1ull << 34);
+
+// Asks the kernel to back the untouched memory [data, data + bytes) with 2 MB pages where it
+// can (transparent huge pages in madvise mode): a large buffer then costs a page fault per 2 MB
+// instead of per 4 KB when it is first written.
+void adviseHugePages(const void* data, std::size_t bytes);
 
 // All of |in| (standard input), held to |max_bytes|: throws fcd::Error (DataInvalid) naming
 // |label| and the limit past it, (InputMissing) on a read error.

@@ -28,7 +28,7 @@ add_library(fcd_io STATIC
 target_include_directories(fcd_io PUBLIC ${PROJECT_SOURCE_DIR}/src ${FCD_GENERATED_DIR})
 target_link_libraries(fcd_io
   PUBLIC fcd_flags fcd_mesh fcd_fsys fcd_core
-  PRIVATE tinyobjloader::tinyobjloader_double OpenMeshCore nlohmann_json::nlohmann_json
+  PRIVATE TBB::tbb OpenMeshCore nlohmann_json::nlohmann_json
           # libdraco.so carries an older tinygltf under the same symbol names: whichever library
           # comes first serves both, so TinyGLTF must stay before draco (tests/io/formats/glb_test checks).
           TinyGLTF::TinyGLTF draco::draco)

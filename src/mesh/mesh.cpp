@@ -14,6 +14,9 @@ void tieNormalsToVertices(Mesh& mesh) {
   std::unordered_map<std::uint64_t, std::int32_t> other_slot;
   std::vector<Vec3> slots;
   std::vector<std::int32_t> slot_vertex;
+  // Usually one slot per normal: reserved so that the arrays are not moved as they grow.
+  slots.reserve(mesh.normals.size());
+  slot_vertex.reserve(mesh.normals.size());
   for (Corner& c : mesh.corners) {
     if (c.vn < 0) continue;
     const auto fresh = [&] {
@@ -97,14 +100,15 @@ void checkMesh(const Mesh& mesh, const std::string& file) {
     if (e < b + 3) bad("face " + std::to_string(f + 1) + " has fewer than 3 corners");
     for (std::uint32_t k = b; k < e; ++k) {
       const Corner& c = mesh.corners[k];
-      const std::string at = "face " + std::to_string(f + 1) + ": ";
+      // The message is built only for a bad corner: this loop runs over millions.
+      const auto at = [f] { return "face " + std::to_string(f + 1) + ": "; };
       if (c.v < 0 || c.v >= nv)
-        bad(at + "vertex index " + std::to_string(c.v + 1) + " is out of range (the mesh has " +
+        bad(at() + "vertex index " + std::to_string(c.v + 1) + " is out of range (the mesh has " +
             std::to_string(nv) + " vertices)");
       if (c.vt >= static_cast<std::int64_t>(mesh.texcoords.size()) || c.vt < -1)
-        bad(at + "texture coordinate index " + std::to_string(c.vt + 1) + " is out of range");
+        bad(at() + "texture coordinate index " + std::to_string(c.vt + 1) + " is out of range");
       if (c.vn >= static_cast<std::int64_t>(mesh.normals.size()) || c.vn < -1)
-        bad(at + "normal index " + std::to_string(c.vn + 1) + " is out of range");
+        bad(at() + "normal index " + std::to_string(c.vn + 1) + " is out of range");
     }
   }
 }

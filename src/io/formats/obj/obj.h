@@ -1,4 +1,4 @@
-// Wavefront OBJ: read through tinyobjloader (double build), written by fcdeform itself.
+// Wavefront OBJ: read and written by fcdeform itself (tests check the reading with tinyobjloader).
 #pragma once
 
 #include "io/format.h"

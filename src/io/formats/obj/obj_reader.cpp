@@ -1,129 +1,216 @@
-// OBJ through tinyobjloader, checked against an independent scan of the same text.
-// tinyobjloader 2.0.0rc10 reports success where it should not (indices past the arrays,
-// wrapped huge indices, nan read as 0, a line lost after a byte-order mark), so the scan reads
-// first and refuses, with the line, any coordinate that is not finite and any index out of
-// range; then every count and index tinyobjloader streams through its callbacks must match the
-// scan. Its callbacks do not carry vertex colours: those come from the scan, and a colour that
-// is not a finite number (trimesh's nancolor.obj) is white, with a warning: colours are not
-// geometry. tinyobjloader reads an empty index field ("1//", "2/2/") as the next corner's
-// number (atoi skips the blank), so such face lines reach it with the empty fields removed.
+// OBJ, read by fcdeform's own parser in one pass over the text, in parallel over chunks.
+//
+// tinyobjloader (2.0.0rc10) was the reader until issue 17 and is still what the tests check
+// our reading against. It cannot be made fast enough: on its own it reads the 42 MB test file
+// far slower than the 200 MB/s target, single-threaded, and it reports success where it
+// should not (indices past the arrays, wrapped huge indices, nan read as 0, a line lost after
+// a byte-order mark, an empty index field "1//" read as the next corner's number). So the
+// parser here refuses, with file:line, any coordinate that is not finite, any index out of
+// range (relative indices count back from the last element read so far) and any malformed
+// statement; a colour that is not a finite number (trimesh's nancolor.obj) is white, with a
+// warning: colours are not geometry. Empty index fields ("1//", "2/2/") are absent.
+//
+// The text is cut at line starts into chunks. A first parallel pass counts each chunk's lines,
+// elements and face corners; their prefix sums say where every chunk's elements go and how many
+// were defined before it, so the mesh is allocated once, at its final size, and the second
+// parallel pass parses every chunk straight into it with the same checks a single pass from
+// the top would make. Each chunk keeps its first error; the error of the first chunk that has
+// one is the file's first error, so the result (mesh or message) does not depend on the chunks
+// or on the number of threads.
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <istream>
-#include <streambuf>
+#include <cstring>
+#include <exception>
 #include <string_view>
 
 #include "core/error.h"
+#include "core/file_read.h"
 #include "io/formats/obj/obj.h"
+#include "io/formats/obj/obj_parse.h"
 #include "io/mesh_limits.h"
-
-#include <tiny_obj_loader.h>
-
-#include <type_traits>
-
-// The float build reads garbage into doubles: the double build (tinyobjloader_double) is a must.
-static_assert(std::is_same_v<tinyobj::real_t, double>, "link tinyobjloader::tinyobjloader_double");
 
 namespace fcd {
 
 namespace {
 
-struct ObjScan {
-  std::vector<Corner> corners;  // resolved, 0-based
-  std::vector<std::uint32_t> face_offsets{0};
+enum class Key { kNone, kV, kVt, kVn, kF, kStatement, kDropped, kOther };
+
+bool blank(char c) {
+  return c == ' ' || c == '\t';
+}
+
+// The line [pos, end of line) without its '\n' and '\r'; |next| is where the next line starts.
+std::string_view lineAt(std::string_view text, std::size_t pos, std::size_t& next) {
+  const void* nl = std::memchr(text.data() + pos, '\n', text.size() - pos);
+  const std::size_t end =
+      nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - text.data()) : text.size();
+  next = end + 1;
+  std::string_view line = text.substr(pos, end - pos);
+  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  return line;
+}
+
+// What a line's first token says it is, and where that token ends.
+Key keyOf(std::string_view line, std::size_t& after) {
+  std::size_t i = 0;
+  while (i < line.size() && blank(line[i])) ++i;
+  std::size_t j = i;
+  while (j < line.size() && !blank(line[j])) ++j;
+  after = j;
+  const std::string_view k = line.substr(i, j - i);
+  if (k.empty() || k[0] == '#') return Key::kNone;
+  if (k == "v") return Key::kV;
+  if (k == "vt") return Key::kVt;
+  if (k == "vn") return Key::kVn;
+  if (k == "f") return Key::kF;
+  if (k == "o" || k == "g" || k == "s" || k == "usemtl" || k == "mtllib") return Key::kStatement;
+  if (k == "l" || k == "p") return Key::kDropped;
+  return Key::kOther;  // curves, surfaces, vp, ...: nothing fcdeform deforms
+}
+
+struct Counts {
+  std::size_t lines = 0, positions = 0, texcoords = 0, normals = 0, faces = 0, corners = 0;
+
+  Counts& operator+=(const Counts& o) {
+    lines += o.lines;
+    positions += o.positions;
+    texcoords += o.texcoords;
+    normals += o.normals;
+    faces += o.faces;
+    corners += o.corners;
+    return *this;
+  }
+};
+
+// A chunk's counts, as the parse will find them where every line is well formed (a chunk that
+// is not fails, and its error is the file's first).
+Counts countChunk(std::string_view text, std::size_t begin, std::size_t end) {
+  Counts c;
+  std::size_t pos = begin;
+  while (pos < end) {
+    ++c.lines;
+    std::size_t after = 0;
+    const std::string_view line = lineAt(text, pos, pos);
+    switch (keyOf(line, after)) {
+      case Key::kV:
+        ++c.positions;
+        break;
+      case Key::kVt:
+        ++c.texcoords;
+        break;
+      case Key::kVn:
+        ++c.normals;
+        break;
+      case Key::kF:
+        ++c.faces;
+        for (std::size_t i = after; i < line.size();) {
+          while (i < line.size() && blank(line[i])) ++i;
+          if (i == line.size()) break;
+          ++c.corners;
+          while (i < line.size() && !blank(line[i])) ++i;
+        }
+        break;
+      default:
+        break;
+    }
+  }
+  return c;
+}
+
+struct ChunkResult {
+  std::vector<std::pair<std::uint32_t, Vec3>> colors;  // (position, colour) of coloured vertices
   std::vector<MeshStatement> statements;
-  std::size_t positions = 0, texcoords = 0, normals = 0;
-  std::vector<Vec3> colors;  // per position once any vertex has one; white where none is given
   std::size_t dropped_elements = 0;  // l and p statements
   std::size_t bad_colors = 0;        // vertices whose colour is not finite
   std::size_t first_bad_color_line = 0;
-  // Face lines to give tinyobjloader rewritten: where they are in the text, and what instead.
-  struct Edit {
-    std::size_t pos, length;
-    std::string text;
-  };
-  std::vector<Edit> face_edits;
+  std::exception_ptr error;  // the chunk's first error
 };
 
-class Scanner {
+// Parses lines [begin, end) into |mesh|, whose arrays have their final sizes, as a single pass
+// would after |before| (the counts of the lines above).
+class ChunkParser {
  public:
-  Scanner(std::string_view text, const std::string& label) : text_(text), label_(label) {}
+  ChunkParser(std::string_view text, const std::string& label, Mesh& mesh, const Counts& before)
+      : text_(text), label_(label), mesh_(mesh), n_(before) {}
 
-  [[noreturn]] void error(const std::string& message) const {
-    fail(ErrorKind::DataInvalid, label_ + ":" + std::to_string(line_), message);
-  }
-
-  ObjScan run() {
-    ObjScan s;
-    size_t pos = 0;
-    while (pos < text_.size()) {
-      size_t end = text_.find('\n', pos);
-      if (end == std::string_view::npos) end = text_.size();
-      ++line_;
-      const size_t start = pos;
-      std::string_view line = text_.substr(pos, end - pos);
-      pos = end + 1;
-      if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  void run(std::size_t begin, std::size_t end, ChunkResult& r) {
+    std::size_t pos = begin;
+    while (pos < end) {
+      ++n_.lines;
+      const std::string_view line = lineAt(text_, pos, pos);
+      std::size_t after = 0;
+      const Key key = keyOf(line, after);
+      if (key == Key::kNone || key == Key::kOther) continue;
       tokens(line);
-      if (tok_.empty() || tok_[0][0] == '#') continue;
-      const std::string_view key = tok_[0];
-      if (key == "v") {
-        if (tok_.size() != 4 && tok_.size() != 5 && tok_.size() != 7)
-          error("a vertex needs 3 coordinates (and an optional weight, or an RGB colour)");
-        for (size_t i = 1; i < (tok_.size() == 5 ? 5u : 4u); ++i) number(i);  // x y z [w]
-        if (tok_.size() == 7) {
-          s.colors.resize(s.positions, Vec3{1, 1, 1});
-          const Vec3 c{colorValue(4), colorValue(5), colorValue(6)};
-          const bool finite = std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z);
-          if (!finite && s.bad_colors++ == 0) s.first_bad_color_line = line_;
-          s.colors.push_back(finite ? c : Vec3{1, 1, 1});
-        }
-        ++s.positions;
-      } else if (key == "vt") {
-        if (tok_.size() < 2 || tok_.size() > 4) error("a texture coordinate needs 1 to 3 numbers");
-        numbers(1);
-        ++s.texcoords;
-      } else if (key == "vn") {
-        if (tok_.size() != 4) error("a normal needs 3 numbers");
-        numbers(1);
-        ++s.normals;
-      } else if (key == "f") {
-        if (tok_.size() < 4) error("a face needs at least 3 corners");
-        bool empty_field = false;
-        for (size_t i = 1; i < tok_.size(); ++i) {
-          s.corners.push_back(corner(tok_[i], s));
-          empty_field = empty_field || tok_[i].back() == '/';
-        }
-        s.face_offsets.push_back(static_cast<std::uint32_t>(s.corners.size()));
-        if (empty_field) s.face_edits.push_back({start, line.size(), withoutEmptyFields()});
-      } else if (key == "o" || key == "g" || key == "s" || key == "usemtl" || key == "mtllib") {
-        s.statements.push_back(
-            {static_cast<std::uint32_t>(s.face_offsets.size() - 1), std::string(line)});
-      } else if (key == "l" || key == "p") {
-        ++s.dropped_elements;
+      switch (key) {
+        case Key::kV:
+          vertex(r);
+          break;
+        case Key::kVt:
+          if (tok_.size() < 2 || tok_.size() > 4)
+            error("a texture coordinate needs 1 to 3 numbers");
+          numbers(1);
+          mesh_.texcoords[n_.texcoords++] = {value_[0], tok_.size() > 2 ? value_[1] : 0.0};
+          break;
+        case Key::kVn:
+          if (tok_.size() != 4) error("a normal needs 3 numbers");
+          numbers(1);
+          mesh_.normals[n_.normals++] = {value_[0], value_[1], value_[2]};
+          break;
+        case Key::kF:
+          if (tok_.size() < 4) error("a face needs at least 3 corners");
+          for (size_t i = 1; i < tok_.size(); ++i) mesh_.corners[n_.corners++] = corner(tok_[i]);
+          mesh_.face_offsets[++n_.faces] = static_cast<std::uint32_t>(n_.corners);
+          break;
+        case Key::kStatement:
+          r.statements.push_back({static_cast<std::uint32_t>(n_.faces), std::string(line)});
+          break;
+        case Key::kDropped:
+          ++r.dropped_elements;
+          break;
+        default:
+          break;
       }
-      // Other statements (curves, surfaces, vp, ...) carry nothing fcdeform deforms.
     }
-    if (!s.colors.empty()) s.colors.resize(s.positions, Vec3{1, 1, 1});
-    return s;
   }
 
  private:
+  [[noreturn]] void error(const std::string& message) const {
+    fail(ErrorKind::DataInvalid, label_ + ":" + std::to_string(n_.lines), message);
+  }
+
+  void vertex(ChunkResult& r) {
+    if (tok_.size() != 4 && tok_.size() != 5 && tok_.size() != 7)
+      error("a vertex needs 3 coordinates (and an optional weight, or an RGB colour)");
+    for (size_t i = 1; i < (tok_.size() == 5 ? 5u : 4u); ++i)
+      value_[i - 1] = number(i);  // x y z [w]
+    if (tok_.size() == 7) {
+      const Vec3 c{colorValue(4), colorValue(5), colorValue(6)};
+      const bool finite = std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z);
+      if (!finite && r.bad_colors++ == 0) r.first_bad_color_line = n_.lines;
+      r.colors.emplace_back(static_cast<std::uint32_t>(n_.positions), finite ? c : Vec3{1, 1, 1});
+    }
+    mesh_.positions[n_.positions++] = {value_[0], value_[1], value_[2]};
+  }
+
   void tokens(std::string_view line) {
     tok_.clear();
     size_t i = 0;
     while (i < line.size()) {
-      while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+      while (i < line.size() && blank(line[i])) ++i;
       size_t j = i;
-      while (j < line.size() && line[j] != ' ' && line[j] != '\t') ++j;
+      while (j < line.size() && !blank(line[j])) ++j;
       if (j > i) tok_.push_back(line.substr(i, j - i));
       i = j;
     }
   }
 
+  // std::from_chars is correctly rounded: the value is the nearest double to the text.
   double number(size_t i) const {
     double v = 0;
     const auto t = tok_[i];
@@ -133,8 +220,8 @@ class Scanner {
     return v;
   }
 
-  void numbers(size_t from) const {
-    for (size_t i = from; i < tok_.size(); ++i) number(i);
+  void numbers(size_t from) {
+    for (size_t i = from; i < tok_.size(); ++i) value_[i - from] = number(i);
   }
 
   // A colour component: a number, finite or not ("nan" reads as NaN).
@@ -145,26 +232,6 @@ class Scanner {
     if (r.ec != std::errc() || r.ptr != t.data() + t.size())
       error("'" + std::string(t) + "' is not a number");
     return v;
-  }
-
-  // The current face line with its corners' empty index fields left out: "1//" is "1",
-  // "2/2/" is "2/2", "3//4" stays.
-  std::string withoutEmptyFields() const {
-    std::string out = "f";
-    for (size_t i = 1; i < tok_.size(); ++i) {
-      const std::string_view t = tok_[i];
-      const size_t a = t.find('/');
-      const size_t b = a == t.npos ? t.npos : t.find('/', a + 1);
-      const std::string_view v = t.substr(0, a);
-      const std::string_view vt =
-          a == t.npos ? std::string_view() : t.substr(a + 1, b == t.npos ? t.npos : b - a - 1);
-      const std::string_view vn = b == t.npos ? std::string_view() : t.substr(b + 1);
-      out += ' ';
-      out += v;
-      if (!vt.empty()) out += "/" + std::string(vt);
-      if (!vn.empty()) out += (vt.empty() ? "//" : "/") + std::string(vn);
-    }
-    return out;
   }
 
   std::int32_t index(std::string_view t, std::size_t count, const char* what) const {
@@ -180,83 +247,124 @@ class Scanner {
     return static_cast<std::int32_t>(resolved);
   }
 
-  Corner corner(std::string_view t, const ObjScan& s) const {
+  Corner corner(std::string_view t) const {
     Corner c;
     const size_t a = t.find('/');
-    c.v = index(t.substr(0, a), s.positions, "vertex");
+    c.v = index(t.substr(0, a), n_.positions, "vertex");
     if (a == std::string_view::npos) return c;
     const size_t b = t.find('/', a + 1);
     const auto vt =
         t.substr(a + 1, b == std::string_view::npos ? std::string_view::npos : b - a - 1);
-    if (!vt.empty()) c.vt = index(vt, s.texcoords, "texture coordinate");
+    if (!vt.empty()) c.vt = index(vt, n_.texcoords, "texture coordinate");
     if (b != std::string_view::npos) {
       const auto vn = t.substr(b + 1);
-      if (!vn.empty()) c.vn = index(vn, s.normals, "normal");
+      if (!vn.empty()) c.vn = index(vn, n_.normals, "normal");
     }
     return c;
   }
 
   std::string_view text_;
   const std::string& label_;
-  std::size_t line_ = 0;
+  Mesh& mesh_;
+  Counts n_;  // so far, in the whole file
   std::vector<std::string_view> tok_;
+  std::array<double, 4> value_{};
 };
 
-// What reading needs besides the file: the scan's corners and the mesh (tinyobjloader streams
-// through its callbacks and keeps nothing), checked before the values are read.
-void checkObjSize(const ObjScan& s, const std::string& label) {
-  const std::size_t faces = s.face_offsets.size() - 1;
-  checkElementCount(s.positions, 0, 0, "vertices", label);
-  checkElementCount(s.corners.size(), 0, 0, "face corners", label);
-  checkMemory(64 * std::uint64_t{s.positions} + 40 * std::uint64_t{s.texcoords + s.normals} +
-                  4 * std::uint64_t{faces} + 2 * sizeof(Corner) * std::uint64_t{s.corners.size()},
+// What reading allocates, checked before it does.
+void checkObjSize(const Counts& n, const std::string& label) {
+  checkElementCount(n.positions, 0, 0, "vertices", label);
+  checkElementCount(n.corners, 0, 0, "face corners", label);
+  checkMemory(64 * std::uint64_t{n.positions} + 40 * std::uint64_t{n.texcoords + n.normals} +
+                  4 * std::uint64_t{n.faces} + 2 * sizeof(Corner) * std::uint64_t{n.corners},
               "reading this OBJ file", label);
 }
 
-// An input stream over bytes in memory, so that tinyobjloader reads them without a copy.
-class MemoryBuffer : public std::streambuf {
- public:
-  explicit MemoryBuffer(std::string_view text) {
-    char* p = const_cast<char*>(text.data());  // read only: nothing is ever put back
-    setg(p, p, p + text.size());
+// Chunks of about |chunk_bytes| that start at line starts.
+std::vector<std::size_t> chunkStarts(std::string_view text, std::size_t chunk_bytes) {
+  std::vector<std::size_t> starts{0};
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    const std::size_t from =
+        std::min(text.size() - 1, pos + std::max<std::size_t>(chunk_bytes, 1) - 1);
+    const std::size_t nl = text.find('\n', from);
+    pos = nl == std::string_view::npos ? text.size() : nl + 1;
+    starts.push_back(pos);
   }
-};
+  if (starts.size() == 1) starts.push_back(0);  // an empty text: one empty chunk
+  return starts;
+}
 
-// tinyobjloader's callbacks fill the mesh and compare every face with the scan as it goes.
-struct Reading {
-  Mesh* mesh;
-  const ObjScan* scan;
-  std::size_t positions = 0, texcoords = 0, normals = 0, faces = 0, corners = 0;
-  std::size_t bad_face = 0;  // 1-based; 0 while every face agrees
-
-  // tinyobjloader passes the file's index (0 for none, negative counting back).
-  static bool same(int raw, std::int32_t want, std::size_t count) {
-    if (raw == 0) return want == -1;
-    const long long resolved = raw < 0 ? static_cast<long long>(count) + raw : raw - 1LL;
-    return resolved == want;
-  }
-
-  void face(const tinyobj::index_t* ix, int n) {
-    ++faces;
-    if (bad_face) return;
-    const auto& offsets = scan->face_offsets;
-    if (faces >= offsets.size() || offsets[faces] - offsets[faces - 1] != std::size_t(n)) {
-      bad_face = faces;
-      return;
-    }
-    for (int c = 0; c < n; ++c, ++corners) {
-      const Corner& want = scan->corners[corners];
-      if (!same(ix[c].vertex_index, want.v, positions) ||
-          !same(ix[c].texcoord_index, want.vt, texcoords) ||
-          !same(ix[c].normal_index, want.vn, normals)) {
-        bad_face = faces;
-        return;
-      }
-    }
-  }
-};
+// |v| with |n| elements, allocated once; its memory advised to huge pages before the first
+// touch (the zeroing would otherwise fault every 4 KB).
+template <typename T>
+void sized(std::vector<T>& v, std::size_t n) {
+  v.clear();
+  v.reserve(n);
+  adviseHugePages(v.data(), n * sizeof(T));
+  v.resize(n);
+}
 
 }  // namespace
+
+Mesh parseObj(std::string_view text, const std::string& label, Diagnostics& diag,
+              std::size_t chunk_bytes) {
+  const std::vector<std::size_t> starts = chunkStarts(text, chunk_bytes);
+  const std::size_t chunks = starts.size() - 1;
+  std::vector<Counts> before(chunks + 1);
+  tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t i) {
+    before[i + 1] = countChunk(text, starts[i], starts[i + 1]);
+  });
+  for (std::size_t i = 0; i < chunks; ++i) before[i + 1] += before[i];
+  const Counts& total = before[chunks];
+  checkObjSize(total, label);
+
+  Mesh mesh;
+  sized(mesh.positions, total.positions);
+  sized(mesh.normals, total.normals);
+  sized(mesh.texcoords, total.texcoords);
+  sized(mesh.corners, total.corners);
+  sized(mesh.face_offsets, total.faces + 1);
+  std::vector<ChunkResult> results(chunks);
+  tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t i) {
+    try {
+      ChunkParser(text, label, mesh, before[i]).run(starts[i], starts[i + 1], results[i]);
+    } catch (...) {
+      results[i].error = std::current_exception();
+    }
+  });
+  for (const ChunkResult& r : results)
+    if (r.error) std::rethrow_exception(r.error);
+
+  std::size_t bad_colors = 0, first_bad_color_line = 0, dropped = 0, statements = 0;
+  bool colored = false;
+  for (const ChunkResult& r : results) {
+    if (r.bad_colors > 0 && bad_colors == 0) first_bad_color_line = r.first_bad_color_line;
+    bad_colors += r.bad_colors;
+    dropped += r.dropped_elements;
+    statements += r.statements.size();
+    colored = colored || !r.colors.empty();
+  }
+  // Once any vertex has a colour, every vertex has one: white where none is given.
+  if (colored) {
+    mesh.colors.assign(total.positions, Vec3{1, 1, 1});
+    for (const ChunkResult& r : results)
+      for (const auto& [v, c] : r.colors) mesh.colors[v] = c;
+  }
+  mesh.statements.reserve(statements);
+  for (ChunkResult& r : results)
+    for (MeshStatement& s : r.statements) mesh.statements.push_back(std::move(s));
+  if (bad_colors > 0)
+    diag.warn(label + ":" + std::to_string(first_bad_color_line) + ": " +
+              std::to_string(bad_colors) +
+              " vertex colours are not finite numbers; those vertices are white");
+  if (dropped > 0)
+    diag.warn(label + ": " + std::to_string(dropped) +
+              " line/point elements (l, p) are not deformed and are left out of the output");
+  tieNormalsToVertices(mesh);
+  checkMesh(mesh, label);
+  return mesh;
+}
 
 bool looksLikeObj(std::string_view bytes) {
   std::size_t pos = bytes.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
@@ -281,75 +389,9 @@ bool looksLikeObj(std::string_view bytes) {
 }
 
 Mesh readObj(const std::string& bytes, const std::string& label, Diagnostics& diag) {
-  // tinyobjloader drops the line after a UTF-8 byte-order mark: skip it first.
   std::string_view text = bytes;
-  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
-  ObjScan scan = Scanner(text, label).run();
-  checkObjSize(scan, label);
-
-  Mesh mesh;
-  mesh.positions.resize(scan.positions);
-  mesh.normals.resize(scan.normals);
-  mesh.texcoords.resize(scan.texcoords);
-  Reading reading{&mesh, &scan};
-  tinyobj::callback_t cb;
-  cb.vertex_cb = [](void* u, double x, double y, double z, double) {
-    Reading& r = *static_cast<Reading*>(u);
-    if (r.positions < r.mesh->positions.size()) r.mesh->positions[r.positions] = {x, y, z};
-    ++r.positions;
-  };
-  cb.normal_cb = [](void* u, double x, double y, double z) {
-    Reading& r = *static_cast<Reading*>(u);
-    if (r.normals < r.mesh->normals.size()) r.mesh->normals[r.normals] = {x, y, z};
-    ++r.normals;
-  };
-  cb.texcoord_cb = [](void* u, double x, double y, double) {
-    Reading& r = *static_cast<Reading*>(u);
-    if (r.texcoords < r.mesh->texcoords.size()) r.mesh->texcoords[r.texcoords] = {x, y};
-    ++r.texcoords;
-  };
-  cb.index_cb = [](void* u, tinyobj::index_t* ix, int n) { static_cast<Reading*>(u)->face(ix, n); };
-  // The text with the face lines rewritten where tinyobjloader would misread them.
-  std::string edited;
-  if (!scan.face_edits.empty()) {
-    edited.reserve(text.size());
-    std::size_t from = 0;
-    for (const ObjScan::Edit& e : scan.face_edits) {
-      edited.append(text.substr(from, e.pos - from));
-      edited += e.text;
-      from = e.pos + e.length;
-    }
-    edited.append(text.substr(from));
-  }
-  MemoryBuffer buffer(scan.face_edits.empty() ? text : std::string_view(edited));
-  std::istream in(&buffer);
-  std::string warn, err;
-  // No material reader: a mesh never makes fcdeform open another file.
-  if (!tinyobj::LoadObjWithCallback(in, cb, &reading, nullptr, &warn, &err))
-    fail(ErrorKind::DataInvalid, label, "tinyobjloader: " + err);
-
-  auto mismatch = [&](const std::string& what) {
-    fail(ErrorKind::DataInvalid, label, "the OBJ reader disagrees with the file about " + what);
-  };
-  if (reading.positions != scan.positions) mismatch("the number of vertices");
-  if (reading.normals != scan.normals) mismatch("the number of normals");
-  if (reading.texcoords != scan.texcoords) mismatch("the number of texture coordinates");
-  if (reading.bad_face) mismatch("face " + std::to_string(reading.bad_face));
-  if (reading.faces != scan.face_offsets.size() - 1) mismatch("the number of faces");
-  mesh.colors = std::move(scan.colors);
-  mesh.corners = std::move(scan.corners);
-  mesh.face_offsets = std::move(scan.face_offsets);
-  mesh.statements = std::move(scan.statements);
-  if (scan.bad_colors > 0)
-    diag.warn(label + ":" + std::to_string(scan.first_bad_color_line) + ": " +
-              std::to_string(scan.bad_colors) +
-              " vertex colours are not finite numbers; those vertices are white");
-  if (scan.dropped_elements > 0)
-    diag.warn(label + ": " + std::to_string(scan.dropped_elements) +
-              " line/point elements (l, p) are not deformed and are left out of the output");
-  tieNormalsToVertices(mesh);
-  checkMesh(mesh, label);
-  return mesh;
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // a UTF-8 byte-order mark
+  return parseObj(text, label, diag, kObjChunkBytes);
 }
 
 }  // namespace fcd

@@ -103,7 +103,7 @@ FormatDescriptor objFormat() {
   f.title = "OBJ";
   f.looks_like = looksLikeObj;
   f.looks_like_is_a_guess = true;
-  f.summary = "Wavefront OBJ, one file per frame (read: tinyobjloader)";
+  f.summary = "Wavefront OBJ, one file per frame (read: fcdeform, in parallel)";
   f.options = {precisionOption()};
   f.carries = {.faces = true,
                .texcoords = true,

@@ -1,0 +1,160 @@
+// The OBJ parser cuts the text into chunks parsed in parallel: wherever the cuts fall and
+// however many threads run, the mesh and the first error (with its line) are those of one pass
+// from the top.
+#include <gtest/gtest.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <string>
+
+#include "core/error.h"
+#include "io/formats/obj/obj_parse.h"
+
+namespace fcd {
+namespace {
+
+// Every field of a mesh, compared.
+void expectSame(const Mesh& a, const Mesh& b, const std::string& what) {
+  EXPECT_EQ(a.positions, b.positions) << what;
+  EXPECT_EQ(a.colors, b.colors) << what;
+  EXPECT_EQ(a.texcoords, b.texcoords) << what;
+  EXPECT_EQ(a.normals, b.normals) << what;
+  EXPECT_EQ(a.normal_vertex, b.normal_vertex) << what;
+  EXPECT_EQ(a.face_offsets, b.face_offsets) << what;
+  ASSERT_EQ(a.corners.size(), b.corners.size()) << what;
+  for (size_t k = 0; k < a.corners.size(); ++k) {
+    EXPECT_EQ(a.corners[k].v, b.corners[k].v) << what << " corner " << k;
+    EXPECT_EQ(a.corners[k].vt, b.corners[k].vt) << what << " corner " << k;
+    EXPECT_EQ(a.corners[k].vn, b.corners[k].vn) << what << " corner " << k;
+  }
+  ASSERT_EQ(a.statements.size(), b.statements.size()) << what;
+  for (size_t k = 0; k < a.statements.size(); ++k) {
+    EXPECT_EQ(a.statements[k].before_face, b.statements[k].before_face) << what;
+    EXPECT_EQ(a.statements[k].text, b.statements[k].text) << what;
+  }
+}
+
+// A strip of |n| quads, written with every statement kind the reader knows, CRLF and LF lines,
+// blanks, comments, relative and absolute indices; values are multiples of 1/4 (exact in text
+// and in binary), so that the expected mesh is built here without parsing.
+struct Strip {
+  std::string text;
+  Mesh expected;
+};
+
+Strip strip(int n) {
+  Strip s;
+  Mesh& m = s.expected;
+  s.text = "# a strip\nmtllib strip.mtl\no strip\n";
+  m.statements.push_back({0, "mtllib strip.mtl"});
+  m.statements.push_back({0, "o strip"});
+  for (int i = 0; i <= n; ++i) {
+    for (int k = 0; k < 2; ++k) {
+      const Vec3 p{i * 0.25, k * 1.0, -i * 0.5};
+      const Vec3 c{k * 0.25, 0.5, 1};
+      const std::string x = std::to_string(p.x), y = std::to_string(p.y), z = std::to_string(p.z);
+      if (i % 3 == 1) {  // coloured
+        s.text += "v " + x + " " + y + "\t" + z + " " + std::to_string(c.x) + " 0.5 1\r\n";
+        m.colors.resize(m.positions.size(), Vec3{1, 1, 1});
+        m.colors.push_back(c);
+      } else {
+        s.text += "  v " + x + " " + y + " " + z + (i % 2 ? " 1\n" : "\n");
+      }
+      m.positions.push_back(p);
+    }
+    s.text += "vt " + std::to_string(i * 0.25) + "\nvn 0 0 1\n\n";
+    m.texcoords.push_back({i * 0.25, 0});
+    if (i == 0) continue;
+    if (i % 4 == 0) {
+      s.text += "g part" + std::to_string(i) + "\nl 1 2\n";
+      m.statements.push_back(
+          {static_cast<std::uint32_t>(m.faceCount()), "g part" + std::to_string(i)});
+    }
+    // Vertices a, b of this column and a - 2, b - 2 of the one before, texture coordinate and
+    // normal t of this column, 1-based.
+    const int a = 2 * i + 1, b = 2 * i + 2, t = i + 1;
+    if (i % 2) {
+      s.text += "f " + std::to_string(a - 2) + "/" + std::to_string(t - 1) + "/" +
+                std::to_string(t - 1) + " " + std::to_string(a) + "/" + std::to_string(t) + "/" +
+                std::to_string(t) + " " + std::to_string(b) + "//" + std::to_string(t) + " " +
+                std::to_string(b - 2) + "/" + std::to_string(t - 1) + "/\n";
+    } else {
+      s.text += "f -4/-2/-2 -2/-1/-1 -1//-1 -3/-2/\r\n";
+    }
+    const std::int32_t v0 = a - 3, tv = t - 2;
+    m.corners.push_back({v0, tv, tv});
+    m.corners.push_back({v0 + 2, tv + 1, tv + 1});
+    m.corners.push_back({v0 + 3, -1, tv + 1});
+    m.corners.push_back({v0 + 1, tv, -1});
+    m.face_offsets.push_back(static_cast<std::uint32_t>(m.corners.size()));
+  }
+  if (!m.colors.empty()) m.colors.resize(m.positions.size(), Vec3{1, 1, 1});
+  m.normals.assign(static_cast<size_t>(n) + 1, Vec3{0, 0, 1});
+  tieNormalsToVertices(m);
+  s.text += "# no newline at the end\ns off";
+  m.statements.push_back({static_cast<std::uint32_t>(m.faceCount()), "s off"});
+  return s;
+}
+
+TEST(ObjParse, ChunksAnywhereGiveTheMeshOfOnePass) {
+  const Strip s = strip(9);
+  Diagnostics one_diag;
+  const Mesh one = parseObj(s.text, "s.obj", one_diag, s.text.size() + 1);
+  expectSame(one, s.expected, "one chunk");
+  for (std::size_t bytes = 1; bytes < s.text.size() + 2; bytes += bytes < 64 ? 1 : 17) {
+    Diagnostics diag;
+    expectSame(parseObj(s.text, "s.obj", diag, bytes), one, "chunks of " + std::to_string(bytes));
+    EXPECT_EQ(diag.warnings(), one_diag.warnings()) << bytes;
+  }
+}
+
+TEST(ObjParse, ThreadCountDoesNotMatter) {
+  const Strip s = strip(3000);  // in chunks of 97 bytes: thousands of tasks
+  Diagnostics d1, d2;
+  Mesh m1, m2;
+  tbb::task_arena(1).execute([&] { m1 = parseObj(s.text, "s.obj", d1, 97); });
+  tbb::task_arena(2).execute([&] { m2 = parseObj(s.text, "s.obj", d2, 97); });
+  expectSame(m1, s.expected, "one thread");
+  expectSame(m2, s.expected, "two threads");
+}
+
+std::string errorAt(const std::string& text, std::size_t bytes, std::string* message = nullptr) {
+  try {
+    Diagnostics diag;
+    parseObj(text, "bad.obj", diag, bytes);
+  } catch (const Error& e) {
+    if (message) *message = e.what();
+    return e.where();
+  }
+  return "accepted";
+}
+
+TEST(ObjParse, TheFirstErrorNamesItsLineInAnyChunk) {
+  const std::string good = strip(6).text;
+  const auto lines = [](const std::string& t) {
+    return static_cast<std::size_t>(std::count(t.begin(), t.end(), '\n')) + 1;
+  };
+  // Appended after the whole strip (in the last chunks): an index past everything defined so
+  // far (which counts the vertices of every earlier chunk), a relative one before the first,
+  // a bad number; then two errors, of which the first wins.
+  const std::string cases[] = {"\nf 1 2 15\n", "\nf 1 2 -15\n", "\nvn 0 x 1\n",
+                               "\nf 1 2 15\nf 1 2 0\n", "\nv 1 2\nf 1 2 99\n"};
+  for (const std::string& tail : cases) {
+    const std::string text = good + tail;
+    const std::string where = "bad.obj:" + std::to_string(lines(good) + 1);
+    std::string first;
+    ASSERT_EQ(errorAt(text, text.size() + 1, &first), where) << tail;
+    for (std::size_t bytes = 1; bytes < text.size() + 2; bytes += bytes < 40 ? 1 : 23) {
+      std::string message;
+      EXPECT_EQ(errorAt(text, bytes, &message), where) << tail << " chunks of " << bytes;
+      EXPECT_EQ(message, first) << tail << " chunks of " << bytes;
+    }
+  }
+  // The last vertex is the 14th: f 1 2 14 is fine where 15 is not.
+  EXPECT_EQ(errorAt(good + "\nf 1 2 14\n", 50), "accepted");
+  // An error in the first line, with every later chunk bad too.
+  EXPECT_EQ(errorAt("v 0 0\n" + good + "\nf 1 2 99\n", 7), "bad.obj:1");
+}
+
+}  // namespace
+}  // namespace fcd
