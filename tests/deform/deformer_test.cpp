@@ -202,9 +202,7 @@ TEST(Deformer, TranslationsSumAndScalesMultiplyAcrossCoordinates) {
     const double u = (p.x - box.min.x) / (box.max.x - box.min.x);
     const double v = (p.y - box.min.y) / (box.max.y - box.min.y);
     ASSERT_NEAR(out[i].x, p.x + u + 2 * v + 0.5, 1e-13) << i;
-    // Not ASSERT_EQ: the deformer maps y to the box and back, exact only for some inputs (the
-    // file's values read correctly rounded differ from tinyobjloader's in the last bit).
-    ASSERT_NEAR(out[i].y, p.y, 1e-15);
+    ASSERT_EQ(out[i].y, p.y);
     ASSERT_NEAR(out[i].z, box.centre.z + (1 + u) * (1 + 2 * v) * 2 * (p.z - box.centre.z), 1e-13);
   }
 }

@@ -9,6 +9,9 @@
 
 #include "core/error.h"
 #include "io/formats/obj/obj_parse.h"
+#include "support/golden.h"
+
+#include <tiny_obj_loader.h>
 
 namespace fcd {
 namespace {
@@ -35,8 +38,9 @@ void expectSame(const Mesh& a, const Mesh& b, const std::string& what) {
 }
 
 // A strip of |n| quads, written with every statement kind the reader knows, CRLF and LF lines,
-// blanks, comments, relative and absolute indices; values are multiples of 1/4 (exact in text
-// and in binary), so that the expected mesh is built here without parsing.
+// blanks, comments, relative and absolute indices; coordinates are multiples of 1/2 (which
+// tinyobjloader's digit sums give exactly) and colours of 1/4, so that the expected mesh is
+// built here without parsing.
 struct Strip {
   std::string text;
   Mesh expected;
@@ -50,7 +54,7 @@ Strip strip(int n) {
   m.statements.push_back({0, "o strip"});
   for (int i = 0; i <= n; ++i) {
     for (int k = 0; k < 2; ++k) {
-      const Vec3 p{i * 0.25, k * 1.0, -i * 0.5};
+      const Vec3 p{i * 0.5, k * 1.0, -i * 1.5};
       const Vec3 c{k * 0.25, 0.5, 1};
       const std::string x = std::to_string(p.x), y = std::to_string(p.y), z = std::to_string(p.z);
       if (i % 3 == 1) {  // coloured
@@ -62,8 +66,8 @@ Strip strip(int n) {
       }
       m.positions.push_back(p);
     }
-    s.text += "vt " + std::to_string(i * 0.25) + "\nvn 0 0 1\n\n";
-    m.texcoords.push_back({i * 0.25, 0});
+    s.text += "vt " + std::to_string(i * 0.5) + "\nvn 0 0 1\n\n";
+    m.texcoords.push_back({i * 0.5, 0});
     if (i == 0) continue;
     if (i % 4 == 0) {
       s.text += "g part" + std::to_string(i) + "\nl 1 2\n";
@@ -154,6 +158,31 @@ TEST(ObjParse, TheFirstErrorNamesItsLineInAnyChunk) {
   EXPECT_EQ(errorAt(good + "\nf 1 2 14\n", 50), "accepted");
   // An error in the first line, with every later chunk bad too.
   EXPECT_EQ(errorAt("v 0 0\n" + good + "\nf 1 2 99\n", 7), "bad.obj:1");
+}
+
+// The coordinates are the ones tinyobjloader reads, to the bit, so that outputs keep their
+// bytes (spot.obj's values are often half way between two printed digits).
+TEST(ObjParse, CoordinatesAreTinyobjloadersToTheBit) {
+  for (const char* name : {"spot.obj", "fuze.obj", "cornell_box.obj", "test_sphere.obj"}) {
+    const std::string path = test::testdata(std::string("meshes/") + name);
+    tinyobj::ObjReaderConfig config;
+    config.triangulate = false;
+    config.mtl_search_path = "/nonexistent";
+    tinyobj::ObjReader reader;
+    ASSERT_TRUE(reader.ParseFromFile(path, config)) << name;
+    const auto& v = reader.GetAttrib().vertices;
+    const auto& vt = reader.GetAttrib().texcoords;
+    Diagnostics diag;
+    const Mesh m = parseObj(test::readText(path), name, diag, 4096);
+    ASSERT_EQ(3 * m.positions.size(), v.size()) << name;
+    for (size_t i = 0; i < m.positions.size(); ++i)
+      for (int k = 0; k < 3; ++k) ASSERT_EQ(m.positions[i][k], v[3 * i + k]) << name << " " << i;
+    ASSERT_EQ(2 * m.texcoords.size(), vt.size()) << name;
+    for (size_t i = 0; i < m.texcoords.size(); ++i) {
+      ASSERT_EQ(m.texcoords[i].x, vt[2 * i]) << name << " " << i;
+      ASSERT_EQ(m.texcoords[i].y, vt[2 * i + 1]) << name << " " << i;
+    }
+  }
 }
 
 }  // namespace

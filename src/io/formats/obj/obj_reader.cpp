@@ -122,6 +122,8 @@ Counts countChunk(std::string_view text, std::size_t begin, std::size_t end) {
   return c;
 }
 
+double tinyobjValue(std::string_view t);
+
 struct ChunkResult {
   std::vector<std::pair<std::uint32_t, Vec3>> colors;  // (position, colour) of coloured vertices
   std::vector<MeshStatement> statements;
@@ -210,14 +212,15 @@ class ChunkParser {
     }
   }
 
-  // std::from_chars is correctly rounded: the value is the nearest double to the text.
+  // A coordinate: std::from_chars decides whether the token is one finite number; the value is
+  // tinyobjloader's (see tinyobjValue).
   double number(size_t i) const {
     double v = 0;
     const auto t = tok_[i];
     const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
     if (r.ec != std::errc() || r.ptr != t.data() + t.size() || !std::isfinite(v))
       error("'" + std::string(t) + "' is not a finite number");
-    return v;
+    return tinyobjValue(t);
   }
 
   void numbers(size_t from) {
@@ -270,6 +273,40 @@ class ChunkParser {
   std::vector<std::string_view> tok_;
   std::array<double, 4> value_{};
 };
+
+// The value tinyobjloader 2.0.0rc10's tryParseDouble gives a token that std::from_chars read
+// as one finite number, computed as it computes it (digits summed times 10^-k, then
+// ldexp(m * 5^e, e)). It is not correctly rounded, but every coordinate fcdeform wrote before
+// came from it, and version-1 descriptions must give the same bytes as before: where a file's
+// values sit half way between two printed digits (spot.obj's, through a rotation that keeps
+// them), the last bit decides the printed digit (issue 17 has the numbers).
+double tinyobjValue(std::string_view t) {
+  const char* c = t.data();
+  const char* const end = c + t.size();
+  const bool negative = *c == '-';
+  if (*c == '-' || *c == '+') ++c;
+  double mantissa = 0;
+  for (; c != end && *c >= '0' && *c <= '9'; ++c) mantissa = mantissa * 10 + (*c - '0');
+  if (c != end && *c == '.') {
+    static constexpr double kPow[] = {1.0, 0.1, 0.01, 0.001, 0.0001, 0.00001, 0.000001, 0.0000001};
+    int read = 1;
+    for (++c; c != end && *c >= '0' && *c <= '9'; ++c, ++read)
+      mantissa += (*c - '0') * (read < 8 ? kPow[read] : std::pow(10.0, -read));
+  }
+  int exponent = 0;
+  if (c != end && (*c == 'e' || *c == 'E')) {
+    ++c;
+    const bool down = c != end && *c == '-';
+    if (c != end && (*c == '-' || *c == '+')) ++c;
+    for (; c != end && *c >= '0' && *c <= '9'; ++c) {
+      if (exponent > 2147483647 / 10) return 0;  // tinyobjloader fails, and keeps its default 0
+      exponent = exponent * 10 + (*c - '0');
+    }
+    if (down) exponent = -exponent;
+  }
+  return (negative ? -1 : 1) *
+         (exponent ? std::ldexp(mantissa * std::pow(5.0, exponent), exponent) : mantissa);
+}
 
 // What reading allocates, checked before it does.
 void checkObjSize(const Counts& n, const std::string& label) {
