@@ -17,7 +17,9 @@ namespace {
 
 struct FileCloser {
   int fd;
-  ~FileCloser() { ::close(fd); }
+  ~FileCloser() {
+    if (fd >= 0) ::close(fd);
+  }
 };
 
 }  // namespace
@@ -37,6 +39,60 @@ void requireRegularFile(const std::string& path) {
   if (S_ISDIR(st.st_mode)) fail(ErrorKind::InputMissing, path, "is a directory, not a file");
   if (!S_ISREG(st.st_mode))
     fail(ErrorKind::InputMissing, path, "is not a regular file (a FIFO, socket or device)");
+}
+
+namespace {
+
+// The descriptor of |path| opened for reading, checked to be a regular file of at most
+// |max_bytes|; its size in |size|.
+int openChecked(const std::string& path, std::uint64_t max_bytes, std::size_t& size) {
+  requireRegularFile(path);
+  // O_NONBLOCK: should the path become a FIFO between the check and the open, open() must not
+  // wait for a writer. The descriptor is checked again, so what is read is what was checked.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+  if (fd < 0) fail(ErrorKind::InputMissing, path, std::strerror(errno));
+  FileCloser guard{fd};  // closes it should a check fail
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode))
+    fail(ErrorKind::InputMissing, path, "is not a regular file");
+  if (static_cast<std::uint64_t>(st.st_size) > max_bytes)
+    fail(ErrorKind::DataInvalid, path,
+         "file is too large (" + std::to_string(st.st_size) + " bytes, limit " +
+             std::to_string(max_bytes) + ")");
+  guard.fd = -1;
+  size = static_cast<std::size_t>(st.st_size);
+  return fd;
+}
+
+}  // namespace
+
+MappedFile::MappedFile(const std::string& path, std::uint64_t max_bytes) {
+  std::size_t size = 0;
+  const FileCloser closer{openChecked(path, max_bytes, size)};
+  if (size == 0) return;  // mmap cannot map nothing
+  void* p = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, closer.fd, 0);
+  if (p == MAP_FAILED)
+    fail(ErrorKind::InputMissing, path, std::string("cannot map: ") + std::strerror(errno));
+  ::madvise(p, size, MADV_WILLNEED);
+  data_ = static_cast<const char*>(p);
+  size_ = size;
+}
+
+MappedFile::~MappedFile() {
+  if (data_) ::munmap(const_cast<char*>(data_), size_);
+}
+
+void MappedFile::release(std::string_view part) const {
+  if (!data_ || part.empty()) return;
+  const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
+  const auto base = reinterpret_cast<std::uintptr_t>(data_);
+  auto begin = reinterpret_cast<std::uintptr_t>(part.data());
+  auto end = begin + part.size();
+  if (begin < base || end > base + size_) return;  // not ours
+  begin = (begin + page - 1) & ~(page - 1);        // whole pages of |part| only
+  if (end != base + size_) end &= ~(page - 1);
+  // A read-only private mapping of a file: dropped pages read back from the file if touched.
+  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_DONTNEED);
 }
 
 std::string readFile(const std::string& path, std::uint64_t max_bytes) {

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <istream>
 #include <string>
+#include <string_view>
 
 namespace fcd {
 
@@ -13,6 +14,28 @@ namespace fcd {
 // and (DataInvalid) when it is larger than |max_bytes|.
 void requireRegularFile(const std::string& path);
 std::string readFile(const std::string& path, std::uint64_t max_bytes = 1ull << 34);
+
+// A regular file mapped read-only (the checks and errors of readFile): its bytes cost no copy
+// and no zeroed buffer, and the pages a reader is done with can be given back (release), so
+// that a mesh file is never resident whole next to the mesh read from it. Should another
+// process truncate the file while it is mapped, reading past the new end raises SIGBUS: the
+// mesh files fcdeform reads are replaced by rename, not rewritten in place.
+class MappedFile {
+ public:
+  MappedFile(const std::string& path, std::uint64_t max_bytes);
+  ~MappedFile();
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+
+  std::string_view bytes() const { return {data_, size_}; }
+  // Drops the resident pages wholly inside |part| (a piece of bytes()); they read back from the
+  // file if touched again.
+  void release(std::string_view part) const;
+
+ private:
+  const char* data_ = nullptr;
+  std::size_t size_ = 0;
+};
 
 // Asks the kernel to back the untouched memory [data, data + bytes) with 2 MB pages where it
 // can (transparent huge pages in madvise mode): a large buffer then costs a page fault per 2 MB

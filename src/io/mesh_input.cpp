@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "core/file_read.h"
 #include "fsys/path.h"
+#include "io/formats/obj/obj.h"
 #include "io/mesh_limits.h"
 
 namespace fcd {
@@ -22,8 +23,24 @@ const FormatDescriptor& inputFormatFor(const std::string& path, const std::strin
   return *f;
 }
 
+namespace {
+
+// Whether |f| reads through readObj, which also reads bytes that are not a std::string.
+bool readsLikeObj(const FormatDescriptor& f) {
+  using Reader = Mesh (*)(const std::string&, const std::string&, Diagnostics&);
+  const Reader* r = f.read.target<Reader>();
+  return r && *r == &readObj;
+}
+
+}  // namespace
+
 Mesh readMesh(const std::string& bytes, const FormatDescriptor& f, const std::string& label,
               const FormatRegistry& registry, Diagnostics& diag) {
+  return readMeshBytes(bytes, f, label, registry, diag, {});
+}
+
+Mesh readMeshBytes(std::string_view bytes, const FormatDescriptor& f, const std::string& label,
+                   const FormatRegistry& registry, Diagnostics& diag, const ReleaseText& release) {
   // A file of another format would get the named reader's complaint about its first bytes,
   // which says nothing of what went wrong.
   const FormatDescriptor* other = registry.recognise(bytes);
@@ -41,7 +58,10 @@ Mesh readMesh(const std::string& bytes, const FormatDescriptor& f, const std::st
          what + "; name it ." + other->extensions.front() + " or pass --input-format " +
              other->name);
   }
-  Mesh mesh = f.read(bytes, label, diag);
+  // FormatDescriptor::read takes a std::string: only OBJ, the format read most, reads the bytes
+  // where they are.
+  Mesh mesh = readsLikeObj(f) ? readObjText(bytes, label, diag, release)
+                              : f.read(std::string(bytes), label, diag);
   checkMesh(mesh, label);
   return mesh;
 }
@@ -49,6 +69,12 @@ Mesh readMesh(const std::string& bytes, const FormatDescriptor& f, const std::st
 Mesh loadMesh(const std::string& path, const std::string& format, const FormatRegistry& registry,
               Diagnostics& diag) {
   const FormatDescriptor& f = inputFormatFor(path, format, registry);
+  if (readsLikeObj(f)) {
+    // Mapped, and given back chunk by chunk as the reader is done with it.
+    const MappedFile file(path, meshFileLimitBytes());
+    return readMeshBytes(file.bytes(), f, path, registry, diag,
+                         [&file](std::string_view part) { file.release(part); });
+  }
   // The file is held in memory while a reader builds the mesh from it (docs/robustness.md).
   const std::string bytes = readFile(path, meshFileLimitBytes());
   return readMesh(bytes, f, path, registry, diag);

@@ -1,7 +1,9 @@
 // Reading a mesh by path, through the registry.
 #pragma once
 
+#include <functional>
 #include <string>
+#include <string_view>
 
 #include "core/diagnostics.h"
 #include "io/format.h"
@@ -20,6 +22,12 @@ Mesh loadMesh(const std::string& path, const std::string& format, const FormatRe
 // with a message that names that format.
 Mesh readMesh(const std::string& bytes, const FormatDescriptor& f, const std::string& label,
               const FormatRegistry& registry, Diagnostics& diag);
+
+// readMesh of bytes anywhere (a mapped file, see MappedFile in core/file_read.h): OBJ reads them
+// in place and hands |release| (may be empty) each part it is done with; other formats copy them.
+Mesh readMeshBytes(std::string_view bytes, const FormatDescriptor& f, const std::string& label,
+                   const FormatRegistry& registry, Diagnostics& diag,
+                   const std::function<void(std::string_view)>& release);
 
 // The format a reader would use for |path| and |format|, or a Usage error.
 const FormatDescriptor& inputFormatFor(const std::string& path, const std::string& format,

@@ -12,17 +12,18 @@ void tieNormalsToVertices(Mesh& mesh) {
   // Most vertices use one normal: the first is kept per vertex, only others go to the map.
   std::vector<std::int32_t> first_vn(mesh.positions.size(), -1), first_slot(mesh.positions.size());
   std::unordered_map<std::uint64_t, std::int32_t> other_slot;
-  std::vector<Vec3> slots;
+  // Each slot's normal index (4 bytes, not a copy of the normal: less memory while reading).
+  std::vector<std::int32_t> slot_normal;
   std::vector<std::int32_t> slot_vertex;
   // Usually one slot per normal: reserved so that the arrays are not moved as they grow.
-  slots.reserve(mesh.normals.size());
+  slot_normal.reserve(mesh.normals.size());
   slot_vertex.reserve(mesh.normals.size());
   for (Corner& c : mesh.corners) {
     if (c.vn < 0) continue;
     const auto fresh = [&] {
-      slots.push_back(mesh.normals[c.vn]);
+      slot_normal.push_back(c.vn);
       slot_vertex.push_back(c.v);
-      return static_cast<std::int32_t>(slots.size() - 1);
+      return static_cast<std::int32_t>(slot_normal.size() - 1);
     };
     if (first_vn[c.v] < 0) {
       first_vn[c.v] = c.vn;
@@ -37,7 +38,18 @@ void tieNormalsToVertices(Mesh& mesh) {
       c.vn = it != other_slot.end() ? it->second : other_slot[key] = fresh();
     }
   }
-  mesh.normals = std::move(slots);
+  first_vn = {};
+  first_slot = {};
+  // Slot k is normal k for every k in files written one normal per vertex in face order: the
+  // normals stay where they are.
+  bool same = slot_normal.size() == mesh.normals.size();
+  for (size_t k = 0; same && k < slot_normal.size(); ++k)
+    same = slot_normal[k] == static_cast<std::int32_t>(k);
+  if (!same) {
+    std::vector<Vec3> slots(slot_normal.size());
+    for (size_t k = 0; k < slots.size(); ++k) slots[k] = mesh.normals[slot_normal[k]];
+    mesh.normals = std::move(slots);
+  }
   mesh.normal_vertex = std::move(slot_vertex);
 }
 

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "core/diagnostics.h"
+#include "io/formats/obj/obj.h"
 #include "mesh/mesh.h"
 
 namespace fcd {
@@ -16,7 +17,8 @@ inline constexpr std::size_t kObjChunkBytes = std::size_t{1} << 20;
 
 // Reads and checks the OBJ |text| (without a byte-order mark), cut into chunks of about
 // |chunk_bytes|. Throws fcd::Error (DataInvalid) with |label|:line for the first bad line.
+// |release|, when set, is given each chunk once a pass is done with it.
 Mesh parseObj(std::string_view text, const std::string& label, Diagnostics& diag,
-              std::size_t chunk_bytes);
+              std::size_t chunk_bytes, const ReleaseText& release = {});
 
 }  // namespace fcd

@@ -345,12 +345,13 @@ void sized(std::vector<T>& v, std::size_t n) {
 }  // namespace
 
 Mesh parseObj(std::string_view text, const std::string& label, Diagnostics& diag,
-              std::size_t chunk_bytes) {
+              std::size_t chunk_bytes, const ReleaseText& release) {
   const std::vector<std::size_t> starts = chunkStarts(text, chunk_bytes);
   const std::size_t chunks = starts.size() - 1;
   std::vector<Counts> before(chunks + 1);
   tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t i) {
     before[i + 1] = countChunk(text, starts[i], starts[i + 1]);
+    if (release) release(text.substr(starts[i], starts[i + 1] - starts[i]));
   });
   for (std::size_t i = 0; i < chunks; ++i) before[i + 1] += before[i];
   const Counts& total = before[chunks];
@@ -369,6 +370,7 @@ Mesh parseObj(std::string_view text, const std::string& label, Diagnostics& diag
     } catch (...) {
       results[i].error = std::current_exception();
     }
+    if (release) release(text.substr(starts[i], starts[i + 1] - starts[i]));
   });
   for (const ChunkResult& r : results)
     if (r.error) std::rethrow_exception(r.error);
@@ -425,10 +427,14 @@ bool looksLikeObj(std::string_view bytes) {
   return false;
 }
 
+Mesh readObjText(std::string_view bytes, const std::string& label, Diagnostics& diag,
+                 const ReleaseText& release) {
+  if (bytes.substr(0, 3) == "\xEF\xBB\xBF") bytes.remove_prefix(3);  // a UTF-8 byte-order mark
+  return parseObj(bytes, label, diag, kObjChunkBytes, release);
+}
+
 Mesh readObj(const std::string& bytes, const std::string& label, Diagnostics& diag) {
-  std::string_view text = bytes;
-  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // a UTF-8 byte-order mark
-  return parseObj(text, label, diag, kObjChunkBytes);
+  return readObjText(bytes, label, diag, {});
 }
 
 }  // namespace fcd
