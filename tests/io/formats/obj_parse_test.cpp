@@ -4,11 +4,16 @@
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "core/error.h"
 #include "io/formats/obj/obj_parse.h"
+#include "io/mesh_input.h"
 #include "support/golden.h"
 
 #include <tiny_obj_loader.h>
@@ -158,6 +163,33 @@ TEST(ObjParse, TheFirstErrorNamesItsLineInAnyChunk) {
   EXPECT_EQ(errorAt(good + "\nf 1 2 14\n", 50), "accepted");
   // An error in the first line, with every later chunk bad too.
   EXPECT_EQ(errorAt("v 0 0\n" + good + "\nf 1 2 99\n", 7), "bad.obj:1");
+}
+
+// loadMesh maps an OBJ file and gives its pages back chunk by chunk as the reader is done
+// with them: the mesh is the one read from the text in memory, and so is an error's line.
+TEST(ObjParse, AMappedFileReadsLikeItsText) {
+  const Strip s = strip(40000);  // several MB: several default chunks
+  ASSERT_GT(s.text.size(), 3 * kObjChunkBytes);
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("fcd_obj_parse_" + std::to_string(::getpid()) + ".obj"))
+                               .string();
+  std::ofstream(path, std::ios::binary) << s.text;
+  Diagnostics d1, d2;
+  expectSame(loadMesh(path, "", builtinFormats(), d1), s.expected, "mapped");
+  EXPECT_EQ(
+      d1.warnings(),
+      std::vector<std::string>{
+          path +
+          ": 10000 line/point elements (l, p) are not deformed and are left out of the output"});
+  std::ofstream(path, std::ios::binary) << s.text << "\nf 1 2 0\n";
+  try {
+    loadMesh(path, "", builtinFormats(), d2);
+    ADD_FAILURE() << "accepted";
+  } catch (const Error& e) {
+    const auto lines = std::count(s.text.begin(), s.text.end(), '\n') + 2;
+    EXPECT_EQ(e.where(), path + ":" + std::to_string(lines));
+  }
+  std::filesystem::remove(path);
 }
 
 // The coordinates are the ones tinyobjloader reads, to the bit, so that outputs keep their
