@@ -58,7 +58,22 @@ class ObjEncoder final : public FrameEncoder {
     return writeFixed(p, v.z, precision_);
   }
 
+  // Decimal digits of n (n >= 1).
+  static size_t digits(size_t n) {
+    size_t d = 1;
+    for (; n >= 10; n /= 10) ++d;
+    return d;
+  }
+
   void formatFixedParts() {
+    // Reserved for the longest each part can be, so that the text is never moved as it grows
+    // (tens of MB for a million faces).
+    size_t statement_bytes = 0;
+    for (const MeshStatement& st : rest_.statements) statement_bytes += st.text.size() + 1;
+    texcoords_.reserve(rest_.texcoords.size() * static_cast<size_t>(5 + 2 * kShortestMax));
+    const size_t corner_max = 3 + digits(rest_.positions.size() + 1) +
+                              digits(rest_.texcoords.size() + 1) + digits(rest_.normals.size() + 1);
+    faces_.reserve(2 * rest_.faceCount() + corner_max * rest_.corners.size() + statement_bytes);
     size_t s = 0;
     for (; s < rest_.statements.size() && rest_.statements[s].before_face == 0; ++s)
       head_ += rest_.statements[s].text + '\n';
