@@ -19,6 +19,7 @@ add_executable(fcdeform_tests
   cli/messages_test.cpp
   cli/motion_cli_test.cpp
   compare/compare_test.cpp
+  core/file_read_test.cpp
   core/nearest_test.cpp
   core/trig_test.cpp
   deform/bend_test.cpp
@@ -37,6 +38,7 @@ add_executable(fcdeform_tests
   io/formats/draco_test.cpp
   io/formats/glb_test.cpp
   io/number_format_test.cpp
+  io/formats/obj_parse_test.cpp
   io/formats/obj_test.cpp
   io/formats/off_test.cpp
   io/formats/ply_test.cpp
@@ -83,7 +85,7 @@ add_dependencies(fcdeform_tests fcdeform)  # subprocess tests run the real binar
 # The tests read fcdeform's output with the real libraries. TinyGLTF and draco come only through
 # fcd_io, so that their link order here is src/'s (tests/io/formats/glb_test checks it).
 target_link_libraries(fcdeform_tests PRIVATE fcdeform_cli GTest::gtest
-                      tinyobjloader::tinyobjloader_double nlohmann_json::nlohmann_json
+                      tinyobjloader::tinyobjloader_double nlohmann_json::nlohmann_json TBB::tbb
                       OpenMeshCore EXPAT::EXPAT PkgConfig::CAIRO valijson ${CMAKE_DL_LIBS})
 target_include_directories(fcdeform_tests PRIVATE
   $<TARGET_PROPERTY:TinyGLTF::TinyGLTF,INTERFACE_INCLUDE_DIRECTORIES>

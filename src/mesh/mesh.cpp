@@ -12,14 +12,18 @@ void tieNormalsToVertices(Mesh& mesh) {
   // Most vertices use one normal: the first is kept per vertex, only others go to the map.
   std::vector<std::int32_t> first_vn(mesh.positions.size(), -1), first_slot(mesh.positions.size());
   std::unordered_map<std::uint64_t, std::int32_t> other_slot;
-  std::vector<Vec3> slots;
+  // Each slot's normal index (4 bytes, not a copy of the normal: less memory while reading).
+  std::vector<std::int32_t> slot_normal;
   std::vector<std::int32_t> slot_vertex;
+  // Usually one slot per normal: reserved so that the arrays are not moved as they grow.
+  slot_normal.reserve(mesh.normals.size());
+  slot_vertex.reserve(mesh.normals.size());
   for (Corner& c : mesh.corners) {
     if (c.vn < 0) continue;
     const auto fresh = [&] {
-      slots.push_back(mesh.normals[c.vn]);
+      slot_normal.push_back(c.vn);
       slot_vertex.push_back(c.v);
-      return static_cast<std::int32_t>(slots.size() - 1);
+      return static_cast<std::int32_t>(slot_normal.size() - 1);
     };
     if (first_vn[c.v] < 0) {
       first_vn[c.v] = c.vn;
@@ -34,7 +38,18 @@ void tieNormalsToVertices(Mesh& mesh) {
       c.vn = it != other_slot.end() ? it->second : other_slot[key] = fresh();
     }
   }
-  mesh.normals = std::move(slots);
+  first_vn = {};
+  first_slot = {};
+  // Slot k is normal k for every k in files written one normal per vertex in face order: the
+  // normals stay where they are.
+  bool same = slot_normal.size() == mesh.normals.size();
+  for (size_t k = 0; same && k < slot_normal.size(); ++k)
+    same = slot_normal[k] == static_cast<std::int32_t>(k);
+  if (!same) {
+    std::vector<Vec3> slots(slot_normal.size());
+    for (size_t k = 0; k < slots.size(); ++k) slots[k] = mesh.normals[slot_normal[k]];
+    mesh.normals = std::move(slots);
+  }
   mesh.normal_vertex = std::move(slot_vertex);
 }
 
@@ -97,14 +112,15 @@ void checkMesh(const Mesh& mesh, const std::string& file) {
     if (e < b + 3) bad("face " + std::to_string(f + 1) + " has fewer than 3 corners");
     for (std::uint32_t k = b; k < e; ++k) {
       const Corner& c = mesh.corners[k];
-      const std::string at = "face " + std::to_string(f + 1) + ": ";
+      // The message is built only for a bad corner: this loop runs over millions.
+      const auto at = [f] { return "face " + std::to_string(f + 1) + ": "; };
       if (c.v < 0 || c.v >= nv)
-        bad(at + "vertex index " + std::to_string(c.v + 1) + " is out of range (the mesh has " +
+        bad(at() + "vertex index " + std::to_string(c.v + 1) + " is out of range (the mesh has " +
             std::to_string(nv) + " vertices)");
       if (c.vt >= static_cast<std::int64_t>(mesh.texcoords.size()) || c.vt < -1)
-        bad(at + "texture coordinate index " + std::to_string(c.vt + 1) + " is out of range");
+        bad(at() + "texture coordinate index " + std::to_string(c.vt + 1) + " is out of range");
       if (c.vn >= static_cast<std::int64_t>(mesh.normals.size()) || c.vn < -1)
-        bad(at + "normal index " + std::to_string(c.vn + 1) + " is out of range");
+        bad(at() + "normal index " + std::to_string(c.vn + 1) + " is out of range");
     }
   }
 }
