@@ -33,7 +33,23 @@ void copyLine(char* to, const std::string& from) {
   to[n + 1] = '\0';
 }
 
+extern "C" void onBusSignal(int) {
+  static const char kLine[] =
+      "fcdeform: error: an input file was truncated by another process while it was read "
+      "(SIGBUS); replace input files by renaming a new file over them, then run again\n";
+  ssize_t ignored = ::write(STDERR_FILENO, kLine, sizeof kLine - 1);
+  (void)ignored;
+  ::_exit(66);
+}
+
 }  // namespace
+
+void installBusHandler() {
+  struct sigaction sa {};
+  sa.sa_handler = onBusSignal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGBUS, &sa, nullptr);
+}
 
 const std::atomic<int>* installStopHandlers() {
   static const bool installed = [] {

@@ -116,7 +116,7 @@ fcd_exit_test(process.no_output_folder 73 deform ${FCD_TD}/anim/twist.json ${FCD
               -o ${CMAKE_CURRENT_BINARY_DIR}/does_not_exist)
 
 # The farm: the real program under GNU parallel, signals, disk limits and a one-node Slurm.
-foreach(script chunks_parallel chunks_point_cache signals slurm_array journal_kill_resume kill_storm job_identity point_cache_chunks confinement temporaries disk_full cli_edges dry_run)
+foreach(script chunks_parallel chunks_point_cache signals slurm_array journal_kill_resume kill_storm job_identity point_cache_chunks confinement temporaries disk_full cli_edges dry_run input_truncated)
   add_test(NAME farm.${script}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/farm/${script}.sh $<TARGET_FILE:fcdeform>
                    ${PROJECT_SOURCE_DIR}/testdata)

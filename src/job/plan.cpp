@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <functional>
+#include <optional>
 
 #include "anim/frame_spec.h"
 #include "anim/motion_warnings.h"
@@ -98,13 +100,16 @@ void readRestMesh(const DeformOptions& o, const FormatRegistry& registry, Diagno
                   JobPlan& p, std::string& mesh_checksum) {
   const FormatDescriptor& in_format = inputFormatFor(o.mesh_path, o.input_format, registry);
   const std::string label = o.mesh_path == "-" ? "<stdin>" : o.mesh_path;
-  // The file is held in memory only while a reader builds the mesh from it
-  // (docs/robustness.md).
-  std::string file;
-  if (!o.mesh_bytes) file = readFile(o.mesh_path, meshFileLimitBytes());
-  const std::string& bytes = o.mesh_bytes ? *o.mesh_bytes : file;
-  Mesh input = readMesh(bytes, in_format, label, registry, diag);
+  // A file is mapped, summed for the job's identity, then read, and an OBJ's pages are given
+  // back chunk by chunk as the reader is done with them: the whole text is never resident next
+  // to the mesh (docs/robustness.md).
+  std::optional<MappedFile> file;
+  if (!o.mesh_bytes) file.emplace(o.mesh_path, meshFileLimitBytes());
+  const std::string_view bytes = o.mesh_bytes ? std::string_view(*o.mesh_bytes) : file->bytes();
   mesh_checksum = checksumHex(bytes);
+  std::function<void(std::string_view)> release;
+  if (file) release = [&file](std::string_view part) { file->release(part); };
+  Mesh input = readMeshBytes(bytes, in_format, label, registry, diag, release);
   p.rest = o.normals == NormalsMode::Recompute ? withVertexNormalSlots(std::move(input))
            : o.normals == NormalsMode::None    ? withoutNormals(std::move(input))
                                                : std::move(input);

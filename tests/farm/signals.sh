@@ -7,12 +7,16 @@
 source "$(dirname "$0")/lib.sh"
 need python3 xxhsum
 # Sends SIG$1 to $2; sets RC to its exit status and MS to the milliseconds until it ended.
+# GONE=1 when $2 had already ended (the signal came too late to test anything).
 stop_ms() {
   local t0
   t0=$(now_ms)
-  kill -$1 $2
+  GONE=0
+  kill -$1 $2 2>/dev/null || GONE=1
   set +e; wait $2; RC=$?; set -e
   MS=$(( $(now_ms) - t0 ))
+  # Exit 0: it had finished, not yet reaped, when the signal came.
+  [ $RC -ne 0 ] || GONE=1
 }
 
 # --- glb of 3000 frames, interrupted while frames are computed and while it is encoded.
@@ -22,12 +26,19 @@ deform -o "$T/glb-clean" --frames 1-3000 --format glb --threads 1
 dur=$(( $(now_ms) - t0 ))
 for spec in "INT 10" "TERM 45" "INT 80"; do
   read -r sig pct <<<"$spec"
-  d="$T/glb-$sig-$pct" && mkdir "$d"
-  "$FCD" -q deform "$ANIM" "$MESH" -o "$d" --frames 1-3000 --format glb --threads 1 2>"$T/err" &
-  pid=$!
-  at=$((dur * pct / 100))
-  sleep "$(printf '%d.%03d' $((at / 1000)) $((at % 1000)))"
-  stop_ms $sig $pid
+  # A run may be faster than the one timed (a busy machine): should it end before the signal,
+  # the signal is sent earlier (at most three tries).
+  for try in 1 2 3; do
+    d="$T/glb-$sig-$pct" && rm -rf "$d" && mkdir "$d"
+    "$FCD" -q deform "$ANIM" "$MESH" -o "$d" --frames 1-3000 --format glb --threads 1 2>"$T/err" &
+    pid=$!
+    at=$((dur * pct / 100))
+    sleep "$(printf '%d.%03d' $((at / 1000)) $((at % 1000)))"
+    stop_ms $sig $pid
+    [ $GONE = 1 ] || break
+    pct=$((pct * 2 / 3))
+  done
+  [ $GONE = 0 ] || fail "glb, SIG$sig: every run ended before the signal"
   want=130; [ $sig = TERM ] && want=143
   [ $RC -eq $want ] || fail "glb, SIG$sig after $at ms of a $dur ms run: exit $RC, expected $want"
   [ "$MS" -le $((500 * SLOW)) ] || fail "glb, SIG$sig after $at ms of a $dur ms run: it took $MS ms to end (at most $((500 * SLOW)))"
