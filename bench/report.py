@@ -217,9 +217,10 @@ def main():
             notes.append(f"{m}: lattices, kernel per frame on one thread (medians): 3x3x7 "
                          f"{l337:.4f} s, 16x16x16 {l16:.4f} s")
 
-    # Linear fit of the light PC2 runs over every mesh: T = a + b V + c V F (medians).
+    # Linear fit of the light PC2 runs: T = a + b V + c V F (medians), over the meshes of one
+    # make (v, vt, vn): 575k, positions and faces only, reads at another cost per vertex.
     pts = []
-    for m in meshes:
+    for m in (m for m in meshes if m != "575k"):
         for n in (1, int(S[f"{m}.seq.frames"])):
             walls = list(RD.get(f"{m}.pc2.light.{n}.wall", {}).values())
             if walls:
@@ -227,7 +228,8 @@ def main():
     fit = fitLinear(pts)
     if fit:
         a, b, c, worst = fit
-        notes.append(f"Linear fit of the light PC2 runs (medians), T = a + b*V + c*V*F: "
+        notes.append(f"Linear fit of the light PC2 runs (medians; 30k, 1m, 10m), "
+                     f"T = a + b*V + c*V*F: "
                      f"a = {a:.3f} s, b = {b * 1e9:.0f} ns per vertex (reading the mesh), "
                      f"c = {c * 1e9:.1f} ns per vertex-frame; largest residual {worst:.1%} of T")
         if "10m" in meshes:

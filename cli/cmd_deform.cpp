@@ -1,5 +1,6 @@
 // fcdeform deform ANIM.json MESH -o OUT_DIR
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -217,6 +218,13 @@ void setupDeform(CLI::App& app, Context& ctx) {
       if (!args->frames.empty()) opts.frames = FrameSelection::parse(args->frames);
       if (!args->chunk.empty()) opts.chunk = parseChunk(args->chunk);
       opts.manifest = !args->no_manifest;
+      if (const char* kernel = std::getenv("FCD_KERNEL")) {
+        try {
+          opts.kernel = parseKernelName(kernel);
+        } catch (const Error& e) {
+          throw Error(e.kind(), "FCD_KERNEL", e.what());
+        }
+      }
       opts.format_options = givenFormatOptions(*args);
       opts.normals = args->normals == "recompute" ? NormalsMode::Recompute
                      : args->normals == "none"    ? NormalsMode::None

@@ -96,23 +96,13 @@ void MappedFile::release(std::string_view part) const {
 }
 
 std::string readFile(const std::string& path, std::uint64_t max_bytes) {
-  requireRegularFile(path);
-  // O_NONBLOCK: should the path become a FIFO between the check and the open, open() must not
-  // wait for a writer. The descriptor is checked again, so what is read is what was checked.
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
-  if (fd < 0) fail(ErrorKind::InputMissing, path, std::strerror(errno));
-  const FileCloser closer{fd};
-  struct stat st {};
-  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode))
-    fail(ErrorKind::InputMissing, path, "is not a regular file");
-  if (static_cast<std::uint64_t>(st.st_size) > max_bytes)
-    fail(ErrorKind::DataInvalid, path,
-         "file is too large (" + std::to_string(st.st_size) + " bytes, limit " +
-             std::to_string(max_bytes) + ")");
+  std::size_t size = 0;
+  const FileCloser closer{openChecked(path, max_bytes, size)};
+  const int fd = closer.fd;
   std::string data;
-  data.reserve(static_cast<size_t>(st.st_size));
+  data.reserve(size);
   adviseHugePages(data.data(), data.capacity());  // before the first touch: 512 times fewer faults
-  data.resize(static_cast<size_t>(st.st_size));
+  data.resize(size);
   size_t got = 0;
   while (got < data.size()) {
     const ssize_t n = ::read(fd, data.data() + got, data.size() - got);

@@ -11,6 +11,7 @@
 #include "anim/animation.h"
 #include "anim/frame_spec.h"
 #include "core/diagnostics.h"
+#include "deform/kernel_simd.h"
 #include "deform/normals.h"
 #include "io/format.h"
 #include "job/planned_output.h"
@@ -45,6 +46,9 @@ struct DeformOptions {
   // also survives a power loss (a kill never needs it: docs/robustness.md).
   bool durable = false;
   int threads = 0;  // 0: one per core
+  // The kernel path (deform/kernel_simd.h); every path writes the same bytes. The CLI takes it
+  // from FCD_KERNEL, to rule the vector kernels in or out when something looks wrong.
+  KernelPath kernel = KernelPath::automatic;
   // Set (by a signal handler) to stop; the run then throws ErrorKind::Interrupted.
   const std::atomic<int>* cancel = nullptr;
   // Called once everything is read and checked, before the first file is touched.

@@ -33,10 +33,16 @@ void runFrameLoop(const JobPlan& plan, const DeformOptions& o, const std::vector
   const std::size_t cores = o.threads > 0 ? static_cast<std::size_t>(o.threads)
                                           : std::max(1u, std::thread::hardware_concurrency());
   const std::size_t workers = std::max<std::size_t>(1, std::min(todo.size(), cores));
+  // Key tables: 256 MB, or 64 bytes a vertex on a larger mesh, so that a frame's tables of
+  // a few channels still fit at 10M vertices (without them every vertex evaluates its curves).
+  const std::size_t table_budget =
+      std::max<std::size_t>(std::size_t{256} << 20, plan.rest.positions.size() * 64);
   const Deformer deformer(plan.anim, plan.rest.positions,
                           {.jacobians = plan.analytic,
+                           .table_budget = table_budget,
                            .threads = static_cast<int>(workers > 1 ? 1 : cores),
-                           .table_threads = static_cast<int>(cores)},
+                           .table_threads = static_cast<int>(cores),
+                           .kernel = o.kernel},
                           diag);
   std::vector<FrameSlot> slots(workers);
   for (FrameSlot& s : slots) {

@@ -130,3 +130,15 @@ run "$FCD" -q deform "$ANIM" "$MESH" -o "$T/neg" --frames=-3-5 --format pc2
 [ $RC -eq 0 ] || fail "a PC2 from frame -3: exit $RC ($(cat "$T/err"))"
 [ "$(stat -c %s "$T/neg/spot.pc2")" -eq $((32 + 9 * FRAME_BYTES)) ] || fail "a PC2 of frames -3..5 does not hold 9 frames"
 echo "negative frames: refused with per-frame names, fine in a point cache"
+
+# --- FCD_KERNEL holds a run to one kernel path: the same bytes on each; a bad name is exit 2.
+for k in auto scalar sse2 avx2; do
+  if [ $k = avx2 ] && ! grep -qw avx2 /proc/cpuinfo; then continue; fi
+  mkdir "$T/kernel-$k"
+  FCD_KERNEL=$k run "$FCD" -q deform "$ANIM" "$MESH" -o "$T/kernel-$k" --frames 1-12x3 --format pc2 --normals none
+  [ $RC -eq 0 ] || fail "FCD_KERNEL=$k: exit $RC ($(cat "$T/err"))"
+  cmp -s "$T/kernel-auto/spot.pc2" "$T/kernel-$k/spot.pc2" || fail "FCD_KERNEL=$k wrote other bytes"
+done
+FCD_KERNEL=fastest run "$FCD" deform "$ANIM" "$MESH" -o "$T/kernel-auto" --frames 1 --overwrite
+[ $RC -eq 2 ] && grep -q "fastest" "$T/err" || fail "FCD_KERNEL=fastest: exit $RC ($(cat "$T/err"))"
+echo "FCD_KERNEL: the same bytes on every path; an unknown one refused"
