@@ -9,11 +9,11 @@
 
 namespace fcd {
 
+// One 4-byte store (a point cache writes 12 bytes a vertex a frame), swapped when the byte
+// order asked for is not the machine's.
 inline void writeU32(char* b, std::uint32_t v, bool big_endian = false) {
-  for (int i = 0; i < 4; ++i) {
-    const int shift = big_endian ? 8 * (3 - i) : 8 * i;
-    b[i] = static_cast<char>((v >> shift) & 0xffu);
-  }
+  if (big_endian != (std::endian::native == std::endian::big)) v = __builtin_bswap32(v);
+  std::memcpy(b, &v, 4);
 }
 inline void writeF32(char* b, float v, bool big_endian = false) {
   writeU32(b, std::bit_cast<std::uint32_t>(v), big_endian);

@@ -1,5 +1,7 @@
 #include "io/point_cache.h"
 
+#include <span>
+
 #include "core/error.h"
 #include "io/byte_order.h"
 
@@ -18,16 +20,24 @@ class PointCacheEncoder final : public FixedFrameEncoder {
 
   void encode(const FrameView& frame, std::string& out) const override {
     out.resize(frame.positions.size() * 12);
-    char* p = out.data();
-    for (const Vec3& v : frame.positions) {
-      writeF32(p, static_cast<float>(v.x), big_endian_);
-      writeF32(p + 4, static_cast<float>(v.y), big_endian_);
-      writeF32(p + 8, static_cast<float>(v.z), big_endian_);
+    // The byte order is chosen once for the frame, so that the loop is a convert and a store.
+    if (big_endian_)
+      encodeAs<true>(frame.positions, out.data());
+    else
+      encodeAs<false>(frame.positions, out.data());
+  }
+
+ private:
+  template <bool kBigEndian>
+  static void encodeAs(std::span<const Vec3> positions, char* p) {
+    for (const Vec3& v : positions) {
+      writeF32(p, static_cast<float>(v.x), kBigEndian);
+      writeF32(p + 4, static_cast<float>(v.y), kBigEndian);
+      writeF32(p + 8, static_cast<float>(v.z), kBigEndian);
       p += 12;
     }
   }
 
- private:
   std::size_t points_;
   PointCacheHeader header_;
   bool big_endian_;
