@@ -32,6 +32,66 @@ inline void bernstein(int n, V u, V* b) {
   }
 }
 
+// kGroups groups of lanes from coords[0, kGroups · lanes) into out: each offset, broadcast
+// once, serves every group (half the loads with two), and the groups' sums are independent.
+template <class V, int kGroups>
+void bernsteinGroups(const int points[3], const Vec3* delta, const Vec3* coords, Vec3* out) {
+  constexpr int kLanes = sizeof(V) / sizeof(double);
+  const int l = points[0], m = points[1], depth = points[2];
+  const V zero{}, one = zero + 1.0;
+  V basis[kGroups][3][kMaxPoints];
+  for (int g = 0; g < kGroups; ++g)
+    for (int a = 0; a < 3; ++a) {
+      V u;
+      for (int lane = 0; lane < kLanes; ++lane) {
+        const Vec3& c = coords[g * kLanes + lane];
+        u[lane] = a == 0 ? c.x : (a == 1 ? c.y : c.z);
+      }
+      // std::clamp(u, 0, 1): below 0 is 0, above 1 is 1, else u itself (−0 stays −0).
+      u = u < zero ? zero : (one < u ? one : u);
+      bernstein(points[a] - 1, u, basis[g][a]);
+    }
+  V dx[kGroups], dy[kGroups], dz[kGroups];
+  for (int g = 0; g < kGroups; ++g) dx[g] = dy[g] = dz[g] = zero;
+  for (int k = 0; k < depth; ++k) {
+    V vx[kGroups], vy[kGroups], vz[kGroups];
+    for (int g = 0; g < kGroups; ++g) vx[g] = vy[g] = vz[g] = zero;
+    for (int j = 0; j < m; ++j) {
+      const Vec3* row = delta + (static_cast<std::size_t>(k) * m + j) * l;
+      V ux[kGroups], uy[kGroups], uz[kGroups];
+      for (int g = 0; g < kGroups; ++g) ux[g] = uy[g] = uz[g] = zero;
+      for (int i = 0; i < l; ++i) {
+        const double x = row[i].x, y = row[i].y, z = row[i].z;
+        for (int g = 0; g < kGroups; ++g) {
+          const V w = basis[g][0][i];
+          ux[g] = ux[g] + w * x;
+          uy[g] = uy[g] + w * y;
+          uz[g] = uz[g] + w * z;
+        }
+      }
+      for (int g = 0; g < kGroups; ++g) {
+        const V w = basis[g][1][j];
+        vx[g] = vx[g] + w * ux[g];
+        vy[g] = vy[g] + w * uy[g];
+        vz[g] = vz[g] + w * uz[g];
+      }
+    }
+    for (int g = 0; g < kGroups; ++g) {
+      const V w = basis[g][2][k];
+      dx[g] = dx[g] + w * vx[g];
+      dy[g] = dy[g] + w * vy[g];
+      dz[g] = dz[g] + w * vz[g];
+    }
+  }
+  for (int g = 0; g < kGroups; ++g)
+    for (int lane = 0; lane < kLanes; ++lane) {
+      Vec3& o = out[g * kLanes + lane];
+      o.x = dx[g][lane];
+      o.y = dy[g][lane];
+      o.z = dz[g][lane];
+    }
+}
+
 // Displacements of the vertices at normalised coordinates coords[0, n) into out; returns how
 // many it did (a multiple of the lane count: the caller does the rest one at a time).
 // Plain ints and pointers only: an inline function of another header used here could be
@@ -39,50 +99,12 @@ inline void bernstein(int n, V u, V* b) {
 template <class V>
 std::size_t bernsteinDisplacements(const int points[3], const Vec3* delta, const Vec3* coords,
                                    std::size_t n, Vec3* out) {
-  constexpr int kLanes = sizeof(V) / sizeof(double);
-  const int l = points[0], m = points[1], depth = points[2];
-  const V zero{}, one = zero + 1.0;
+  constexpr std::size_t kLanes = sizeof(V) / sizeof(double);
   std::size_t done = 0;
-  for (; done + kLanes <= n; done += kLanes) {
-    V basis[3][kMaxPoints];
-    for (int a = 0; a < 3; ++a) {
-      V u;
-      for (int lane = 0; lane < kLanes; ++lane) {
-        const Vec3& c = coords[done + lane];
-        u[lane] = a == 0 ? c.x : (a == 1 ? c.y : c.z);
-      }
-      // std::clamp(u, 0, 1): below 0 is 0, above 1 is 1, else u itself (−0 stays −0).
-      u = u < zero ? zero : (one < u ? one : u);
-      bernstein(points[a] - 1, u, basis[a]);
-    }
-    V dx = zero, dy = zero, dz = zero;
-    for (int k = 0; k < depth; ++k) {
-      V vx = zero, vy = zero, vz = zero;
-      for (int j = 0; j < m; ++j) {
-        const Vec3* row = delta + (static_cast<std::size_t>(k) * m + j) * l;
-        V ux = zero, uy = zero, uz = zero;
-        for (int i = 0; i < l; ++i) {
-          const V w = basis[0][i];
-          ux = ux + w * row[i].x;
-          uy = uy + w * row[i].y;
-          uz = uz + w * row[i].z;
-        }
-        const V w = basis[1][j];
-        vx = vx + w * ux;
-        vy = vy + w * uy;
-        vz = vz + w * uz;
-      }
-      const V w = basis[2][k];
-      dx = dx + w * vx;
-      dy = dy + w * vy;
-      dz = dz + w * vz;
-    }
-    for (int lane = 0; lane < kLanes; ++lane) {
-      out[done + lane].x = dx[lane];
-      out[done + lane].y = dy[lane];
-      out[done + lane].z = dz[lane];
-    }
-  }
+  for (; done + 2 * kLanes <= n; done += 2 * kLanes)
+    bernsteinGroups<V, 2>(points, delta, coords + done, out + done);
+  for (; done + kLanes <= n; done += kLanes)
+    bernsteinGroups<V, 1>(points, delta, coords + done, out + done);
   return done;
 }
 
