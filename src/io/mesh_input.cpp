@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 
+#include "core/checksum.h"
 #include "core/error.h"
 #include "core/file_read.h"
 #include "fsys/path.h"
@@ -34,11 +35,6 @@ bool readsLikeObj(const FormatDescriptor& f) {
 
 }  // namespace
 
-Mesh readMesh(const std::string& bytes, const FormatDescriptor& f, const std::string& label,
-              const FormatRegistry& registry, Diagnostics& diag) {
-  return readMeshBytes(bytes, f, label, registry, diag, {});
-}
-
 Mesh readMeshBytes(std::string_view bytes, const FormatDescriptor& f, const std::string& label,
                    const FormatRegistry& registry, Diagnostics& diag, const ReleaseText& release) {
   // A file of another format would get the named reader's complaint about its first bytes,
@@ -67,17 +63,12 @@ Mesh readMeshBytes(std::string_view bytes, const FormatDescriptor& f, const std:
 }
 
 Mesh loadMesh(const std::string& path, const std::string& format, const FormatRegistry& registry,
-              Diagnostics& diag) {
+              Diagnostics& diag, std::string* checksum_hex) {
   const FormatDescriptor& f = inputFormatFor(path, format, registry);
-  if (readsLikeObj(f)) {
-    // Mapped, and given back chunk by chunk as the reader is done with it.
-    const MappedFile file(path, meshFileLimitBytes());
-    return readMeshBytes(file.bytes(), f, path, registry, diag,
-                         [&file](std::string_view part) { file.release(part); });
-  }
-  // The file is held in memory while a reader builds the mesh from it (docs/robustness.md).
-  const std::string bytes = readFile(path, meshFileLimitBytes());
-  return readMesh(bytes, f, path, registry, diag);
+  const MappedFile file(path, meshFileLimitBytes());
+  if (checksum_hex) *checksum_hex = checksumHex(file.bytes());
+  return readMeshBytes(file.bytes(), f, path, registry, diag,
+                       [&file](std::string_view part) { file.release(part); });
 }
 
 }  // namespace fcd

@@ -13,18 +13,16 @@ namespace fcd {
 
 // Reads |path| with the format named |format| (or the one its extension names) and checks the
 // result. Throws fcd::Error: Usage for an unknown or unreadable format, InputMissing for a
-// missing or unreadable file, DataInvalid for a bad mesh.
+// missing or unreadable file, DataInvalid for a bad mesh. The file is mapped (MappedFile in
+// core/file_read.h) and an OBJ's pages are given back as the reader is done with them. With
+// |checksum_hex|, also the XXH64 of the file's bytes (a job's identity), summed before reading.
 Mesh loadMesh(const std::string& path, const std::string& format, const FormatRegistry& registry,
-              Diagnostics& diag);
+              Diagnostics& diag, std::string* checksum_hex = nullptr);
 
 // Reads |bytes| (the file |label| names) with |f| and checks the result. Throws fcd::Error
 // (DataInvalid) for a bad mesh, or for a file whose signature is another readable format's,
-// with a message that names that format.
-Mesh readMesh(const std::string& bytes, const FormatDescriptor& f, const std::string& label,
-              const FormatRegistry& registry, Diagnostics& diag);
-
-// readMesh of bytes anywhere (a mapped file, see MappedFile in core/file_read.h): OBJ reads them
-// in place and hands |release| (may be empty) each part it is done with; other formats copy them.
+// with a message that names that format. OBJ reads the bytes in place and hands |release| (may
+// be empty) each part it is done with; other formats copy them.
 Mesh readMeshBytes(std::string_view bytes, const FormatDescriptor& f, const std::string& label,
                    const FormatRegistry& registry, Diagnostics& diag,
                    const std::function<void(std::string_view)>& release);

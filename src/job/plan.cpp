@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <functional>
 #include <optional>
 
 #include "anim/frame_spec.h"
@@ -98,18 +97,17 @@ std::string normalsName(NormalsMode m) {
 
 void readRestMesh(const DeformOptions& o, const FormatRegistry& registry, Diagnostics& diag,
                   JobPlan& p, std::string& mesh_checksum) {
-  const FormatDescriptor& in_format = inputFormatFor(o.mesh_path, o.input_format, registry);
-  const std::string label = o.mesh_path == "-" ? "<stdin>" : o.mesh_path;
-  // A file is mapped, summed for the job's identity, then read, and an OBJ's pages are given
-  // back chunk by chunk as the reader is done with them: the whole text is never resident next
-  // to the mesh (docs/robustness.md).
-  std::optional<MappedFile> file;
-  if (!o.mesh_bytes) file.emplace(o.mesh_path, meshFileLimitBytes());
-  const std::string_view bytes = o.mesh_bytes ? std::string_view(*o.mesh_bytes) : file->bytes();
-  mesh_checksum = checksumHex(bytes);
-  std::function<void(std::string_view)> release;
-  if (file) release = [&file](std::string_view part) { file->release(part); };
-  Mesh input = readMeshBytes(bytes, in_format, label, registry, diag, release);
+  // A file is mapped and summed for the job's identity, and the text of an OBJ is never
+  // resident whole next to the mesh (loadMesh); standard input's bytes are already in memory.
+  Mesh input;
+  if (o.mesh_bytes) {
+    const std::string label = o.mesh_path == "-" ? "<stdin>" : o.mesh_path;
+    input = readMeshBytes(*o.mesh_bytes, inputFormatFor(o.mesh_path, o.input_format, registry),
+                          label, registry, diag, {});
+    mesh_checksum = checksumHex(*o.mesh_bytes);
+  } else {
+    input = loadMesh(o.mesh_path, o.input_format, registry, diag, &mesh_checksum);
+  }
   p.rest = o.normals == NormalsMode::Recompute ? withVertexNormalSlots(std::move(input))
            : o.normals == NormalsMode::None    ? withoutNormals(std::move(input))
                                                : std::move(input);
