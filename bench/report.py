@@ -217,8 +217,9 @@ def main():
             notes.append(f"{m}: lattices, kernel per frame on one thread (medians): 3x3x7 "
                          f"{l337:.4f} s, 16x16x16 {l16:.4f} s")
 
-    # Linear fit of the light PC2 runs: T = a + b V + c V F (medians), over the meshes of one
-    # make (v, vt, vn): 575k, positions and faces only, reads at another cost per vertex.
+    # Linear fit of the light PC2 runs: T = a + b V + c V F (medians, each run weighted by 1/T:
+    # the target is a relative residual), over the meshes of one make (v, vt, vn): 575k,
+    # positions and faces only, reads at another cost per vertex.
     pts = []
     for m in (m for m in meshes if m != "575k"):
         for n in (1, int(S[f"{m}.seq.frames"])):
@@ -231,7 +232,9 @@ def main():
         notes.append(f"Linear fit of the light PC2 runs (medians; 30k, 1m, 10m), "
                      f"T = a + b*V + c*V*F: "
                      f"a = {a:.3f} s, b = {b * 1e9:.0f} ns per vertex (reading the mesh), "
-                     f"c = {c * 1e9:.1f} ns per vertex-frame; largest residual {worst:.1%} of T")
+                     f"c = {c * 1e9:.1f} ns per vertex-frame, fitted to relative residuals; largest "
+                     f"residual {worst:.1%} of T (plain least squares: "
+                     f"{fitLinear(pts, relative=False)[3]:.1%})")
         if "10m" in meshes:
             target(6, "linear fit T = a + b V + c V F up to 10M vertices, largest residual %",
                    [worst * 100], "<=", 10)
@@ -256,8 +259,12 @@ def main():
         print(f"\n{note}.")
 
 
-def fitLinear(pts):
-    """Least squares for T = a + b V + c V F (or T = a + c V F with one mesh)."""
+def fitLinear(pts, relative=True):
+    """Least squares for T = a + b V + c V F (or T = a + c V F with one mesh).
+
+    relative: minimise the residuals as fractions of T (each row divided by its T), since the
+    target judges the fit by its largest relative residual; plain least squares lets the 10M
+    runs (seconds) decide the line and leaves the 30k runs (tens of ms) to fit as they may."""
     one_mesh = len({p[0] for p in pts}) == 1
     cols = (lambda v, f: [1.0, v * f]) if one_mesh else (lambda v, f: [1.0, v, v * f])
     a = [cols(v, f) for v, f, _ in pts]
@@ -265,9 +272,12 @@ def fitLinear(pts):
     if not a or len(pts) < len(a[0]):
         return None
     k = len(a[0])
+    w = [1.0 / t if relative else 1.0 for t in y]
+    aw = [[x * wi for x in row] for row, wi in zip(a, w)]
+    yw = [t * wi for t, wi in zip(y, w)]
     # Normal equations, solved by Gaussian elimination.
-    ata = [[sum(a[i][p] * a[i][q] for i in range(len(a))) for q in range(k)] for p in range(k)]
-    aty = [sum(a[i][p] * y[i] for i in range(len(a))) for p in range(k)]
+    ata = [[sum(aw[i][p] * aw[i][q] for i in range(len(aw))) for q in range(k)] for p in range(k)]
+    aty = [sum(aw[i][p] * yw[i] for i in range(len(aw))) for p in range(k)]
     for p in range(k):
         piv = ata[p][p]
         for q in range(p + 1, k):
@@ -281,6 +291,5 @@ def fitLinear(pts):
     if one_mesh:
         return x[0], 0.0, x[1], worst
     return x[0], x[1], x[2], worst
-
 
 main()
