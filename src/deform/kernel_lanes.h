@@ -30,52 +30,60 @@ inline D set1(double x) {
   return V::set1(x);
 }
 
-// sinCos of each lane. Lanes the reduction does not cover (|x| > kMaxReduced, NaN, ±inf) are
-// recomputed by the scalar function; x = ±0 gives (x, 1) as there.
-inline void sinCosV(D x, D& s_out, D& c_out) {
+// sinCos of each lane of G vectors, computed side by side (each lane's operations are those of
+// one). Lanes the reduction does not cover (|x| > kMaxReduced, NaN, ±inf) are recomputed by the
+// scalar function; x = ±0 gives (x, 1) as there.
+template <int G>
+[[gnu::always_inline]] inline void sinCosG(const D* x, D* s_out, D* c_out) {
   using namespace trig;
-  const D t = add(mul(x, set1(kTwoOverPi)), set1(kRound));
-  const D k = sub(t, set1(kRound));
-  const D r = sub(sub(sub(x, mul(k, set1(kP1))), mul(k, set1(kP2))), mul(k, set1(kP3)));
-  const D z = mul(r, r);
-  D ps = add(set1(-s15), mul(z, set1(s17)));
-  ps = add(set1(s13), mul(z, ps));
-  ps = add(set1(-s11), mul(z, ps));
-  ps = add(set1(s9), mul(z, ps));
-  ps = add(set1(-s7), mul(z, ps));
-  ps = add(set1(s5), mul(z, ps));
-  ps = add(set1(-s3), mul(z, ps));
-  const D sin_r = add(r, mul(mul(r, z), ps));
-  const D hz = mul(set1(0.5), z), w = sub(set1(1.0), hz);
-  D pc = sub(set1(c16), mul(z, set1(c18)));
-  pc = add(set1(-c14), mul(z, pc));
-  pc = add(set1(c12), mul(z, pc));
-  pc = add(set1(-c10), mul(z, pc));
-  pc = add(set1(c8), mul(z, pc));
-  pc = add(set1(-c6), mul(z, pc));
-  pc = add(set1(c4), mul(z, pc));
-  const D cos_r = add(w, add(sub(sub(set1(1.0), w), hz), mul(mul(z, z), pc)));
-  // t = 1.5·2^52 + k exactly, so the low bits of its representation are k's (mod 4):
-  // quadrant q: (sin, cos) = (s, c), (c, −s), (−s, −c), (−c, s).
-  const D odd = V::quadrantOdd(t);
-  D s = V::xorSign(V::select(odd, cos_r, sin_r), V::quadrantSinSign(t));
-  D c = V::xorSign(V::select(odd, sin_r, cos_r), V::quadrantCosSign(t));
-  const D zero = V::eq(x, set1(0.0));
-  s = V::select(zero, x, s);
-  c = V::select(zero, set1(1.0), c);
-  const int fallback = V::movemask(V::notLessEqual(V::abs(x), set1(kMaxReduced)));
-  if (fallback) {
-    alignas(32) double xs[N], ss[N], cs[N];
-    V::store(xs, x);
-    V::store(ss, s);
-    V::store(cs, c);
-    for (int l = 0; l < N; ++l)
-      if (fallback & (1 << l)) scalarSinCos(xs[l], &ss[l], &cs[l]);
-    s = V::load(ss);
-    c = V::load(cs);
+  for (int g = 0; g < G; ++g) {
+    const D t = add(mul(x[g], set1(kTwoOverPi)), set1(kRound));
+    const D k = sub(t, set1(kRound));
+    const D r = sub(sub(sub(x[g], mul(k, set1(kP1))), mul(k, set1(kP2))), mul(k, set1(kP3)));
+    const D z = mul(r, r);
+    D ps = add(set1(-s15), mul(z, set1(s17)));
+    ps = add(set1(s13), mul(z, ps));
+    ps = add(set1(-s11), mul(z, ps));
+    ps = add(set1(s9), mul(z, ps));
+    ps = add(set1(-s7), mul(z, ps));
+    ps = add(set1(s5), mul(z, ps));
+    ps = add(set1(-s3), mul(z, ps));
+    const D sin_r = add(r, mul(mul(r, z), ps));
+    const D hz = mul(set1(0.5), z), w = sub(set1(1.0), hz);
+    D pc = sub(set1(c16), mul(z, set1(c18)));
+    pc = add(set1(-c14), mul(z, pc));
+    pc = add(set1(c12), mul(z, pc));
+    pc = add(set1(-c10), mul(z, pc));
+    pc = add(set1(c8), mul(z, pc));
+    pc = add(set1(-c6), mul(z, pc));
+    pc = add(set1(c4), mul(z, pc));
+    const D cos_r = add(w, add(sub(sub(set1(1.0), w), hz), mul(mul(z, z), pc)));
+    // t = 1.5·2^52 + k exactly, so the low bits of its representation are k's (mod 4):
+    // quadrant q: (sin, cos) = (s, c), (c, −s), (−s, −c), (−c, s).
+    const D odd = V::quadrantOdd(t);
+    const D sv = V::xorSign(V::select(odd, cos_r, sin_r), V::quadrantSinSign(t));
+    const D cv = V::xorSign(V::select(odd, sin_r, cos_r), V::quadrantCosSign(t));
+    const D zero = V::eq(x[g], set1(0.0));
+    s_out[g] = V::select(zero, x[g], sv);
+    c_out[g] = V::select(zero, set1(1.0), cv);
   }
-  s_out = s;
-  c_out = c;
+  for (int g = 0; g < G; ++g) {
+    const int fallback = V::movemask(V::notLessEqual(V::abs(x[g]), set1(kMaxReduced)));
+    if (fallback) {
+      alignas(32) double xs[N], ss[N], cs[N];
+      V::store(xs, x[g]);
+      V::store(ss, s_out[g]);
+      V::store(cs, c_out[g]);
+      for (int l = 0; l < N; ++l)
+        if (fallback & (1 << l)) scalarSinCos(xs[l], &ss[l], &cs[l]);
+      s_out[g] = V::load(ss);
+      c_out[g] = V::load(cs);
+    }
+  }
+}
+
+inline void sinCosV(D x, D& s_out, D& c_out) {
+  sinCosG<1>(&x, &s_out, &c_out);
 }
 
 inline void sinCosLanes(const double* x, std::size_t n, double* s, double* c) {
@@ -133,85 +141,170 @@ inline void makeConsts(const LaneFrame& f, Consts& k) {
   }
 }
 
-// One group of N vertices starting at vertex v, into q (x, y, z interleaved). The sources'
-// values go to sv; slot[s] points at slot s's value, there or at its constant (no copying).
-template <int kStep, int kAxis>
-inline void deformGroup(const LaneFrame& f, const Consts& k, const D* const* slot, D* sv,
-                        const double* rest, std::size_t v, double* q) {
+// A source's blend as the range reads it: its own copies of the pointers and constants, so
+// that stores of positions (doubles) need not make the compiler read the frame again.
+struct RangeSource {
+  int terms;
+  bool has_bias;
+  const double* table[4];
+  D weight[4], bias;
+};
+
+// The frame's constants for one range: the sources, where each slot's value is, and the sums
+// and products of slots that no source sets, computed once (the same operations, so the same
+// doubles, as per group).
+struct RangeConsts {
+  int count;
+  RangeSource src[27];
+  const D* slot[27];
+  int source_of[27];  // the source that sets slot s, or -1: its constant
+  bool t_const[3], s_const[3], angle_const;
+  D t[3], s[3], angle_sum;
+};
+
+inline void makeRange(const LaneFrame& f, const Consts& k, RangeConsts& r) {
+  r.count = f.count;
+  bool set[27] = {};
+  for (int s = 0; s < 27; ++s) {
+    r.slot[s] = &k.consts[s];
+    r.source_of[s] = -1;
+  }
   for (int j = 0; j < f.count; ++j) {
     const LaneFrame::Source& src = f.sources[j];
-    D a = mul(k.weight[j][0], V::load(src.table[0] + v));
-    if (src.terms > 1) a = add(a, mul(k.weight[j][1], V::load(src.table[1] + v)));
-    if (src.terms > 2) a = add(a, mul(k.weight[j][2], V::load(src.table[2] + v)));
-    if (src.terms > 3) a = add(a, mul(k.weight[j][3], V::load(src.table[3] + v)));
-    if (src.bias != 0.0) a = add(k.bias[j], a);
-    sv[j] = a;
+    RangeSource& rs = r.src[j];
+    rs.terms = src.terms;
+    rs.has_bias = src.bias != 0.0;
+    for (int t = 0; t < 4; ++t) {
+      rs.table[t] = src.table[t];
+      rs.weight[t] = k.weight[j][t];
+    }
+    rs.bias = k.bias[j];
+    r.source_of[src.slot] = j;
+    set[src.slot] = true;
   }
-  const auto val = [slot](int s) { return *slot[s]; };
-  // combineFactors: t, s by axis; r only for the turning axis (the others are not read).
-  D t[3], s[3];
+  // Only slots no source sets are read here.
+  const auto val = [&r](int s) { return *r.slot[s]; };
   for (int a = 0; a < 3; ++a) {
-    t[a] = add(add(val(3 * a), val(3 * a + 1)), val(3 * a + 2));
-    s[a] = mul(mul(val(9 + 3 * a), val(9 + 3 * a + 1)), val(9 + 3 * a + 2));
+    const int ts = 3 * a, ss = 9 + 3 * a;
+    r.t_const[a] = !set[ts] && !set[ts + 1] && !set[ts + 2];
+    r.s_const[a] = !set[ss] && !set[ss + 1] && !set[ss + 2];
+    if (r.t_const[a]) r.t[a] = add(add(val(ts), val(ts + 1)), val(ts + 2));
+    if (r.s_const[a]) r.s[a] = mul(mul(val(ss), val(ss + 1)), val(ss + 2));
   }
-  D px, py, pz;
-  V::loadXYZ(rest + 3 * v, px, py, pz);
-  const D g[3] = {mul(s[0], sub(px, k.pivot[0])), mul(s[1], sub(py, k.pivot[1])),
-                  mul(s[2], sub(pz, k.pivot[2]))};
-  D r_all[9];
-  const D* R = k.rot;
+  const int b = 18 + 3 * f.axis;
+  r.angle_const = f.step >= 0 && !set[b] && !set[b + 1] && !set[b + 2];
+  if (r.angle_const) r.angle_sum = add(add(val(b), val(b + 1)), val(b + 2));
+}
+
+// G groups of N vertices, the first starting at vertex v, into q (x, y, z interleaved). The
+// groups are independent; computing them side by side lets their latency chains (the table
+// reads, sinCos) overlap.
+template <int G, int kStep, int kAxis>
+[[gnu::always_inline]] inline void deformGroups(const Consts& k, const RangeConsts& r,
+                                                const double* rest, std::size_t v, double* q) {
+  D sv[G][27];
+  for (int j = 0; j < r.count; ++j) {
+    const RangeSource& src = r.src[j];
+    for (int g = 0; g < G; ++g) {
+      const std::size_t w = v + static_cast<std::size_t>(g * N);
+      D a = mul(src.weight[0], V::load(src.table[0] + w));
+      if (src.terms > 1) a = add(a, mul(src.weight[1], V::load(src.table[1] + w)));
+      if (src.terms > 2) a = add(a, mul(src.weight[2], V::load(src.table[2] + w)));
+      if (src.terms > 3) a = add(a, mul(src.weight[3], V::load(src.table[3] + w)));
+      if (src.has_bias) a = add(src.bias, a);
+      sv[g][j] = a;
+    }
+  }
+  const auto val = [&](int g, int s) {
+    const int j = r.source_of[s];
+    return j >= 0 ? sv[g][j] : *r.slot[s];
+  };
+  // combineFactors: t, s by axis; r only for the turning axis (the others are not read).
+  D t[G][3], s[G][3], px[G], py[G], pz[G];
+  for (int g = 0; g < G; ++g) {
+    for (int a = 0; a < 3; ++a) {
+      t[g][a] =
+          r.t_const[a] ? r.t[a] : add(add(val(g, 3 * a), val(g, 3 * a + 1)), val(g, 3 * a + 2));
+      s[g][a] = r.s_const[a]
+                    ? r.s[a]
+                    : mul(mul(val(g, 9 + 3 * a), val(g, 9 + 3 * a + 1)), val(g, 9 + 3 * a + 2));
+    }
+    V::loadXYZ(rest + 3 * (v + static_cast<std::size_t>(g * N)), px[g], py[g], pz[g]);
+  }
+  D gv[G][3];
+  for (int g = 0; g < G; ++g) {
+    gv[g][0] = mul(s[g][0], sub(px[g], k.pivot[0]));
+    gv[g][1] = mul(s[g][1], sub(py[g], k.pivot[1]));
+    gv[g][2] = mul(s[g][2], sub(pz[g], k.pivot[2]));
+  }
+  D r_all[G][9];
   if constexpr (kStep >= 0) {
     constexpr int pi = (kAxis + 1) % 3, pj = (kAxis + 2) % 3;  // the plane turned about kAxis
-    const int b = 18 + 3 * kAxis;
-    const D angle = mul(add(add(val(b), val(b + 1)), val(b + 2)), k.angle_scale);
-    D sn, cs;
-    sinCosV(angle, sn, cs);
-    D turned[9];
-    for (int e = 0; e < 9; ++e) turned[e] = k.ident[e];
-    turned[3 * pi + pi] = cs;
-    turned[3 * pi + pj] = V::neg(sn);
-    turned[3 * pj + pi] = sn;
-    turned[3 * pj + pj] = cs;
-    if constexpr (kStep == 2) {
-      // R = T F10 as mul3 computes it, with the constant row and terms taken from k.
-      for (int i = 0; i < 3; ++i) {
-        for (int j = 0; j < 3; ++j) {
-          if (i == kAxis) {
-            r_all[3 * i + j] = k.r_axis_row[j];
-            continue;
-          }
-          D term[3];
-          for (int c = 0; c < 3; ++c)
-            term[c] = c == kAxis ? k.zero_term[j] : mul(turned[3 * i + c], k.f10[3 * c + j]);
-          r_all[3 * i + j] = add(add(term[0], term[1]), term[2]);
-        }
-      }
+    constexpr int b = 18 + 3 * kAxis;
+    D sn[G], cs[G];
+    if constexpr (G == 1) {
+      const D sum = r.angle_const ? r.angle_sum : add(add(val(0, b), val(0, b + 1)), val(0, b + 2));
+      sinCosV(mul(sum, k.angle_scale), sn[0], cs[0]);
     } else {
-      D r10[9];
-      const D* F0 = kStep == 0 ? turned : k.factor[0];
-      const D* F1 = kStep == 1 ? turned : k.factor[1];
-      mul3(F1, F0, r10);
-      mul3(k.factor[2], r10, r_all);
+      D angle[G];
+      for (int g = 0; g < G; ++g) {
+        const D sum =
+            r.angle_const ? r.angle_sum : add(add(val(g, b), val(g, b + 1)), val(g, b + 2));
+        angle[g] = mul(sum, k.angle_scale);
+      }
+      sinCosG<G>(angle, sn, cs);
     }
-    R = r_all;
+    for (int g = 0; g < G; ++g) {
+      D turned[9];
+      for (int e = 0; e < 9; ++e) turned[e] = k.ident[e];
+      turned[3 * pi + pi] = cs[g];
+      turned[3 * pi + pj] = V::neg(sn[g]);
+      turned[3 * pj + pi] = sn[g];
+      turned[3 * pj + pj] = cs[g];
+      if constexpr (kStep == 2) {
+        // R = T F10 as mul3 computes it, with the constant row and terms taken from k.
+        for (int i = 0; i < 3; ++i) {
+          for (int j = 0; j < 3; ++j) {
+            if (i == kAxis) {
+              r_all[g][3 * i + j] = k.r_axis_row[j];
+              continue;
+            }
+            D term[3];
+            for (int c = 0; c < 3; ++c)
+              term[c] = c == kAxis ? k.zero_term[j] : mul(turned[3 * i + c], k.f10[3 * c + j]);
+            r_all[g][3 * i + j] = add(add(term[0], term[1]), term[2]);
+          }
+        }
+      } else {
+        D r10[9];
+        const D* F0 = kStep == 0 ? turned : k.factor[0];
+        const D* F1 = kStep == 1 ? turned : k.factor[1];
+        mul3(F1, F0, r10);
+        mul3(k.factor[2], r10, r_all[g]);
+      }
+    }
   }
-  D o[3];
-  for (int a = 0; a < 3; ++a) {
-    const D rg = add(add(mul(R[3 * a], g[0]), mul(R[3 * a + 1], g[1])), mul(R[3 * a + 2], g[2]));
-    o[a] = add(add(k.pivot[a], rg), t[a]);
+  for (int g = 0; g < G; ++g) {
+    const D* R = kStep >= 0 ? r_all[g] : k.rot;
+    D o[3];
+    for (int a = 0; a < 3; ++a) {
+      const D rg = add(add(mul(R[3 * a], gv[g][0]), mul(R[3 * a + 1], gv[g][1])),
+                       mul(R[3 * a + 2], gv[g][2]));
+      o[a] = add(add(k.pivot[a], rg), t[g][a]);
+    }
+    V::storeXYZ(q + 3 * static_cast<std::size_t>(g * N), o[0], o[1], o[2]);
   }
-  V::storeXYZ(q, o[0], o[1], o[2]);
 }
 
 template <int kStep, int kAxis>
 void deformRange(const LaneFrame& f, const Consts& k, const double* rest, std::size_t begin,
                  std::size_t n, double* out) {
-  D sv[27];
-  const D* slot[27];
-  for (int s = 0; s < 27; ++s) slot[s] = &k.consts[s];
-  for (int j = 0; j < f.count; ++j) slot[f.sources[j].slot] = &sv[j];
-  for (std::size_t i = 0; i < n; i += N)
-    deformGroup<kStep, kAxis>(f, k, slot, sv, rest, begin + i, out + 3 * i);
+  RangeConsts r;
+  makeRange(f, k, r);
+  std::size_t i = 0;
+  for (; i + 2 * N <= n; i += 2 * N)
+    deformGroups<2, kStep, kAxis>(k, r, rest, begin + i, out + 3 * i);
+  for (; i < n; i += N) deformGroups<1, kStep, kAxis>(k, r, rest, begin + i, out + 3 * i);
 }
 
 inline void deformLanes(const LaneFrame& f, const double* rest, std::size_t begin, std::size_t n,
