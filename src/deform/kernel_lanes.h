@@ -8,6 +8,8 @@
 // Constant slots, factors and matrices are not simplified away (x + 0 is not x for x = −0).
 #pragma once
 
+#include <cstdint>
+
 #include "core/trig.h"
 #include "deform/kernel_simd.h"
 
@@ -296,14 +298,31 @@ template <int G, int kStep, int kAxis>
   }
 }
 
+// A hint to load p[i] into the cache; p + i may lie past the array (a prefetch never faults),
+// so it is formed as an address, not a pointer.
+inline void prefetch(const double* p, std::size_t i) {
+  __builtin_prefetch(
+      reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(p) + i * sizeof(double)));
+}
+
 template <int kStep, int kAxis>
 void deformRange(const LaneFrame& f, const Consts& k, const double* rest, std::size_t begin,
                  std::size_t n, double* out) {
   RangeConsts r;
   makeRange(f, k, r);
   std::size_t i = 0;
-  for (; i + 2 * N <= n; i += 2 * N)
-    deformGroups<2, kStep, kAxis>(k, r, rest, begin + i, out + 3 * i);
+  for (; i + 3 * N <= n; i += 3 * N) {
+    // At a million vertices the tables and positions stream from memory: ask for them 1 KB
+    // (128 vertices) ahead, every cache line of this step's span.
+    const std::size_t w = begin + i + 128;
+    for (int j = 0; j < r.count; ++j)
+      for (int t = 0; t < r.src[j].terms; ++t) {
+        prefetch(r.src[j].table[t], w);
+        prefetch(r.src[j].table[t], w + 8);
+      }
+    for (std::size_t l = 0; l < 3 * 3 * N; l += 8) prefetch(rest, 3 * w + l);
+    deformGroups<3, kStep, kAxis>(k, r, rest, begin + i, out + 3 * i);
+  }
   for (; i < n; i += N) deformGroups<1, kStep, kAxis>(k, r, rest, begin + i, out + 3 * i);
 }
 

@@ -344,5 +344,34 @@ TEST(KernelPaths, EveryPathEqualsDeformPointOnEveryKindOfDescription) {
   }
 }
 
+// The kernel runs three groups of lanes side by side, then single groups, then the scalar loop
+// takes what is left: ranges of every length up to several steps, from starts off and on the
+// lane boundaries, reach every mix of the three and must equal deformPoint.
+TEST(KernelPaths, RangesOfEveryLengthEqualDeformPoint) {
+  const Mesh mesh = spot();
+  const Animation anim = parseAnimation(kLight, "light");
+  Diagnostics diag;
+  const Deformer reference(anim, mesh.positions, {.table_budget = 0}, diag);
+  const double frame = 30.25;
+  const size_t longest = 3 * 3 * 8 + 9;  // three steps of the widest loop and a bit
+  std::vector<Vec3> ref(longest + 8);
+  for (size_t i = 0; i < ref.size(); ++i)
+    ref[i] = reference.deformPoint(frame, mesh.positions[i], nullptr);
+  for (KernelPath path : vectorPaths()) {
+    SCOPED_TRACE(kernelName(path));
+    const Deformer d(anim, mesh.positions, {.table_budget = size_t{256} << 20, .kernel = path},
+                     diag);
+    ASSERT_TRUE(d.vectorised(frame));
+    for (size_t b = 0; b < 6; ++b) {
+      for (size_t len = 0; len <= longest; ++len) {
+        SCOPED_TRACE("begin " + std::to_string(b) + " length " + std::to_string(len));
+        std::vector<Vec3> part(len);
+        d.evaluateRange(frame, b, b + len, part, {});
+        ASSERT_TRUE(sameBits(part.data(), ref.data() + b, len * sizeof(Vec3)));
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace fcd
