@@ -6,6 +6,8 @@
 // Every expression is the scalar one (core/trig.h, deform/combine.cpp, Deformer::run) with its
 // operands in the same order: IEEE +, −, × lane by lane give the same doubles as one at a time.
 // Constant slots, factors and matrices are not simplified away (x + 0 is not x for x = −0).
+// (A sum or product of slots that no source sets is computed once per range instead of per
+// group: the same operations on the same constants.)
 #pragma once
 
 #include <cstdint>
@@ -88,8 +90,18 @@ inline void sinCosV(D x, D& s_out, D& c_out) {
   sinCosG<1>(&x, &s_out, &c_out);
 }
 
+// Three vectors at a time, as the kernel computes its groups, then one, then the scalar tail.
 inline void sinCosLanes(const double* x, std::size_t n, double* s, double* c) {
   std::size_t i = 0;
+  for (; i + 3 * N <= n; i += 3 * N) {
+    D vx[3], vs[3], vc[3];
+    for (int g = 0; g < 3; ++g) vx[g] = V::load(x + i + g * N);
+    sinCosG<3>(vx, vs, vc);
+    for (int g = 0; g < 3; ++g) {
+      V::store(s + i + g * N, vs[g]);
+      V::store(c + i + g * N, vc[g]);
+    }
+  }
   for (; i + N <= n; i += N) {
     D vs, vc;
     sinCosV(V::load(x + i), vs, vc);

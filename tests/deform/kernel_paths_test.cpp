@@ -114,8 +114,9 @@ TEST(KernelPaths, LaneSinCosEqualsScalarBitForBit) {
     SCOPED_TRACE(kernelName(path));
     const LaneSinCos lanes = laneSinCos(path);
     ASSERT_NE(lanes, nullptr);
-    // Every special angle in every lane position, and the odd tail.
-    for (size_t shift = 0; shift < 4; ++shift) {
+    // Every special angle in every lane of each of the three vectors computed side by side,
+    // and the odd tail.
+    for (size_t shift = 0; shift < 12; ++shift) {
       std::vector<double> x(shift, 0.5);
       x.insert(x.end(), base.begin(), base.end());
       std::vector<double> s(x.size()), c(x.size());
