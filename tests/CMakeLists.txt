@@ -41,6 +41,8 @@ add_executable(fcdeform_tests
   io/formats/obj_parse_test.cpp
   io/formats/obj_test.cpp
   io/formats/off_test.cpp
+  io/formats/ply_direct_test.cpp
+  io/formats/ply_fans_test.cpp
   io/formats/ply_test.cpp
   io/formats/point_cache_test.cpp
   io/formats/stl_test.cpp

@@ -16,7 +16,10 @@ add_library(fcd_io STATIC
   formats/off/off_guard.cpp
   formats/pc2/pc2.cpp
   formats/ply/ply.cpp
+  formats/ply/ply_direct.cpp
+  formats/ply/ply_fans.cpp
   formats/ply/ply_guard.cpp
+  formats/ply/ply_header.cpp
   formats/stl/stl.cpp
   mesh_encoding.cpp
   mesh_input.cpp

@@ -8,6 +8,7 @@
 #include "core/file_read.h"
 #include "fsys/path.h"
 #include "io/formats/obj/obj.h"
+#include "io/formats/ply/ply.h"
 #include "io/mesh_limits.h"
 
 namespace fcd {
@@ -26,11 +27,13 @@ const FormatDescriptor& inputFormatFor(const std::string& path, const std::strin
 
 namespace {
 
-// Whether |f| reads through readObj, which also reads bytes that are not a std::string.
-bool readsLikeObj(const FormatDescriptor& f) {
-  using Reader = Mesh (*)(const std::string&, const std::string&, Diagnostics&);
+using Reader = Mesh (*)(const std::string&, const std::string&, Diagnostics&);
+
+// Whether |f| reads through |reader| (readObj, readPly), which also reads bytes that are not a
+// std::string.
+bool readsWith(const FormatDescriptor& f, Reader reader) {
   const Reader* r = f.read.target<Reader>();
-  return r && *r == &readObj;
+  return r && *r == reader;
 }
 
 }  // namespace
@@ -54,10 +57,11 @@ Mesh readMeshBytes(std::string_view bytes, const FormatDescriptor& f, const std:
          what + "; name it ." + other->extensions.front() + " or pass --input-format " +
              other->name);
   }
-  // FormatDescriptor::read takes a std::string: only OBJ, the format read most, reads the bytes
-  // where they are.
-  Mesh mesh = readsLikeObj(f) ? readObjText(bytes, label, diag, release)
-                              : f.read(std::string(bytes), label, diag);
+  // FormatDescriptor::read takes a std::string: OBJ and PLY, the formats read most, read the
+  // bytes where they are.
+  Mesh mesh = readsWith(f, &readObj)   ? readObjText(bytes, label, diag, release)
+              : readsWith(f, &readPly) ? readPlyBytes(bytes, label, diag)
+                                       : f.read(std::string(bytes), label, diag);
   checkMesh(mesh, label);
   return mesh;
 }

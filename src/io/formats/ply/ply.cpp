@@ -2,25 +2,27 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <utility>
 
 #include "core/error.h"
 #include "core/frame_number.h"
 #include "io/byte_order.h"
 #include "io/common_options.h"
+#include "io/formats/ply/ply_direct.h"
 #include "io/formats/ply/ply_guard.h"
+#include "io/formats/ply/ply_header.h"
 #include "io/mesh_encoding.h"
 #include "io/number_format.h"
 #include "io/signature.h"
 
 namespace fcd {
 
-namespace {
-
 Mesh readPly(const std::string& bytes, const std::string& label, Diagnostics& diag) {
-  const GuardedPly guarded = guardPlyFile(bytes, label);
-  for (const std::string& w : guarded.warnings) diag.warn(w);
-  return readWithOpenMesh(guarded.bytes, guarded.input, label, diag);
+  return readPlyBytes(bytes, label, diag);
 }
+
+namespace {
 
 std::uint8_t colorByte(double c) {
   return static_cast<std::uint8_t>(std::lround(std::clamp(c, 0.0, 1.0) * 255));
@@ -109,6 +111,28 @@ bool looksLikePly(std::string_view bytes) {
 }
 
 }  // namespace
+
+Mesh readPlyBytes(std::string_view bytes, const std::string& label, Diagnostics& diag) {
+  PlyHeader h = parseHeader(bytes, label);
+  OpenMeshInput input{".ply", h.format != "ascii", true, std::nullopt, std::nullopt};
+  checkElements(h, label, input);
+  checkBodySize(bytes, h, input, label);
+  if (input.binary) {
+    std::vector<std::string> warnings;
+    if (std::optional<Mesh> mesh = readBinaryPlyDirect(bytes, h, input, label, warnings)) {
+      for (const std::string& w : warnings) diag.warn(w);
+      return std::move(*mesh);
+    }
+  }
+  // ASCII, and what the direct reader leaves: the guard, then OpenMesh.
+  return readPlyThroughOpenMesh(bytes, label, diag);
+}
+
+Mesh readPlyThroughOpenMesh(std::string_view bytes, const std::string& label, Diagnostics& diag) {
+  const GuardedPly guarded = guardPlyFile(bytes, label);
+  for (const std::string& w : guarded.warnings) diag.warn(w);
+  return readWithOpenMesh(guarded.bytes, guarded.input, label, diag);
+}
 
 FormatDescriptor plyFormat() {
   FormatDescriptor f;

@@ -18,6 +18,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "io/openmesh_reader.h"
@@ -31,6 +32,6 @@ struct GuardedPly {
 };
 
 // Throws fcd::Error (DataInvalid) naming |label| and the place.
-GuardedPly guardPlyFile(const std::string& bytes, const std::string& label);
+GuardedPly guardPlyFile(std::string_view bytes, const std::string& label);
 
 }  // namespace fcd

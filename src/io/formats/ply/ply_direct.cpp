@@ -1,0 +1,254 @@
+#include "io/formats/ply/ply_direct.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <atomic>
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <numeric>
+
+#include "io/byte_order.h"
+#include "io/formats/ply/ply_fans.h"
+#include "io/mesh_limits.h"
+
+namespace fcd {
+
+namespace {
+
+// Where a kept vertex property goes, as OpenMesh's PLY reader assigns it (a later property of
+// the same slot overwrites an earlier one, as there).
+enum Slot { kX, kY, kZ, kNx, kNy, kNz, kU, kV, kRed, kGreen, kBlue, kAlpha, kNone };
+
+int slotOf(const PlyProperty& p) {
+  const std::string& n = p.name;
+  if (p.role == Role::kFloat) {
+    if (n == "x") return kX;
+    if (n == "y") return kY;
+    if (n == "z") return kZ;
+    if (n == "nx") return kNx;
+    if (n == "ny") return kNy;
+    if (n == "nz") return kNz;
+    if (n == "u" || n == "s") return kU;
+    return kV;  // v or t
+  }
+  if (p.role == Role::kColor) {
+    if (n == "red" || n == "diffuse_red") return kRed;
+    if (n == "green" || n == "diffuse_green") return kGreen;
+    if (n == "blue" || n == "diffuse_blue") return kBlue;
+    return kAlpha;
+  }
+  return kNone;
+}
+
+struct Field {
+  std::size_t offset;  // in the record
+  int slot;
+  ScalarType type;
+};
+
+float floatAt(const char* p, const ScalarType& t, bool big) {
+  if (t.size == 4) return readF32(p, big);
+  std::uint64_t u;
+  std::memcpy(&u, p, 8);
+  if (big != (std::endian::native == std::endian::big)) u = __builtin_bswap64(u);
+  return static_cast<float>(std::bit_cast<double>(u));  // OpenMesh reads a double into a float
+}
+
+// OpenMesh's colour channel: an int (a float32 times 255, truncated, or the integer read), then
+// its low byte. False for a float whose product has no int (undefined behaviour there).
+bool colorByte(const char* p, const ScalarType& t, bool big, unsigned char& out) {
+  if (t.is_float) {
+    const float scaled = readF32(p, big) * 255.0f;
+    if (!(std::fabs(scaled) < 2147483648.0f)) return false;
+    out = static_cast<unsigned char>(static_cast<int>(scaled));
+    return true;
+  }
+  out = static_cast<unsigned char>(readInteger(p, t, big) & 0xff);
+  return true;
+}
+
+// The most corners a face may have here: up to 17, OpenMesh's corner-pair limit cannot be
+// reached (8 pairs per corner at most), so the guard's FaceCornerPairs check always passes.
+constexpr std::int64_t kMaxCorners = 17;
+
+class DirectReader {
+ public:
+  DirectReader(std::string_view bytes, const PlyHeader& h, const OpenMeshInput& input)
+      : bytes_(bytes),
+        big_(h.format == "binary_big_endian"),
+        vertices_(*input.vertices),
+        faces_(input.faces.value_or(0)) {}
+
+  bool vertices(const PlyElement& e, std::size_t& p, Mesh& mesh) {
+    std::vector<Field> fields;
+    std::size_t record = 0;
+    bool normals = false, texcoords = false, colors = false;
+    for (const PlyProperty& q : e.properties) {
+      if (q.list) return false;
+      const int slot = slotOf(q);
+      if (slot != kNone) fields.push_back({record, slot, q.type});
+      normals = normals || (slot >= kNx && slot <= kNz);
+      texcoords = texcoords || slot == kU || slot == kV;
+      colors = colors || (slot >= kRed && slot <= kAlpha);
+      record += q.type.size;
+    }
+    const std::size_t n = e.count;
+    mesh.positions.resize(n);
+    if (normals) {
+      mesh.normals.resize(n);
+      mesh.normal_vertex.resize(n);
+      std::iota(mesh.normal_vertex.begin(), mesh.normal_vertex.end(), 0);
+    }
+    if (texcoords) mesh.texcoords.resize(n);
+    if (colors) mesh.colors.resize(n);
+    const float scale = 1.0f / 255.0f;  // as OpenMesh's color_cast from 8-bit colours
+    std::atomic<bool> ok{true};
+    const char* base = bytes_.data() + p;
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, n, 8192), [&](const tbb::blocked_range<std::size_t>& r) {
+          for (std::size_t i = r.begin(); i < r.end(); ++i) {
+            const char* rec = base + i * record;
+            float s[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+            unsigned char c[4] = {0, 0, 0, 255};
+            for (const Field& f : fields) {
+              if (f.slot < kRed) {
+                s[f.slot] = floatAt(rec + f.offset, f.type, big_);
+              } else if (!colorByte(rec + f.offset, f.type, big_, c[f.slot - kRed])) {
+                ok = false;
+                return;
+              }
+            }
+            mesh.positions[i] = {s[kX], s[kY], s[kZ]};
+            if (normals) mesh.normals[i] = {s[kNx], s[kNy], s[kNz]};
+            if (texcoords) mesh.texcoords[i] = {s[kU], s[kV]};
+            if (colors)
+              mesh.colors[i] = {static_cast<float>(c[0] * scale), static_cast<float>(c[1] * scale),
+                                static_cast<float>(c[2] * scale)};
+          }
+        });
+    p += n * record;
+    return ok;
+  }
+
+  bool faces(const PlyElement& e, std::size_t& p, Mesh& mesh) {
+    mesh.face_offsets.reserve(e.count + 1);
+    mesh.corners.reserve(e.count * 3);
+    const bool vt = !mesh.texcoords.empty(), vn = !mesh.normals.empty();
+    const auto corner = [&](std::int64_t v) {
+      const auto i = static_cast<std::int32_t>(v);
+      mesh.corners.push_back({i, vt ? i : -1, vn ? i : -1});
+    };
+    const PlyProperty& only = e.properties.front();
+    // The usual face: a uchar count and 32-bit indices, nothing else.
+    if (e.properties.size() == 1 && only.role == Role::kIndices && only.count_type.size == 1 &&
+        only.type.size == 4) {
+      const bool is_signed = only.type.is_signed;
+      for (std::uint64_t i = 0; i < e.count; ++i) {
+        if (p >= bytes_.size()) return false;
+        const auto n = static_cast<unsigned char>(bytes_[p]);
+        if (n < 3 || n > kMaxCorners || (bytes_.size() - p - 1) / 4 < n) return false;
+        const char* at = bytes_.data() + p + 1;
+        for (unsigned k = 0; k < n; ++k) {
+          const std::uint32_t u = readU32(at + 4 * k, big_);
+          const std::int64_t v = is_signed ? static_cast<std::int32_t>(u) : std::int64_t{u};
+          if (v < 0 || static_cast<std::uint64_t>(v) >= vertices_) return false;
+          corner(v);
+        }
+        p += 1 + 4 * std::size_t{n};
+        mesh.face_offsets.push_back(static_cast<std::uint32_t>(mesh.corners.size()));
+      }
+      return true;
+    }
+    for (std::uint64_t i = 0; i < e.count; ++i) {
+      if (!record(e, p, [&](std::int64_t n, const char* at, const ScalarType& t) {
+            if (n < 3 || n > kMaxCorners) return false;
+            for (std::int64_t k = 0; k < n; ++k) {
+              const std::int64_t v =
+                  readInteger(at + k * static_cast<std::int64_t>(t.size), t, big_);
+              if (v < 0 || static_cast<std::uint64_t>(v) >= vertices_) return false;
+              corner(v);
+            }
+            return true;
+          }))
+        return false;
+      mesh.face_offsets.push_back(static_cast<std::uint32_t>(mesh.corners.size()));
+    }
+    return true;
+  }
+
+  // One record of |e| at |p| as the guard walks it: false where the guard would refuse it.
+  // |indices| gets the vertex_indices list (count, first entry, entry type).
+  template <typename Indices>
+  bool record(const PlyElement& e, std::size_t& p, const Indices& indices) {
+    for (const PlyProperty& q : e.properties) {
+      if (!q.list) {
+        if (bytes_.size() - p < q.type.size) return false;
+        p += q.type.size;
+        continue;
+      }
+      if (bytes_.size() - p < q.count_type.size) return false;
+      const std::int64_t n = readInteger(bytes_.data() + p, q.count_type, big_);
+      if (n < 0 ||
+          static_cast<std::uint64_t>(n) > (bytes_.size() - p - q.count_type.size) / q.type.size)
+        return false;
+      p += q.count_type.size;
+      if (q.role == Role::kIndices && !indices(n, bytes_.data() + p, q.type)) return false;
+      p += static_cast<std::size_t>(n) * q.type.size;
+    }
+    return true;
+  }
+
+  std::uint64_t faceCount() const { return faces_; }
+
+ private:
+  std::string_view bytes_;
+  bool big_;
+  std::uint64_t vertices_, faces_;
+};
+
+}  // namespace
+
+std::string trailingBytesWarning(const std::string& label, std::size_t offset, std::size_t extra) {
+  return label + ": byte " + std::to_string(offset) + ": " + std::to_string(extra) +
+         " bytes follow the last element the header declares; they are ignored";
+}
+
+std::optional<Mesh> readBinaryPlyDirect(std::string_view bytes, const PlyHeader& h,
+                                        const OpenMeshInput& input, const std::string& label,
+                                        std::vector<std::string>& warnings) {
+  DirectReader reader(bytes, h, input);
+  if (reader.faceCount() == 0) return std::nullopt;  // OpenMesh's "no faces", from the old path
+  Mesh mesh;
+  mesh.face_offsets = {0};
+  std::size_t p = h.body;
+  const auto none = [](std::int64_t, const char*, const ScalarType&) { return true; };
+  for (const PlyElement& e : h.elements) {
+    bool lists = false;
+    std::uint64_t record = 0;
+    for (const PlyProperty& q : e.properties) {
+      lists = lists || q.list;
+      record += q.list ? q.count_type.size : q.type.size;
+    }
+    // The guard's own check, at the same place: it throws what the guard would.
+    checkElementCount(e.count, record, bytes.size() - p, e.name + " elements",
+                      label + ": byte " + std::to_string(p));
+    if (e.name == "vertex") {
+      if (!reader.vertices(e, p, mesh)) return std::nullopt;
+    } else if (e.name == "face") {
+      if (!reader.faces(e, p, mesh)) return std::nullopt;
+    } else if (!lists) {  // fixed-size records nobody reads
+      p += static_cast<std::size_t>(e.count * record);
+    } else {
+      for (std::uint64_t i = 0; i < e.count; ++i)
+        if (!reader.record(e, p, none)) return std::nullopt;
+    }
+  }
+  if (!facesJoinAsGiven(mesh.face_offsets, mesh.corners, mesh.positions.size()))
+    return std::nullopt;
+  if (p != bytes.size()) warnings.push_back(trailingBytesWarning(label, p, bytes.size() - p));
+  return mesh;
+}
+
+}  // namespace fcd

@@ -1,0 +1,112 @@
+#include "io/formats/ply/ply_fans.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
+#include <algorithm>
+
+namespace fcd {
+
+namespace {
+
+// A corner seen from its vertex: the previous corner's vertex (a) and the next one's (b).
+struct Wedge {
+  std::uint32_t a, b;
+};
+
+// The wedges around one vertex make one chain: every b distinct (each outgoing edge used
+// once), and following b to the wedge whose a it is visits them all.
+bool oneFan(Wedge* w, std::size_t k) {
+  if (k <= 1) return true;
+  if (k <= 16) {            // the usual vertex: pairwise, no allocation
+    std::size_t start = k;  // a wedge whose a is no wedge's b starts an open fan
+    int starts = 0;
+    for (std::size_t i = 0; i < k; ++i) {
+      bool follows = false;
+      for (std::size_t j = 0; j < k; ++j) {
+        if (j > i && w[i].b == w[j].b) return false;
+        follows = follows || w[j].b == w[i].a;
+      }
+      if (!follows) start = i, ++starts;
+    }
+    if (starts > 1) return false;
+    const std::size_t first = starts == 1 ? start : 0;
+    std::size_t at = first, seen = 1;
+    for (;;) {
+      std::size_t next = k;
+      for (std::size_t j = 0; j < k && next == k; ++j)
+        if (w[j].a == w[at].b) next = j;
+      if (next == k || next == first) break;
+      at = next;
+      if (++seen > k) return false;
+    }
+    return seen == k;
+  }
+  // A vertex of many faces: sorted by a, found by binary search.
+  std::sort(w, w + k, [](const Wedge& x, const Wedge& y) { return x.a < y.a; });
+  for (std::size_t i = 1; i < k; ++i)
+    if (w[i].a == w[i - 1].a) return false;  // an incoming edge used twice
+  std::vector<std::uint32_t> bs(k);
+  for (std::size_t i = 0; i < k; ++i) bs[i] = w[i].b;
+  std::sort(bs.begin(), bs.end());
+  if (std::adjacent_find(bs.begin(), bs.end()) != bs.end()) return false;
+  const auto find = [&](std::uint32_t a) {
+    const Wedge* it =
+        std::lower_bound(w, w + k, a, [](const Wedge& x, std::uint32_t v) { return x.a < v; });
+    return it != w + k && it->a == a ? static_cast<std::size_t>(it - w) : k;
+  };
+  std::size_t first = 0;
+  int starts = 0;
+  for (std::size_t i = 0; i < k; ++i)
+    if (!std::binary_search(bs.begin(), bs.end(), w[i].a)) first = i, ++starts;
+  if (starts > 1) return false;
+  std::size_t at = first, seen = 1;
+  for (;;) {
+    const std::size_t next = find(w[at].b);
+    if (next == k || next == first) break;
+    at = next;
+    if (++seen > k) return false;
+  }
+  return seen == k;
+}
+
+}  // namespace
+
+bool facesJoinAsGiven(const std::vector<std::uint32_t>& offsets, const std::vector<Corner>& corners,
+                      std::size_t vertices) {
+  const std::size_t faces = offsets.size() - 1;
+  for (std::size_t f = 0; f < faces; ++f) {
+    const std::uint32_t b = offsets[f], e = offsets[f + 1];
+    if (e - b < 3) return false;
+    for (std::uint32_t i = b; i < e; ++i)
+      for (std::uint32_t j = i + 1; j < e; ++j)
+        if (corners[i].v == corners[j].v) return false;
+  }
+  // The wedges grouped by vertex (counting sort).
+  std::vector<std::uint32_t> start(vertices + 1, 0);
+  for (const Corner& c : corners) ++start[static_cast<std::size_t>(c.v) + 1];
+  for (std::size_t v = 0; v < vertices; ++v) start[v + 1] += start[v];
+  std::vector<Wedge> wedges(corners.size());
+  for (std::size_t f = 0; f < faces; ++f) {
+    const std::uint32_t b = offsets[f], e = offsets[f + 1];
+    for (std::uint32_t i = b; i < e; ++i) {
+      const auto v = static_cast<std::size_t>(corners[i].v);
+      const std::uint32_t prev = i == b ? e - 1 : i - 1, next = i + 1 == e ? b : i + 1;
+      wedges[start[v]++] = {static_cast<std::uint32_t>(corners[prev].v),
+                            static_cast<std::uint32_t>(corners[next].v)};
+    }
+  }
+  // start[v] is now the end of v's wedges, the start of v + 1's.
+  return tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, vertices, 4096), true,
+      [&](const tbb::blocked_range<std::size_t>& r, bool ok) {
+        for (std::size_t v = r.begin(); ok && v < r.end(); ++v) {
+          const std::uint32_t b = v == 0 ? 0 : start[v - 1];
+          ok = oneFan(wedges.data() + b, start[v] - b);
+        }
+        return ok;
+      },
+      [](bool x, bool y) { return x && y; });
+}
+
+}  // namespace fcd
