@@ -2,6 +2,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_group.h>
 
 #include <atomic>
 #include <bit>
@@ -10,6 +11,7 @@
 #include <numeric>
 
 #include "io/byte_order.h"
+#include "io/formats/ply/huge_pages.h"
 #include "io/formats/ply/ply_fans.h"
 #include "io/mesh_limits.h"
 
@@ -80,6 +82,8 @@ class DirectReader {
         big_(h.format == "binary_big_endian"),
         vertices_(*input.vertices),
         faces_(input.faces.value_or(0)) {}
+  DirectReader(const DirectReader&) = delete;
+  DirectReader& operator=(const DirectReader&) = delete;
 
   bool vertices(const PlyElement& e, std::size_t& p, Mesh& mesh) {
     std::vector<Field> fields;
@@ -94,18 +98,44 @@ class DirectReader {
       colors = colors || (slot >= kRed && slot <= kAlpha);
       record += q.type.size;
     }
-    const std::size_t n = e.count;
+    normals_ = normals;
+    texcoords_ = texcoords;
+    // The records fill the arrays while the faces are read.
+    group_.run([this, fields, record, normals, texcoords, colors, n = std::size_t{e.count},
+                base = bytes_.data() + p,
+                &mesh] { fill(fields, record, normals, texcoords, colors, n, base, mesh); });
+    p += e.count * record;
+    return true;
+  }
+
+  // Waits for the vertex records; false where a float colour had no 8-bit value.
+  bool finish() {
+    group_.wait();
+    return ok_;
+  }
+
+  ~DirectReader() { group_.wait(); }
+
+  void fill(const std::vector<Field>& fields, std::size_t record, bool normals, bool texcoords,
+            bool colors, std::size_t n, const char* base, Mesh& mesh) {
+    reserveOnHugePages(mesh.positions, n);
     mesh.positions.resize(n);
     if (normals) {
+      reserveOnHugePages(mesh.normals, n);
       mesh.normals.resize(n);
+      reserveOnHugePages(mesh.normal_vertex, n);
       mesh.normal_vertex.resize(n);
       std::iota(mesh.normal_vertex.begin(), mesh.normal_vertex.end(), 0);
     }
-    if (texcoords) mesh.texcoords.resize(n);
-    if (colors) mesh.colors.resize(n);
+    if (texcoords) {
+      reserveOnHugePages(mesh.texcoords, n);
+      mesh.texcoords.resize(n);
+    }
+    if (colors) {
+      reserveOnHugePages(mesh.colors, n);
+      mesh.colors.resize(n);
+    }
     const float scale = 1.0f / 255.0f;  // as OpenMesh's color_cast from 8-bit colours
-    std::atomic<bool> ok{true};
-    const char* base = bytes_.data() + p;
     tbb::parallel_for(
         tbb::blocked_range<std::size_t>(0, n, 8192), [&](const tbb::blocked_range<std::size_t>& r) {
           for (std::size_t i = r.begin(); i < r.end(); ++i) {
@@ -116,7 +146,7 @@ class DirectReader {
               if (f.slot < kRed) {
                 s[f.slot] = floatAt(rec + f.offset, f.type, big_);
               } else if (!colorByte(rec + f.offset, f.type, big_, c[f.slot - kRed])) {
-                ok = false;
+                ok_ = false;
                 return;
               }
             }
@@ -128,14 +158,12 @@ class DirectReader {
                                 static_cast<float>(c[2] * scale)};
           }
         });
-    p += n * record;
-    return ok;
   }
 
   bool faces(const PlyElement& e, std::size_t& p, Mesh& mesh) {
-    mesh.face_offsets.reserve(e.count + 1);
-    mesh.corners.reserve(e.count * 3);
-    const bool vt = !mesh.texcoords.empty(), vn = !mesh.normals.empty();
+    reserveOnHugePages(mesh.face_offsets, e.count + 1);
+    reserveOnHugePages(mesh.corners, e.count * 3);
+    const bool vt = texcoords_, vn = normals_;
     const auto corner = [&](std::int64_t v) {
       const auto i = static_cast<std::int32_t>(v);
       mesh.corners.push_back({i, vt ? i : -1, vn ? i : -1});
@@ -145,21 +173,10 @@ class DirectReader {
     if (e.properties.size() == 1 && only.role == Role::kIndices && only.count_type.size == 1 &&
         only.type.size == 4) {
       const bool is_signed = only.type.is_signed;
-      for (std::uint64_t i = 0; i < e.count; ++i) {
-        if (p >= bytes_.size()) return false;
-        const auto n = static_cast<unsigned char>(bytes_[p]);
-        if (n < 3 || n > kMaxCorners || (bytes_.size() - p - 1) / 4 < n) return false;
-        const char* at = bytes_.data() + p + 1;
-        for (unsigned k = 0; k < n; ++k) {
-          const std::uint32_t u = readU32(at + 4 * k, big_);
-          const std::int64_t v = is_signed ? static_cast<std::int32_t>(u) : std::int64_t{u};
-          if (v < 0 || static_cast<std::uint64_t>(v) >= vertices_) return false;
-          corner(v);
-        }
-        p += 1 + 4 * std::size_t{n};
-        mesh.face_offsets.push_back(static_cast<std::uint32_t>(mesh.corners.size()));
-      }
-      return true;
+      return big_ ? (is_signed ? usualFaces<true, true>(e.count, p, mesh)
+                               : usualFaces<true, false>(e.count, p, mesh))
+                  : (is_signed ? usualFaces<false, true>(e.count, p, mesh)
+                               : usualFaces<false, false>(e.count, p, mesh));
     }
     for (std::uint64_t i = 0; i < e.count; ++i) {
       if (!record(e, p, [&](std::int64_t n, const char* at, const ScalarType& t) {
@@ -175,6 +192,34 @@ class DirectReader {
         return false;
       mesh.face_offsets.push_back(static_cast<std::uint32_t>(mesh.corners.size()));
     }
+    return true;
+  }
+
+  template <bool kBig, bool kSigned>
+  bool usualFaces(std::uint64_t count, std::size_t& p, Mesh& mesh) {
+    const bool vt = texcoords_, vn = normals_;
+    const char* const data = bytes_.data();
+    const std::size_t size = bytes_.size();
+    std::size_t at = p;
+    for (std::uint64_t i = 0; i < count; ++i) {
+      if (at >= size) return false;
+      const auto n = static_cast<unsigned char>(data[at]);
+      if (n < 3 || n > kMaxCorners || (size - at - 1) / 4 < n) return false;
+      const char* q = data + at + 1;
+      for (unsigned k = 0; k < n; ++k) {
+        std::uint32_t u;
+        std::memcpy(&u, q + 4 * k, 4);
+        if (kBig != (std::endian::native == std::endian::big)) u = __builtin_bswap32(u);
+        const std::int64_t v =
+            kSigned ? std::int64_t{static_cast<std::int32_t>(u)} : std::int64_t{u};
+        if (v < 0 || static_cast<std::uint64_t>(v) >= vertices_) return false;
+        const auto c = static_cast<std::int32_t>(v);
+        mesh.corners.push_back({c, vt ? c : -1, vn ? c : -1});
+      }
+      at += 1 + 4 * std::size_t{n};
+      mesh.face_offsets.push_back(static_cast<std::uint32_t>(mesh.corners.size()));
+    }
+    p = at;
     return true;
   }
 
@@ -200,12 +245,13 @@ class DirectReader {
     return true;
   }
 
-  std::uint64_t faceCount() const { return faces_; }
-
  private:
   std::string_view bytes_;
   bool big_;
   std::uint64_t vertices_, faces_;
+  bool normals_ = false, texcoords_ = false;
+  std::atomic<bool> ok_{true};
+  tbb::task_group group_;
 };
 
 }  // namespace
@@ -218,10 +264,9 @@ std::string trailingBytesWarning(const std::string& label, std::size_t offset, s
 std::optional<Mesh> readBinaryPlyDirect(std::string_view bytes, const PlyHeader& h,
                                         const OpenMeshInput& input, const std::string& label,
                                         std::vector<std::string>& warnings) {
+  if (!input.faces.value_or(0)) return std::nullopt;  // OpenMesh's "no faces", the old path's
+  Mesh mesh;  // before the reader, whose vertex task fills it, so that it outlives the task
   DirectReader reader(bytes, h, input);
-  if (reader.faceCount() == 0) return std::nullopt;  // OpenMesh's "no faces", from the old path
-  Mesh mesh;
-  mesh.face_offsets = {0};
   std::size_t p = h.body;
   const auto none = [](std::int64_t, const char*, const ScalarType&) { return true; };
   for (const PlyElement& e : h.elements) {
@@ -245,7 +290,7 @@ std::optional<Mesh> readBinaryPlyDirect(std::string_view bytes, const PlyHeader&
         if (!reader.record(e, p, none)) return std::nullopt;
     }
   }
-  if (!facesJoinAsGiven(mesh.face_offsets, mesh.corners, mesh.positions.size()))
+  if (!facesJoinAsGiven(mesh.face_offsets, mesh.corners, *input.vertices) || !reader.finish())
     return std::nullopt;
   if (p != bytes.size()) warnings.push_back(trailingBytesWarning(label, p, bytes.size() - p));
   return mesh;

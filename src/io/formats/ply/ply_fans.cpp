@@ -4,6 +4,9 @@
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
+#include <memory>
+
+#include "io/formats/ply/huge_pages.h"
 
 namespace fcd {
 
@@ -83,10 +86,14 @@ bool facesJoinAsGiven(const std::vector<std::uint32_t>& offsets, const std::vect
         if (corners[i].v == corners[j].v) return false;
   }
   // The wedges grouped by vertex (counting sort).
-  std::vector<std::uint32_t> start(vertices + 1, 0);
+  std::vector<std::uint32_t> start;
+  reserveOnHugePages(start, vertices + 1);
+  start.resize(vertices + 1, 0);
   for (const Corner& c : corners) ++start[static_cast<std::size_t>(c.v) + 1];
   for (std::size_t v = 0; v < vertices; ++v) start[v + 1] += start[v];
-  std::vector<Wedge> wedges(corners.size());
+  // Every wedge is written before it is read: no need to clear them first.
+  std::unique_ptr<Wedge[]> wedges(new Wedge[corners.size()]);
+  adviseHugePages(wedges.get(), corners.size() * sizeof(Wedge));
   for (std::size_t f = 0; f < faces; ++f) {
     const std::uint32_t b = offsets[f], e = offsets[f + 1];
     for (std::uint32_t i = b; i < e; ++i) {
@@ -102,7 +109,7 @@ bool facesJoinAsGiven(const std::vector<std::uint32_t>& offsets, const std::vect
       [&](const tbb::blocked_range<std::size_t>& r, bool ok) {
         for (std::size_t v = r.begin(); ok && v < r.end(); ++v) {
           const std::uint32_t b = v == 0 ? 0 : start[v - 1];
-          ok = oneFan(wedges.data() + b, start[v] - b);
+          ok = oneFan(wedges.get() + b, start[v] - b);
         }
         return ok;
       },
