@@ -200,7 +200,11 @@ class DirectReader {
     const bool vt = texcoords_, vn = normals_;
     const char* const data = bytes_.data();
     const std::size_t size = bytes_.size();
+    const std::uint64_t vertices = vertices_;
+    mesh.face_offsets.resize(count + 1);  // [0] is 0
+    std::uint32_t* offsets = mesh.face_offsets.data();
     std::size_t at = p;
+    std::uint32_t corners = 0;
     for (std::uint64_t i = 0; i < count; ++i) {
       if (at >= size) return false;
       const auto n = static_cast<unsigned char>(data[at]);
@@ -210,14 +214,15 @@ class DirectReader {
         std::uint32_t u;
         std::memcpy(&u, q + 4 * k, 4);
         if (kBig != (std::endian::native == std::endian::big)) u = __builtin_bswap32(u);
-        const std::int64_t v =
-            kSigned ? std::int64_t{static_cast<std::int32_t>(u)} : std::int64_t{u};
-        if (v < 0 || static_cast<std::uint64_t>(v) >= vertices_) return false;
-        const auto c = static_cast<std::int32_t>(v);
+        // An unsigned index past 2^31 - 1 is past any vertex count.
+        if (kSigned ? static_cast<std::int32_t>(u) < 0 || u >= vertices : u >= vertices)
+          return false;
+        const auto c = static_cast<std::int32_t>(u);
         mesh.corners.push_back({c, vt ? c : -1, vn ? c : -1});
       }
+      corners += n;
       at += 1 + 4 * std::size_t{n};
-      mesh.face_offsets.push_back(static_cast<std::uint32_t>(mesh.corners.size()));
+      offsets[i + 1] = corners;
     }
     p = at;
     return true;

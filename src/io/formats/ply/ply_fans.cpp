@@ -1,10 +1,13 @@
 #include "io/formats/ply/ply_fans.h"
 
 #include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
+#include <atomic>
 #include <memory>
+#include <utility>
 
 #include "io/formats/ply/huge_pages.h"
 
@@ -78,31 +81,49 @@ bool oneFan(Wedge* w, std::size_t k) {
 bool facesJoinAsGiven(const std::vector<std::uint32_t>& offsets, const std::vector<Corner>& corners,
                       std::size_t vertices) {
   const std::size_t faces = offsets.size() - 1;
-  for (std::size_t f = 0; f < faces; ++f) {
-    const std::uint32_t b = offsets[f], e = offsets[f + 1];
-    if (e - b < 3) return false;
-    for (std::uint32_t i = b; i < e; ++i)
-      for (std::uint32_t j = i + 1; j < e; ++j)
-        if (corners[i].v == corners[j].v) return false;
-  }
-  // The wedges grouped by vertex (counting sort).
+  // The wedges grouped by vertex (a counting sort), in two ranges of vertices side by side:
+  // each pass reads every corner and writes only its range's wedges. The answer is the same
+  // for any number of ranges.
+  constexpr std::size_t kParts = 2;
+  const auto range = [&](std::size_t part) {
+    return std::pair<std::uint32_t, std::uint32_t>(
+        static_cast<std::uint32_t>(vertices * part / kParts),
+        static_cast<std::uint32_t>(vertices * (part + 1) / kParts));
+  };
   std::vector<std::uint32_t> start;
   reserveOnHugePages(start, vertices + 1);
   start.resize(vertices + 1, 0);
-  for (const Corner& c : corners) ++start[static_cast<std::size_t>(c.v) + 1];
+  tbb::parallel_for(std::size_t{0}, kParts, [&](std::size_t part) {
+    const auto [lo, hi] = range(part);
+    for (const Corner& c : corners)
+      if (const auto v = static_cast<std::uint32_t>(c.v); v - lo < hi - lo) ++start[v + 1];
+  });
   for (std::size_t v = 0; v < vertices; ++v) start[v + 1] += start[v];
   // Every wedge is written before it is read: no need to clear them first.
   std::unique_ptr<Wedge[]> wedges(new Wedge[corners.size()]);
   adviseHugePages(wedges.get(), corners.size() * sizeof(Wedge));
-  for (std::size_t f = 0; f < faces; ++f) {
-    const std::uint32_t b = offsets[f], e = offsets[f + 1];
-    for (std::uint32_t i = b; i < e; ++i) {
-      const auto v = static_cast<std::size_t>(corners[i].v);
-      const std::uint32_t prev = i == b ? e - 1 : i - 1, next = i + 1 == e ? b : i + 1;
-      wedges[start[v]++] = {static_cast<std::uint32_t>(corners[prev].v),
-                            static_cast<std::uint32_t>(corners[next].v)};
+  std::atomic<bool> simple{true};  // every face of 3 or more distinct corners
+  tbb::parallel_for(std::size_t{0}, kParts, [&](std::size_t part) {
+    const auto [lo, hi] = range(part);
+    for (std::size_t f = 0; f < faces; ++f) {
+      const std::uint32_t b = offsets[f], e = offsets[f + 1];
+      if (part == 0) {
+        bool distinct = e - b >= 3;
+        for (std::uint32_t i = b; i < e && distinct; ++i)
+          for (std::uint32_t j = i + 1; j < e; ++j)
+            distinct = distinct && corners[i].v != corners[j].v;
+        if (!distinct) simple = false;
+      }
+      for (std::uint32_t i = b; i < e; ++i) {
+        const auto v = static_cast<std::uint32_t>(corners[i].v);
+        if (v - lo >= hi - lo) continue;
+        const std::uint32_t prev = i == b ? e - 1 : i - 1, next = i + 1 == e ? b : i + 1;
+        wedges[start[v]++] = {static_cast<std::uint32_t>(corners[prev].v),
+                              static_cast<std::uint32_t>(corners[next].v)};
+      }
     }
-  }
+  });
+  if (!simple) return false;
   // start[v] is now the end of v's wedges, the start of v + 1's.
   return tbb::parallel_reduce(
       tbb::blocked_range<std::size_t>(0, vertices, 4096), true,
