@@ -28,7 +28,9 @@ Mesh meshOf(const Faces& faces) {
 
 bool joins(const Faces& faces, std::size_t vertices) {
   const Mesh m = meshOf(faces);
-  return facesJoinAsGiven(m.face_offsets, m.corners, vertices);
+  std::vector<std::uint32_t> v;
+  for (const Corner& c : m.corners) v.push_back(static_cast<std::uint32_t>(c.v));
+  return facesJoinAsGiven(m.face_offsets, v, vertices);
 }
 
 // The reference: OpenMesh's own half-edge mesh, adding the faces in order; true when it adds

@@ -78,10 +78,7 @@ constexpr std::int64_t kMaxCorners = 17;
 class DirectReader {
  public:
   DirectReader(std::string_view bytes, const PlyHeader& h, const OpenMeshInput& input)
-      : bytes_(bytes),
-        big_(h.format == "binary_big_endian"),
-        vertices_(*input.vertices),
-        faces_(input.faces.value_or(0)) {}
+      : bytes_(bytes), big_(h.format == "binary_big_endian"), vertices_(*input.vertices) {}
   DirectReader(const DirectReader&) = delete;
   DirectReader& operator=(const DirectReader&) = delete;
 
@@ -106,6 +103,10 @@ class DirectReader {
                 &mesh] { fill(fields, record, normals, texcoords, colors, n, base, mesh); });
     p += e.count * record;
     return true;
+  }
+
+  bool facesJoin(const Mesh& mesh) const {
+    return facesJoinAsGiven(mesh.face_offsets, indices_, vertices_);
   }
 
   // Waits for the vertex records; false where a float colour had no 8-bit value.
@@ -163,10 +164,12 @@ class DirectReader {
   bool faces(const PlyElement& e, std::size_t& p, Mesh& mesh) {
     reserveOnHugePages(mesh.face_offsets, e.count + 1);
     reserveOnHugePages(mesh.corners, e.count * 3);
+    reserveOnHugePages(indices_, e.count * 3);
     const bool vt = texcoords_, vn = normals_;
     const auto corner = [&](std::int64_t v) {
       const auto i = static_cast<std::int32_t>(v);
       mesh.corners.push_back({i, vt ? i : -1, vn ? i : -1});
+      indices_.push_back(static_cast<std::uint32_t>(v));
     };
     const PlyProperty& only = e.properties.front();
     // The usual face: a uchar count and 32-bit indices, nothing else.
@@ -219,6 +222,7 @@ class DirectReader {
           return false;
         const auto c = static_cast<std::int32_t>(u);
         mesh.corners.push_back({c, vt ? c : -1, vn ? c : -1});
+        indices_.push_back(u);
       }
       corners += n;
       at += 1 + 4 * std::size_t{n};
@@ -253,8 +257,9 @@ class DirectReader {
  private:
   std::string_view bytes_;
   bool big_;
-  std::uint64_t vertices_, faces_;
+  std::uint64_t vertices_;
   bool normals_ = false, texcoords_ = false;
+  std::vector<std::uint32_t> indices_;  // the corners' vertices, for the fan check
   std::atomic<bool> ok_{true};
   tbb::task_group group_;
 };
@@ -295,8 +300,7 @@ std::optional<Mesh> readBinaryPlyDirect(std::string_view bytes, const PlyHeader&
         if (!reader.record(e, p, none)) return std::nullopt;
     }
   }
-  if (!facesJoinAsGiven(mesh.face_offsets, mesh.corners, *input.vertices) || !reader.finish())
-    return std::nullopt;
+  if (!reader.facesJoin(mesh) || !reader.finish()) return std::nullopt;
   if (p != bytes.size()) warnings.push_back(trailingBytesWarning(label, p, bytes.size() - p));
   return mesh;
 }

@@ -78,8 +78,8 @@ bool oneFan(Wedge* w, std::size_t k) {
 
 }  // namespace
 
-bool facesJoinAsGiven(const std::vector<std::uint32_t>& offsets, const std::vector<Corner>& corners,
-                      std::size_t vertices) {
+bool facesJoinAsGiven(const std::vector<std::uint32_t>& offsets,
+                      const std::vector<std::uint32_t>& corners, std::size_t vertices) {
   const std::size_t faces = offsets.size() - 1;
   // The wedges grouped by vertex (a counting sort), in two ranges of vertices side by side:
   // each pass reads every corner and writes only its range's wedges. The answer is the same
@@ -95,8 +95,8 @@ bool facesJoinAsGiven(const std::vector<std::uint32_t>& offsets, const std::vect
   start.resize(vertices + 1, 0);
   tbb::parallel_for(std::size_t{0}, kParts, [&](std::size_t part) {
     const auto [lo, hi] = range(part);
-    for (const Corner& c : corners)
-      if (const auto v = static_cast<std::uint32_t>(c.v); v - lo < hi - lo) ++start[v + 1];
+    for (const std::uint32_t v : corners)
+      if (v - lo < hi - lo) ++start[v + 1];
   });
   for (std::size_t v = 0; v < vertices; ++v) start[v + 1] += start[v];
   // Every wedge is written before it is read: no need to clear them first.
@@ -110,16 +110,14 @@ bool facesJoinAsGiven(const std::vector<std::uint32_t>& offsets, const std::vect
       if (part == 0) {
         bool distinct = e - b >= 3;
         for (std::uint32_t i = b; i < e && distinct; ++i)
-          for (std::uint32_t j = i + 1; j < e; ++j)
-            distinct = distinct && corners[i].v != corners[j].v;
+          for (std::uint32_t j = i + 1; j < e; ++j) distinct = distinct && corners[i] != corners[j];
         if (!distinct) simple = false;
       }
       for (std::uint32_t i = b; i < e; ++i) {
-        const auto v = static_cast<std::uint32_t>(corners[i].v);
+        const std::uint32_t v = corners[i];
         if (v - lo >= hi - lo) continue;
         const std::uint32_t prev = i == b ? e - 1 : i - 1, next = i + 1 == e ? b : i + 1;
-        wedges[start[v]++] = {static_cast<std::uint32_t>(corners[prev].v),
-                              static_cast<std::uint32_t>(corners[next].v)};
+        wedges[start[v]++] = {corners[prev], corners[next]};
       }
     }
   });

@@ -14,13 +14,12 @@
 #include <cstdint>
 #include <vector>
 
-#include "mesh/mesh.h"
-
 namespace fcd {
 
-// |offsets| and |corners| as in Mesh; every corner's v must be in [0, vertices). True when no
-// face repeats a corner, has fewer than 3 corners, or breaks the condition above.
-bool facesJoinAsGiven(const std::vector<std::uint32_t>& offsets, const std::vector<Corner>& corners,
-                      std::size_t vertices);
+// |offsets| as in Mesh, |corners| the corners' vertex indices (Corner::v, 4 bytes a corner
+// rather than 12: the check reads them four times), each below |vertices|. True when no face
+// repeats a corner, has fewer than 3 corners, or breaks the condition above.
+bool facesJoinAsGiven(const std::vector<std::uint32_t>& offsets,
+                      const std::vector<std::uint32_t>& corners, std::size_t vertices);
 
 }  // namespace fcd
