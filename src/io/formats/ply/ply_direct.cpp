@@ -275,6 +275,7 @@ std::optional<Mesh> readBinaryPlyDirect(std::string_view bytes, const PlyHeader&
                                         const OpenMeshInput& input, const std::string& label,
                                         std::vector<std::string>& warnings) {
   if (!input.faces.value_or(0)) return std::nullopt;  // OpenMesh's "no faces", the old path's
+  prefault(bytes.substr(h.body));
   Mesh mesh;  // before the reader, whose vertex task fills it, so that it outlives the task
   DirectReader reader(bytes, h, input);
   std::size_t p = h.body;

@@ -101,7 +101,7 @@ bool facesJoinAsGiven(const std::vector<std::uint32_t>& offsets,
   for (std::size_t v = 0; v < vertices; ++v) start[v + 1] += start[v];
   // Every wedge is written before it is read: no need to clear them first.
   std::unique_ptr<Wedge[]> wedges(new Wedge[corners.size()]);
-  adviseHugePages(wedges.get(), corners.size() * sizeof(Wedge));
+  prepareForWriting(wedges.get(), corners.size() * sizeof(Wedge));
   std::atomic<bool> simple{true};  // every face of 3 or more distinct corners
   tbb::parallel_for(std::size_t{0}, kParts, [&](std::size_t part) {
     const auto [lo, hi] = range(part);
