@@ -1,4 +1,5 @@
-// The guard a PLY file passes before OpenMesh 9.0's PLY reader sees it.
+// The guard a PLY file passes before OpenMesh 9.0's PLY reader sees it: the path of an ASCII
+// file, and of a binary one the direct reader (ply_direct.h) leaves, whose result it defines.
 //
 // That reader trusts the file: an extraction that fails in the header (a version that is not a
 // number, a count past 2^32 - 1, the end of the file before end_header) makes it loop forever;
