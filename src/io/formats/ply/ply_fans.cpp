@@ -24,26 +24,24 @@ struct Wedge {
 // once), and following b to the wedge whose a it is visits them all.
 bool oneFan(Wedge* w, std::size_t k) {
   if (k <= 1) return true;
-  if (k <= 16) {            // the usual vertex: pairwise, no allocation
-    std::size_t start = k;  // a wedge whose a is no wedge's b starts an open fan
-    int starts = 0;
+  if (k <= 16) {  // the usual vertex: pairwise, no allocation, each wedge's successor found once
+    std::uint8_t next[16] = {};
+    bool follows[16] = {};  // some wedge's b is its a
     for (std::size_t i = 0; i < k; ++i) {
-      bool follows = false;
+      next[i] = static_cast<std::uint8_t>(k);
       for (std::size_t j = 0; j < k; ++j) {
         if (j > i && w[i].b == w[j].b) return false;
-        follows = follows || w[j].b == w[i].a;
+        if (w[j].a == w[i].b) next[i] = static_cast<std::uint8_t>(j), follows[j] = true;
       }
-      if (!follows) start = i, ++starts;
     }
+    std::size_t first = 0;
+    int starts = 0;
+    for (std::size_t i = 0; i < k; ++i)
+      if (!follows[i]) first = i, ++starts;
     if (starts > 1) return false;
-    const std::size_t first = starts == 1 ? start : 0;
     std::size_t at = first, seen = 1;
-    for (;;) {
-      std::size_t next = k;
-      for (std::size_t j = 0; j < k && next == k; ++j)
-        if (w[j].a == w[at].b) next = j;
-      if (next == k || next == first) break;
-      at = next;
+    while (next[at] != k && next[at] != first) {
+      at = next[at];
       if (++seen > k) return false;
     }
     return seen == k;
