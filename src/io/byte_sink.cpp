@@ -23,6 +23,16 @@ void ByteSink::makeRoom(std::size_t n) {
 }
 
 void ByteSink::append(std::string_view bytes) {
+  // Whole chunks that already sit in memory (an OBJ frame's face text, tens of MB) go to the
+  // drain where they are: copying them into the buffer first would cost a pass over them.
+  if (drain_ && chunk_ > 0 && bytes.size() >= chunk_) {
+    flush();
+    while (bytes.size() >= chunk_) {
+      drain_(bytes.substr(0, chunk_));
+      drained_ += chunk_;
+      bytes.remove_prefix(chunk_);
+    }
+  }
   while (!bytes.empty()) {
     if (buffer_->size() == used_) makeRoom(1);
     const std::size_t n = std::min(bytes.size(), buffer_->size() - used_);

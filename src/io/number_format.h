@@ -148,6 +148,13 @@ inline char* writeShortest(char* p, double v) {
   return std::to_chars(p, p + kShortestMax, v).ptr;
 }
 
+// Writes |v| in decimal, as std::to_chars does (room for 20 digits).
+inline char* writeUint(char* p, std::uint64_t v) {
+  const int n = detail::digitCount(v);
+  detail::writeDigitsBackwards(p + n, v, n);
+  return p + n;
+}
+
 // Appends |v| with |precision| digits after the point; "-0.000" becomes "0.000".
 inline void appendFixed(std::string& out, double v, int precision) {
   char buf[kFixedMax];

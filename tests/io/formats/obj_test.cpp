@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <tiny_obj_loader.h>
 
+#include <charconv>
+#include <cstdio>
 #include <fstream>
 
 #include "core/error.h"
@@ -146,6 +148,88 @@ const char* kAllFeatures =
     "f 6 7 8\n"
     "g g2\n"
     "f -3/1/3 -2/2/3 -1/3/3 1/4/3 2/5/3\n";
+
+// The fixed text (faces, texture coordinates, statements) is formatted in parallel blocks of
+// many faces; the frame must read as one pass from the top writes it. A slow reference here
+// writes that pass with std::to_chars and printf, for a mesh of several blocks whose statements
+// sit before the first face, at and around block boundaries, several before one face and after
+// the last.
+std::string onePassObj(const Mesh& m) {
+  std::string out;
+  char buf[128];
+  size_t s = 0;
+  for (; s < m.statements.size() && m.statements[s].before_face == 0; ++s)
+    out += m.statements[s].text + "\n";
+  auto fixed = [&](const char* key, const Vec3& v) {
+    std::snprintf(buf, sizeof buf, "%s %.6f %.6f %.6f\n", key, v.x, v.y, v.z);
+    out += buf;
+  };
+  for (const Vec3& p : m.positions) fixed("v", p);
+  for (const Vec2& t : m.texcoords) {
+    out += "vt ";
+    out.append(buf, static_cast<size_t>(std::to_chars(buf, buf + 64, t.x).ptr - buf));
+    out += " ";
+    out.append(buf, static_cast<size_t>(std::to_chars(buf, buf + 64, t.y).ptr - buf));
+    out += "\n";
+  }
+  for (const Vec3& n : m.normals) fixed("vn", n);
+  for (size_t f = 0; f < m.faceCount(); ++f) {
+    for (; s < m.statements.size() && m.statements[s].before_face <= f; ++s)
+      out += m.statements[s].text + "\n";
+    out += "f";
+    for (uint32_t k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) {
+      const Corner& c = m.corners[k];
+      out += " " + std::to_string(c.v + 1);
+      if (c.vt >= 0 || c.vn >= 0) out += "/";
+      if (c.vt >= 0) out += std::to_string(c.vt + 1);
+      if (c.vn >= 0) out += "/" + std::to_string(c.vn + 1);
+    }
+    out += "\n";
+  }
+  for (; s < m.statements.size(); ++s) out += m.statements[s].text + "\n";
+  return out;
+}
+
+TEST(Obj, ManyBlocksWriteWhatOnePassWrites) {
+  Mesh m;
+  const size_t nv = 150000, faces = 400000;
+  for (size_t i = 0; i < nv; ++i) {  // eighths: printf and the writer agree on every digit
+    m.positions.push_back({static_cast<double>(i % 977) / 8, static_cast<double>(i) / 4, 0.125});
+    m.normals.push_back({0, static_cast<double>(i % 3) / 2, 1});
+  }
+  for (size_t i = 0; i < 140000; ++i)
+    m.texcoords.push_back({static_cast<double>(i) / 140000, 1.0 / static_cast<double>(i + 3)});
+  m.face_offsets = {0};
+  for (size_t f = 0; f < faces; ++f) {
+    const auto v = static_cast<int32_t>((f * 7919) % nv);
+    const size_t n = f % 5 == 0 ? 4 : 3;
+    for (size_t k = 0; k < n; ++k) {
+      const auto vk = static_cast<int32_t>((static_cast<size_t>(v) + k * 13) % nv);
+      const auto form = (f / 3) % 4;  // v, v/vt, v//vn, v/vt/vn
+      m.corners.push_back({vk, form == 1 || form == 3 ? static_cast<int32_t>(vk % 140000) : -1,
+                           form >= 2 ? vk : -1});
+    }
+    m.face_offsets.push_back(static_cast<uint32_t>(m.corners.size()));
+  }
+  for (const uint32_t before : {0u, 0u, 1u, 131071u, 131072u, 131072u, 131073u, 262143u, 262144u,
+                                262145u, 393215u, 399999u, 400000u, 400000u})
+    m.statements.push_back({before, "g group_" + std::to_string(m.statements.size())});
+
+  const auto encoder = objFormat().frame_encoder(m, objFormat().resolve({{"precision", 6}}));
+  const std::string frame = encodeFrame(*encoder, FrameView{1, 1 / 24.0, m.positions, m.normals});
+  const size_t first_line = frame.find('\n') + 1;
+  ASSERT_EQ(frame.substr(0, first_line), "# fcdeform frame 1\n");
+  const std::string expected = onePassObj(m);
+  ASSERT_EQ(frame.size() - first_line, expected.size());
+  EXPECT_TRUE(frame.compare(first_line, std::string::npos, expected) == 0);
+
+  // Statements out of face order (no reader makes them) are placed as the pass places them.
+  std::swap(m.statements[3], m.statements[9]);
+  const auto unordered = objFormat().frame_encoder(m, objFormat().resolve({{"precision", 6}}));
+  const std::string frame2 =
+      encodeFrame(*unordered, FrameView{1, 1 / 24.0, m.positions, m.normals});
+  EXPECT_TRUE(frame2.compare(first_line, std::string::npos, onePassObj(m)) == 0);
+}
 
 TEST(Obj, RoundTripKeepsEveryCornerFormAndGrouping) {
   test::ScratchDir dir("obj-all");

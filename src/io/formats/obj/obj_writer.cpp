@@ -1,7 +1,14 @@
 // OBJ out: positions and normals change per frame; texture coordinates, faces and grouping
-// statements are formatted once and copied into every frame.
-#include <string>
+// statements are formatted once, in parallel blocks, and copied into every frame.
+#include <tbb/parallel_for.h>
 
+#include <algorithm>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/file_read.h"
 #include "core/frame_number.h"
 #include "io/common_options.h"
 #include "io/formats/obj/obj.h"
@@ -36,7 +43,7 @@ class ObjEncoder final : public FrameEncoder {
       *p++ = '\n';
       out.commit(p);
     }
-    out.append(texcoords_);
+    appendBlocks(texcoords_, out);
     for (const Vec3& n : frame.normals) {
       char* p = out.reserve(line_max);
       *p++ = 'v';
@@ -45,7 +52,7 @@ class ObjEncoder final : public FrameEncoder {
       *p++ = '\n';
       out.commit(p);
     }
-    out.append(faces_);
+    appendBlocks(faces_, out);
   }
 
  private:
@@ -65,48 +72,118 @@ class ObjEncoder final : public FrameEncoder {
     return d;
   }
 
+  // Text formatted once, in blocks (one per task), each in a buffer of the longest it can be:
+  // pages past its end are never touched. Every frame appends the blocks in order.
+  struct Block {
+    std::unique_ptr<char[]> data;
+    size_t size = 0;
+  };
+
+  static char* allocate(Block& b, size_t max_bytes) {
+    b.data = std::make_unique_for_overwrite<char[]>(max_bytes);  // never zeroed
+    adviseHugePages(b.data.get(), max_bytes);  // before the first touch: fewer page faults
+    return b.data.get();
+  }
+
+  static void appendBlocks(const std::vector<Block>& blocks, ByteSink& out) {
+    for (const Block& b : blocks) out.append(std::string_view(b.data.get(), b.size));
+  }
+
   void formatFixedParts() {
-    // Reserved for the longest each part can be, so that the text is never moved as it grows
-    // (tens of MB for a million faces).
-    size_t statement_bytes = 0;
-    for (const MeshStatement& st : rest_.statements) statement_bytes += st.text.size() + 1;
-    texcoords_.reserve(rest_.texcoords.size() * static_cast<size_t>(5 + 2 * kShortestMax));
-    const size_t corner_max = 3 + digits(rest_.positions.size() + 1) +
-                              digits(rest_.texcoords.size() + 1) + digits(rest_.normals.size() + 1);
-    faces_.reserve(2 * rest_.faceCount() + corner_max * rest_.corners.size() + statement_bytes);
+    constexpr size_t kTexcoordsPerBlock = size_t{1} << 17, kFacesPerBlock = size_t{1} << 17;
     size_t s = 0;
     for (; s < rest_.statements.size() && rest_.statements[s].before_face == 0; ++s)
       head_ += rest_.statements[s].text + '\n';
-    for (const Vec2& t : rest_.texcoords) {
-      texcoords_ += "vt ";
-      appendShortest(texcoords_, t.x);
-      texcoords_ += ' ';
-      appendShortest(texcoords_, t.y);
-      texcoords_ += '\n';
-    }
-    for (size_t f = 0; f < rest_.faceCount(); ++f) {
-      for (; s < rest_.statements.size() && rest_.statements[s].before_face <= f; ++s)
-        faces_ += rest_.statements[s].text + '\n';
-      faces_ += 'f';
-      for (uint32_t k = rest_.face_offsets[f]; k < rest_.face_offsets[f + 1]; ++k) {
-        const Corner& c = rest_.corners[k];
-        faces_ += ' ';
-        appendInt(faces_, c.v + 1);
-        if (c.vt >= 0 || c.vn >= 0) faces_ += '/';
-        if (c.vt >= 0) appendInt(faces_, c.vt + 1);
-        if (c.vn >= 0) {
-          faces_ += '/';
-          appendInt(faces_, c.vn + 1);
+    const size_t first_statement = s;
+
+    const size_t nt = rest_.texcoords.size();
+    texcoords_.resize((nt + kTexcoordsPerBlock - 1) / kTexcoordsPerBlock);
+    const size_t faces = rest_.faceCount();
+    // Statements out of face order (no reader makes them) are placed as one pass would: in
+    // one block.
+    const bool in_order = std::is_sorted(rest_.statements.begin(), rest_.statements.end(),
+                                         [](const MeshStatement& a, const MeshStatement& b) {
+                                           return a.before_face < b.before_face;
+                                         });
+    faces_.resize(faces == 0 || !in_order ? 1 : (faces + kFacesPerBlock - 1) / kFacesPerBlock);
+    const size_t faces_per_block = in_order ? kFacesPerBlock : std::max<size_t>(faces, 1);
+    const size_t corner_max = 3 + digits(rest_.positions.size() + 1) +
+                              digits(rest_.texcoords.size() + 1) + digits(rest_.normals.size() + 1);
+    // The blocks of texture coordinates, then those of faces, formatted on every core.
+    tbb::parallel_for(size_t{0}, texcoords_.size() + faces_.size(), [&](size_t task) {
+      if (task < texcoords_.size()) {
+        const size_t begin = task * kTexcoordsPerBlock,
+                     end = std::min(nt, begin + kTexcoordsPerBlock);
+        Block& b = texcoords_[task];
+        char* const base = allocate(b, (end - begin) * static_cast<size_t>(5 + 2 * kShortestMax));
+        char* p = base;
+        for (size_t i = begin; i < end; ++i) {
+          const Vec2& t = rest_.texcoords[i];
+          *p++ = 'v';
+          *p++ = 't';
+          *p++ = ' ';
+          p = writeShortest(p, t.x);
+          *p++ = ' ';
+          p = writeShortest(p, t.y);
+          *p++ = '\n';
         }
+        b.size = static_cast<size_t>(p - base);
+        return;
       }
-      faces_ += '\n';
-    }
-    for (; s < rest_.statements.size(); ++s) faces_ += rest_.statements[s].text + '\n';
+      const size_t block = task - texcoords_.size();
+      const size_t begin = block * faces_per_block, end = std::min(faces, begin + faces_per_block);
+      const bool last = block + 1 == faces_.size();
+      // The statements this block writes: those before its faces (a statement before face f
+      // comes just before it), and, in the last block, those after every face.
+      const auto after = [](const MeshStatement& st, size_t f) { return st.before_face < f; };
+      const auto& sts = rest_.statements;
+      const size_t s_begin =
+          std::max(first_statement,
+                   static_cast<size_t>(std::lower_bound(sts.begin(), sts.end(), begin, after) -
+                                       sts.begin()));
+      const size_t s_end =
+          last ? sts.size()
+               : std::max(s_begin,
+                          static_cast<size_t>(std::lower_bound(sts.begin(), sts.end(), end, after) -
+                                              sts.begin()));
+      size_t max_bytes = 0;
+      for (size_t k = s_begin; k < s_end; ++k) max_bytes += sts[k].text.size() + 1;
+      const size_t corners = rest_.face_offsets[end] - rest_.face_offsets[begin];
+      max_bytes += 2 * (end - begin) + corner_max * corners;
+      Block& b = faces_[block];
+      char* const base = allocate(b, std::max<size_t>(max_bytes, 1));
+      char* p = base;
+      size_t k = s_begin;
+      const auto statement = [&p](const MeshStatement& st) {
+        std::memcpy(p, st.text.data(), st.text.size());
+        p += st.text.size();
+        *p++ = '\n';
+      };
+      for (size_t f = begin; f < end; ++f) {
+        for (; k < s_end && sts[k].before_face <= f; ++k) statement(sts[k]);
+        *p++ = 'f';
+        for (uint32_t c = rest_.face_offsets[f]; c < rest_.face_offsets[f + 1]; ++c) {
+          const Corner& corner = rest_.corners[c];
+          *p++ = ' ';
+          p = writeUint(p, static_cast<uint64_t>(corner.v) + 1);
+          if (corner.vt >= 0 || corner.vn >= 0) *p++ = '/';
+          if (corner.vt >= 0) p = writeUint(p, static_cast<uint64_t>(corner.vt) + 1);
+          if (corner.vn >= 0) {
+            *p++ = '/';
+            p = writeUint(p, static_cast<uint64_t>(corner.vn) + 1);
+          }
+        }
+        *p++ = '\n';
+      }
+      for (; k < s_end; ++k) statement(sts[k]);
+      b.size = static_cast<size_t>(p - base);
+    });
   }
 
   const Mesh& rest_;
   int precision_;
-  std::string head_, texcoords_, faces_;  // the lines every frame repeats
+  std::string head_;                      // the statements before every face
+  std::vector<Block> texcoords_, faces_;  // the lines every frame repeats, in blocks
 };
 
 }  // namespace
