@@ -42,7 +42,7 @@ inline int digitCount(std::uint64_t v) {
 
 // |v| rounded to |precision| decimals, as an integer count of 10^-precision, rounding half to
 // even on exact ties (as std::to_chars does); false when out of the fast path's range.
-inline bool scaledRound(double v, int precision, std::uint64_t& q) {
+[[gnu::always_inline]] inline bool scaledRound(double v, int precision, std::uint64_t& q) {
   static constexpr std::uint64_t kPow10[] = {1,      10,      100,      1000,     10000,
                                              100000, 1000000, 10000000, 100000000};
   const double a = std::fabs(v);
@@ -66,7 +66,8 @@ inline bool scaledRound(double v, int precision, std::uint64_t& q) {
   const Uint128 one = 1;
   const Uint128 rem = n & ((one << shift) - 1), half = one << (shift - 1);
   q = static_cast<std::uint64_t>(n >> shift);
-  if (rem > half || (rem == half && (q & 1))) ++q;
+  // Without branches: which way a coordinate rounds is a coin toss, and so is its sign.
+  q += static_cast<std::uint64_t>((rem > half) | ((rem == half) & (q & 1)));
   return true;
 }
 
@@ -120,14 +121,10 @@ inline char* writeScaled(char* p, std::uint64_t q, int precision) {
 
 }  // namespace detail
 
-// Writes |v| with |precision| digits after the point at |p| (room for kFixedMax) and returns
-// the end; "-0.000" becomes "0.000".
-inline char* writeFixed(char* p, double v, int precision) {
-  std::uint64_t q = 0;
-  if (detail::scaledRound(v, precision, q)) {
-    if (q != 0 && std::signbit(v)) *p++ = '-';
-    return detail::writeScaled(p, q, precision);
-  }
+namespace detail {
+
+// writeFixed outside the fast path's range.
+inline char* writeFixedChars(char* p, double v, int precision) {
   auto r = std::to_chars(p, p + kFixedMax, v, std::chars_format::fixed, precision);
   if (r.ec != std::errc())  // |v| too large for the room: fall back to scientific
     r = std::to_chars(p, p + kFixedMax, v, std::chars_format::scientific, precision);
@@ -141,6 +138,34 @@ inline char* writeFixed(char* p, double v, int precision) {
     }
   }
   return r.ptr;
+}
+
+}  // namespace detail
+
+// Writes |v| with |precision| digits after the point at |p| (room for kFixedMax) and returns
+// the end; "-0.000" becomes "0.000".
+inline char* writeFixed(char* p, double v, int precision) {
+  std::uint64_t q = 0;
+  if (detail::scaledRound(v, precision, q)) {
+    *p = '-';
+    p += (q != 0) & std::signbit(v);
+    return detail::writeScaled(p, q, precision);
+  }
+  return detail::writeFixedChars(p, v, precision);
+}
+
+// writeFixed with a precision known when compiling (0 to 8), for loops over many numbers:
+// the same bytes, with the powers of ten folded into the code.
+template <int kPrecision>
+inline char* writeFixed(char* p, double v) {
+  static_assert(kPrecision >= 0 && kPrecision <= 8);
+  std::uint64_t q = 0;
+  if (detail::scaledRound(v, kPrecision, q)) [[likely]] {
+    *p = '-';
+    p += (q != 0) & std::signbit(v);
+    return detail::writeScaled<kPrecision>(p, q);
+  }
+  return detail::writeFixedChars(p, v, kPrecision);
 }
 
 // Writes the shortest text that reads back as exactly |v| (room for kShortestMax).

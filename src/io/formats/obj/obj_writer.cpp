@@ -4,8 +4,11 @@
 
 #include <algorithm>
 #include <cstring>
+#include <exception>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "core/file_read.h"
@@ -20,22 +23,60 @@ namespace {
 
 class ObjEncoder final : public FrameEncoder {
  public:
+  // The fixed text is formatted on a thread of its own while the job sets up the rest (the
+  // key tables, the frames' buffers); the first frame waits for it.
   ObjEncoder(const Mesh& rest, const FormatOptions& o)
-      : rest_(rest), precision_(o.get("precision")) {
-    formatFixedParts();
-  }
+      : rest_(rest), precision_(o.get("precision")), formatter_([this] {
+          try {
+            formatFixedParts();
+          } catch (...) {
+            error_ = std::current_exception();
+          }
+        }) {}
+
+  ~ObjEncoder() override { waitForFixedParts(); }
+
+  ObjEncoder(const ObjEncoder&) = delete;
+  ObjEncoder& operator=(const ObjEncoder&) = delete;
 
   void encode(const FrameView& frame, ByteSink& out) const override {
+    waitForFixedParts();
+    if (error_) std::rethrow_exception(error_);
     std::string first = "# fcdeform frame " + frameText(frame.frame) + "\n";
     out.append(first);
     out.append(head_);
+    // The precision is fixed for the whole frame: the loops are compiled once for each.
+    switch (precision_) {
+#define FCD_OBJ_PRECISION(P) \
+  case P:                    \
+    return changingLines<P>(frame, out);
+      FCD_OBJ_PRECISION(0)
+      FCD_OBJ_PRECISION(1)
+      FCD_OBJ_PRECISION(2)
+      FCD_OBJ_PRECISION(3)
+      FCD_OBJ_PRECISION(4)
+      FCD_OBJ_PRECISION(5)
+      FCD_OBJ_PRECISION(6)
+      FCD_OBJ_PRECISION(7)
+      FCD_OBJ_PRECISION(8)
+#undef FCD_OBJ_PRECISION
+      default:
+        return changingLines<-1>(frame, out);
+    }
+  }
+
+ private:
+  // Positions (with colours), texture coordinates, normals, faces; kPrecision is the
+  // precision, or -1 for precision_.
+  template <int kPrecision>
+  void changingLines(const FrameView& frame, ByteSink& out) const {
     const bool colors = !rest_.colors.empty();
     // The changing lines are written straight into the sink: one bounds check per line.
     const size_t line_max = 4 + 3 * (kFixedMax + 1) + (colors ? 3 * (kShortestMax + 1) : 0);
     for (size_t i = 0; i < frame.positions.size(); ++i) {
       char* p = out.reserve(line_max);
       *p++ = 'v';
-      p = writeVec(p, frame.positions[i]);
+      p = writeVec<kPrecision>(p, frame.positions[i]);
       if (colors) {
         const Vec3& c = rest_.colors[i];
         for (int a = 0; a < 3; ++a) *p++ = ' ', p = writeShortest(p, c[a]);
@@ -48,21 +89,23 @@ class ObjEncoder final : public FrameEncoder {
       char* p = out.reserve(line_max);
       *p++ = 'v';
       *p++ = 'n';
-      p = writeVec(p, n);
+      p = writeVec<kPrecision>(p, n);
       *p++ = '\n';
       out.commit(p);
     }
     appendBlocks(faces_, out);
   }
 
- private:
+  template <int kPrecision>
   char* writeVec(char* p, const Vec3& v) const {
-    *p++ = ' ';
-    p = writeFixed(p, v.x, precision_);
-    *p++ = ' ';
-    p = writeFixed(p, v.y, precision_);
-    *p++ = ' ';
-    return writeFixed(p, v.z, precision_);
+    for (int a = 0; a < 3; ++a) {
+      *p++ = ' ';
+      if constexpr (kPrecision < 0)
+        p = writeFixed(p, v[a], precision_);
+      else
+        p = writeFixed<kPrecision>(p, v[a]);
+    }
+    return p;
   }
 
   // Decimal digits of n (n >= 1).
@@ -180,10 +223,18 @@ class ObjEncoder final : public FrameEncoder {
     });
   }
 
+  void waitForFixedParts() const {
+    const std::lock_guard<std::mutex> lock(wait_);
+    if (formatter_.joinable()) formatter_.join();
+  }
+
   const Mesh& rest_;
   int precision_;
+  mutable std::mutex wait_;
+  std::exception_ptr error_;              // what formatting the fixed text threw
   std::string head_;                      // the statements before every face
   std::vector<Block> texcoords_, faces_;  // the lines every frame repeats, in blocks
+  mutable std::thread formatter_;         // last: starts once the rest is constructed
 };
 
 }  // namespace
