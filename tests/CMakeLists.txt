@@ -54,6 +54,7 @@ add_executable(fcdeform_tests
   job/output_names_test.cpp
   job/point_cache_target_test.cpp
   job/subframes_job_test.cpp
+  mesh/check_mesh_test.cpp
   nurbs/basis_test.cpp
   nurbs/factor_curve_test.cpp
   nurbs/knots_test.cpp

@@ -1,5 +1,8 @@
 #include "mesh/mesh.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
 #include <cmath>
 #include <unordered_map>
 
@@ -82,9 +85,58 @@ bool bounded(Vec3 v) {
          std::fabs(v.z) <= kMaxCoordinate;
 }
 
+// Whether every element of |n| passes |ok|, on every core.
+template <typename Ok>
+bool allOf(std::size_t n, const Ok& ok) {
+  return tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, n, 1 << 14), true,
+      [&](const tbb::blocked_range<std::size_t>& r, bool fine) {
+        for (std::size_t i = r.begin(); fine && i < r.end(); ++i) fine = ok(i);
+        return fine;
+      },
+      [](bool a, bool b) { return a && b; });
+}
+
+// Whether checkMesh passes |mesh|, decided in parallel; checkMesh's own pass, from the top,
+// runs only to name the first problem.
+bool passes(const Mesh& mesh) {
+  const auto nv = static_cast<std::int64_t>(mesh.positions.size());
+  const auto nt = static_cast<std::int64_t>(mesh.texcoords.size());
+  const auto nn = static_cast<std::int64_t>(mesh.normals.size());
+  if (mesh.positions.empty() || mesh.faceCount() == 0 ||
+      (!mesh.colors.empty() && mesh.colors.size() != mesh.positions.size()) ||
+      mesh.normal_vertex.size() != mesh.normals.size() || mesh.face_offsets.front() != 0 ||
+      mesh.face_offsets.back() != mesh.corners.size())
+    return false;
+  return allOf(mesh.positions.size(),
+               [&](std::size_t i) {
+                 return finite(mesh.positions[i]) && bounded(mesh.positions[i]);
+               }) &&
+         allOf(mesh.normals.size(), [&](std::size_t i) { return finite(mesh.normals[i]); }) &&
+         allOf(mesh.texcoords.size(),
+               [&](std::size_t i) {
+                 return std::isfinite(mesh.texcoords[i].x) && std::isfinite(mesh.texcoords[i].y);
+               }) &&
+         allOf(mesh.normal_vertex.size(),
+               [&](std::size_t i) {
+                 return mesh.normal_vertex[i] >= 0 && mesh.normal_vertex[i] < nv;
+               }) &&
+         allOf(mesh.faceCount(), [&](std::size_t f) {
+           const std::uint32_t b = mesh.face_offsets[f], e = mesh.face_offsets[f + 1];
+           if (e < b + 3) return false;
+           for (std::uint32_t k = b; k < e; ++k) {
+             const Corner& c = mesh.corners[k];
+             if (c.v < 0 || c.v >= nv || c.vt < -1 || c.vt >= nt || c.vn < -1 || c.vn >= nn)
+               return false;
+           }
+           return true;
+         });
+}
+
 }  // namespace
 
 void checkMesh(const Mesh& mesh, const std::string& file) {
+  if (passes(mesh)) return;
   auto bad = [&](const std::string& message) { fail(ErrorKind::DataInvalid, file, message); };
   if (mesh.positions.empty()) bad("the mesh has no vertices");
   if (mesh.faceCount() == 0) bad("the mesh has no faces");
