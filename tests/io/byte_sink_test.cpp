@@ -21,6 +21,8 @@ void fill(ByteSink& sink) {
     const int n = std::snprintf(p, 40, "v %d %d %d\n", i, 2 * i, 3 * i);
     sink.commit(p + n);
     if (i % 1000 == 999) sink.append(std::string(3000 + i, 'a' + i % 26));
+    // Spans of several chunks, as a frame's face text, go to the drain where they are.
+    if (i == 2500 || i == 2501) sink.append(std::string(15000 + 7 * i, 'A' + i % 26));
   }
 }
 
