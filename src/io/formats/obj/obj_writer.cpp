@@ -1,7 +1,17 @@
 // OBJ out: positions and normals change per frame; texture coordinates, faces and grouping
-// statements are formatted once and copied into every frame.
-#include <string>
+// statements are formatted once, in parallel blocks, and copied into every frame.
+#include <tbb/parallel_for.h>
 
+#include <algorithm>
+#include <cstring>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/file_read.h"
 #include "core/frame_number.h"
 #include "io/common_options.h"
 #include "io/formats/obj/obj.h"
@@ -13,22 +23,60 @@ namespace {
 
 class ObjEncoder final : public FrameEncoder {
  public:
+  // The fixed text is formatted on a thread of its own while the job sets up the rest (the
+  // key tables, the frames' buffers); the first frame waits for it.
   ObjEncoder(const Mesh& rest, const FormatOptions& o)
-      : rest_(rest), precision_(o.get("precision")) {
-    formatFixedParts();
-  }
+      : rest_(rest), precision_(o.get("precision")), formatter_([this] {
+          try {
+            formatFixedParts();
+          } catch (...) {
+            error_ = std::current_exception();
+          }
+        }) {}
+
+  ~ObjEncoder() override { waitForFixedParts(); }
+
+  ObjEncoder(const ObjEncoder&) = delete;
+  ObjEncoder& operator=(const ObjEncoder&) = delete;
 
   void encode(const FrameView& frame, ByteSink& out) const override {
+    waitForFixedParts();
+    if (error_) std::rethrow_exception(error_);
     std::string first = "# fcdeform frame " + frameText(frame.frame) + "\n";
     out.append(first);
     out.append(head_);
+    // The precision is fixed for the whole frame: the loops are compiled once for each.
+    switch (precision_) {
+#define FCD_OBJ_PRECISION(P) \
+  case P:                    \
+    return changingLines<P>(frame, out);
+      FCD_OBJ_PRECISION(0)
+      FCD_OBJ_PRECISION(1)
+      FCD_OBJ_PRECISION(2)
+      FCD_OBJ_PRECISION(3)
+      FCD_OBJ_PRECISION(4)
+      FCD_OBJ_PRECISION(5)
+      FCD_OBJ_PRECISION(6)
+      FCD_OBJ_PRECISION(7)
+      FCD_OBJ_PRECISION(8)
+#undef FCD_OBJ_PRECISION
+      default:
+        return changingLines<-1>(frame, out);
+    }
+  }
+
+ private:
+  // Positions (with colours), texture coordinates, normals, faces; kPrecision is the
+  // precision, or -1 for precision_.
+  template <int kPrecision>
+  void changingLines(const FrameView& frame, ByteSink& out) const {
     const bool colors = !rest_.colors.empty();
     // The changing lines are written straight into the sink: one bounds check per line.
     const size_t line_max = 4 + 3 * (kFixedMax + 1) + (colors ? 3 * (kShortestMax + 1) : 0);
     for (size_t i = 0; i < frame.positions.size(); ++i) {
       char* p = out.reserve(line_max);
       *p++ = 'v';
-      p = writeVec(p, frame.positions[i]);
+      p = writeVec<kPrecision>(p, frame.positions[i]);
       if (colors) {
         const Vec3& c = rest_.colors[i];
         for (int a = 0; a < 3; ++a) *p++ = ' ', p = writeShortest(p, c[a]);
@@ -36,26 +84,28 @@ class ObjEncoder final : public FrameEncoder {
       *p++ = '\n';
       out.commit(p);
     }
-    out.append(texcoords_);
+    appendBlocks(texcoords_, out);
     for (const Vec3& n : frame.normals) {
       char* p = out.reserve(line_max);
       *p++ = 'v';
       *p++ = 'n';
-      p = writeVec(p, n);
+      p = writeVec<kPrecision>(p, n);
       *p++ = '\n';
       out.commit(p);
     }
-    out.append(faces_);
+    appendBlocks(faces_, out);
   }
 
- private:
+  template <int kPrecision>
   char* writeVec(char* p, const Vec3& v) const {
-    *p++ = ' ';
-    p = writeFixed(p, v.x, precision_);
-    *p++ = ' ';
-    p = writeFixed(p, v.y, precision_);
-    *p++ = ' ';
-    return writeFixed(p, v.z, precision_);
+    for (int a = 0; a < 3; ++a) {
+      *p++ = ' ';
+      if constexpr (kPrecision < 0)
+        p = writeFixed(p, v[a], precision_);
+      else
+        p = writeFixed<kPrecision>(p, v[a]);
+    }
+    return p;
   }
 
   // Decimal digits of n (n >= 1).
@@ -65,48 +115,126 @@ class ObjEncoder final : public FrameEncoder {
     return d;
   }
 
+  // Text formatted once, in blocks (one per task), each in a buffer of the longest it can be:
+  // pages past its end are never touched. Every frame appends the blocks in order.
+  struct Block {
+    std::unique_ptr<char[]> data;
+    size_t size = 0;
+  };
+
+  static char* allocate(Block& b, size_t max_bytes) {
+    b.data = std::make_unique_for_overwrite<char[]>(max_bytes);  // never zeroed
+    adviseHugePages(b.data.get(), max_bytes);  // before the first touch: fewer page faults
+    return b.data.get();
+  }
+
+  static void appendBlocks(const std::vector<Block>& blocks, ByteSink& out) {
+    for (const Block& b : blocks) out.append(std::string_view(b.data.get(), b.size));
+  }
+
   void formatFixedParts() {
-    // Reserved for the longest each part can be, so that the text is never moved as it grows
-    // (tens of MB for a million faces).
-    size_t statement_bytes = 0;
-    for (const MeshStatement& st : rest_.statements) statement_bytes += st.text.size() + 1;
-    texcoords_.reserve(rest_.texcoords.size() * static_cast<size_t>(5 + 2 * kShortestMax));
-    const size_t corner_max = 3 + digits(rest_.positions.size() + 1) +
-                              digits(rest_.texcoords.size() + 1) + digits(rest_.normals.size() + 1);
-    faces_.reserve(2 * rest_.faceCount() + corner_max * rest_.corners.size() + statement_bytes);
+    constexpr size_t kTexcoordsPerBlock = size_t{1} << 17, kFacesPerBlock = size_t{1} << 17;
     size_t s = 0;
     for (; s < rest_.statements.size() && rest_.statements[s].before_face == 0; ++s)
       head_ += rest_.statements[s].text + '\n';
-    for (const Vec2& t : rest_.texcoords) {
-      texcoords_ += "vt ";
-      appendShortest(texcoords_, t.x);
-      texcoords_ += ' ';
-      appendShortest(texcoords_, t.y);
-      texcoords_ += '\n';
-    }
-    for (size_t f = 0; f < rest_.faceCount(); ++f) {
-      for (; s < rest_.statements.size() && rest_.statements[s].before_face <= f; ++s)
-        faces_ += rest_.statements[s].text + '\n';
-      faces_ += 'f';
-      for (uint32_t k = rest_.face_offsets[f]; k < rest_.face_offsets[f + 1]; ++k) {
-        const Corner& c = rest_.corners[k];
-        faces_ += ' ';
-        appendInt(faces_, c.v + 1);
-        if (c.vt >= 0 || c.vn >= 0) faces_ += '/';
-        if (c.vt >= 0) appendInt(faces_, c.vt + 1);
-        if (c.vn >= 0) {
-          faces_ += '/';
-          appendInt(faces_, c.vn + 1);
+    const size_t first_statement = s;
+
+    const size_t nt = rest_.texcoords.size();
+    texcoords_.resize((nt + kTexcoordsPerBlock - 1) / kTexcoordsPerBlock);
+    const size_t faces = rest_.faceCount();
+    // Statements out of face order (no reader makes them) are placed as one pass would: in
+    // one block.
+    const bool in_order = std::is_sorted(rest_.statements.begin(), rest_.statements.end(),
+                                         [](const MeshStatement& a, const MeshStatement& b) {
+                                           return a.before_face < b.before_face;
+                                         });
+    faces_.resize(faces == 0 || !in_order ? 1 : (faces + kFacesPerBlock - 1) / kFacesPerBlock);
+    const size_t faces_per_block = in_order ? kFacesPerBlock : std::max<size_t>(faces, 1);
+    const size_t corner_max = 3 + digits(rest_.positions.size() + 1) +
+                              digits(rest_.texcoords.size() + 1) + digits(rest_.normals.size() + 1);
+    // The blocks of texture coordinates, then those of faces, formatted on every core.
+    tbb::parallel_for(size_t{0}, texcoords_.size() + faces_.size(), [&](size_t task) {
+      if (task < texcoords_.size()) {
+        const size_t begin = task * kTexcoordsPerBlock,
+                     end = std::min(nt, begin + kTexcoordsPerBlock);
+        Block& b = texcoords_[task];
+        char* const base = allocate(b, (end - begin) * static_cast<size_t>(5 + 2 * kShortestMax));
+        char* p = base;
+        for (size_t i = begin; i < end; ++i) {
+          const Vec2& t = rest_.texcoords[i];
+          *p++ = 'v';
+          *p++ = 't';
+          *p++ = ' ';
+          p = writeShortest(p, t.x);
+          *p++ = ' ';
+          p = writeShortest(p, t.y);
+          *p++ = '\n';
         }
+        b.size = static_cast<size_t>(p - base);
+        return;
       }
-      faces_ += '\n';
-    }
-    for (; s < rest_.statements.size(); ++s) faces_ += rest_.statements[s].text + '\n';
+      const size_t block = task - texcoords_.size();
+      const size_t begin = block * faces_per_block, end = std::min(faces, begin + faces_per_block);
+      const bool last = block + 1 == faces_.size();
+      // The statements this block writes: those before its faces (a statement before face f
+      // comes just before it), and, in the last block, those after every face.
+      const auto after = [](const MeshStatement& st, size_t f) { return st.before_face < f; };
+      const auto& sts = rest_.statements;
+      const size_t s_begin =
+          std::max(first_statement,
+                   static_cast<size_t>(std::lower_bound(sts.begin(), sts.end(), begin, after) -
+                                       sts.begin()));
+      const size_t s_end =
+          last ? sts.size()
+               : std::max(s_begin,
+                          static_cast<size_t>(std::lower_bound(sts.begin(), sts.end(), end, after) -
+                                              sts.begin()));
+      size_t max_bytes = 0;
+      for (size_t k = s_begin; k < s_end; ++k) max_bytes += sts[k].text.size() + 1;
+      const size_t corners = rest_.face_offsets[end] - rest_.face_offsets[begin];
+      max_bytes += 2 * (end - begin) + corner_max * corners;
+      Block& b = faces_[block];
+      char* const base = allocate(b, std::max<size_t>(max_bytes, 1));
+      char* p = base;
+      size_t k = s_begin;
+      const auto statement = [&p](const MeshStatement& st) {
+        std::memcpy(p, st.text.data(), st.text.size());
+        p += st.text.size();
+        *p++ = '\n';
+      };
+      for (size_t f = begin; f < end; ++f) {
+        for (; k < s_end && sts[k].before_face <= f; ++k) statement(sts[k]);
+        *p++ = 'f';
+        for (uint32_t c = rest_.face_offsets[f]; c < rest_.face_offsets[f + 1]; ++c) {
+          const Corner& corner = rest_.corners[c];
+          *p++ = ' ';
+          p = writeUint(p, static_cast<uint64_t>(corner.v) + 1);
+          if (corner.vt >= 0 || corner.vn >= 0) *p++ = '/';
+          if (corner.vt >= 0) p = writeUint(p, static_cast<uint64_t>(corner.vt) + 1);
+          if (corner.vn >= 0) {
+            *p++ = '/';
+            p = writeUint(p, static_cast<uint64_t>(corner.vn) + 1);
+          }
+        }
+        *p++ = '\n';
+      }
+      for (; k < s_end; ++k) statement(sts[k]);
+      b.size = static_cast<size_t>(p - base);
+    });
+  }
+
+  void waitForFixedParts() const {
+    const std::lock_guard<std::mutex> lock(wait_);
+    if (formatter_.joinable()) formatter_.join();
   }
 
   const Mesh& rest_;
   int precision_;
-  std::string head_, texcoords_, faces_;  // the lines every frame repeats
+  mutable std::mutex wait_;
+  std::exception_ptr error_;              // what formatting the fixed text threw
+  std::string head_;                      // the statements before every face
+  std::vector<Block> texcoords_, faces_;  // the lines every frame repeats, in blocks
+  mutable std::thread formatter_;         // last: starts once the rest is constructed
 };
 
 }  // namespace
