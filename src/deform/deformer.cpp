@@ -96,6 +96,18 @@ constexpr std::size_t kGrain = 4096;
 
 struct Deformer::Impl {
   std::unique_ptr<TableCache> cache;  // null: curves evaluated on the fly
+  // The parameter solve t(s) at every vertex for a points curve, shared by all the key curves
+  // that have its solve (FactorCurve::sharesParameter: the heavy description's keys differ in
+  // values, a few abscissa patterns recur), so that their tables skip the solve. Built when a
+  // table first needs it, held for the Deformer's life (8 bytes a vertex, within the budget).
+  struct Solved {
+    int coord = 0;
+    const FactorCurve* curve = nullptr;
+    std::once_flag once;
+    std::vector<double> t;
+  };
+  std::vector<std::unique_ptr<Solved>> solved;
+  std::vector<std::vector<int>> key_solved;  // [channel][key]: index into |solved|, or -1
   // A first deformer with a lattice: each vertex's basis (null: computed on the fly).
   std::unique_ptr<LatticeWeights> lattice;
   // Thread arenas for splitting a frame's vertices and a table's; null for one thread.
@@ -197,7 +209,18 @@ Deformer::Deformer(const Animation& anim, std::span<const Vec3> rest,
   }
   const std::size_t per_key = rest.size() * sizeof(double) * (jacobians_ ? 2 : 1);
   if (keys == 0 || per_key == 0) return;
-  const std::size_t fit = options.table_budget / per_key;
+  std::size_t budget = options.table_budget;
+  const std::size_t solved_bytes = shareSolves() * rest.size() * sizeof(double);
+  if (solved_bytes > 0) {
+    // Shared solves only while a frame's tables still fit beside them.
+    if (solved_bytes < budget && (budget - solved_bytes) / per_key >= need) {
+      budget -= solved_bytes;
+    } else {
+      impl_->solved.clear();
+      impl_->key_solved.clear();
+    }
+  }
+  const std::size_t fit = budget / per_key;
   if (keys <= fit)
     impl_->cache = std::make_unique<TableCache>(keys);
   else if (need <= fit)
@@ -205,8 +228,63 @@ Deformer::Deformer(const Animation& anim, std::span<const Vec3> rest,
   // else: not even one frame's tables fit; evaluate the curves on the fly.
 }
 
+std::size_t Deformer::shareSolves() {
+  const Stage& first = stages_.front();
+  const auto& channels = first.spec->channels;
+  std::vector<std::unique_ptr<Impl::Solved>> groups;
+  std::vector<int> members;
+  std::vector<std::vector<int>> key_group(channels.size());
+  for (int s = 0; s < kTargetCount; ++s) {
+    if (!first.active[s]) continue;
+    const int c = first.slot_channel[s];
+    const Channel& ch = channels[c];
+    if (ch.travels()) continue;
+    key_group[c].assign(ch.keys.size(), -1);
+    for (std::size_t k = 0; k < ch.keys.size(); ++k) {
+      const FactorCurve& curve = ch.keys[k].curve;
+      if (!curve.isPointsForm()) continue;
+      std::size_t g = 0;
+      while (g < groups.size() &&
+             !(groups[g]->coord == ch.target.coord && groups[g]->curve->sharesParameter(curve)))
+        ++g;
+      if (g == groups.size()) {
+        groups.push_back(std::make_unique<Impl::Solved>());
+        groups.back()->coord = ch.target.coord;
+        groups.back()->curve = &curve;
+        members.push_back(0);
+      }
+      key_group[c][k] = static_cast<int>(g);
+      ++members[g];
+    }
+  }
+  // A solve that serves one key saves nothing: that key's table solves as before.
+  std::vector<int> index(groups.size(), -1);
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    if (members[g] < 2) continue;
+    index[g] = static_cast<int>(impl_->solved.size());
+    impl_->solved.push_back(std::move(groups[g]));
+  }
+  for (std::vector<int>& keys : key_group)
+    for (int& g : keys)
+      if (g >= 0) g = index[static_cast<std::size_t>(g)];
+  impl_->key_solved = std::move(key_group);
+  return impl_->solved.size();
+}
+
 Deformer::~Deformer() = default;
 Deformer::Deformer(Deformer&&) noexcept = default;
+
+const std::vector<double>& Deformer::solvedParameters(int g) const {
+  Impl::Solved& solved = *impl_->solved[static_cast<std::size_t>(g)];
+  std::call_once(solved.once, [&] {
+    solved.t.resize(coords_.size());
+    Impl::forRange(impl_->table_arena.get(), coords_.size(), [&](std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i)
+        solved.t[i] = solved.curve->solveParameter(coords_[i][solved.coord]);
+    });
+  });
+  return solved.t;
+}
 
 bool Deformer::usesTables() const {
   return impl_->cache != nullptr;
@@ -247,6 +325,24 @@ void Deformer::planFrame(double frame, bool jacobians, FramePlan& plan) const {
         const int coord = ch.target.coord;
         out.value.resize(coords_.size());
         if (jacobians_) out.slope.resize(coords_.size());
+        const auto& key_solved = impl_->key_solved;
+        const int g = static_cast<std::size_t>(c) < key_solved.size() &&
+                              static_cast<std::size_t>(k) < key_solved[c].size()
+                          ? key_solved[c][k]
+                          : -1;
+        if (g >= 0) {
+          // evaluate() from the shared solve: the same t, so the same doubles.
+          const std::vector<double>& ts = solvedParameters(g);
+          Impl::forRange(impl_->table_arena.get(), coords_.size(),
+                         [&](std::size_t b, std::size_t e) {
+                           curve.valuesAtParameters(std::span(ts).subspan(b, e - b),
+                                                    std::span(out.value).subspan(b, e - b));
+                           if (!jacobians_) return;
+                           for (std::size_t i = b; i < e; ++i)
+                             out.slope[i] = curve.evaluateSolved(coords_[i][coord], ts[i]).slope;
+                         });
+          return;
+        }
         Impl::forRange(impl_->table_arena.get(), coords_.size(), [&](std::size_t b, std::size_t e) {
           for (std::size_t i = b; i < e; ++i) {
             const CurveSample cs = curve.evaluate(coords_[i][coord]);

@@ -75,6 +75,10 @@ class Deformer {
   struct FramePlan;
   struct Impl;
   void planFrame(double frame, bool jacobians, FramePlan& plan) const;
+  // Groups the key curves that share a parameter solve (Impl::solved); returns the groups.
+  std::size_t shareSolves();
+  // Group |g|'s solved parameter at every vertex, solved on first use.
+  const std::vector<double>& solvedParameters(int g) const;
   // Sets plan.lanes (and plan.lane_frame) when the vector kernel covers the frame.
   void planLanes(FramePlan& plan) const;
   template <bool kJacobian>

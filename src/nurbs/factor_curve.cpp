@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "core/error.h"
@@ -78,6 +79,8 @@ FactorCurve FactorCurve::build(const CurveSpec& spec, const std::string& where) 
            "the knots of a \"values\" curve must run from 0 to 1 (its parameter is the "
            "coordinate)");
   }
+  c.weighted_values_.resize(count);
+  for (size_t i = 0; i < count; ++i) c.weighted_values_[i] = c.weights_[i] * c.values_[i];
   if (points) {
     // The solve's table. A sample whose computed s does not exceed the previous one (spans so
     // flat that rounding wins) is left out: the table must stay sorted to bracket.
@@ -264,6 +267,65 @@ FactorCurve::Solved FactorCurve::solve(double s) const {
 
 double FactorCurve::solveParameter(double s) const {
   return solve(s).t;
+}
+
+namespace {
+
+bool sameBits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+}
+
+// atParameter's f = Σ w_i f_i N_i / Σ w_i N_i, term by term in its order (w_i f_i formed
+// first, as there), for a fixed degree so that the loops unroll.
+template <int P>
+void valuesOf(std::span<const double> ts, double* out, int n, std::span<const double> knots,
+              const double* weights, const double* weighted_values) {
+  for (std::size_t k = 0; k < ts.size(); ++k) {
+    const double t = ts[k];
+    const int span = findSpan(n, P, t, knots);
+    double nv[P + 1];
+    basisFunctions(span, t, P, knots, std::span<double>(nv, P + 1), {});
+    double w = 0, wf = 0;
+    for (int j = 0; j <= P; ++j) {
+      const int i = span - P + j;
+      w += weights[i] * nv[j];
+      wf += weighted_values[i] * nv[j];
+    }
+    out[k] = wf / w;
+  }
+}
+
+}  // namespace
+
+bool FactorCurve::sharesParameter(const FactorCurve& other) const {
+  return degree_ == other.degree_ && sameBits(knots_, other.knots_) &&
+         sameBits(weights_, other.weights_) && sameBits(abscissas_, other.abscissas_);
+}
+
+void FactorCurve::valuesAtParameters(std::span<const double> t, std::span<double> out) const {
+  const int n = static_cast<int>(values_.size()) - 1;
+  const double* w = weights_.data();
+  const double* wv = weighted_values_.data();
+  static_assert(kMaxDegree == 5, "one case per degree below");
+  switch (degree_) {
+    case 1:
+      return valuesOf<1>(t, out.data(), n, knots_, w, wv);
+    case 2:
+      return valuesOf<2>(t, out.data(), n, knots_, w, wv);
+    case 3:
+      return valuesOf<3>(t, out.data(), n, knots_, w, wv);
+    case 4:
+      return valuesOf<4>(t, out.data(), n, knots_, w, wv);
+    default:
+      return valuesOf<5>(t, out.data(), n, knots_, w, wv);
+  }
+}
+
+CurveSample FactorCurve::evaluateSolved(double s, double t) const {
+  const bool outside = s < abscissas_.front() || s > abscissas_.back();
+  const ParamSample ps = atParameter(t);
+  return {ps.f, outside ? 0.0 : ps.df / ps.ds};
 }
 
 CurveSample FactorCurve::evaluate(double s) const {

@@ -12,6 +12,7 @@
 // Outside the curve's range the end value holds (slope 0).
 #pragma once
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,16 @@ class FactorCurve {
   // Converges to |s(t) - s| <= 1e-13 * max(1, |s|) or to adjacent doubles.
   double solveParameter(double s) const;
 
+  // Whether |other| has this curve's parameter solve: the same degree, knots, weights and
+  // abscissas, bit for bit (only the values differ). Then solveParameter gives the same t for
+  // every s on both, so one solve per coordinate serves every such curve (the heavy keys).
+  bool sharesParameter(const FactorCurve& other) const;
+
+  // For the points form, from t = solveParameter(s): evaluate(s) (the same doubles), and its
+  // value alone for |t.size()| parameters at once (|out| as large), without the solve.
+  CurveSample evaluateSolved(double s, double t) const;
+  void valuesAtParameters(std::span<const double> t, std::span<double> out) const;
+
   // Samples per non-empty knot span in the table that brackets the parameter solve.
   static constexpr int kSolveSamples = 64;
 
@@ -77,6 +88,7 @@ class FactorCurve {
   std::vector<double> weights_;
   std::vector<double> abscissas_;
   std::vector<double> values_;
+  std::vector<double> weighted_values_;  // weights_[i] * values_[i], as atParameter forms them
   // Points form: samples of s(t) at kSolveSamples points per span (strictly increasing in s),
   // their parameters and ds/dt, to bracket and start the parameter solve.
   std::vector<double> sample_t_, sample_s_, sample_ds_;
