@@ -9,7 +9,13 @@
 #include <atomic>
 #include <cassert>
 #include <cstdint>
+#include <cstdlib>
 #include <mutex>
+#include <new>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #include "deform/lattice.h"
 
@@ -17,8 +23,59 @@ namespace fcd {
 
 namespace {
 
+struct FreeBuffer {
+  void operator()(double* p) const { std::free(p); }
+};
+// A table's doubles, not zeroed first: the build writes every entry (in parallel).
+using Buffer = std::unique_ptr<double[], FreeBuffer>;
+
 struct KeyTable {
-  std::vector<double> value, slope;  // per vertex
+  Buffer value, slope;  // per vertex
+};
+
+// |count| doubles on 2 MB pages where the system gives them on request (Linux's transparent
+// huge pages in "madvise" mode): a table of 4 KB pages takes a fault per page on first
+// touch, which on this virtual machine cost more than the heavy tables' arithmetic.
+Buffer allocateBuffer(std::size_t count) {
+  constexpr std::size_t kHuge = std::size_t{2} << 20;
+  const std::size_t bytes = std::max<std::size_t>(count, 1) * sizeof(double);
+  if (bytes < kHuge) return Buffer(static_cast<double*>(std::malloc(bytes)));
+  const std::size_t rounded = (bytes + kHuge - 1) / kHuge * kHuge;
+  void* p = std::aligned_alloc(kHuge, rounded);
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  if (p) madvise(p, rounded, MADV_HUGEPAGE);  // advice only: 4 KB pages when refused
+#endif
+  return Buffer(static_cast<double*>(p));
+}
+
+// The buffers of evicted tables, for the next ones: a fresh buffer is zeroed and faulted in
+// page by page, which cost more than the heavy description's table arithmetic.
+class BufferPool {
+ public:
+  explicit BufferPool(std::size_t size) : size_(size) {}
+  Buffer take() {
+    {
+      std::lock_guard lock(mutex_);
+      if (!free_.empty()) {
+        Buffer b = std::move(free_.back());
+        free_.pop_back();
+        return b;
+      }
+    }
+    Buffer b = allocateBuffer(size_);
+    if (!b) throw std::bad_alloc();
+    return b;
+  }
+  void give(Buffer b) {
+    if (!b) return;
+    std::lock_guard lock(mutex_);
+    free_.push_back(std::move(b));
+  }
+
+ private:
+  std::size_t size_;
+  std::mutex mutex_;
+  std::vector<Buffer> free_;
 };
 
 // Key table memory. Holding every key of every channel (keys × vertices doubles, twice that
@@ -32,9 +89,14 @@ struct KeyTable {
 // in use stay alive through their shared_ptr, so eviction is safe while other threads read.
 class TableCache {
  public:
-  explicit TableCache(std::size_t capacity) : capacity_(capacity) {
+  // |capacity| tables of |size| doubles each (twice that with slopes).
+  TableCache(std::size_t capacity, std::size_t size)
+      : capacity_(capacity), pool_(std::make_shared<BufferPool>(size)) {
     entries_.reserve(capacity + 1);
   }
+
+  // A table's buffer, to fill whole.
+  Buffer buffer() { return pool_->take(); }
 
   // The table of |key| of |channel|, built by |build| when it is not held. Concurrent callers
   // asking for the same table wait for one build.
@@ -58,7 +120,7 @@ class TableCache {
                                [](const Entry& a, const Entry& b) { return a.used < b.used; });
           entries_.erase(oldest);
         }
-        slot = std::make_shared<Slot>();
+        slot = std::make_shared<Slot>(pool_);
         entries_.push_back({channel, key, slot, clock_});
       }
     }
@@ -73,6 +135,14 @@ class TableCache {
 
  private:
   struct Slot {
+    explicit Slot(std::shared_ptr<BufferPool> p) : pool(std::move(p)) {}
+    ~Slot() {
+      pool->give(std::move(table.value));
+      pool->give(std::move(table.slope));
+    }
+    Slot(const Slot&) = delete;
+    Slot& operator=(const Slot&) = delete;
+    std::shared_ptr<BufferPool> pool;  // outlives the cache while a frame holds the table
     std::once_flag once;
     KeyTable table;
   };
@@ -82,6 +152,7 @@ class TableCache {
     std::uint64_t used;
   };
   std::size_t capacity_;
+  std::shared_ptr<BufferPool> pool_;
   std::mutex mutex_;
   std::vector<Entry> entries_;
   std::uint64_t clock_ = 0;
@@ -104,7 +175,7 @@ struct Deformer::Impl {
     int coord = 0;
     const FactorCurve* curve = nullptr;
     std::once_flag once;
-    std::vector<double> t;
+    Buffer t;  // per vertex
   };
   std::vector<std::unique_ptr<Solved>> solved;
   std::vector<std::vector<int>> key_solved;  // [channel][key]: index into |solved|, or -1
@@ -222,9 +293,9 @@ Deformer::Deformer(const Animation& anim, std::span<const Vec3> rest,
   }
   const std::size_t fit = budget / per_key;
   if (keys <= fit)
-    impl_->cache = std::make_unique<TableCache>(keys);
+    impl_->cache = std::make_unique<TableCache>(keys, rest.size());
   else if (need <= fit)
-    impl_->cache = std::make_unique<TableCache>(std::max(need, std::min(want, fit)));
+    impl_->cache = std::make_unique<TableCache>(std::max(need, std::min(want, fit)), rest.size());
   // else: not even one frame's tables fit; evaluate the curves on the fly.
 }
 
@@ -274,16 +345,17 @@ std::size_t Deformer::shareSolves() {
 Deformer::~Deformer() = default;
 Deformer::Deformer(Deformer&&) noexcept = default;
 
-const std::vector<double>& Deformer::solvedParameters(int g) const {
+const double* Deformer::solvedParameters(int g) const {
   Impl::Solved& solved = *impl_->solved[static_cast<std::size_t>(g)];
   std::call_once(solved.once, [&] {
-    solved.t.resize(coords_.size());
+    solved.t = allocateBuffer(coords_.size());
+    if (!solved.t) throw std::bad_alloc();
     Impl::forRange(impl_->table_arena.get(), coords_.size(), [&](std::size_t b, std::size_t e) {
       for (std::size_t i = b; i < e; ++i)
         solved.t[i] = solved.curve->solveParameter(coords_[i][solved.coord]);
     });
   });
-  return solved.t;
+  return solved.t.get();
 }
 
 bool Deformer::usesTables() const {
@@ -323,8 +395,8 @@ void Deformer::planFrame(double frame, bool jacobians, FramePlan& plan) const {
       auto t = impl_->cache->get(c, k, [&](KeyTable& out) {
         const FactorCurve& curve = ch.keys[k].curve;
         const int coord = ch.target.coord;
-        out.value.resize(coords_.size());
-        if (jacobians_) out.slope.resize(coords_.size());
+        out.value = impl_->cache->buffer();
+        if (jacobians_) out.slope = impl_->cache->buffer();
         const auto& key_solved = impl_->key_solved;
         const int g = static_cast<std::size_t>(c) < key_solved.size() &&
                               static_cast<std::size_t>(k) < key_solved[c].size()
@@ -332,11 +404,11 @@ void Deformer::planFrame(double frame, bool jacobians, FramePlan& plan) const {
                           : -1;
         if (g >= 0) {
           // evaluate() from the shared solve: the same t, so the same doubles.
-          const std::vector<double>& ts = solvedParameters(g);
+          const double* ts = solvedParameters(g);
           Impl::forRange(impl_->table_arena.get(), coords_.size(),
                          [&](std::size_t b, std::size_t e) {
-                           curve.valuesAtParameters(std::span(ts).subspan(b, e - b),
-                                                    std::span(out.value).subspan(b, e - b));
+                           curve.valuesAtParameters(std::span(ts + b, e - b),
+                                                    std::span(out.value.get() + b, e - b));
                            if (!jacobians_) return;
                            for (std::size_t i = b; i < e; ++i)
                              out.slope[i] = curve.evaluateSolved(coords_[i][coord], ts[i]).slope;
@@ -356,8 +428,8 @@ void Deformer::planFrame(double frame, bool jacobians, FramePlan& plan) const {
     };
     for (int i = 0; i < src.blend.count; ++i) {
       const KeyTable* t = table(src.blend.key[i]);
-      src.v[i] = t->value.data();
-      src.sl[i] = jacobians ? t->slope.data() : nullptr;
+      src.v[i] = t->value.get();
+      src.sl[i] = jacobians ? t->slope.get() : nullptr;
     }
   }
   if (!jacobians) planLanes(plan);

@@ -78,7 +78,7 @@ class Deformer {
   // Groups the key curves that share a parameter solve (Impl::solved); returns the groups.
   std::size_t shareSolves();
   // Group |g|'s solved parameter at every vertex, solved on first use.
-  const std::vector<double>& solvedParameters(int g) const;
+  const double* solvedParameters(int g) const;
   // Sets plan.lanes (and plan.lane_frame) when the vector kernel covers the frame.
   void planLanes(FramePlan& plan) const;
   template <bool kJacobian>

@@ -5,6 +5,10 @@
 #include <cstring>
 #include <limits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "core/error.h"
 #include "nurbs/basis.h"
 #include "nurbs/knots.h"
@@ -276,24 +280,61 @@ bool sameBits(const std::vector<double>& a, const std::vector<double>& b) {
          (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
 }
 
-// atParameter's f = Σ w_i f_i N_i / Σ w_i N_i, term by term in its order (w_i f_i formed
-// first, as there), for a fixed degree so that the loops unroll.
+// One parameter: atParameter's f = Σ w_i f_i N_i / Σ w_i N_i, term by term in its order (w_i f_i
+// formed first, as there).
+template <int P>
+double valueOf(double t, int n, std::span<const double> knots, const double* weights,
+               const double* weighted_values) {
+  const int span = findSpan(n, P, t, knots);
+  double nv[P + 1];
+  basis_detail::basisFunctionsOf<P>(span, t, knots.data(), nv, nullptr);
+  double w = 0, wf = 0;
+  for (int j = 0; j <= P; ++j) {
+    const int i = span - P + j;
+    w += weights[i] * nv[j];
+    wf += weighted_values[i] * nv[j];
+  }
+  return wf / w;
+}
+
+// valueOf for many parameters, two at a time in SSE2 lanes (the x86-64 baseline): each lane
+// does basisFunctionsOf's and valueOf's operations in their order, with IEEE results per
+// lane, so the doubles are the same; the divisions, most of the cost, go two by two.
 template <int P>
 void valuesOf(std::span<const double> ts, double* out, int n, std::span<const double> knots,
               const double* weights, const double* weighted_values) {
-  for (std::size_t k = 0; k < ts.size(); ++k) {
-    const double t = ts[k];
-    const int span = findSpan(n, P, t, knots);
-    double nv[P + 1];
-    basisFunctions(span, t, P, knots, std::span<double>(nv, P + 1), {});
-    double w = 0, wf = 0;
-    for (int j = 0; j <= P; ++j) {
-      const int i = span - P + j;
-      w += weights[i] * nv[j];
-      wf += weighted_values[i] * nv[j];
+  std::size_t k = 0;
+#if defined(__SSE2__)
+  const double* kn = knots.data();
+  for (; k + 2 <= ts.size(); k += 2) {
+    const int s0 = findSpan(n, P, ts[k], knots), s1 = findSpan(n, P, ts[k + 1], knots);
+    const __m128d t = _mm_loadu_pd(ts.data() + k);
+    __m128d ndu[P + 1][P + 1];
+    __m128d left[P + 1], right[P + 1];
+    ndu[0][0] = _mm_set1_pd(1.0);
+    for (int j = 1; j <= P; ++j) {
+      left[j] = _mm_sub_pd(t, _mm_set_pd(kn[s1 + 1 - j], kn[s0 + 1 - j]));
+      right[j] = _mm_sub_pd(_mm_set_pd(kn[s1 + j], kn[s0 + j]), t);
+      __m128d saved = _mm_setzero_pd();
+      for (int r = 0; r < j; ++r) {
+        ndu[j][r] = _mm_add_pd(right[r + 1], left[j - r]);
+        const __m128d temp = _mm_div_pd(ndu[r][j - 1], ndu[j][r]);
+        ndu[r][j] = _mm_add_pd(saved, _mm_mul_pd(right[r + 1], temp));
+        saved = _mm_mul_pd(left[j - r], temp);
+      }
+      ndu[j][j] = saved;
     }
-    out[k] = wf / w;
+    __m128d w = _mm_setzero_pd(), wf = _mm_setzero_pd();
+    for (int j = 0; j <= P; ++j) {
+      const int i0 = s0 - P + j, i1 = s1 - P + j;
+      w = _mm_add_pd(w, _mm_mul_pd(_mm_set_pd(weights[i1], weights[i0]), ndu[j][P]));
+      wf = _mm_add_pd(wf,
+                      _mm_mul_pd(_mm_set_pd(weighted_values[i1], weighted_values[i0]), ndu[j][P]));
+    }
+    _mm_storeu_pd(out + k, _mm_div_pd(wf, w));
   }
+#endif
+  for (; k < ts.size(); ++k) out[k] = valueOf<P>(ts[k], n, knots, weights, weighted_values);
 }
 
 }  // namespace
