@@ -358,6 +358,10 @@ const double* Deformer::solvedParameters(int g) const {
   return solved.t.get();
 }
 
+std::size_t Deformer::sharedSolves() const {
+  return impl_->solved.size();
+}
+
 bool Deformer::usesTables() const {
   return impl_->cache != nullptr;
 }

@@ -70,6 +70,8 @@ class Deformer {
   bool vectorised(double frame) const;
   // How many key tables have been computed so far (each once unless evicted and needed again).
   std::size_t tablesBuilt() const;
+  // How many parameter solves the key tables share (key curves grouped by sharesParameter).
+  std::size_t sharedSolves() const;
 
  private:
   struct FramePlan;

@@ -376,6 +376,64 @@ TEST(Deformer, TablePathEqualsDirectPathBitForBit) {
   }
 }
 
+// Keys of points curves whose abscissas recur (as in the heavy benchmark description): the key
+// tables share each pattern's parameter solve, on two coordinates.
+std::string sharedSolveChannel(const std::string& target, int phase, double scale) {
+  const char* patterns[3] = {"[[-0.05, %V0], [0.18, %V1], [0.41, %V2], [0.61, %V3], [1.07, %V4]]",
+                             "[[-0.04, %V0], [0.19, %V1], [0.39, %V2], [0.62, %V3], [1.05, %V4]]",
+                             "[[0.0, %V0], [0.2, %V1], [0.5, %V2], [0.5000001, %V3], [1.0, %V4]]"};
+  std::string keys;
+  for (int k = 0; k < 5; ++k) {
+    std::string pts = patterns[(k + phase) % 3];
+    for (int i = 0; i < 5; ++i) {
+      const std::string tag = "%V" + std::to_string(i);
+      const double v = scale * (k * 0.1 + 0.05 * ((i * 7 + k) % 5));
+      pts.replace(pts.find(tag), tag.size(), std::to_string(v));
+    }
+    const std::string weights =
+        (k + phase) % 3 == 2 ? R"j(, "weights": [1, 1e4, 1, 1e-4, 1])j" : "";
+    keys += std::string(k ? ", " : "") + R"j({"frame": )j" + std::to_string(1 + 10 * k) +
+            R"j(, "curve": {"degree": 3, "points": )j" + pts + weights + "}}";
+  }
+  return R"j({"target": ")j" + target + R"j(", "keys": [)j" + keys + "]}";
+}
+
+TEST(Deformer, SharedParameterSolvesGiveTheReferenceBitForBit) {
+  const Mesh mesh = loadTestMesh("fuze.obj");
+  const Animation a = anim(
+      "[" + sharedSolveChannel("Sx(w)", 0, 1) + ", " + sharedSolveChannel("Rz(w)", 1, 40) + ", " +
+      sharedSolveChannel("Ty(w)", 2, 0.1) + ", " + sharedSolveChannel("Tz(u)", 0, 0.1) + "]");
+  Diagnostics diag;
+  const size_t n = mesh.positions.size();
+  // Room for every table, for a frame's only (evicted and rebuilt), and for none.
+  const size_t per_key = n * sizeof(double) * 2;
+  const Deformer all(a, mesh.positions, {.jacobians = true, .threads = 2}, diag);
+  const Deformer few(a, mesh.positions,
+                     {.jacobians = true, .table_budget = 6 * n * sizeof(double) + 9 * per_key},
+                     diag);
+  ASSERT_TRUE(all.usesTables());
+  ASSERT_TRUE(few.usesTables());
+  // Three patterns on w; on u (keys 0, 1, 2, 0, 1) the third serves one key and is not shared.
+  EXPECT_EQ(all.sharedSolves(), 5u);
+  EXPECT_EQ(few.sharedSolves(), 5u);
+  std::vector<Vec3> p1(n), p2(n), p3(n);
+  std::vector<Mat3> j1(n);
+  for (double frame : {48.0, 1.0, 5.5, 11.0, 23.25, 30.0, 41.0, 12.0}) {
+    all.evaluate(frame, p1, j1);
+    few.evaluate(frame, p2, {});
+    all.evaluate(frame, p3, {});
+    for (size_t i = 0; i < n; ++i) {
+      Mat3 J;
+      const Vec3 q = all.deformPoint(frame, mesh.positions[i], &J);
+      ASSERT_TRUE(sameBits(p1[i], q)) << "vertex " << i << " frame " << frame;
+      ASSERT_TRUE(sameBits(p2[i], q)) << "vertex " << i << " frame " << frame;
+      ASSERT_TRUE(sameBits(p3[i], q)) << "vertex " << i << " frame " << frame;
+      ASSERT_EQ(std::memcmp(&j1[i], &J, sizeof(Mat3)), 0) << "vertex " << i;
+    }
+  }
+  EXPECT_GT(few.tablesBuilt(), 20u);  // it evicted and rebuilt, from the shared solves
+}
+
 TEST(Normals, PureScaleGivesInverseScaledNormal) {
   const Mesh mesh = loadTestMesh("test_sphere.obj");
   ASSERT_TRUE(mesh.hasNormals());

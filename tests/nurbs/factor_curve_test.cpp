@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include "core/error.h"
@@ -339,6 +340,122 @@ TEST(FactorCurve, EvaluateIsTheSampleAtTheSolvedParameterBitForBit) {
     for (size_t i = 0; i < s.size(); ++i) again[i] = c.evaluate(s[i]).value;
     for (size_t i = 0; i < s.size(); ++i) EXPECT_EQ(again[i], c.evaluate(s[i]).value);
   }
+}
+
+// A curve with |c|'s abscissas, weights, knots and degree but other values: the same solve.
+FactorCurve sibling(const FactorCurve& c, std::mt19937& rng) {
+  std::uniform_real_distribution<double> val(-50, 50);
+  std::vector<double> f(c.values().size());
+  for (double& v : f) v = val(rng);
+  return pointsCurve(c.abscissas(), f, c.degree(), c.weights(), c.knots());
+}
+
+// Adversarial geometries of degree |p| for the shared solve: weights over twelve decades,
+// abscissas crowded to the minimum spacing (near-vertical s(t)), repeated interior knots,
+// and high-weight clusters that make s(t) flat between them.
+std::vector<FactorCurve> adversarialCurves(std::mt19937& rng, int p) {
+  std::vector<FactorCurve> out;
+  for (int i = 0; i < 4; ++i) out.push_back(randomPointsCurve(rng, p));
+  const int count = p + 4;
+  std::vector<double> x(count), f(count, 1.0), w(count);
+  for (int i = 0; i < count; ++i) {
+    // A crowded start, at the minimum spacing (1e-9 of the extent): nearly vertical there.
+    x[i] = i == 0 ? 0.0 : i == 1 ? 1.01e-9 * (count + 1) : 1.0 + i;
+    w[i] = std::pow(10.0, i % 2 ? 6.0 : -6.0);
+  }
+  out.push_back(pointsCurve(x, f, p, w));
+  // Repeated interior knots (up to multiplicity p: a kink in s(t)), weights 1e-12 to 1e12.
+  std::vector<double> k(p + 1, 0.0);
+  const int repeats = std::min(p, count - p - 1);
+  for (int m = 0; m < repeats; ++m) k.push_back(0.5);
+  for (int m = repeats; m < count - p - 1; ++m) k.push_back(0.7 + 0.1 * (m - repeats));
+  k.insert(k.end(), p + 1, 1.0);
+  for (int i = 0; i < count; ++i) {
+    x[i] = -0.5 + 0.25 * i;
+    w[i] = i == 1 ? 1e-12 : i == count - 2 ? 1e12 : 1.0;
+  }
+  out.push_back(pointsCurve(x, f, p, w, k));
+  return out;
+}
+
+// The coordinates to try on |c|: random ones, both range ends and just inside and outside,
+// ±0, the abscissas, and the images s(knot) of the span ends.
+std::vector<double> hardCoordinates(const FactorCurve& c, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0, 1);
+  const double s0 = c.rangeMin(), sn = c.rangeMax();
+  std::vector<double> s = {s0,
+                           sn,
+                           std::nextafter(s0, sn),
+                           std::nextafter(sn, s0),
+                           std::nextafter(s0, -1e300),
+                           std::nextafter(sn, 1e300),
+                           0.0,
+                           -0.0,
+                           s0 - 1,
+                           sn + 1};
+  for (double a : c.abscissas()) s.push_back(a);
+  for (double k : c.knots()) {
+    const double at = c.atParameter(k).s;
+    s.push_back(at);
+    s.push_back(std::nextafter(at, -1e300));
+    s.push_back(std::nextafter(at, 1e300));
+  }
+  for (int i = 0; i < 301; ++i) s.push_back(s0 + (sn - s0) * u(rng));  // an odd count in all
+  return s;
+}
+
+bool sameBits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof(double)) == 0;
+}
+
+TEST(FactorCurve, SharedSolveGivesEvaluateBitForBit) {
+  // Key tables solve t(s) once for every curve with the same solve and take each curve's
+  // value at that t, two parameters at a time: it must be evaluate(s), bit for bit, in any
+  // order and at any position in the batch.
+  std::mt19937 rng(17);
+  for (int p = 1; p <= 5; ++p) {
+    for (const FactorCurve& base : adversarialCurves(rng, p)) {
+      const FactorCurve other = sibling(base, rng);
+      ASSERT_TRUE(base.sharesParameter(other));
+      ASSERT_TRUE(other.sharesParameter(base));
+      std::vector<double> s = hardCoordinates(base, rng);
+      for (int order = 0; order < 2; ++order) {
+        if (order == 1) std::shuffle(s.begin(), s.end(), rng);
+        std::vector<double> t(s.size());
+        for (size_t i = 0; i < s.size(); ++i) {
+          t[i] = base.solveParameter(s[i]);
+          ASSERT_TRUE(sameBits(t[i], other.solveParameter(s[i]))) << "p=" << p << " s=" << s[i];
+        }
+        for (const FactorCurve* c : {&base, &other}) {
+          for (size_t offset : {size_t{0}, size_t{1}}) {  // pairs split either way
+            std::vector<double> got(s.size() - offset);
+            c->valuesAtParameters(std::span(t).subspan(offset), got);
+            for (size_t i = offset; i < s.size(); ++i) {
+              const CurveSample want = c->evaluate(s[i]);
+              ASSERT_TRUE(sameBits(got[i - offset], want.value))
+                  << "p=" << p << " s=" << s[i] << ": " << got[i - offset] << " vs " << want.value;
+              const CurveSample solved = c->evaluateSolved(s[i], t[i]);
+              ASSERT_TRUE(sameBits(solved.value, want.value)) << "p=" << p << " s=" << s[i];
+              ASSERT_TRUE(sameBits(solved.slope, want.slope)) << "p=" << p << " s=" << s[i];
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(FactorCurve, SharesParameterOnlyWithTheSameSolve) {
+  const std::vector<double> x = {0, 0.3, 0.7, 1}, f = {0, 1, 2, 3}, w = {1, 2, 1, 1};
+  const FactorCurve c = pointsCurve(x, f, 3, w);
+  EXPECT_TRUE(c.sharesParameter(pointsCurve(x, {5, 5, 5, 5}, 3, w)));
+  EXPECT_FALSE(c.sharesParameter(pointsCurve(x, f, 2, w)));                    // degree
+  EXPECT_FALSE(c.sharesParameter(pointsCurve(x, f, 3, {1, 2, 1, 1.5})));       // weights
+  EXPECT_FALSE(c.sharesParameter(pointsCurve({0, 0.3, 0.71, 1}, f, 3, w)));    // abscissas
+  EXPECT_FALSE(c.sharesParameter(pointsCurve({-0.0, 0.3, 0.7, 1}, f, 3, w)));  // -0 is not +0
+  const FactorCurve five = pointsCurve({0, 0.2, 0.3, 0.7, 1}, {0, 1, 2, 3, 4}, 3);
+  EXPECT_FALSE(five.sharesParameter(
+      pointsCurve({0, 0.2, 0.3, 0.7, 1}, {0, 1, 2, 3, 4}, 3, {}, {0, 0, 0, 0, 0.6, 1, 1, 1, 1})));
 }
 
 TEST(FactorCurve, HoldsItsEndValuesOutsideItsRange) {
