@@ -11,6 +11,9 @@
 //                                  more deformers (a stack's later deformers read no tables)
 //   eval ANIM MESH FRAMES THREADS [jacobians] [kernel=scalar|sse2|avx2|auto]
 //                                  times Deformer::evaluate alone, first pass and steady state
+//   tables ANIM MESH THREADS       the key tables' cost: CPU seconds of a pass over frames 1-48
+//                                  (every table built) less a steady pass; prints vertices,
+//                                  tables, CPU s per table, CPU ns per vertex and table
 //   kernels                        the kernel paths this CPU runs (scalar, sse2, avx2)
 //   pc2 ANIM MESH FRAMES OUT.pc2   deform and write a PC2 file (stand-in until fcdeform has a
 //                                  PC2 writer): float32 xyz, one large write per frame
@@ -342,6 +345,28 @@ int cmdEval(const std::string& anim_path, const std::string& mesh_path, int fram
   return 0;
 }
 
+int cmdTables(const std::string& anim_path, const std::string& mesh_path, int threads) {
+  const fcd::Animation anim = fcd::loadAnimation(anim_path);
+  const fcd::Mesh m = load(mesh_path);
+  fcd::Diagnostics diag;
+  const fcd::Deformer deformer(anim, m.positions,
+                               {.table_budget = size_t{2} << 30, .threads = threads}, diag);
+  std::vector<Vec3> pos(m.positions.size());
+  const auto pass = [&] {
+    const double cpu0 = cpuSeconds();
+    for (int f = 1; f <= 48; ++f) deformer.evaluate(f, pos, {});
+    return cpuSeconds() - cpu0;
+  };
+  const double first = pass();
+  double steady = pass();
+  for (int i = 0; i < 2; ++i) steady = std::min(steady, pass());
+  const std::size_t tables = deformer.tablesBuilt();
+  const double per_table = tables ? (first - steady) / static_cast<double>(tables) : 0.0;
+  std::printf("%zu %zu %.6f %.3f\n", m.positions.size(), tables, per_table,
+              per_table * 1e9 / static_cast<double>(std::max<std::size_t>(1, m.positions.size())));
+  return 0;
+}
+
 void put32(std::string& s, const void* p) {
   s.append(static_cast<const char*>(p), 4);
 }
@@ -416,10 +441,11 @@ int main(int argc, char** argv) {
       }
       return cmdEval(a[1], a[2], std::stoi(a[3]), std::stoi(a[4]), jacobians, kernel);
     }
+    if (a.size() == 4 && a[0] == "tables") return cmdTables(a[1], a[2], std::stoi(a[3]));
     if (a.size() == 1 && a[0] == "kernels") {
       // The kernel paths this CPU runs, for bench/run.sh to time each.
-      for (fcd::KernelPath p : {fcd::KernelPath::scalar, fcd::KernelPath::sse2,
-                                fcd::KernelPath::avx2})
+      for (fcd::KernelPath p :
+           {fcd::KernelPath::scalar, fcd::KernelPath::sse2, fcd::KernelPath::avx2})
         if (fcd::kernelAvailable(p)) std::printf("%s\n", fcd::kernelName(p));
       return 0;
     }

@@ -33,23 +33,28 @@ struct KeyTable {
   Buffer value, slope;  // per vertex
 };
 
+constexpr std::size_t kHugePage = std::size_t{2} << 20;
+
+// The bytes a buffer of |count| doubles occupies: whole 2 MB pages from 2 MB on (see
+// allocateBuffer), which the table budget counts.
+std::size_t bufferBytes(std::size_t count) {
+  const std::size_t bytes = std::max<std::size_t>(count, 1) * sizeof(double);
+  return bytes < kHugePage ? bytes : (bytes + kHugePage - 1) / kHugePage * kHugePage;
+}
+
 // |count| doubles on 2 MB pages where the system gives them on request (Linux's transparent
 // huge pages in "madvise" mode): a table of 4 KB pages takes a fault per page on first
 // touch, which on this virtual machine cost more than the heavy tables' arithmetic.
 Buffer allocateBuffer(std::size_t count) {
-  constexpr std::size_t kHuge = std::size_t{2} << 20;
-  const std::size_t bytes = std::max<std::size_t>(count, 1) * sizeof(double);
-  if (bytes < kHuge) return Buffer(static_cast<double*>(std::malloc(bytes)));
-  const std::size_t rounded = (bytes + kHuge - 1) / kHuge * kHuge;
-  void* p = std::aligned_alloc(kHuge, rounded);
+  const std::size_t bytes = bufferBytes(count);
+  if (bytes < kHugePage) return Buffer(static_cast<double*>(std::malloc(bytes)));
+  void* p = std::aligned_alloc(kHugePage, bytes);
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-  if (p) madvise(p, rounded, MADV_HUGEPAGE);  // advice only: 4 KB pages when refused
+  if (p) madvise(p, bytes, MADV_HUGEPAGE);  // advice only: 4 KB pages when refused
 #endif
   return Buffer(static_cast<double*>(p));
 }
 
-// The buffers of evicted tables, for the next ones: a fresh buffer is zeroed and faulted in
-// page by page, which cost more than the heavy description's table arithmetic.
 class BufferPool {
  public:
   explicit BufferPool(std::size_t size) : size_(size) {}
@@ -278,10 +283,10 @@ Deformer::Deformer(const Animation& anim, std::span<const Vec3> rest,
     }
     return;
   }
-  const std::size_t per_key = rest.size() * sizeof(double) * (jacobians_ ? 2 : 1);
+  const std::size_t per_key = bufferBytes(rest.size()) * (jacobians_ ? 2 : 1);
   if (keys == 0 || per_key == 0) return;
   std::size_t budget = options.table_budget;
-  const std::size_t solved_bytes = shareSolves() * rest.size() * sizeof(double);
+  const std::size_t solved_bytes = shareSolves() * bufferBytes(rest.size());
   if (solved_bytes > 0) {
     // Shared solves only while a frame's tables still fit beside them.
     if (solved_bytes < budget && (budget - solved_bytes) / per_key >= need) {
