@@ -189,11 +189,29 @@ FactorCurve::ParamSample FactorCurve::atParameter(double t) const {
   return r;
 }
 
-FactorCurve::Solved FactorCurve::solve(double s) const {
+double FactorCurve::abscissaAt(double t) const {
+  // atParameter's s = Σ w_i s_i N_i / Σ w_i N_i, term by term in its order; the basis values
+  // are the same without their derivatives.
+  const int p = degree_;
+  const int n = static_cast<int>(values_.size()) - 1;
+  const int span = findSpan(n, p, t, knots_);
+  double nv[kMaxDegree + 1];
+  basisFunctions(span, t, p, knots_, std::span<double>(nv, p + 1), {});
+  double w = 0, ws = 0;
+  for (int j = 0; j <= p; ++j) {
+    const int i = span - p + j;
+    const double wi = weights_[i];
+    w += wi * nv[j];
+    ws += wi * abscissas_[i] * nv[j];
+  }
+  return ws / w;
+}
+
+FactorCurve::Solved FactorCurve::solve(double s, bool sample) const {
   double lo = knots_.front(), hi = knots_.back();
   const double s0 = abscissas_.front(), sn = abscissas_.back();
-  if (s <= s0) return {lo, atParameter(lo)};
-  if (s >= sn) return {hi, atParameter(hi)};
+  if (s <= s0) return {lo, sample ? atParameter(lo) : ParamSample{}};
+  if (s >= sn) return {hi, sample ? atParameter(hi) : ParamSample{}};
   // The samples around s bracket t (a bracket of the computed s(t), as the table is sorted);
   // where s falls outside the table's first or last sample, the bracket runs to the range's end.
   const std::size_t count = sample_s_.size();
@@ -244,6 +262,9 @@ FactorCurve::Solved FactorCurve::solve(double s) const {
   Solved best{t, {}};
   double best_err = std::numeric_limits<double>::infinity();
   double last_width = hi - lo;
+  // Without the sample asked for, the first check needs s(t) alone: computed as atParameter
+  // computes it, so when it passes, t is the answer the loop below would give.
+  if (!sample && std::fabs(abscissaAt(t) - s) <= tol) return {t, {}};
   for (int iter = 0; iter < 400; ++iter) {
     const ParamSample ps = atParameter(t);
     const double err = ps.s - s;
@@ -270,7 +291,7 @@ FactorCurve::Solved FactorCurve::solve(double s) const {
 }
 
 double FactorCurve::solveParameter(double s) const {
-  return solve(s).t;
+  return solve(s, false).t;
 }
 
 namespace {
@@ -377,7 +398,7 @@ CurveSample FactorCurve::evaluate(double s) const {
     return {ps.f, outside ? 0.0 : ps.df};
   }
   const bool outside = s < abscissas_.front() || s > abscissas_.back();
-  const ParamSample ps = solve(s).at;
+  const ParamSample ps = solve(s, true).at;
   return {ps.f, outside ? 0.0 : ps.df / ps.ds};
 }
 

@@ -102,7 +102,9 @@ class FactorCurve {
     double t;
     ParamSample at;  // atParameter(t)
   };
-  Solved solve(double s) const;
+  // |sample|: whether |at| is wanted (solveParameter needs t alone).
+  Solved solve(double s, bool sample) const;
+  double abscissaAt(double t) const;  // atParameter(t).s, without the derivatives
 };
 
 }  // namespace fcd
