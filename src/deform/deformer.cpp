@@ -9,7 +9,13 @@
 #include <atomic>
 #include <cassert>
 #include <cstdint>
+#include <cstdlib>
 #include <mutex>
+#include <new>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #include "deform/lattice.h"
 
@@ -17,8 +23,64 @@ namespace fcd {
 
 namespace {
 
+struct FreeBuffer {
+  void operator()(double* p) const { std::free(p); }
+};
+// A table's doubles, not zeroed first: the build writes every entry (in parallel).
+using Buffer = std::unique_ptr<double[], FreeBuffer>;
+
 struct KeyTable {
-  std::vector<double> value, slope;  // per vertex
+  Buffer value, slope;  // per vertex
+};
+
+constexpr std::size_t kHugePage = std::size_t{2} << 20;
+
+// The bytes a buffer of |count| doubles occupies: whole 2 MB pages from 2 MB on (see
+// allocateBuffer), which the table budget counts.
+std::size_t bufferBytes(std::size_t count) {
+  const std::size_t bytes = std::max<std::size_t>(count, 1) * sizeof(double);
+  return bytes < kHugePage ? bytes : (bytes + kHugePage - 1) / kHugePage * kHugePage;
+}
+
+// |count| doubles on 2 MB pages where the system gives them on request (Linux's transparent
+// huge pages in "madvise" mode): a table of 4 KB pages takes a fault per page on first
+// touch, which on this virtual machine cost more than the heavy tables' arithmetic.
+Buffer allocateBuffer(std::size_t count) {
+  const std::size_t bytes = bufferBytes(count);
+  if (bytes < kHugePage) return Buffer(static_cast<double*>(std::malloc(bytes)));
+  void* p = std::aligned_alloc(kHugePage, bytes);
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  if (p) madvise(p, bytes, MADV_HUGEPAGE);  // advice only: 4 KB pages when refused
+#endif
+  return Buffer(static_cast<double*>(p));
+}
+
+class BufferPool {
+ public:
+  explicit BufferPool(std::size_t size) : size_(size) {}
+  Buffer take() {
+    {
+      std::lock_guard lock(mutex_);
+      if (!free_.empty()) {
+        Buffer b = std::move(free_.back());
+        free_.pop_back();
+        return b;
+      }
+    }
+    Buffer b = allocateBuffer(size_);
+    if (!b) throw std::bad_alloc();
+    return b;
+  }
+  void give(Buffer b) {
+    if (!b) return;
+    std::lock_guard lock(mutex_);
+    free_.push_back(std::move(b));
+  }
+
+ private:
+  std::size_t size_;
+  std::mutex mutex_;
+  std::vector<Buffer> free_;
 };
 
 // Key table memory. Holding every key of every channel (keys × vertices doubles, twice that
@@ -32,9 +94,14 @@ struct KeyTable {
 // in use stay alive through their shared_ptr, so eviction is safe while other threads read.
 class TableCache {
  public:
-  explicit TableCache(std::size_t capacity) : capacity_(capacity) {
+  // |capacity| tables of |size| doubles each (twice that with slopes).
+  TableCache(std::size_t capacity, std::size_t size)
+      : capacity_(capacity), pool_(std::make_shared<BufferPool>(size)) {
     entries_.reserve(capacity + 1);
   }
+
+  // A table's buffer, to fill whole.
+  Buffer buffer() { return pool_->take(); }
 
   // The table of |key| of |channel|, built by |build| when it is not held. Concurrent callers
   // asking for the same table wait for one build.
@@ -58,7 +125,7 @@ class TableCache {
                                [](const Entry& a, const Entry& b) { return a.used < b.used; });
           entries_.erase(oldest);
         }
-        slot = std::make_shared<Slot>();
+        slot = std::make_shared<Slot>(pool_);
         entries_.push_back({channel, key, slot, clock_});
       }
     }
@@ -73,6 +140,14 @@ class TableCache {
 
  private:
   struct Slot {
+    explicit Slot(std::shared_ptr<BufferPool> p) : pool(std::move(p)) {}
+    ~Slot() {
+      pool->give(std::move(table.value));
+      pool->give(std::move(table.slope));
+    }
+    Slot(const Slot&) = delete;
+    Slot& operator=(const Slot&) = delete;
+    std::shared_ptr<BufferPool> pool;  // outlives the cache while a frame holds the table
     std::once_flag once;
     KeyTable table;
   };
@@ -82,6 +157,7 @@ class TableCache {
     std::uint64_t used;
   };
   std::size_t capacity_;
+  std::shared_ptr<BufferPool> pool_;
   std::mutex mutex_;
   std::vector<Entry> entries_;
   std::uint64_t clock_ = 0;
@@ -96,6 +172,18 @@ constexpr std::size_t kGrain = 4096;
 
 struct Deformer::Impl {
   std::unique_ptr<TableCache> cache;  // null: curves evaluated on the fly
+  // The parameter solve t(s) at every vertex for a points curve, shared by all the key curves
+  // that have its solve (FactorCurve::sharesParameter: the heavy description's keys differ in
+  // values, a few abscissa patterns recur), so that their tables skip the solve. Built when a
+  // table first needs it, held for the Deformer's life (8 bytes a vertex, within the budget).
+  struct Solved {
+    int coord = 0;
+    const FactorCurve* curve = nullptr;
+    std::once_flag once;
+    Buffer t;  // per vertex
+  };
+  std::vector<std::unique_ptr<Solved>> solved;
+  std::vector<std::vector<int>> key_solved;  // [channel][key]: index into |solved|, or -1
   // A first deformer with a lattice: each vertex's basis (null: computed on the fly).
   std::unique_ptr<LatticeWeights> lattice;
   // Thread arenas for splitting a frame's vertices and a table's; null for one thread.
@@ -195,18 +283,89 @@ Deformer::Deformer(const Animation& anim, std::span<const Vec3> rest,
     }
     return;
   }
-  const std::size_t per_key = rest.size() * sizeof(double) * (jacobians_ ? 2 : 1);
+  const std::size_t per_key = bufferBytes(rest.size()) * (jacobians_ ? 2 : 1);
   if (keys == 0 || per_key == 0) return;
-  const std::size_t fit = options.table_budget / per_key;
+  std::size_t budget = options.table_budget;
+  const std::size_t solved_bytes = shareSolves() * bufferBytes(rest.size());
+  if (solved_bytes > 0) {
+    // Shared solves only while a frame's tables still fit beside them.
+    if (solved_bytes < budget && (budget - solved_bytes) / per_key >= need) {
+      budget -= solved_bytes;
+    } else {
+      impl_->solved.clear();
+      impl_->key_solved.clear();
+    }
+  }
+  const std::size_t fit = budget / per_key;
   if (keys <= fit)
-    impl_->cache = std::make_unique<TableCache>(keys);
+    impl_->cache = std::make_unique<TableCache>(keys, rest.size());
   else if (need <= fit)
-    impl_->cache = std::make_unique<TableCache>(std::max(need, std::min(want, fit)));
+    impl_->cache = std::make_unique<TableCache>(std::max(need, std::min(want, fit)), rest.size());
   // else: not even one frame's tables fit; evaluate the curves on the fly.
+}
+
+std::size_t Deformer::shareSolves() {
+  const Stage& first = stages_.front();
+  const auto& channels = first.spec->channels;
+  std::vector<std::unique_ptr<Impl::Solved>> groups;
+  std::vector<int> members;
+  std::vector<std::vector<int>> key_group(channels.size());
+  for (int s = 0; s < kTargetCount; ++s) {
+    if (!first.active[s]) continue;
+    const int c = first.slot_channel[s];
+    const Channel& ch = channels[c];
+    if (ch.travels()) continue;
+    key_group[c].assign(ch.keys.size(), -1);
+    for (std::size_t k = 0; k < ch.keys.size(); ++k) {
+      const FactorCurve& curve = ch.keys[k].curve;
+      if (!curve.isPointsForm()) continue;
+      std::size_t g = 0;
+      while (g < groups.size() &&
+             !(groups[g]->coord == ch.target.coord && groups[g]->curve->sharesParameter(curve)))
+        ++g;
+      if (g == groups.size()) {
+        groups.push_back(std::make_unique<Impl::Solved>());
+        groups.back()->coord = ch.target.coord;
+        groups.back()->curve = &curve;
+        members.push_back(0);
+      }
+      key_group[c][k] = static_cast<int>(g);
+      ++members[g];
+    }
+  }
+  // A solve that serves one key saves nothing: that key's table solves as before.
+  std::vector<int> index(groups.size(), -1);
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    if (members[g] < 2) continue;
+    index[g] = static_cast<int>(impl_->solved.size());
+    impl_->solved.push_back(std::move(groups[g]));
+  }
+  for (std::vector<int>& keys : key_group)
+    for (int& g : keys)
+      if (g >= 0) g = index[static_cast<std::size_t>(g)];
+  impl_->key_solved = std::move(key_group);
+  return impl_->solved.size();
 }
 
 Deformer::~Deformer() = default;
 Deformer::Deformer(Deformer&&) noexcept = default;
+
+const double* Deformer::solvedParameters(int g) const {
+  Impl::Solved& solved = *impl_->solved[static_cast<std::size_t>(g)];
+  std::call_once(solved.once, [&] {
+    solved.t = allocateBuffer(coords_.size());
+    if (!solved.t) throw std::bad_alloc();
+    Impl::forRange(impl_->table_arena.get(), coords_.size(), [&](std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i)
+        solved.t[i] = solved.curve->solveParameter(coords_[i][solved.coord]);
+    });
+  });
+  return solved.t.get();
+}
+
+std::size_t Deformer::sharedSolves() const {
+  return impl_->solved.size();
+}
 
 bool Deformer::usesTables() const {
   return impl_->cache != nullptr;
@@ -245,8 +404,26 @@ void Deformer::planFrame(double frame, bool jacobians, FramePlan& plan) const {
       auto t = impl_->cache->get(c, k, [&](KeyTable& out) {
         const FactorCurve& curve = ch.keys[k].curve;
         const int coord = ch.target.coord;
-        out.value.resize(coords_.size());
-        if (jacobians_) out.slope.resize(coords_.size());
+        out.value = impl_->cache->buffer();
+        if (jacobians_) out.slope = impl_->cache->buffer();
+        const auto& key_solved = impl_->key_solved;
+        const int g = static_cast<std::size_t>(c) < key_solved.size() &&
+                              static_cast<std::size_t>(k) < key_solved[c].size()
+                          ? key_solved[c][k]
+                          : -1;
+        if (g >= 0) {
+          // evaluate() from the shared solve: the same t, so the same doubles.
+          const double* ts = solvedParameters(g);
+          Impl::forRange(impl_->table_arena.get(), coords_.size(),
+                         [&](std::size_t b, std::size_t e) {
+                           curve.valuesAtParameters(std::span(ts + b, e - b),
+                                                    std::span(out.value.get() + b, e - b));
+                           if (!jacobians_) return;
+                           for (std::size_t i = b; i < e; ++i)
+                             out.slope[i] = curve.evaluateSolved(coords_[i][coord], ts[i]).slope;
+                         });
+          return;
+        }
         Impl::forRange(impl_->table_arena.get(), coords_.size(), [&](std::size_t b, std::size_t e) {
           for (std::size_t i = b; i < e; ++i) {
             const CurveSample cs = curve.evaluate(coords_[i][coord]);
@@ -260,8 +437,8 @@ void Deformer::planFrame(double frame, bool jacobians, FramePlan& plan) const {
     };
     for (int i = 0; i < src.blend.count; ++i) {
       const KeyTable* t = table(src.blend.key[i]);
-      src.v[i] = t->value.data();
-      src.sl[i] = jacobians ? t->slope.data() : nullptr;
+      src.v[i] = t->value.get();
+      src.sl[i] = jacobians ? t->slope.get() : nullptr;
     }
   }
   if (!jacobians) planLanes(plan);

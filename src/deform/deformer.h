@@ -70,11 +70,17 @@ class Deformer {
   bool vectorised(double frame) const;
   // How many key tables have been computed so far (each once unless evicted and needed again).
   std::size_t tablesBuilt() const;
+  // How many parameter solves the key tables share (key curves grouped by sharesParameter).
+  std::size_t sharedSolves() const;
 
  private:
   struct FramePlan;
   struct Impl;
   void planFrame(double frame, bool jacobians, FramePlan& plan) const;
+  // Groups the key curves that share a parameter solve (Impl::solved); returns the groups.
+  std::size_t shareSolves();
+  // Group |g|'s solved parameter at every vertex, solved on first use.
+  const double* solvedParameters(int g) const;
   // Sets plan.lanes (and plan.lane_frame) when the vector kernel covers the frame.
   void planLanes(FramePlan& plan) const;
   template <bool kJacobian>

@@ -2,7 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "core/error.h"
 #include "nurbs/basis.h"
@@ -78,6 +83,8 @@ FactorCurve FactorCurve::build(const CurveSpec& spec, const std::string& where) 
            "the knots of a \"values\" curve must run from 0 to 1 (its parameter is the "
            "coordinate)");
   }
+  c.weighted_values_.resize(count);
+  for (size_t i = 0; i < count; ++i) c.weighted_values_[i] = c.weights_[i] * c.values_[i];
   if (points) {
     // The solve's table. A sample whose computed s does not exceed the previous one (spans so
     // flat that rounding wins) is left out: the table must stay sorted to bracket.
@@ -182,11 +189,29 @@ FactorCurve::ParamSample FactorCurve::atParameter(double t) const {
   return r;
 }
 
-FactorCurve::Solved FactorCurve::solve(double s) const {
+double FactorCurve::abscissaAt(double t) const {
+  // atParameter's s = Σ w_i s_i N_i / Σ w_i N_i, term by term in its order; the basis values
+  // are the same without their derivatives.
+  const int p = degree_;
+  const int n = static_cast<int>(values_.size()) - 1;
+  const int span = findSpan(n, p, t, knots_);
+  double nv[kMaxDegree + 1];
+  basisFunctions(span, t, p, knots_, std::span<double>(nv, p + 1), {});
+  double w = 0, ws = 0;
+  for (int j = 0; j <= p; ++j) {
+    const int i = span - p + j;
+    const double wi = weights_[i];
+    w += wi * nv[j];
+    ws += wi * abscissas_[i] * nv[j];
+  }
+  return ws / w;
+}
+
+FactorCurve::Solved FactorCurve::solve(double s, bool sample) const {
   double lo = knots_.front(), hi = knots_.back();
   const double s0 = abscissas_.front(), sn = abscissas_.back();
-  if (s <= s0) return {lo, atParameter(lo)};
-  if (s >= sn) return {hi, atParameter(hi)};
+  if (s <= s0) return {lo, sample ? atParameter(lo) : ParamSample{}};
+  if (s >= sn) return {hi, sample ? atParameter(hi) : ParamSample{}};
   // The samples around s bracket t (a bracket of the computed s(t), as the table is sorted);
   // where s falls outside the table's first or last sample, the bracket runs to the range's end.
   const std::size_t count = sample_s_.size();
@@ -237,6 +262,9 @@ FactorCurve::Solved FactorCurve::solve(double s) const {
   Solved best{t, {}};
   double best_err = std::numeric_limits<double>::infinity();
   double last_width = hi - lo;
+  // Without the sample asked for, the first check needs s(t) alone: computed as atParameter
+  // computes it, so when it passes, t is the answer the loop below would give.
+  if (!sample && std::fabs(abscissaAt(t) - s) <= tol) return {t, {}};
   for (int iter = 0; iter < 400; ++iter) {
     const ParamSample ps = atParameter(t);
     const double err = ps.s - s;
@@ -263,7 +291,103 @@ FactorCurve::Solved FactorCurve::solve(double s) const {
 }
 
 double FactorCurve::solveParameter(double s) const {
-  return solve(s).t;
+  return solve(s, false).t;
+}
+
+namespace {
+
+bool sameBits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+}
+
+// One parameter: atParameter's f = Σ w_i f_i N_i / Σ w_i N_i, term by term in its order (w_i f_i
+// formed first, as there).
+template <int P>
+double valueOf(double t, int n, std::span<const double> knots, const double* weights,
+               const double* weighted_values) {
+  const int span = findSpan(n, P, t, knots);
+  double nv[P + 1];
+  basis_detail::basisFunctionsOf<P>(span, t, knots.data(), nv, nullptr);
+  double w = 0, wf = 0;
+  for (int j = 0; j <= P; ++j) {
+    const int i = span - P + j;
+    w += weights[i] * nv[j];
+    wf += weighted_values[i] * nv[j];
+  }
+  return wf / w;
+}
+
+// valueOf for many parameters, two at a time in SSE2 lanes (the x86-64 baseline): each lane
+// does basisFunctionsOf's and valueOf's operations in their order, with IEEE results per
+// lane, so the doubles are the same; the divisions, most of the cost, go two by two.
+template <int P>
+void valuesOf(std::span<const double> ts, double* out, int n, std::span<const double> knots,
+              const double* weights, const double* weighted_values) {
+  std::size_t k = 0;
+#if defined(__SSE2__)
+  const double* kn = knots.data();
+  for (; k + 2 <= ts.size(); k += 2) {
+    const int s0 = findSpan(n, P, ts[k], knots), s1 = findSpan(n, P, ts[k + 1], knots);
+    const __m128d t = _mm_loadu_pd(ts.data() + k);
+    __m128d ndu[P + 1][P + 1];
+    __m128d left[P + 1], right[P + 1];
+    ndu[0][0] = _mm_set1_pd(1.0);
+    for (int j = 1; j <= P; ++j) {
+      left[j] = _mm_sub_pd(t, _mm_set_pd(kn[s1 + 1 - j], kn[s0 + 1 - j]));
+      right[j] = _mm_sub_pd(_mm_set_pd(kn[s1 + j], kn[s0 + j]), t);
+      __m128d saved = _mm_setzero_pd();
+      for (int r = 0; r < j; ++r) {
+        ndu[j][r] = _mm_add_pd(right[r + 1], left[j - r]);
+        const __m128d temp = _mm_div_pd(ndu[r][j - 1], ndu[j][r]);
+        ndu[r][j] = _mm_add_pd(saved, _mm_mul_pd(right[r + 1], temp));
+        saved = _mm_mul_pd(left[j - r], temp);
+      }
+      ndu[j][j] = saved;
+    }
+    __m128d w = _mm_setzero_pd(), wf = _mm_setzero_pd();
+    for (int j = 0; j <= P; ++j) {
+      const int i0 = s0 - P + j, i1 = s1 - P + j;
+      w = _mm_add_pd(w, _mm_mul_pd(_mm_set_pd(weights[i1], weights[i0]), ndu[j][P]));
+      wf = _mm_add_pd(wf,
+                      _mm_mul_pd(_mm_set_pd(weighted_values[i1], weighted_values[i0]), ndu[j][P]));
+    }
+    _mm_storeu_pd(out + k, _mm_div_pd(wf, w));
+  }
+#endif
+  for (; k < ts.size(); ++k) out[k] = valueOf<P>(ts[k], n, knots, weights, weighted_values);
+}
+
+}  // namespace
+
+bool FactorCurve::sharesParameter(const FactorCurve& other) const {
+  return degree_ == other.degree_ && sameBits(knots_, other.knots_) &&
+         sameBits(weights_, other.weights_) && sameBits(abscissas_, other.abscissas_);
+}
+
+void FactorCurve::valuesAtParameters(std::span<const double> t, std::span<double> out) const {
+  const int n = static_cast<int>(values_.size()) - 1;
+  const double* w = weights_.data();
+  const double* wv = weighted_values_.data();
+  static_assert(kMaxDegree == 5, "one case per degree below");
+  switch (degree_) {
+    case 1:
+      return valuesOf<1>(t, out.data(), n, knots_, w, wv);
+    case 2:
+      return valuesOf<2>(t, out.data(), n, knots_, w, wv);
+    case 3:
+      return valuesOf<3>(t, out.data(), n, knots_, w, wv);
+    case 4:
+      return valuesOf<4>(t, out.data(), n, knots_, w, wv);
+    default:
+      return valuesOf<5>(t, out.data(), n, knots_, w, wv);
+  }
+}
+
+CurveSample FactorCurve::evaluateSolved(double s, double t) const {
+  const bool outside = s < abscissas_.front() || s > abscissas_.back();
+  const ParamSample ps = atParameter(t);
+  return {ps.f, outside ? 0.0 : ps.df / ps.ds};
 }
 
 CurveSample FactorCurve::evaluate(double s) const {
@@ -274,7 +398,7 @@ CurveSample FactorCurve::evaluate(double s) const {
     return {ps.f, outside ? 0.0 : ps.df};
   }
   const bool outside = s < abscissas_.front() || s > abscissas_.back();
-  const ParamSample ps = solve(s).at;
+  const ParamSample ps = solve(s, true).at;
   return {ps.f, outside ? 0.0 : ps.df / ps.ds};
 }
 
