@@ -4,6 +4,7 @@ add_library(fcd_core STATIC
   frame_number.cpp
   file_read.cpp
   geometry.cpp
+  memory_pages.cpp
   nearest.cpp
 )
 target_include_directories(fcd_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${FCD_GENERATED_DIR})

@@ -37,11 +37,6 @@ class MappedFile {
   std::size_t size_ = 0;
 };
 
-// Asks the kernel to back the untouched memory [data, data + bytes) with 2 MB pages where it
-// can (transparent huge pages in madvise mode): a large buffer then costs a page fault per 2 MB
-// instead of per 4 KB when it is first written.
-void adviseHugePages(const void* data, std::size_t bytes);
-
 // All of |in| (standard input), held to |max_bytes|: throws fcd::Error (DataInvalid) naming
 // |label| and the limit past it, (InputMissing) on a read error.
 std::string readStream(std::istream& in, const std::string& label, std::uint64_t max_bytes);

@@ -13,10 +13,7 @@
 #include <mutex>
 #include <new>
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
-
+#include "core/memory_pages.h"
 #include "deform/lattice.h"
 
 namespace fcd {
@@ -49,9 +46,7 @@ Buffer allocateBuffer(std::size_t count) {
   const std::size_t bytes = bufferBytes(count);
   if (bytes < kHugePage) return Buffer(static_cast<double*>(std::malloc(bytes)));
   void* p = std::aligned_alloc(kHugePage, bytes);
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  if (p) madvise(p, bytes, MADV_HUGEPAGE);  // advice only: 4 KB pages when refused
-#endif
+  if (p) adviseHugePages(p, bytes);
   return Buffer(static_cast<double*>(p));
 }
 

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "core/cancel.h"
+#include "core/memory_pages.h"
 #include "deform/deformer.h"
 #include "deform/normals.h"
 #include "job/output_checks.h"
@@ -45,13 +46,14 @@ void runFrameLoop(const JobPlan& plan, const DeformOptions& o, const std::vector
                            .kernel = o.kernel},
                           diag);
   std::vector<FrameSlot> slots(workers);
-  for (FrameSlot& s : slots) {
-    s.positions.resize(plan.rest.positions.size());
-    s.normals.resize(plan.rest.normals.size());
-    s.jacobians.resize(plan.analytic ? plan.rest.positions.size() : 0);
-  }
   auto work = [&](FrameSlot& s, std::size_t index) {
     const auto t0 = std::chrono::steady_clock::now();
+    if (s.positions.size() != plan.rest.positions.size()) {
+      // Each slot is sized by the thread that fills it, the frames' buffers side by side.
+      sizeOnHugePages(s.positions, plan.rest.positions.size());
+      sizeOnHugePages(s.normals, plan.rest.normals.size());
+      sizeOnHugePages(s.jacobians, plan.analytic ? plan.rest.positions.size() : 0);
+    }
     s.index = index;
     s.frame = plan.frames[index];
     computeFrame(plan, o, deformer, s);

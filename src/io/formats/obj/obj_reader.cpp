@@ -30,6 +30,7 @@
 
 #include "core/error.h"
 #include "core/file_read.h"
+#include "core/memory_pages.h"
 #include "io/formats/obj/obj.h"
 #include "io/formats/obj/obj_parse.h"
 #include "io/mesh_limits.h"
@@ -332,16 +333,6 @@ std::vector<std::size_t> chunkStarts(std::string_view text, std::size_t chunk_by
   return starts;
 }
 
-// |v| with |n| elements, allocated once; its memory advised to huge pages before the first
-// touch (the zeroing would otherwise fault every 4 KB).
-template <typename T>
-void sized(std::vector<T>& v, std::size_t n) {
-  v.clear();
-  v.reserve(n);
-  adviseHugePages(v.data(), n * sizeof(T));
-  v.resize(n);
-}
-
 }  // namespace
 
 Mesh parseObj(std::string_view text, const std::string& label, Diagnostics& diag,
@@ -358,11 +349,11 @@ Mesh parseObj(std::string_view text, const std::string& label, Diagnostics& diag
   checkObjSize(total, label);
 
   Mesh mesh;
-  sized(mesh.positions, total.positions);
-  sized(mesh.normals, total.normals);
-  sized(mesh.texcoords, total.texcoords);
-  sized(mesh.corners, total.corners);
-  sized(mesh.face_offsets, total.faces + 1);
+  sizeOnHugePages(mesh.positions, total.positions);
+  sizeOnHugePages(mesh.normals, total.normals);
+  sizeOnHugePages(mesh.texcoords, total.texcoords);
+  sizeOnHugePages(mesh.corners, total.corners);
+  sizeOnHugePages(mesh.face_offsets, total.faces + 1);
   std::vector<ChunkResult> results(chunks);
   tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t i) {
     try {

@@ -13,6 +13,7 @@
 
 #include "core/file_read.h"
 #include "core/frame_number.h"
+#include "core/memory_pages.h"
 #include "io/common_options.h"
 #include "io/formats/obj/obj.h"
 #include "io/number_format.h"

@@ -10,8 +10,8 @@
 #include <cstring>
 #include <numeric>
 
+#include "core/memory_pages.h"
 #include "io/byte_order.h"
-#include "io/formats/ply/huge_pages.h"
 #include "io/formats/ply/ply_fans.h"
 #include "io/mesh_limits.h"
 

@@ -9,7 +9,7 @@
 #include <memory>
 #include <utility>
 
-#include "io/formats/ply/huge_pages.h"
+#include "core/memory_pages.h"
 
 namespace fcd {
 

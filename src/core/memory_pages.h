@@ -1,6 +1,7 @@
-// Large arrays the PLY reader fills at once, backed by 2 MB pages where the kernel offers them
-// (core/file_read's adviseHugePages): on this kind of virtual machine a 4 KB page fault costs
-// about 4 us, and a 500k-vertex mesh's arrays take some 20,000 of them, more than the reading.
+// Advice on how memory is backed: large buffers a reader or a table fills at once. On this
+// kind of virtual machine a 4 KB page fault costs about 4 us, and a 500k-vertex mesh's arrays
+// take some 20,000 of them, more than the reading itself. Only advice: the contents are the
+// same either way, and where the kernel refuses nothing changes but the speed.
 #pragma once
 
 #include <sys/mman.h>
@@ -10,9 +11,12 @@
 #include <string_view>
 #include <vector>
 
-#include "core/file_read.h"
-
 namespace fcd {
+
+// Asks the kernel to back the untouched memory [data, data + bytes) with 2 MB pages where it
+// can (transparent huge pages in madvise mode): a large buffer then costs a page fault per 2 MB
+// instead of per 4 KB when it is first written.
+void adviseHugePages(const void* data, std::size_t bytes);
 
 // Asks for huge pages over |bytes| at |data| (memory about to be filled, untouched), then maps
 // all of it in one call (MADV_POPULATE_WRITE, Linux 5.14): the 4 KB pages at its ends, outside
@@ -34,6 +38,16 @@ template <typename T>
 void reserveOnHugePages(std::vector<T>& v, std::size_t n) {
   v.reserve(n);
   prepareForWriting(v.data(), n * sizeof(T));
+}
+
+// |v| resized to |n| elements (zeroed), its memory advised to huge pages before the zeroing
+// first touches it.
+template <typename T>
+void sizeOnHugePages(std::vector<T>& v, std::size_t n) {
+  v.clear();
+  v.reserve(n);
+  adviseHugePages(v.data(), n * sizeof(T));
+  v.resize(n);
 }
 
 // Maps the pages of |bytes| (a mapped file) in one call rather than a fault per few pages as a
