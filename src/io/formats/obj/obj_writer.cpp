@@ -11,7 +11,6 @@
 #include <thread>
 #include <vector>
 
-#include "core/file_read.h"
 #include "core/frame_number.h"
 #include "core/memory_pages.h"
 #include "io/common_options.h"
@@ -156,23 +155,8 @@ class ObjEncoder final : public FrameEncoder {
     // The blocks of texture coordinates, then those of faces, formatted on every core.
     tbb::parallel_for(size_t{0}, texcoords_.size() + faces_.size(), [&](size_t task) {
       if (task < texcoords_.size()) {
-        const size_t begin = task * kTexcoordsPerBlock,
-                     end = std::min(nt, begin + kTexcoordsPerBlock);
-        Block& b = texcoords_[task];
-        char* const base = allocate(b, (end - begin) * static_cast<size_t>(5 + 2 * kShortestMax));
-        char* p = base;
-        for (size_t i = begin; i < end; ++i) {
-          const Vec2& t = rest_.texcoords[i];
-          *p++ = 'v';
-          *p++ = 't';
-          *p++ = ' ';
-          p = writeShortest(p, t.x);
-          *p++ = ' ';
-          p = writeShortest(p, t.y);
-          *p++ = '\n';
-        }
-        b.size = static_cast<size_t>(p - base);
-        return;
+        const size_t begin = task * kTexcoordsPerBlock;
+        return formatTexcoords(texcoords_[task], begin, std::min(nt, begin + kTexcoordsPerBlock));
       }
       const size_t block = task - texcoords_.size();
       const size_t begin = block * faces_per_block, end = std::min(faces, begin + faces_per_block);
@@ -190,38 +174,62 @@ class ObjEncoder final : public FrameEncoder {
                : std::max(s_begin,
                           static_cast<size_t>(std::lower_bound(sts.begin(), sts.end(), end, after) -
                                               sts.begin()));
-      size_t max_bytes = 0;
-      for (size_t k = s_begin; k < s_end; ++k) max_bytes += sts[k].text.size() + 1;
-      const size_t corners = rest_.face_offsets[end] - rest_.face_offsets[begin];
-      max_bytes += 2 * (end - begin) + corner_max * corners;
-      Block& b = faces_[block];
-      char* const base = allocate(b, std::max<size_t>(max_bytes, 1));
-      char* p = base;
-      size_t k = s_begin;
-      const auto statement = [&p](const MeshStatement& st) {
-        std::memcpy(p, st.text.data(), st.text.size());
-        p += st.text.size();
-        *p++ = '\n';
-      };
-      for (size_t f = begin; f < end; ++f) {
-        for (; k < s_end && sts[k].before_face <= f; ++k) statement(sts[k]);
-        *p++ = 'f';
-        for (uint32_t c = rest_.face_offsets[f]; c < rest_.face_offsets[f + 1]; ++c) {
-          const Corner& corner = rest_.corners[c];
-          *p++ = ' ';
-          p = writeUint(p, static_cast<uint64_t>(corner.v) + 1);
-          if (corner.vt >= 0 || corner.vn >= 0) *p++ = '/';
-          if (corner.vt >= 0) p = writeUint(p, static_cast<uint64_t>(corner.vt) + 1);
-          if (corner.vn >= 0) {
-            *p++ = '/';
-            p = writeUint(p, static_cast<uint64_t>(corner.vn) + 1);
-          }
-        }
-        *p++ = '\n';
-      }
-      for (; k < s_end; ++k) statement(sts[k]);
-      b.size = static_cast<size_t>(p - base);
+      formatFaces(faces_[block], begin, end, s_begin, s_end, corner_max);
     });
+  }
+
+  // The "vt" lines of texture coordinates [begin, end).
+  void formatTexcoords(Block& b, size_t begin, size_t end) const {
+    char* const base = allocate(b, (end - begin) * static_cast<size_t>(5 + 2 * kShortestMax));
+    char* p = base;
+    for (size_t i = begin; i < end; ++i) {
+      const Vec2& t = rest_.texcoords[i];
+      *p++ = 'v';
+      *p++ = 't';
+      *p++ = ' ';
+      p = writeShortest(p, t.x);
+      *p++ = ' ';
+      p = writeShortest(p, t.y);
+      *p++ = '\n';
+    }
+    b.size = static_cast<size_t>(p - base);
+  }
+
+  // The "f" lines of faces [begin, end), with the statements [s_begin, s_end) among them, each
+  // just before the face it precedes; a corner takes at most |corner_max| bytes.
+  void formatFaces(Block& b, size_t begin, size_t end, size_t s_begin, size_t s_end,
+                   size_t corner_max) const {
+    const auto& sts = rest_.statements;
+    size_t max_bytes = 0;
+    for (size_t k = s_begin; k < s_end; ++k) max_bytes += sts[k].text.size() + 1;
+    const size_t corners = rest_.face_offsets[end] - rest_.face_offsets[begin];
+    max_bytes += 2 * (end - begin) + corner_max * corners;
+    char* const base = allocate(b, std::max<size_t>(max_bytes, 1));
+    char* p = base;
+    size_t k = s_begin;
+    const auto statement = [&p](const MeshStatement& st) {
+      std::memcpy(p, st.text.data(), st.text.size());
+      p += st.text.size();
+      *p++ = '\n';
+    };
+    for (size_t f = begin; f < end; ++f) {
+      for (; k < s_end && sts[k].before_face <= f; ++k) statement(sts[k]);
+      *p++ = 'f';
+      for (uint32_t c = rest_.face_offsets[f]; c < rest_.face_offsets[f + 1]; ++c) {
+        const Corner& corner = rest_.corners[c];
+        *p++ = ' ';
+        p = writeUint(p, static_cast<uint64_t>(corner.v) + 1);
+        if (corner.vt >= 0 || corner.vn >= 0) *p++ = '/';
+        if (corner.vt >= 0) p = writeUint(p, static_cast<uint64_t>(corner.vt) + 1);
+        if (corner.vn >= 0) {
+          *p++ = '/';
+          p = writeUint(p, static_cast<uint64_t>(corner.vn) + 1);
+        }
+      }
+      *p++ = '\n';
+    }
+    for (; k < s_end; ++k) statement(sts[k]);
+    b.size = static_cast<size_t>(p - base);
   }
 
   void waitForFixedParts() const {
