@@ -26,12 +26,12 @@ inline constexpr double kMinRelativeSpacing = 1e-9;
 
 // The curve as written in a description, before checking. Empty |knots|/|weights| mean
 // "default" (uniform clamped, all 1). Empty |abscissas| means the values form.
-struct CurveSpec {
+struct CurveSpec {  // (members initialised, so that a designated initializer may omit any)
   int degree = 3;
-  std::vector<double> abscissas;
-  std::vector<double> values;
-  std::vector<double> weights;
-  std::vector<double> knots;
+  std::vector<double> abscissas = {};
+  std::vector<double> values = {};
+  std::vector<double> weights = {};
+  std::vector<double> knots = {};
 };
 
 struct CurveSample {

@@ -4,21 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include "support/curves.h"
 #include "support/reference.h"
 
 namespace fcd {
 namespace {
-
-FactorCurve curve(std::vector<double> f, int p = 3, std::vector<double> w = {},
-                  std::vector<double> x = {}, std::vector<double> k = {}) {
-  CurveSpec s;
-  s.degree = p;
-  s.values = std::move(f);
-  s.weights = std::move(w);
-  s.abscissas = std::move(x);
-  s.knots = std::move(k);
-  return FactorCurve::build(s, "t.json: /c");
-}
 
 Channel channel(std::vector<Key> keys) {
   Channel c;
@@ -30,8 +20,9 @@ Channel channel(std::vector<Key> keys) {
 const FrameRange kRange{1, 48, 1};
 
 TEST(KeyBlend, LinearWeightsBetweenKeysAndHoldOutside) {
-  const Channel c =
-      channel({{1, curve({1, 1, 1, 1})}, {10, curve({1, 2, 3, 4})}, {20, curve({0, 0, 0, 1})}});
+  const Channel c = channel({{1, test::curve({.degree = 3, .values = {1, 1, 1, 1}})},
+                             {10, test::curve({.degree = 3, .values = {1, 2, 3, 4}})},
+                             {20, test::curve({.degree = 3, .values = {0, 0, 0, 1}})}});
   KeyBlend b = keyBlendAt(c, 4, kRange);
   EXPECT_EQ(b.key[0], 0);
   EXPECT_EQ(b.key[1], 1);
@@ -60,8 +51,12 @@ TEST(KeyBlend, LinearWeightsBetweenKeysAndHoldOutside) {
 
 TEST(KeyBlend, SampleIsTheMethodsBlendOfKeyCurves) {
   // Different abscissas and weights: the blend is of curve values, whatever the control points.
-  const FactorCurve f1 = curve({0, 1, 0.5, 2}, 3, {1, 2, 1, 1}, {0, 0.3, 0.6, 1});
-  const FactorCurve f2 = curve({1, -1, 2}, 2, {1, 5, 1}, {-0.2, 0.5, 1.2});
+  const FactorCurve f1 = test::curve({.degree = 3,
+                                      .abscissas = {0, 0.3, 0.6, 1},
+                                      .values = {0, 1, 0.5, 2},
+                                      .weights = {1, 2, 1, 1}});
+  const FactorCurve f2 = test::curve(
+      {.degree = 2, .abscissas = {-0.2, 0.5, 1.2}, .values = {1, -1, 2}, .weights = {1, 5, 1}});
   const Channel c = channel({{5, f1}, {25, f2}});
   for (double t : {5.0, 7.0, 12.5, 24.0, 25.0})
     for (int i = 0; i <= 20; ++i) {
@@ -76,7 +71,9 @@ TEST(KeyBlend, SampleIsTheMethodsBlendOfKeyCurves) {
 }
 
 TEST(KeyBlend, StepHoldsTheEarlierKey) {
-  Channel c = channel({{1, curve({1, 1}, 1)}, {10, curve({2, 2}, 1)}, {20, curve({3, 3}, 1)}});
+  Channel c = channel({{1, test::curve({.degree = 1, .values = {1, 1}})},
+                       {10, test::curve({.degree = 1, .values = {2, 2}})},
+                       {20, test::curve({.degree = 1, .values = {3, 3}})}});
   c.interpolation = Interpolation::Step;
   const std::pair<double, double> expect[] = {{0, 1},  {1, 1},    {9.99, 1}, {10, 2},
                                               {15, 2}, {19.5, 2}, {20, 3},   {99, 3}};
@@ -92,12 +89,15 @@ TEST(KeyBlend, BlendOfCurvesEqualsCurveOfBlendedControlPoints) {
   const std::vector<double> x{-0.1, 0.2, 0.5, 0.55, 1.3};
   for (bool points : {false, true}) {
     const std::vector<double> xs = points ? x : std::vector<double>{};
-    const Channel c = channel({{1, curve(a, 3, w, xs, k)}, {48, curve(b, 3, w, xs, k)}});
+    const Channel c = channel(
+        {{1, test::curve({.degree = 3, .abscissas = xs, .values = a, .weights = w, .knots = k})},
+         {48, test::curve({.degree = 3, .abscissas = xs, .values = b, .weights = w, .knots = k})}});
     for (double t : {1.0, 2.0, 17.0, 30.5, 47.0, 48.0}) {
       const double alpha = (t - 1) / 47;
       std::vector<double> blended(a.size());
       for (size_t i = 0; i < a.size(); ++i) blended[i] = (1 - alpha) * a[i] + alpha * b[i];
-      const FactorCurve direct = curve(blended, 3, w, xs, k);
+      const FactorCurve direct =
+          test::curve({.degree = 3, .abscissas = xs, .values = blended, .weights = w, .knots = k});
       const KeyBlend kb = keyBlendAt(c, t, kRange);
       for (int i = -4; i <= 44; ++i) {
         const double s = i / 40.0;
@@ -110,8 +110,8 @@ TEST(KeyBlend, BlendOfCurvesEqualsCurveOfBlendedControlPoints) {
 }
 
 TEST(KeyBlend, ValuesTimeCurveSpansTheFrameRange) {
-  Channel c = channel({{1, curve({1, 1}, 1)}});
-  c.time_curve = curve({0, 1}, 1);
+  Channel c = channel({{1, test::curve({.degree = 1, .values = {1, 1}})}});
+  c.time_curve = test::curve({.degree = 1, .values = {0, 1}});
   c.amplitude = 3;
   EXPECT_DOUBLE_EQ(timeFactor(c, 1, kRange), 0.0);
   EXPECT_DOUBLE_EQ(timeFactor(c, 48, kRange), 1.0);
@@ -129,10 +129,10 @@ TEST(KeyBlend, WattSpaceTimeFormEqualsKeyedCurvesAtTheKeys) {
   const double theta0 = 30;
   const std::vector<double> fw{0.0, 0.1, 0.4, 1.0};  // f(w), cubic Bezier; f(0) = 0
   const std::vector<double> tx{1, 12, 24, 36, 48}, ty{0, 1, 0, 1, 0}, tw(5, 1.0);
-  Channel watt = channel({{1, curve(fw)}});
+  Channel watt = channel({{1, test::curve({.degree = 3, .values = fw})}});
   watt.target = *parseTarget("Ry(w)");
   watt.amplitude = theta0;
-  watt.time_curve = curve(ty, 2, {}, tx);
+  watt.time_curve = test::curve({.degree = 2, .abscissas = tx, .values = ty});
   const auto tk = test::refUniformKnots(5, 2);
 
   const std::vector<double> key_frames{1, 5, 12, 18.5, 24, 30, 36, 47, 48};
@@ -141,7 +141,7 @@ TEST(KeyBlend, WattSpaceTimeFormEqualsKeyedCurvesAtTheKeys) {
     const double k = test::refPointsCurve(tx, ty, tw, 2, tk, t);  // f(t), independently
     std::vector<double> scaled;
     for (double v : fw) scaled.push_back(k * theta0 * v);
-    keys.push_back({t, curve(scaled)});
+    keys.push_back({t, test::curve({.degree = 3, .values = scaled})});
   }
   Channel keyed = channel(std::move(keys));
   keyed.target = watt.target;

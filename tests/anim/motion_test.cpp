@@ -17,6 +17,7 @@
 #include "anim/motion_warnings.h"
 #include "core/error.h"
 #include "deform/deformer.h"
+#include "support/reference.h"
 
 namespace fcd {
 namespace {
@@ -283,13 +284,9 @@ TEST(Motion, JacobiansOfTravellingChannelsMatchFiniteDifferences) {
       ++checked;
       const double h = 1e-6;
       for (int k = 0; k < 3; ++k) {
-        Vec3 lo = rest[i], hi = rest[i];
-        lo[k] -= h;
-        hi[k] += h;
-        const Vec3 a1 = deformer.deformPoint(t, lo, nullptr),
-                   b1 = deformer.deformPoint(t, hi, nullptr);
-        for (int r = 0; r < 3; ++r)
-          ASSERT_NEAR(J[i].m[r][k], (b1[r] - a1[r]) / (2 * h), 1e-5) << t << " " << i;
+        const Vec3 fd = test::centralDifference(
+            [&](Vec3 q) { return deformer.deformPoint(t, q, nullptr); }, rest[i], k, h);
+        for (int r = 0; r < 3; ++r) ASSERT_NEAR(J[i].m[r][k], fd[r], 1e-5) << t << " " << i;
       }
     }
   }

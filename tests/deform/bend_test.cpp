@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "deform/combine.h"
+#include "support/curves.h"
 #include "support/reference.h"
 
 namespace fcd {
@@ -17,17 +18,6 @@ namespace {
 
 using test::degrees;
 constexpr double kPi = std::numbers::pi;
-
-FactorCurve curve(int degree, std::vector<double> values, std::vector<double> abscissas = {},
-                  std::vector<double> weights = {}, std::vector<double> knots = {}) {
-  CurveSpec s;
-  s.degree = degree;
-  s.values = std::move(values);
-  s.abscissas = std::move(abscissas);
-  s.weights = std::move(weights);
-  s.knots = std::move(knots);
-  return FactorCurve::build(s, "t.json: /c");
-}
 
 // One key per curve, at frames 1, 11, 21, ...
 Channel channel(std::vector<FactorCurve> curves) {
@@ -100,10 +90,14 @@ TEST(Bend, ConstantCurvatureIsBlendersCircularArc) {
     const DomainMap map = domain(origin, extent, {pivot_s, 0.3, 0.6}, kPi / 180);
     // θ = factor · (x − pivot), in degrees, as three forms of the same line.
     const double t0 = -turn * pivot_s * 180 / kPi, t1 = turn * (1 - pivot_s) * 180 / kPi;
-    const Channel values = channel({curve(1, {t0, 0.5 * (t0 + t1), t1})});
-    const Channel points = channel({curve(1, {t0, t1}, {0.0, 1.0}, {0.2, 5.0})});
+    const Channel values =
+        channel({test::curve({.degree = 1, .values = {t0, 0.5 * (t0 + t1), t1}})});
+    const Channel points = channel({test::curve(
+        {.degree = 1, .abscissas = {0.0, 1.0}, .values = {t0, t1}, .weights = {0.2, 5.0}})});
     // Two keys blended half and half: (2θ − g) / 2 + g / 2.
-    const Channel blended = channel({curve(1, {2 * t0 - 30, 2 * t1 + 50}), curve(1, {30, -50})});
+    const Channel blended =
+        channel({test::curve({.degree = 1, .values = {2 * t0 - 30, 2 * t1 + 50}}),
+                 test::curve({.degree = 1, .values = {30, -50}})});
     const KeyBlend half = KeyBlend::pair(0, 1, 0.5, 0.5);
     const BendFrame frames[] = {BendFrame(2, 0, values, kFirstKey, map),
                                 BendFrame(2, 0, points, kFirstKey, map),
@@ -125,7 +119,8 @@ TEST(Bend, FullTurnClosesTheSpineIntoACircle) {
   // One span, and 64 spans of 1/64 turn each (small enough for the series form of sinc).
   std::vector<double> fine;
   for (int k = 0; k <= 64; ++k) fine.push_back(360.0 * k / 64);
-  const Channel one = channel({curve(1, {0, 360})}), many = channel({curve(1, fine)});
+  const Channel one = channel({test::curve({.degree = 1, .values = {0, 360}})}),
+                many = channel({test::curve({.degree = 1, .values = fine})});
   for (const Channel* c : {&one, &many})
     for (const Pair& pair : kPairs) {
       const std::string what = pairName(pair) + (c == &one ? " one span" : " 64 spans");
@@ -171,8 +166,9 @@ double spineLength(const BendFrame& bend, const DomainMap& map, int coord, doubl
 TEST(Bend, SpineKeepsItsLengthForACubicBlend) {
   const Vec3 extent{1.5, 2, 4};
   const DomainMap map = domain({0, 0, -2}, extent, {0.3, 0.6, 0.45}, kPi / 180);
-  Channel c = channel({curve(3, {0, 40, -30, 90, 120, 60}), curve(3, {10, -50, 80, 20, -40, 150}),
-                       curve(3, {0, 0, 0, 0})});
+  Channel c = channel({test::curve({.degree = 3, .values = {0, 40, -30, 90, 120, 60}}),
+                       test::curve({.degree = 3, .values = {10, -50, 80, 20, -40, 150}}),
+                       test::curve({.degree = 3, .values = {0, 0, 0, 0}})});
   c.amplitude = 1.5;
   const KeyBlend blend = keyBlendAt(c, 7.5, {1, 48, 1});
   ASSERT_EQ(blend.key[1], 1);
@@ -214,8 +210,8 @@ TEST(Bend, QuadratureOfALinearAngleMatchesTheClosedForm) {
   const std::vector<double> knots{0, 0, 0, 0.2, 0.45, 0.7, 1, 1, 1};
   std::vector<double> quadratic;
   for (int i = 0; i < 6; ++i) quadratic.push_back(a + b * 0.5 * (knots[i + 1] + knots[i + 2]));
-  const Channel c2 = channel({curve(2, quadratic, {}, {}, knots)});
-  const Channel c1 = channel({curve(1, {a, a + b})});
+  const Channel c2 = channel({test::curve({.degree = 2, .values = quadratic, .knots = knots})});
+  const Channel c1 = channel({test::curve({.degree = 1, .values = {a, a + b}})});
   for (const Pair& pair : kPairs) {
     const BendFrame closed(pair.axis, pair.coord, c1, kFirstKey, map);
     const BendFrame quad(pair.axis, pair.coord, c2, kFirstKey, map);
@@ -232,8 +228,10 @@ TEST(Bend, QuadratureOfALinearAngleMatchesTheClosedForm) {
   const std::vector<double> xs{0.1, 0.3, 0.35, 0.6, 0.9};
   std::vector<double> ys;
   for (double x : xs) ys.push_back(a + b * x);
-  const Channel p3 = channel({curve(3, ys, xs, {1, 3, 0.5, 2, 1})});
-  const Channel p1 = channel({curve(1, {a + b * 0.1, a + b * 0.9}, {0.1, 0.9})});
+  const Channel p3 = channel(
+      {test::curve({.degree = 3, .abscissas = xs, .values = ys, .weights = {1, 3, 0.5, 2, 1}})});
+  const Channel p1 = channel(
+      {test::curve({.degree = 1, .abscissas = {0.1, 0.9}, .values = {a + b * 0.1, a + b * 0.9}})});
   for (const Pair& pair : kPairs) {
     const BendFrame closed(pair.axis, pair.coord, p1, kFirstKey, map);
     const BendFrame quad(pair.axis, pair.coord, p3, kFirstKey, map);
@@ -267,7 +265,7 @@ TEST(Bend, QuadratureOfACubicMatchesAnIndependentIntegration) {
   for (double d : deg) rad.push_back(degrees(d));
   const Vec3 extent{3, 1, 1};
   const DomainMap map = domain({0, 0, 0}, extent, {0.35, 0.5, 0.5}, kPi / 180);
-  const Channel c = channel({curve(3, deg)});
+  const Channel c = channel({test::curve({.degree = 3, .values = deg})});
   const BendFrame bend(2, 0, c, kFirstKey, map);  // Bz(u)
   const double L = extent.x;
   for (double s = 0.0; s <= 1.0; s += 0.05) {
@@ -286,7 +284,8 @@ TEST(Bend, AngleHoldsBeyondTheCurvesRange) {
   const Vec3 extent{4, 1, 1};
   const double L = extent.x, factor = 3.0 / (0.4 * L);  // 3 rad between the limits
   const DomainMap map = domain({-2, 0, 0}, extent, {0.5, 0.4, 0.5});
-  const Channel limited = channel({curve(1, {-1.5, 1.5}, {0.3, 0.7})});
+  const Channel limited =
+      channel({test::curve({.degree = 1, .abscissas = {0.3, 0.7}, .values = {-1.5, 1.5}})});
   const BendFrame bend(2, 0, limited, kFirstKey, map);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> wide(-0.4, 1.4), unit(0.0, 1.0);
@@ -298,7 +297,7 @@ TEST(Bend, AngleHoldsBeyondTheCurvesRange) {
   }
   // A cubic values curve beyond [0, 1]: straight on along the end tangent, sections unchanged.
   const std::vector<double> rad{0.5, -1.0, 2.0, 1.2};
-  const Channel cubic = channel({curve(3, rad)});
+  const Channel cubic = channel({test::curve({.degree = 3, .values = rad})});
   const BendFrame curl(1, 2, cubic, kFirstKey, map);  // By(w): turned in the (z, x) plane
   for (double end : {0.0, 1.0}) {
     const double theta = test::bernstein(rad, end);
@@ -320,13 +319,17 @@ TEST(Bend, JacobianMatchesCentralDifferences) {
   const DomainMap map = domain({-0.5, 0, 1}, extent, {0.3, 0.6, 0.45}, kPi / 180);
   // A linear key blended with a cubic one: cubic, so the blend must take the quadrature path;
   // the Jacobian's R_a(θ) e_c column checks that the integral follows θ.
-  const Channel c = channel({curve(1, {0, 90, -60}), curve(3, {40, -20, 150, 10})});
+  const Channel c = channel({test::curve({.degree = 1, .values = {0, 90, -60}}),
+                             test::curve({.degree = 3, .values = {40, -20, 150, 10}})});
   const KeyBlend blend = KeyBlend::pair(0, 1, 0.7, 0.6);
   // A degree-1 values curve with unequal weights: rational, so not linear in s.
-  const Channel rational = channel({curve(1, {-30, 80, 20}, {}, {1, 4, 0.5})});
+  const Channel rational =
+      channel({test::curve({.degree = 1, .values = {-30, 80, 20}, .weights = {1, 4, 0.5}})});
   // And a rational cubic points curve alone, integrated over its own parameter.
-  const Channel points =
-      channel({curve(3, {-20, 60, 10, 120, 80}, {0.05, 0.2, 0.5, 0.6, 0.95}, {1, 2, 0.5, 1, 3})});
+  const Channel points = channel({test::curve({.degree = 3,
+                                               .abscissas = {0.05, 0.2, 0.5, 0.6, 0.95},
+                                               .values = {-20, 60, 10, 120, 80},
+                                               .weights = {1, 2, 0.5, 1, 3}})});
   Mat3 before;  // the Jacobian of the steps before, to chain with
   before.m = {{{1.1, 0.2, -0.1}, {0.05, 0.9, 0.3}, {-0.2, 0.1, 1.3}}};
   std::mt19937 rng(5);
@@ -347,10 +350,8 @@ TEST(Bend, JacobianMatchesCentralDifferences) {
         Mat3 fd;
         const double h = 1e-6;
         for (int b = 0; b < 3; ++b) {
-          Vec3 plus = p, minus = p;
-          plus[b] += h;
-          minus[b] -= h;
-          const Vec3 d = (1 / (2 * h)) * (bend.apply(plus, nullptr) - bend.apply(minus, nullptr));
+          const Vec3 d =
+              test::centralDifference([&](Vec3 x) { return bend.apply(x, nullptr); }, p, b, h);
           for (int a = 0; a < 3; ++a) fd.m[a][b] = d[a];
         }
         const Mat3 expected = fd * before;
@@ -365,7 +366,7 @@ TEST(Bend, JacobianMatchesCentralDifferences) {
 
 TEST(Bend, ZeroExtentSpineIsRefused) {
   const DomainMap map = domain({0, 0, 0}, {0, 1, 1}, {0.5, 0.5, 0.5});
-  const Channel c = channel({curve(1, {0, 1})});
+  const Channel c = channel({test::curve({.degree = 1, .values = {0, 1}})});
   try {
     const BendFrame bend(2, 0, c, kFirstKey, map);
     FAIL() << "a spine of zero extent was accepted";
@@ -388,7 +389,7 @@ TEST(Bend, AllSixPairsAreRightHandedLikeTheRTargets) {
     // A small θ growing along +e_c from 0 at the pivot: the end at s = 1 moves by about
     // L ∫θ = L · 0.005 along e_a × e_c, and back along e_c by L ∫θ²/2, second order.
     const double L = extent[pair.coord];
-    const Channel small = channel({curve(1, {0, 0.01})});
+    const Channel small = channel({test::curve({.degree = 1, .values = {0, 0.01}})});
     const BendFrame bend(pair.axis, pair.coord, small, kFirstKey, map);
     Vec3 q{0, 0, 0};
     q[pair.coord] = 1;
@@ -399,7 +400,7 @@ TEST(Bend, AllSixPairsAreRightHandedLikeTheRTargets) {
     EXPECT_EQ(moved[pair.axis], 0.0) << pairName(pair);
 
     // A constant θ bends nothing: it turns the whole mesh about the pivot like Ra(c).
-    const Channel constant = channel({curve(3, {0.7, 0.7, 0.7, 0.7})});
+    const Channel constant = channel({test::curve({.degree = 3, .values = {0.7, 0.7, 0.7, 0.7}})});
     const BendFrame turn(pair.axis, pair.coord, constant, kFirstKey, map);
     VertexFactors f;
     f.reset();
@@ -413,7 +414,8 @@ TEST(Bend, AllSixPairsAreRightHandedLikeTheRTargets) {
 TEST(Bend, VerticesDoNotDependOnEachOther) {
   // The per-frame tables alone decide a vertex: any order (or thread) gives the same bits.
   const DomainMap map = domain({0, 0, 0}, {2, 1, 3}, {0.4, 0.5, 0.5}, kPi / 180);
-  const Channel c = channel({curve(3, {0, 200, -150, 300, 90}), curve(1, {30, -40, 70})});
+  const Channel c = channel({test::curve({.degree = 3, .values = {0, 200, -150, 300, 90}}),
+                             test::curve({.degree = 1, .values = {30, -40, 70}})});
   const BendFrame bend(0, 2, c, KeyBlend::pair(0, 1, 0.4, 0.6), map);
   std::mt19937 rng(13);
   std::uniform_real_distribution<double> wide(-0.3, 1.3);
@@ -433,7 +435,7 @@ TEST(Bend, AngleTooFastToIntegrateIsRefused) {
   const DomainMap map = domain({0, 0, 0}, {1, 1, 1}, {0.5, 0.5, 0.5});
   for (const std::vector<double>& values :
        {std::vector<double>{0, 1, -1, 2}, std::vector<double>{0, 1, -1, 0}}) {
-    Channel c = channel({curve(3, values)});
+    Channel c = channel({test::curve({.degree = 3, .values = values})});
     c.amplitude = 1e6;
     try {
       const BendFrame bend(2, 0, c, KeyBlend::single(0, c.amplitude), map);

@@ -324,13 +324,10 @@ TEST(Deformer, JacobianMatchesCentralDifferences) {
           for (int c = 0; c < 3; ++c) scale = std::max(scale, std::fabs(J.m[r][c]));
         for (int b = 0; b < 3; ++b) {
           const double h = 1e-6 * ext[b];
-          Vec3 pp = p, pm = p;
-          pp[b] += h;
-          pm[b] -= h;
           // Skip samples whose stencil crosses the box (the curves hold outside: a kink).
-          if (pp[b] > box.max[b] || pm[b] < box.min[b]) continue;
-          const Vec3 fd = (1.0 / (2 * h)) *
-                          (d.deformPoint(frame, pp, nullptr) - d.deformPoint(frame, pm, nullptr));
+          if (p[b] + h > box.max[b] || p[b] - h < box.min[b]) continue;
+          const Vec3 fd = test::centralDifference(
+              [&](Vec3 q) { return d.deformPoint(frame, q, nullptr); }, p, b, h);
           for (int r = 0; r < 3; ++r)
             ASSERT_NEAR(J.m[r][b], fd[r], 1e-6 * scale)
                 << "vertex " << i << " frame " << frame << " d"

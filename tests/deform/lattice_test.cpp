@@ -12,6 +12,7 @@
 #include <random>
 
 #include "deform/deformer.h"
+#include "support/reference.h"
 
 namespace fcd {
 namespace {
@@ -416,11 +417,8 @@ TEST(Lattice, AnalyticJacobiansMatchCentralDifferences) {
     const double h = 1e-6;
     for (std::size_t n = 0; n < rest.size(); ++n)
       for (int c = 0; c < 3; ++c) {
-        Vec3 lo = rest[n], hi = rest[n];
-        lo[c] -= h;
-        hi[c] += h;
-        const Vec3 fd =
-            (1 / (2 * h)) * (d.deformPoint(4, hi, nullptr) - d.deformPoint(4, lo, nullptr));
+        const Vec3 fd = test::centralDifference(
+            [&](Vec3 q) { return d.deformPoint(4, q, nullptr); }, rest[n], c, h);
         for (int r = 0; r < 3; ++r)
           ASSERT_NEAR(jac[n].m[r][c], fd[r], 2e-7) << kind << " " << n << " " << r << c;
       }

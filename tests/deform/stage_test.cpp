@@ -262,11 +262,8 @@ TEST(Stage, JacobiansOfSpacesBendsMasksAndStacksMatchCentralDifferences) {
       for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) scale = std::max(scale, std::fabs(J.m[r][c]));
       for (int b = 0; b < 3; ++b) {
-        Vec3 pp = p, pm = p;
-        pp[b] += h;
-        pm[b] -= h;
-        const Vec3 fd = (1.0 / (2 * h)) *
-                        (d.deformPoint(frame, pp, nullptr) - d.deformPoint(frame, pm, nullptr));
+        const Vec3 fd = test::centralDifference(
+            [&](Vec3 q) { return d.deformPoint(frame, q, nullptr); }, p, b, h);
         for (int r = 0; r < 3; ++r)
           ASSERT_NEAR(J.m[r][b], fd[r], 2e-6 * scale)
               << "vertex " << i << " frame " << frame << " d"

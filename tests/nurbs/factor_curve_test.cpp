@@ -10,33 +10,13 @@
 #include <random>
 
 #include "core/error.h"
+#include "support/curves.h"
 #include "support/reference.h"
 
 namespace fcd {
 namespace {
 
 using test::refRational;
-
-FactorCurve valuesCurve(std::vector<double> f, int p, std::vector<double> w = {},
-                        std::vector<double> k = {}) {
-  CurveSpec s;
-  s.degree = p;
-  s.values = std::move(f);
-  s.weights = std::move(w);
-  s.knots = std::move(k);
-  return FactorCurve::build(s, "t.json: /c");
-}
-
-FactorCurve pointsCurve(std::vector<double> x, std::vector<double> f, int p,
-                        std::vector<double> w = {}, std::vector<double> k = {}) {
-  CurveSpec s;
-  s.degree = p;
-  s.abscissas = std::move(x);
-  s.values = std::move(f);
-  s.weights = std::move(w);
-  s.knots = std::move(k);
-  return FactorCurve::build(s, "t.json: /c");
-}
 
 Error buildError(const CurveSpec& spec) {
   try {
@@ -51,13 +31,13 @@ Error buildError(const CurveSpec& spec) {
 TEST(FactorCurve, ValuesFormIsTheRationalFormula) {
   const std::vector<double> f{1.0, 1.5, 0.6, 1.2, 1.0, -0.3}, w{1.0, 2.0, 0.5, 2.0, 1.0, 3.0};
   const std::vector<double> k{0, 0, 0, 0, 0.3, 0.35, 1, 1, 1, 1};
-  const FactorCurve c = valuesCurve(f, 3, w, k);
+  const FactorCurve c = test::curve({.degree = 3, .values = f, .weights = w, .knots = k});
   for (int i = 0; i <= 100; ++i) {
     const double s = i / 100.0;
     EXPECT_NEAR(c.evaluate(s).value, refRational(f, w, 3, k, s), 1e-13) << "s=" << s;
   }
   // Default knots and weights: uniform clamped, all 1.
-  const FactorCurve d = valuesCurve(f, 2);
+  const FactorCurve d = test::curve({.degree = 2, .values = f});
   const auto uk = test::refUniformKnots(6, 2);
   for (int i = 0; i <= 50; ++i)
     EXPECT_NEAR(d.evaluate(i / 50.0).value,
@@ -67,7 +47,7 @@ TEST(FactorCurve, ValuesFormIsTheRationalFormula) {
 TEST(FactorCurve, RationalQuadraticClosedForm) {
   // N = Bernstein for 3 points: f(s) = 2ws(1-s) / ((1-s)^2 + 2ws(1-s) + s^2).
   for (double w : {0.2, 1.0, 4.0}) {
-    const FactorCurve c = valuesCurve({0, 1, 0}, 2, {1, w, 1});
+    const FactorCurve c = test::curve({.degree = 2, .values = {0, 1, 0}, .weights = {1, w, 1}});
     for (int i = 0; i <= 20; ++i) {
       const double s = i / 20.0, a = 1 - s;
       const double den = a * a + 2 * w * s * a + s * s;
@@ -85,7 +65,8 @@ TEST(FactorCurve, PointsFormCircularArc) {
   // The rational quadratic with weights 1, cos(45°), 1 is exactly the circle: the arc of the
   // unit circle from 135° to 45° is f(s) = sqrt(1 - s^2), slope -s / sqrt(1 - s^2).
   const double r = std::sqrt(0.5);
-  const FactorCurve c = pointsCurve({-r, 0, r}, {r, 2 * r, r}, 2, {1, r, 1});
+  const FactorCurve c = test::curve(
+      {.degree = 2, .abscissas = {-r, 0, r}, .values = {r, 2 * r, r}, .weights = {1, r, 1}});
   for (int i = 0; i <= 64; ++i) {
     const double s = -r + 2 * r * i / 64.0;
     const CurveSample got = c.evaluate(s);
@@ -106,10 +87,10 @@ TEST(FactorCurve, EndInterpolationBothForms) {
         w[i] = wt(rng);
         x[i] = (i == 0 ? -1.0 : x[i - 1]) + wt(rng);
       }
-      const FactorCurve v = valuesCurve(f, p, w);
+      const FactorCurve v = test::curve({.degree = p, .values = f, .weights = w});
       EXPECT_NEAR(v.evaluate(0).value, f.front(), 1e-14);
       EXPECT_NEAR(v.evaluate(1).value, f.back(), 1e-14);
-      const FactorCurve q = pointsCurve(x, f, p, w);
+      const FactorCurve q = test::curve({.degree = p, .abscissas = x, .values = f, .weights = w});
       EXPECT_NEAR(q.evaluate(x.front()).value, f.front(), 1e-14);
       EXPECT_NEAR(q.evaluate(x.back()).value, f.back(), 1e-14);
       EXPECT_EQ(q.rangeMin(), x.front());
@@ -126,7 +107,8 @@ double polyline(const std::vector<double>& xs, const std::vector<double>& fs, do
 
 TEST(FactorCurve, DegreeOneReproducesItsPolyline) {
   const std::vector<double> f{0, 2, -1, 3};
-  const FactorCurve v = valuesCurve(f, 1);  // control values at 0, 1/3, 2/3, 1
+  const FactorCurve v =
+      test::curve({.degree = 1, .values = f});  // control values at 0, 1/3, 2/3, 1
   const std::vector<double> xs{0, 1.0 / 3, 2.0 / 3, 1};
   for (int i = 0; i <= 90; ++i)
     EXPECT_NEAR(v.evaluate(i / 90.0).value, polyline(xs, f, i / 90.0), 1e-14);
@@ -136,7 +118,7 @@ TEST(FactorCurve, DegreeOneReproducesItsPolyline) {
   // along the same segments, only at another speed.
   const std::vector<double> px{-1, -0.2, 0.1, 2.5, 3}, pf{1, 0, 4, 4, -2};
   for (const auto& w : {std::vector<double>{}, std::vector<double>{1, 5, 0.2, 2, 1}}) {
-    const FactorCurve q = pointsCurve(px, pf, 1, w);
+    const FactorCurve q = test::curve({.degree = 1, .abscissas = px, .values = pf, .weights = w});
     for (int i = 0; i <= 200; ++i) {
       const double x = -1 + 4.0 * i / 200.0;
       // Steepest segment: slope 40/3, times the solve's ~1e-13 tolerance in s.
@@ -147,12 +129,19 @@ TEST(FactorCurve, DegreeOneReproducesItsPolyline) {
 }
 
 TEST(FactorCurve, SlopeMatchesFiniteDifferences) {
-  const FactorCurve v = valuesCurve({1.0, 1.5, 0.6, 1.2, 1.0}, 3, {1.0, 2.0, 0.5, 2.0, 1.0},
-                                    {0, 0, 0, 0, 0.3, 1, 1, 1, 1});
-  const FactorCurve q = pointsCurve({0.0, 0.2, 0.5, 0.8, 1.0}, {0.0, 0.25, -0.1, 0.2, 0.0}, 2,
-                                    {1.0, 3.0, 1.0, 0.25, 1.0}, {0, 0, 0.4, 0.6, 1, 1});
-  const FactorCurve h =
-      pointsCurve({-2, 1, 1.5, 4, 9, 10}, {0, 3, -1, 2, 2, 0}, 4, {1, 0.3, 2, 1, 4, 1});
+  const FactorCurve v = test::curve({.degree = 3,
+                                     .values = {1.0, 1.5, 0.6, 1.2, 1.0},
+                                     .weights = {1.0, 2.0, 0.5, 2.0, 1.0},
+                                     .knots = {0, 0, 0, 0, 0.3, 1, 1, 1, 1}});
+  const FactorCurve q = test::curve({.degree = 2,
+                                     .abscissas = {0.0, 0.2, 0.5, 0.8, 1.0},
+                                     .values = {0.0, 0.25, -0.1, 0.2, 0.0},
+                                     .weights = {1.0, 3.0, 1.0, 0.25, 1.0},
+                                     .knots = {0, 0, 0.4, 0.6, 1, 1}});
+  const FactorCurve h = test::curve({.degree = 4,
+                                     .abscissas = {-2, 1, 1.5, 4, 9, 10},
+                                     .values = {0, 3, -1, 2, 2, 0},
+                                     .weights = {1, 0.3, 2, 1, 4, 1}});
   const double eps = 1e-6;
   for (const FactorCurve* c : {&v, &q, &h}) {
     const double lo = c->rangeMin(), hi = c->rangeMax();
@@ -168,10 +157,17 @@ TEST(FactorCurve, SlopeMatchesFiniteDifferences) {
 TEST(FactorCurve, FullAndShortKnotFormsGiveTheSameCurve) {
   const std::vector<double> x{0.0, 0.2, 0.5, 0.8, 1.0}, f{0.0, 0.25, -0.1, 0.2, 0.0},
       w{1.0, 3.0, 1.0, 0.25, 1.0};
-  const FactorCurve full = pointsCurve(x, f, 2, w, {0, 0, 0, 0.4, 0.6, 1, 1, 1});
-  const FactorCurve brief = pointsCurve(x, f, 2, w, {0, 0, 0.4, 0.6, 1, 1});
-  const FactorCurve vfull = valuesCurve(f, 3, {}, {0, 0, 0, 0, 0.3, 1, 1, 1, 1});
-  const FactorCurve vbrief = valuesCurve(f, 3, {}, {0, 0, 0, 0.3, 1, 1, 1});
+  const FactorCurve full = test::curve({.degree = 2,
+                                        .abscissas = x,
+                                        .values = f,
+                                        .weights = w,
+                                        .knots = {0, 0, 0, 0.4, 0.6, 1, 1, 1}});
+  const FactorCurve brief = test::curve(
+      {.degree = 2, .abscissas = x, .values = f, .weights = w, .knots = {0, 0, 0.4, 0.6, 1, 1}});
+  const FactorCurve vfull =
+      test::curve({.degree = 3, .values = f, .knots = {0, 0, 0, 0, 0.3, 1, 1, 1, 1}});
+  const FactorCurve vbrief =
+      test::curve({.degree = 3, .values = f, .knots = {0, 0, 0, 0.3, 1, 1, 1}});
   EXPECT_EQ(full.knots(), brief.knots());
   for (int i = -5; i <= 105; ++i) {
     const double s = i / 100.0;
@@ -193,7 +189,7 @@ TEST(FactorCurve, ParameterSolveIsAccurateTo1e12) {
       f[i] = val(rng);
       w[i] = wt(rng);
     }
-    const FactorCurve c = pointsCurve(x, f, p, w);
+    const FactorCurve c = test::curve({.degree = p, .abscissas = x, .values = f, .weights = w});
     for (int i = 0; i < 200; ++i) {
       double s = x.front() + (x.back() - x.front()) * u(rng);
       if (i == 0) s = std::nextafter(x.front(), x.back());
@@ -218,7 +214,8 @@ TEST(FactorCurve, ParameterSolveWithRepeatedKnotsAndExtremeWeights) {
       {5, {0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1}},
   };
   for (const auto& [p, k] : cases) {
-    const FactorCurve c = pointsCurve(x, f, p, w, k);
+    const FactorCurve c =
+        test::curve({.degree = p, .abscissas = x, .values = f, .weights = w, .knots = k});
     for (int i = 0; i <= 2000; ++i) {
       const double s = i / 2000.0;
       const double t = c.solveParameter(s);
@@ -236,7 +233,8 @@ TEST(FactorCurve, ParameterSolveWithRepeatedKnotsAndExtremeWeights) {
 TEST(FactorCurve, PointsFormMatchesBisectionReference) {
   const std::vector<double> x{0.0, 0.2, 0.5, 0.8, 1.0}, f{0.0, 0.25, -0.1, 0.2, 0.0},
       w{1.0, 3.0, 1.0, 0.25, 1.0}, k{0, 0, 0, 0.4, 0.6, 1, 1, 1};
-  const FactorCurve c = pointsCurve(x, f, 2, w, k);
+  const FactorCurve c =
+      test::curve({.degree = 2, .abscissas = x, .values = f, .weights = w, .knots = k});
   for (int i = 0; i <= 100; ++i) {
     const double s = i / 100.0;
     EXPECT_NEAR(c.evaluate(s).value, test::refPointsCurve(x, f, w, 2, k, s), 1e-12);
@@ -277,7 +275,7 @@ FactorCurve randomPointsCurve(std::mt19937& rng, int p) {
     k.insert(k.end(), inner.begin(), inner.end());
     k.insert(k.end(), p + 1, std::max(1.0, inner.empty() ? 1.0 : inner.back() + 1e-3));
   }
-  return pointsCurve(x, f, p, w, k);
+  return test::curve({.degree = p, .abscissas = x, .values = f, .weights = w, .knots = k});
 }
 
 TEST(FactorCurve, ParameterSolveAgreesWithBisectionToAdjacentDoubles) {
@@ -347,7 +345,11 @@ FactorCurve sibling(const FactorCurve& c, std::mt19937& rng) {
   std::uniform_real_distribution<double> val(-50, 50);
   std::vector<double> f(c.values().size());
   for (double& v : f) v = val(rng);
-  return pointsCurve(c.abscissas(), f, c.degree(), c.weights(), c.knots());
+  return test::curve({.degree = c.degree(),
+                      .abscissas = c.abscissas(),
+                      .values = f,
+                      .weights = c.weights(),
+                      .knots = c.knots()});
 }
 
 // Adversarial geometries of degree |p| for the shared solve: weights over twelve decades,
@@ -363,7 +365,7 @@ std::vector<FactorCurve> adversarialCurves(std::mt19937& rng, int p) {
     x[i] = i == 0 ? 0.0 : i == 1 ? 1.01e-9 * (count + 1) : 1.0 + i;
     w[i] = std::pow(10.0, i % 2 ? 6.0 : -6.0);
   }
-  out.push_back(pointsCurve(x, f, p, w));
+  out.push_back(test::curve({.degree = p, .abscissas = x, .values = f, .weights = w}));
   // Repeated interior knots (up to multiplicity p: a kink in s(t)), weights 1e-12 to 1e12.
   std::vector<double> k(p + 1, 0.0);
   const int repeats = std::min(p, count - p - 1);
@@ -374,7 +376,7 @@ std::vector<FactorCurve> adversarialCurves(std::mt19937& rng, int p) {
     x[i] = -0.5 + 0.25 * i;
     w[i] = i == 1 ? 1e-12 : i == count - 2 ? 1e12 : 1.0;
   }
-  out.push_back(pointsCurve(x, f, p, w, k));
+  out.push_back(test::curve({.degree = p, .abscissas = x, .values = f, .weights = w, .knots = k}));
   return out;
 }
 
@@ -447,26 +449,37 @@ TEST(FactorCurve, SharedSolveGivesEvaluateBitForBit) {
 
 TEST(FactorCurve, SharesParameterOnlyWithTheSameSolve) {
   const std::vector<double> x = {0, 0.3, 0.7, 1}, f = {0, 1, 2, 3}, w = {1, 2, 1, 1};
-  const FactorCurve c = pointsCurve(x, f, 3, w);
-  EXPECT_TRUE(c.sharesParameter(pointsCurve(x, {5, 5, 5, 5}, 3, w)));
-  EXPECT_FALSE(c.sharesParameter(pointsCurve(x, f, 2, w)));                    // degree
-  EXPECT_FALSE(c.sharesParameter(pointsCurve(x, f, 3, {1, 2, 1, 1.5})));       // weights
-  EXPECT_FALSE(c.sharesParameter(pointsCurve({0, 0.3, 0.71, 1}, f, 3, w)));    // abscissas
-  EXPECT_FALSE(c.sharesParameter(pointsCurve({-0.0, 0.3, 0.7, 1}, f, 3, w)));  // -0 is not +0
-  const FactorCurve five = pointsCurve({0, 0.2, 0.3, 0.7, 1}, {0, 1, 2, 3, 4}, 3);
-  EXPECT_FALSE(five.sharesParameter(
-      pointsCurve({0, 0.2, 0.3, 0.7, 1}, {0, 1, 2, 3, 4}, 3, {}, {0, 0, 0, 0, 0.6, 1, 1, 1, 1})));
+  const FactorCurve c = test::curve({.degree = 3, .abscissas = x, .values = f, .weights = w});
+  EXPECT_TRUE(c.sharesParameter(
+      test::curve({.degree = 3, .abscissas = x, .values = {5, 5, 5, 5}, .weights = w})));
+  EXPECT_FALSE(c.sharesParameter(
+      test::curve({.degree = 2, .abscissas = x, .values = f, .weights = w})));  // degree
+  EXPECT_FALSE(c.sharesParameter(test::curve(
+      {.degree = 3, .abscissas = x, .values = f, .weights = {1, 2, 1, 1.5}})));  // weights
+  EXPECT_FALSE(c.sharesParameter(test::curve(
+      {.degree = 3, .abscissas = {0, 0.3, 0.71, 1}, .values = f, .weights = w})));  // abscissas
+  EXPECT_FALSE(c.sharesParameter(test::curve({.degree = 3,
+                                              .abscissas = {-0.0, 0.3, 0.7, 1},
+                                              .values = f,
+                                              .weights = w})));  // -0 is not +0
+  const FactorCurve five =
+      test::curve({.degree = 3, .abscissas = {0, 0.2, 0.3, 0.7, 1}, .values = {0, 1, 2, 3, 4}});
+  EXPECT_FALSE(five.sharesParameter(test::curve({.degree = 3,
+                                                 .abscissas = {0, 0.2, 0.3, 0.7, 1},
+                                                 .values = {0, 1, 2, 3, 4},
+                                                 .knots = {0, 0, 0, 0, 0.6, 1, 1, 1, 1}})));
 }
 
 TEST(FactorCurve, HoldsItsEndValuesOutsideItsRange) {
-  const FactorCurve v = valuesCurve({2, 0, 5, 3}, 3);
+  const FactorCurve v = test::curve({.degree = 3, .values = {2, 0, 5, 3}});
   EXPECT_EQ(v.evaluate(-0.5).value, v.evaluate(0).value);
   EXPECT_EQ(v.evaluate(7).value, v.evaluate(1).value);
   EXPECT_DOUBLE_EQ(v.evaluate(1.5).value, 3.0);
   EXPECT_EQ(v.evaluate(-0.5).slope, 0.0);
   EXPECT_EQ(v.evaluate(1.5).slope, 0.0);
   EXPECT_NE(v.evaluate(0).slope, 0.0) << "one-sided slope at the end itself";
-  const FactorCurve q = pointsCurve({-0.3, 0, 0.3}, {0.5, 1, -2}, 2);
+  const FactorCurve q =
+      test::curve({.degree = 2, .abscissas = {-0.3, 0, 0.3}, .values = {0.5, 1, -2}});
   EXPECT_DOUBLE_EQ(q.evaluate(-10).value, 0.5);
   EXPECT_DOUBLE_EQ(q.evaluate(10).value, -2);
   EXPECT_EQ(q.evaluate(-10).slope, 0.0);

@@ -105,4 +105,14 @@ inline double degrees(double d) {
   return d * std::numbers::pi / 180.0;
 }
 
+// Column |axis| of f's Jacobian at |p| by central differences: (f(p + h e) - f(p - h e)) / 2h,
+// the check of every analytic Jacobian (error O(h^2) for a smooth f).
+template <typename F>
+Vec3 centralDifference(const F& f, Vec3 p, int axis, double h) {
+  Vec3 plus = p, minus = p;
+  plus[axis] += h;
+  minus[axis] -= h;
+  return (1 / (2 * h)) * (f(plus) - f(minus));
+}
+
 }  // namespace fcd::test
