@@ -281,12 +281,8 @@ std::optional<Mesh> readBinaryPlyDirect(std::string_view bytes, const PlyHeader&
   std::size_t p = h.body;
   const auto none = [](std::int64_t, const char*, const ScalarType&) { return true; };
   for (const PlyElement& e : h.elements) {
-    bool lists = false;
-    std::uint64_t record = 0;
-    for (const PlyProperty& q : e.properties) {
-      lists = lists || q.list;
-      record += q.list ? q.count_type.size : q.type.size;
-    }
+    const bool lists = e.hasLists();
+    const std::uint64_t record = e.fixedBytes();
     // The guard's own check, at the same place: it throws what the guard would.
     checkElementCount(e.count, record, bytes.size() - p, e.name + " elements",
                       label + ": byte " + std::to_string(p));

@@ -43,12 +43,8 @@ void walkBinaryBody(std::string_view bytes, const PlyHeader& h, const std::strin
   std::size_t p = h.body;
   FaceCornerPairs pairs;
   for (const PlyElement& e : h.elements) {
-    bool lists = false;
-    std::uint64_t record = 0;
-    for (const PlyProperty& q : e.properties) {
-      lists = lists || q.list;
-      record += q.list ? q.count_type.size : q.type.size;
-    }
+    const bool lists = e.hasLists();
+    const std::uint64_t record = e.fixedBytes();
     checkElementCount(e.count, record, bytes.size() - p, e.name + " elements", at(p));
     const bool vertex = e.name == "vertex", face = e.name == "face";
     if (!lists && !vertex) {  // fixed-size records nobody reads

@@ -39,6 +39,18 @@ struct PlyElement {
   std::uint32_t count = 0;
   int line = 0;
   std::vector<PlyProperty> properties;
+
+  bool hasLists() const {
+    for (const PlyProperty& q : properties)
+      if (q.list) return true;
+    return false;
+  }
+  // A binary record's bytes when every list is empty: the least a record can take.
+  std::uint64_t fixedBytes() const {
+    std::uint64_t n = 0;
+    for (const PlyProperty& q : properties) n += q.list ? q.count_type.size : q.type.size;
+    return n;
+  }
 };
 
 struct PlyHeader {
