@@ -45,7 +45,7 @@ std::vector<KernelPath> allPaths() {
 }
 
 bool sameBits(const void* a, const void* b, size_t n) {
-  return std::memcmp(a, b, n) == 0;
+  return n == 0 || std::memcmp(a, b, n) == 0;  // an empty vector's data() may be null
 }
 
 TEST(KernelPaths, TheCpusVectorUnitsAreUsed) {
