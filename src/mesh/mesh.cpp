@@ -85,96 +85,121 @@ bool bounded(Vec3 v) {
          std::fabs(v.z) <= kMaxCoordinate;
 }
 
-// Whether every element of |n| passes |ok|, on every core.
+// One of checkMesh's rules: |count| items, item i fine when ok(i); problem(i) names what is
+// wrong with a bad one. Each rule is written once and serves both passes.
+template <typename Ok, typename Problem>
+struct Rule {
+  std::size_t count;
+  Ok ok;
+  Problem problem;
+};
+template <typename Ok, typename Problem>
+Rule(std::size_t, Ok, Problem) -> Rule<Ok, Problem>;
+
+// A rule about the mesh as a whole: one item.
 template <typename Ok>
-bool allOf(std::size_t n, const Ok& ok) {
+auto whole(Ok ok, const char* problem) {
+  return Rule{1, [ok](std::size_t) { return ok(); },
+              [problem](std::size_t) { return std::string(problem); }};
+}
+
+// Whether every item of |rule| is fine, on every core.
+template <typename R>
+bool holds(const R& rule) {
   return tbb::parallel_reduce(
-      tbb::blocked_range<std::size_t>(0, n, 1 << 14), true,
+      tbb::blocked_range<std::size_t>(0, rule.count, 1 << 14), true,
       [&](const tbb::blocked_range<std::size_t>& r, bool fine) {
-        for (std::size_t i = r.begin(); fine && i < r.end(); ++i) fine = ok(i);
+        for (std::size_t i = r.begin(); fine && i < r.end(); ++i) fine = rule.ok(i);
         return fine;
       },
       [](bool a, bool b) { return a && b; });
 }
 
-// Whether checkMesh passes |mesh|, decided in parallel; checkMesh's own pass, from the top,
-// runs only to name the first problem.
-bool passes(const Mesh& mesh) {
-  const auto nv = static_cast<std::int64_t>(mesh.positions.size());
-  const auto nt = static_cast<std::int64_t>(mesh.texcoords.size());
-  const auto nn = static_cast<std::int64_t>(mesh.normals.size());
-  if (mesh.positions.empty() || mesh.faceCount() == 0 ||
-      (!mesh.colors.empty() && mesh.colors.size() != mesh.positions.size()) ||
-      mesh.normal_vertex.size() != mesh.normals.size() || mesh.face_offsets.front() != 0 ||
-      mesh.face_offsets.back() != mesh.corners.size())
-    return false;
-  return allOf(mesh.positions.size(),
-               [&](std::size_t i) {
-                 return finite(mesh.positions[i]) && bounded(mesh.positions[i]);
-               }) &&
-         allOf(mesh.normals.size(), [&](std::size_t i) { return finite(mesh.normals[i]); }) &&
-         allOf(mesh.texcoords.size(),
-               [&](std::size_t i) {
-                 return std::isfinite(mesh.texcoords[i].x) && std::isfinite(mesh.texcoords[i].y);
-               }) &&
-         allOf(mesh.normal_vertex.size(),
-               [&](std::size_t i) {
-                 return mesh.normal_vertex[i] >= 0 && mesh.normal_vertex[i] < nv;
-               }) &&
-         allOf(mesh.faceCount(), [&](std::size_t f) {
-           const std::uint32_t b = mesh.face_offsets[f], e = mesh.face_offsets[f + 1];
-           if (e < b + 3) return false;
-           for (std::uint32_t k = b; k < e; ++k) {
-             const Corner& c = mesh.corners[k];
-             if (c.v < 0 || c.v >= nv || c.vt < -1 || c.vt >= nt || c.vn < -1 || c.vn >= nn)
-               return false;
-           }
-           return true;
-         });
+// Throws naming |rule|'s first bad item, if it has one.
+template <typename R>
+void failAtFirst(const R& rule, const std::string& file) {
+  for (std::size_t i = 0; i < rule.count; ++i)
+    if (!rule.ok(i)) fail(ErrorKind::DataInvalid, file, rule.problem(i));
+}
+
+// The rules in the order their problems are named: a later rule may index what an earlier
+// one vouched for (the slots, the face table), so it runs only when they all hold.
+template <typename... R>
+void checkRules(const std::string& file, const R&... rules) {
+  if ((holds(rules) && ...)) return;
+  (failAtFirst(rules, file), ...);
+}
+
+std::string item(const char* what, std::size_t i) {
+  return what + std::string(" ") + std::to_string(i + 1);
 }
 
 }  // namespace
 
 void checkMesh(const Mesh& mesh, const std::string& file) {
-  if (passes(mesh)) return;
-  auto bad = [&](const std::string& message) { fail(ErrorKind::DataInvalid, file, message); };
-  if (mesh.positions.empty()) bad("the mesh has no vertices");
-  if (mesh.faceCount() == 0) bad("the mesh has no faces");
-  for (size_t i = 0; i < mesh.positions.size(); ++i)
-    if (!finite(mesh.positions[i]))
-      bad("vertex " + std::to_string(i + 1) + " has a coordinate that is not a finite number");
-    else if (!bounded(mesh.positions[i]))
-      bad("vertex " + std::to_string(i + 1) + " has a coordinate beyond 1e15 in magnitude");
-  for (size_t i = 0; i < mesh.normals.size(); ++i)
-    if (!finite(mesh.normals[i]))
-      bad("normal " + std::to_string(i + 1) + " is not made of finite numbers");
-  for (size_t i = 0; i < mesh.texcoords.size(); ++i)
-    if (!std::isfinite(mesh.texcoords[i].x) || !std::isfinite(mesh.texcoords[i].y))
-      bad("texture coordinate " + std::to_string(i + 1) + " is not made of finite numbers");
-  if (!mesh.colors.empty() && mesh.colors.size() != mesh.positions.size())
-    bad("vertex colours do not match the vertices");
-  if (mesh.normal_vertex.size() != mesh.normals.size()) bad("normal slots are inconsistent");
   const auto nv = static_cast<std::int64_t>(mesh.positions.size());
-  for (std::int32_t v : mesh.normal_vertex)
-    if (v < 0 || v >= nv) bad("a normal belongs to no vertex");
-  if (mesh.face_offsets.front() != 0 || mesh.face_offsets.back() != mesh.corners.size())
-    bad("face table is inconsistent");
-  for (size_t f = 0; f < mesh.faceCount(); ++f) {
-    const std::uint32_t b = mesh.face_offsets[f], e = mesh.face_offsets[f + 1];
-    if (e < b + 3) bad("face " + std::to_string(f + 1) + " has fewer than 3 corners");
-    for (std::uint32_t k = b; k < e; ++k) {
-      const Corner& c = mesh.corners[k];
-      // The message is built only for a bad corner: this loop runs over millions.
-      const auto at = [f] { return "face " + std::to_string(f + 1) + ": "; };
-      if (c.v < 0 || c.v >= nv)
-        bad(at() + "vertex index " + std::to_string(c.v + 1) + " is out of range (the mesh has " +
-            std::to_string(nv) + " vertices)");
-      if (c.vt >= static_cast<std::int64_t>(mesh.texcoords.size()) || c.vt < -1)
-        bad(at() + "texture coordinate index " + std::to_string(c.vt + 1) + " is out of range");
-      if (c.vn >= static_cast<std::int64_t>(mesh.normals.size()) || c.vn < -1)
-        bad(at() + "normal index " + std::to_string(c.vn + 1) + " is out of range");
-    }
-  }
+  const auto nt = static_cast<std::int64_t>(mesh.texcoords.size());
+  const auto nn = static_cast<std::int64_t>(mesh.normals.size());
+  const auto badCorner = [&](const Corner& c) -> std::string {
+    if (c.v < 0 || c.v >= nv)
+      return "vertex index " + std::to_string(c.v + 1) + " is out of range (the mesh has " +
+             std::to_string(nv) + " vertices)";
+    if (c.vt < -1 || c.vt >= nt)
+      return "texture coordinate index " + std::to_string(c.vt + 1) + " is out of range";
+    if (c.vn < -1 || c.vn >= nn)
+      return "normal index " + std::to_string(c.vn + 1) + " is out of range";
+    return {};
+  };
+  const auto cornerOk = [&](const Corner& c) {
+    return c.v >= 0 && c.v < nv && c.vt >= -1 && c.vt < nt && c.vn >= -1 && c.vn < nn;
+  };
+  checkRules(
+      file, whole([&] { return !mesh.positions.empty(); }, "the mesh has no vertices"),
+      whole([&] { return mesh.faceCount() > 0; }, "the mesh has no faces"),
+      Rule{mesh.positions.size(),
+           [&](std::size_t i) { return finite(mesh.positions[i]) && bounded(mesh.positions[i]); },
+           [&](std::size_t i) {
+             return item("vertex", i) + (finite(mesh.positions[i])
+                                             ? " has a coordinate beyond 1e15 in magnitude"
+                                             : " has a coordinate that is not a finite number");
+           }},
+      Rule{mesh.normals.size(), [&](std::size_t i) { return finite(mesh.normals[i]); },
+           [&](std::size_t i) { return item("normal", i) + " is not made of finite numbers"; }},
+      Rule{mesh.texcoords.size(),
+           [&](std::size_t i) {
+             return std::isfinite(mesh.texcoords[i].x) && std::isfinite(mesh.texcoords[i].y);
+           },
+           [&](std::size_t i) {
+             return item("texture coordinate", i) + " is not made of finite numbers";
+           }},
+      whole([&] { return mesh.colors.empty() || mesh.colors.size() == mesh.positions.size(); },
+            "vertex colours do not match the vertices"),
+      whole([&] { return mesh.normal_vertex.size() == mesh.normals.size(); },
+            "normal slots are inconsistent"),
+      Rule{mesh.normal_vertex.size(),
+           [&](std::size_t i) { return mesh.normal_vertex[i] >= 0 && mesh.normal_vertex[i] < nv; },
+           [](std::size_t) { return std::string("a normal belongs to no vertex"); }},
+      whole(
+          [&] {
+            return mesh.face_offsets.front() == 0 &&
+                   mesh.face_offsets.back() == mesh.corners.size();
+          },
+          "face table is inconsistent"),
+      Rule{mesh.faceCount(),
+           [&](std::size_t f) {
+             const std::uint32_t b = mesh.face_offsets[f], e = mesh.face_offsets[f + 1];
+             if (e < b + 3) return false;
+             for (std::uint32_t k = b; k < e; ++k)
+               if (!cornerOk(mesh.corners[k])) return false;
+             return true;
+           },
+           [&](std::size_t f) {
+             const std::uint32_t b = mesh.face_offsets[f], e = mesh.face_offsets[f + 1];
+             if (e < b + 3) return item("face", f) + " has fewer than 3 corners";
+             std::uint32_t k = b;
+             while (cornerOk(mesh.corners[k])) ++k;
+             return item("face", f) + ": " + badCorner(mesh.corners[k]);
+           }});
 }
 
 }  // namespace fcd
