@@ -35,8 +35,9 @@ void copyLine(char* to, const std::string& from) {
 
 extern "C" void onBusSignal(int) {
   static const char kLine[] =
-      "fcdeform: error: an input file was truncated by another process while it was read "
-      "(SIGBUS); replace input files by renaming a new file over them, then run again\n";
+      "fcdeform: error: an input file could not be read while it was mapped (SIGBUS): another "
+      "process truncated it, or its disk or network share failed; replace input files by "
+      "renaming a new file over them, then run again\n";
   ssize_t ignored = ::write(STDERR_FILENO, kLine, sizeof kLine - 1);
   (void)ignored;
   ::_exit(66);

@@ -18,9 +18,9 @@ void exitAtOnceOnStop(const std::string& line_int, const std::string& line_term)
 void writingStarts();
 
 // Mesh files are read through a read-only mapping (core/file_read.h): should another process
-// truncate one while it is read, the kernel raises SIGBUS. Installed once from main: it writes
-// one line saying so and exits 66 (input unreadable), instead of a death by signal. Nothing has
-// a final name that is half-written (outputs are renamed into place whole).
+// truncate one while it is read, or its device fail a read, the kernel raises SIGBUS. Installed
+// once from main: it writes one line saying so and exits 66 (input unreadable), instead of a death
+// by signal. Nothing has a final name that is half-written (outputs are renamed into place whole).
 void installBusHandler();
 
 }  // namespace fcd::cli

@@ -18,7 +18,8 @@ std::string readFile(const std::string& path, std::uint64_t max_bytes = 1ull << 
 // A regular file mapped read-only (the checks and errors of readFile): its bytes cost no copy
 // and no zeroed buffer, and the pages a reader is done with can be given back (release), so
 // that a mesh file is never resident whole next to the mesh read from it. Should another
-// process truncate the file while it is mapped, reading past the new end raises SIGBUS, which
+// process truncate the file while it is mapped, reading past the new end raises SIGBUS (as does
+// a device's read error), which
 // the CLI turns into one line and exit 66 (cli/signals.h; tests/farm/input_truncated.sh).
 class MappedFile {
  public:

@@ -35,7 +35,7 @@ for k in $(seq 1 16); do
     0) ;;
     65) ;;
     66) saw66=1
-        grep -q "truncated by another process" "$T/err" || fail "run $k: exit 66 without the line: $(cat "$T/err")" ;;
+        grep -q "could not be read while it was mapped (SIGBUS): another process truncated it" "$T/err" || fail "run $k: exit 66 without the line: $(cat "$T/err")" ;;
     *) fail "run $k: exit $RC: $(cat "$T/err")" ;;
   esac
   [ $RC = 0 ] || [ -z "$(ls -A "$out")" ] || fail "run $k: exit $RC left $(ls -A "$out")"
@@ -53,7 +53,7 @@ kill -BUS "$pid"
 set +e; wait $sub; RC=$?; set -e
 pkill -f "sleep 30" 2>/dev/null || true
 [ $RC -eq 66 ] || fail "SIGBUS: exit $RC, expected 66: $(cat "$T/err")"
-[ "$(wc -l < "$T/err")" -eq 1 ] && grep -q "^fcdeform: error: an input file was truncated" "$T/err" ||
+[ "$(wc -l < "$T/err")" -eq 1 ] && grep -q "^fcdeform: error: an input file could not be read while it was mapped" "$T/err" ||
   fail "SIGBUS: stderr is not the one line: $(cat "$T/err")"
 [ -z "$(ls -A "$T/stdin")" ] || fail "SIGBUS left $(ls -A "$T/stdin")"
 echo "input_truncated: ok"
