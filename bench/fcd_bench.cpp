@@ -2,10 +2,11 @@
 //   mesh IN.obj N OUT.obj [plain]  split every triangle of IN into N×N (midpoint subdivision
 //                                  for N = 2), deterministic; writes v, vt, vn (area-weighted),
 //                                  or with plain only v and f (as a scan such as the bunny)
-//   anim light|heavy|heavy_smooth|lattice337|lattice16 MESH OUT.json
+//   anim light|heavy|heavy_smooth|heavy_unique|lattice337|lattice16 MESH OUT.json
 //                                  the benchmark descriptions, pivot on the object's origin;
 //                                  heavy_smooth is heavy with smooth keys (version 2), to
-//                                  compare their cost per frame with linear ones
+//                                  compare their cost per frame with linear ones; heavy_unique
+//                                  gives every key abscissas of its own (no solve is shared)
 //   anim space|stack2|stack3 MESH OUT.json
 //                                  version 2: light in a tilted space; light then one or two
 //                                  more deformers (a stack's later deformers read no tables)
@@ -228,11 +229,13 @@ std::string linearKey(int frame, double a, double b) {
 }
 
 // A cubic "points" curve of 6 control points whose abscissas and values vary with the key.
-std::string pointsKey(int frame, int key, int channel, double base, double amp) {
+// The abscissas come in three sets, or (|unique|) in a set of their own for every key.
+std::string pointsKey(int frame, int key, int channel, double base, double amp, bool unique) {
   std::string s =
       "{\"frame\": " + std::to_string(frame) + ", \"curve\": {\"degree\": 3, \"points\": [";
   for (int i = 0; i < 6; ++i) {
-    const double x = -0.05 + 1.1 * i / 5.0 + 0.01 * ((key + i + channel) % 3);
+    const double x = -0.05 + 1.1 * i / 5.0 + 0.01 * ((key + i + channel) % 3) +
+                     (unique ? 0.0005 * (key + 8 * channel) : 0.0);
     const double y = base + amp * (static_cast<double>(key) / 7.0) *
                                 ((i % 2 == 0 ? 1.0 : 0.6) * (i / 5.0) + 0.1 * ((i + channel) % 2));
     s += (i ? ", [" : "[") + num(x) + ", " + num(y) + "]";
@@ -275,7 +278,7 @@ int cmdAnim(const std::string& kind, const std::string& mesh_path, const std::st
   if (kind == "space" || kind == "stack2" || kind == "stack3") return writeStack(kind, px, py, out);
   // lattice337, lattice16: the light channels moving a Bernstein lattice (issue 15).
   const bool lattice = kind == "lattice337" || kind == "lattice16";
-  const bool smooth = kind == "heavy_smooth";
+  const bool smooth = kind == "heavy_smooth", unique = kind == "heavy_unique";
   const std::string head =
       !lattice ? "  \"version\": " + std::string(smooth ? "2" : "1") + ",\n"
       : kind == "lattice337"
@@ -291,7 +294,7 @@ int cmdAnim(const std::string& kind, const std::string& mesh_path, const std::st
          linearKey(48, 1, 2) + "]},\n";
     s += "    {\"target\": \"Rz(w)\", \"keys\": [" + linearKey(1, 0, 0) + ", " +
          linearKey(48, 0, 180) + "]}\n";
-  } else if (kind == "heavy" || smooth) {
+  } else if (kind == "heavy" || smooth || unique) {
     // Six channels, eight cubic points-curve keys each; one rotation axis, as in the light one.
     const char* targets[6] = {"Sx(w)", "Sy(w)", "Rz(w)", "Tx(w)", "Ty(w)", "Tz(u)"};
     const double base[6] = {1, 1, 0, 0, 0, 0}, amp[6] = {1, 1, 180, 0.1, 0.1, 0.05};
@@ -299,12 +302,12 @@ int cmdAnim(const std::string& kind, const std::string& mesh_path, const std::st
       s += "    {\"target\": \"" + std::string(targets[c]) + "\", " +
            (smooth ? "\"interpolation\": \"smooth\", " : "") + "\"keys\": [";
       for (int k = 0; k < 8; ++k)
-        s += (k ? ", " : "") + pointsKey(1 + (47 * k) / 7, k, c, base[c], amp[c]);
+        s += (k ? ", " : "") + pointsKey(1 + (47 * k) / 7, k, c, base[c], amp[c], unique);
       s += c < 5 ? "]},\n" : "]}\n";
     }
   } else {
     throw std::runtime_error(
-        "anim: kind must be light, heavy, heavy_smooth, lattice337 or lattice16");
+        "anim: kind must be light, heavy, heavy_smooth, heavy_unique, lattice337 or lattice16");
   }
   s += "  ]\n}\n";
   std::ofstream(out) << s;

@@ -130,7 +130,7 @@ def main():
                 "auto", bl_exp, None, peaks(f"{m}.blender.export.process.peak"))
 
         pc2 = {}
-        for kind in ("light", "heavy"):
+        for kind in ("light", "heavy", "heavy_unique"):
             if has(f"{m}.pc2.{kind}.{n_seq}.wall"):
                 pc2[kind] = marginal(m, f"pc2.{kind}.1", f"pc2.{kind}.{n_seq}", n_seq)
                 row(m, n_seq, "PC2", f"fcdeform, {kind}", 2, pc2[kind],
@@ -158,6 +158,10 @@ def main():
                 lambda g: per_frame(g, "mdd.light") / (g(f"{m}.dd.wall") / n_seq)), "<=", 1.5)
             target(5, f"{m}: heavy / light, PC2 per frame, tables included", per_round(
                 lambda g: per_frame(g, "pc2.heavy") / per_frame(g, "pc2.light")), "<=", 1.5)
+            if has(f"{m}.pc2.heavy_unique.{n_seq}.wall"):
+                target(5, f"{m}: heavy, an abscissa set per key / light, PC2 per frame", per_round(
+                    lambda g: per_frame(g, "pc2.heavy_unique") / per_frame(g, "pc2.light")),
+                       "<=", 1.5)
 
         ev = {}
         for kind in ("light", "heavy"):

@@ -91,7 +91,7 @@ for m in $MESHES; do
   # 575k stands for issue 17's bunny, a scan: positions and triangles only (43 MB of OBJ).
   plain=(); [ "$m" = 575k ] && plain=(plain)
   [ -s "spot$m.obj" ] || "$FB" mesh "$ROOT/testdata/meshes/spot.obj" "$(split_of $m)" "spot$m.obj" "${plain[@]}" >/dev/null
-  for kind in light heavy lattice337 lattice16 space stack2 stack3; do
+  for kind in light heavy heavy_unique lattice337 lattice16 space stack2 stack3; do
     "$FB" anim $kind "spot$m.obj" "$kind$m.json"
   done
   V=$(grep -c '^v ' "spot$m.obj"); put "$m.vertices" "$V"
@@ -131,8 +131,9 @@ round() {
     rm -rf obj obj1
   fi
 
-  # Point caches: PC2 (light, heavy; synced), MDD, and dd of as many bytes in the same folder.
-  local kinds="light heavy"; [ "$m" = 10m ] && kinds=light
+  # Point caches: PC2 (light, heavy with shared and with unique abscissas; synced), MDD, and dd
+  # of as many bytes in the same folder.
+  local kinds="light heavy heavy_unique"; [ "$m" = 10m ] && kinds=light
   for kind in $kinds; do
     for n in 1 $SEQN; do
       fresh pc2; timed "$m.pc2.$kind.$n" "$FCD" deform "$kind$m.json" "spot$m.obj" -o pc2 --format pc2 --normals none --frames "1-$n" --threads 2 --overwrite
