@@ -32,6 +32,44 @@ inline void bernstein(int n, V u, V* b) {
   }
 }
 
+// The same for a degree known when compiling: the triangle stays in registers instead of
+// going through memory at every step (the same operations, so the same doubles).
+template <int N, class V>
+inline void bernsteinOf(V u, V* b) {
+  const V t = 1.0 - u;
+  V c[N + 1];
+  c[0] = V{} + 1.0;
+  for (int r = 1; r <= N; ++r) {
+    c[r] = u * c[r - 1];
+    for (int i = r - 1; i >= 1; --i) c[i] = t * c[i] + u * c[i - 1];
+    c[0] = t * c[0];
+  }
+  for (int i = 0; i <= N; ++i) b[i] = c[i];
+}
+
+// bernstein, through bernsteinOf for the degrees of small lattices.
+template <class V>
+inline void bernsteinAny(int n, V u, V* b) {
+  switch (n) {
+    case 1:
+      return bernsteinOf<1>(u, b);
+    case 2:
+      return bernsteinOf<2>(u, b);
+    case 3:
+      return bernsteinOf<3>(u, b);
+    case 4:
+      return bernsteinOf<4>(u, b);
+    case 5:
+      return bernsteinOf<5>(u, b);
+    case 6:
+      return bernsteinOf<6>(u, b);
+    case 7:
+      return bernsteinOf<7>(u, b);
+    default:
+      return bernstein(n, u, b);
+  }
+}
+
 // kGroups groups of lanes from coords[0, kGroups · lanes) into out: each offset, broadcast
 // once, serves every group (half the loads with two), and the groups' sums are independent.
 template <class V, int kGroups>
@@ -49,7 +87,7 @@ void bernsteinGroups(const int points[3], const Vec3* delta, const Vec3* coords,
       }
       // std::clamp(u, 0, 1): below 0 is 0, above 1 is 1, else u itself (−0 stays −0).
       u = u < zero ? zero : (one < u ? one : u);
-      bernstein(points[a] - 1, u, basis[g][a]);
+      bernsteinAny(points[a] - 1, u, basis[g][a]);
     }
   V dx[kGroups], dy[kGroups], dz[kGroups];
   for (int g = 0; g < kGroups; ++g) dx[g] = dy[g] = dz[g] = zero;

@@ -460,7 +460,8 @@ TEST(Lattice, BernsteinLanesGiveThePerPointDoublesOnEveryPath) {
   // smallest to the largest support, and counts that leave every possible tail.
   std::mt19937 rng(31);
   std::uniform_real_distribution<double> d(-0.3, 1.3);
-  const std::vector<std::array<int, 3>> sizes = {{2, 2, 2}, {3, 3, 7}, {5, 2, 4}, {64, 2, 3}};
+  const std::vector<std::array<int, 3>> sizes = {
+      {2, 2, 2}, {3, 3, 7}, {5, 2, 4}, {6, 8, 9}, {64, 2, 3}};
   for (const auto& pts : sizes) {
     LatticeSpec spec;
     spec.points = pts;
