@@ -16,10 +16,12 @@
 #include <algorithm>
 #include <memory>
 #include <optional>
+#include <string_view>
 
 #include "core/cancel.h"
 #include "core/checksum.h"
 #include "core/error.h"
+#include "core/memory_pages.h"
 #include "fsys/dir.h"
 #include "fsys/folder_lock.h"
 #include "fsys/shared_file.h"
@@ -33,6 +35,9 @@
 namespace fcd {
 
 namespace {
+
+// The bytes of a frame written (and summed) at a time: dd's block size.
+constexpr std::size_t kWritePiece = std::size_t{4} << 20;
 
 class PointCacheTarget final : public OutputTarget {
  public:
@@ -106,6 +111,13 @@ class PointCacheTarget final : public OutputTarget {
   }
 
   void encode(FrameSlot& s) override {
+    if (s.bytes.capacity() < frame_bytes_) {
+      // On 2 MB pages: pwrite copies from them, and a 118 MB frame (10M vertices) on 4 KB
+      // pages copied at a fraction of the speed on this kind of virtual machine.
+      s.bytes = std::string();
+      s.bytes.reserve(frame_bytes_);
+      adviseHugePages(s.bytes.data(), frame_bytes_);
+    }
     encoder_->encode(frameView(s, plan_.anim.fps), s.bytes);
     s.size = s.bytes.size();
     s.checksum = checksumHex(s.bytes);
@@ -123,16 +135,21 @@ class PointCacheTarget final : public OutputTarget {
           JournalRecord::frame({s->frame, final_, s->size, s->checksum, offsetOf(s->frame)}));
     journal_.append(records);  // claimed first: a kill between the two is caught by --resume
     for (const FrameSlot* s : slots) {
-      file_->writeAt(offsetOf(s->frame), s->bytes);
-      if (!written_) continue;
       // The frame loop hands the frames on in order; any other order reads the file back.
-      if (written_->checksums.size() < plan_.all_frames.size() &&
-          plan_.all_frames[written_->checksums.size()] == s->frame) {
-        written_->whole.update(s->bytes);
-        written_->checksums.push_back(s->checksum);
-      } else {
+      if (written_ && !(written_->checksums.size() < plan_.all_frames.size() &&
+                        plan_.all_frames[written_->checksums.size()] == s->frame))
         written_.reset();
+      // Written and summed a piece at a time: the sum reads each piece while the copy into
+      // the page cache has it in the cache, and one write of a whole large frame (118 MB at
+      // 10M vertices) was several times slower than the same bytes in pieces.
+      const std::string_view bytes = s->bytes;
+      const std::uint64_t at = offsetOf(s->frame);
+      for (std::size_t done = 0; done < bytes.size(); done += kWritePiece) {
+        const std::string_view piece = bytes.substr(done, kWritePiece);
+        file_->writeAt(at + done, piece);
+        if (written_) written_->whole.update(piece);
       }
+      if (written_) written_->checksums.push_back(s->checksum);
     }
   }
 
