@@ -4,8 +4,8 @@
 #include <chrono>
 #include <condition_variable>
 #include <exception>
+#include <functional>
 #include <mutex>
-#include <optional>
 #include <thread>
 
 #include "core/cancel.h"
@@ -30,136 +30,67 @@ void computeFrame(const JobPlan& plan, const DeformOptions& o, const Deformer& d
 
 using Work = std::function<void(FrameSlot&, std::size_t)>;
 
-// Batches of |workers| frames side by side, each published once the whole batch is in.
-void runBatches(const std::vector<std::size_t>& todo, std::size_t workers, const Work& work,
-                OutputTarget& target, const DeformOptions& o,
-                const std::function<void(const FrameSlot&)>& on_written) {
+// |workers| threads, this one among them, take the frames of |todo| in order, each computing
+// into a slot of its own, and each publishes its frame once the one before it is published:
+// while one thread writes its frame out the others compute theirs (publishing a whole batch at
+// once left the other cores idle meanwhile), with no more slots than workers. The publishes
+// are made one at a time, in frame order. A frame that fails stops the run: no frame is
+// started after it, those under way are still published, and the first error is rethrown.
+void runInTurn(const std::vector<std::size_t>& todo, std::size_t workers, const Work& work,
+               OutputTarget& target, const DeformOptions& o,
+               const std::function<void(const FrameSlot&)>& on_written) {
   std::vector<FrameSlot> slots(workers);
-  for (std::size_t base = 0; base < todo.size(); base += workers) {
-    throwIfCancelled(o.cancel);
-    const std::size_t n = std::min(workers, todo.size() - base);
-    std::vector<std::exception_ptr> errors(n);
-    std::vector<std::thread> threads;
-    for (std::size_t k = 1; k < n; ++k)
-      threads.emplace_back([&, k] {
-        try {
-          work(slots[k], todo[base + k]);
-        } catch (...) {
-          errors[k] = std::current_exception();
-        }
-      });
-    try {
-      work(slots[0], todo[base]);
-    } catch (...) {
-      errors[0] = std::current_exception();
-    }
-    for (std::thread& t : threads) t.join();
-    // The frames that made it are kept, whatever happened to the others.
-    std::vector<FrameSlot*> ready;
-    for (std::size_t k = 0; k < n; ++k)
-      if (!errors[k]) ready.push_back(&slots[k]);
-    if (!ready.empty()) target.publish(ready);
-    for (const FrameSlot* s : ready) on_written(*s);
-    for (const std::exception_ptr& e : errors)
-      if (e) std::rethrow_exception(e);
-  }
-}
-
-// |workers| threads compute the frames in order, each into a free slot of workers + 1, while
-// this thread publishes them in order: writing a frame out overlaps computing the next ones
-// (the batches above leave a core idle while a batch is published). The one slot more than
-// there are workers is what lets a worker start its next frame while this one publishes.
-// A frame that fails stops the run once the frames under way are in: those that made it
-// are published, the error of the first that failed is rethrown.
-void runPipelined(const std::vector<std::size_t>& todo, std::size_t workers, const Work& work,
-                  OutputTarget& target, const DeformOptions& o,
-                  const std::function<void(const FrameSlot&)>& on_written) {
-  struct Done {
-    FrameSlot* slot = nullptr;
-    std::exception_ptr error;
-  };
-  std::vector<FrameSlot> slots(workers + 1);
-  std::vector<FrameSlot*> free_slots;
-  for (FrameSlot& s : slots) free_slots.push_back(&s);
-  std::vector<std::optional<Done>> done(todo.size());  // by place in |todo|
-  std::size_t next = 0;                                // the next place a worker takes
-  bool stop = false;
   std::mutex m;
-  std::condition_variable slot_freed, frame_done;
+  std::condition_variable turn_passed;
+  std::size_t next = 0;  // the next place in |todo| to be taken
+  std::size_t turn = 0;  // the place whose frame is published next
+  bool stop = false;     // a frame failed, or a publish: no more frames are started
+  bool publish_failed = false;
+  std::exception_ptr first_error;  // errors are met in turn, so this is the earliest frame's
 
-  auto worker = [&] {
+  auto run = [&](FrameSlot& s) {
     std::unique_lock lock(m);
-    for (;;) {
-      slot_freed.wait(lock, [&] { return stop || next == todo.size() || !free_slots.empty(); });
-      if (stop || next == todo.size()) return;
+    while (!stop && next < todo.size()) {
       const std::size_t place = next++;
-      FrameSlot* s = free_slots.back();
-      free_slots.pop_back();
       lock.unlock();
       std::exception_ptr error;
       try {
-        work(*s, todo[place]);
+        throwIfCancelled(o.cancel);
+        work(s, todo[place]);
       } catch (...) {
         error = std::current_exception();
       }
       lock.lock();
-      done[place] = Done{s, error};
-      if (error) stop = true;  // no frame is started after one failed
-      frame_done.notify_one();
-      slot_freed.notify_all();
+      turn_passed.wait(lock, [&] { return turn == place; });
+      if (!error && !publish_failed) {
+        lock.unlock();  // the turn is this thread's until it passes it on
+        try {
+          target.publish({&s});
+          on_written(s);
+        } catch (...) {
+          error = std::current_exception();
+          publish_failed = true;  // set on the turn, read only by the turns after it
+        }
+        lock.lock();
+      }
+      if (error) {
+        stop = true;
+        if (!first_error) first_error = error;
+      }
+      ++turn;
+      turn_passed.notify_all();
     }
   };
-  std::vector<std::thread> threads;
-  // Stops the workers and waits for them however this function is left.
-  struct Joiner {
-    std::vector<std::thread>& threads_;
-    std::mutex& mutex_;
-    bool& stop_;
-    std::condition_variable& wake_;
-    ~Joiner() {
-      {
-        std::lock_guard lock(mutex_);
-        stop_ = true;
-      }
-      wake_.notify_all();
-      for (std::thread& t : threads_) t.join();
-    }
-  } joiner{threads, m, stop, slot_freed};
-  for (std::size_t k = 0; k < workers; ++k) threads.emplace_back(worker);
 
-  std::size_t published = 0;
-  while (published < todo.size()) {
-    throwIfCancelled(o.cancel);
-    std::vector<Done> run;  // the frames in order from |published| on that are in
-    {
-      std::unique_lock lock(m);
-      frame_done.wait(lock, [&] { return done[published].has_value(); });
-      for (std::size_t p = published; p < todo.size() && done[p]; ++p) run.push_back(*done[p]);
-    }
-    const auto failed =
-        std::find_if(run.begin(), run.end(), [](const Done& d) { return d.error != nullptr; });
-    if (failed != run.end()) {
-      // The frames under way finish; those that made it are kept, before and after it.
-      for (std::thread& t : threads) t.join();
-      threads.clear();
-      std::vector<FrameSlot*> ready;
-      for (std::size_t p = published; p < todo.size(); ++p)
-        if (done[p] && !done[p]->error) ready.push_back(done[p]->slot);
-      if (!ready.empty()) target.publish(ready);
-      for (const FrameSlot* s : ready) on_written(*s);
-      std::rethrow_exception(failed->error);
-    }
-    std::vector<FrameSlot*> ready;
-    for (const Done& d : run) ready.push_back(d.slot);
-    target.publish(ready);
-    for (const FrameSlot* s : ready) on_written(*s);
-    published += run.size();
-    {
-      std::lock_guard lock(m);
-      free_slots.insert(free_slots.end(), ready.begin(), ready.end());
-    }
-    slot_freed.notify_all();
+  std::vector<std::thread> threads;
+  try {
+    for (std::size_t k = 1; k < workers; ++k) threads.emplace_back(run, std::ref(slots[k]));
+  } catch (...) {
+    // No thread more: the frames are made by those there are.
   }
+  run(slots[0]);
+  for (std::thread& t : threads) t.join();
+  if (first_error) std::rethrow_exception(first_error);
 }
 
 }  // namespace
@@ -197,10 +128,7 @@ void runFrameLoop(const JobPlan& plan, const DeformOptions& o, const std::vector
     s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
 
-  if (workers > 1 && todo.size() > workers)
-    runPipelined(todo, workers, work, target, o, on_written);
-  else
-    runBatches(todo, workers, work, target, o, on_written);
+  runInTurn(todo, workers, work, target, o, on_written);
 }
 
 }  // namespace fcd
