@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <condition_variable>
 #include <exception>
+#include <functional>
+#include <mutex>
 #include <thread>
 
 #include "core/cancel.h"
@@ -25,6 +28,71 @@ void computeFrame(const JobPlan& plan, const DeformOptions& o, const Deformer& d
   checkFrameFinite(s.frame, s.positions, s.normals);
 }
 
+using Work = std::function<void(FrameSlot&, std::size_t)>;
+
+// |workers| threads, this one among them, take the frames of |todo| in order, each computing
+// into a slot of its own, and each publishes its frame once the one before it is published:
+// while one thread writes its frame out the others compute theirs (publishing a whole batch at
+// once left the other cores idle meanwhile), with no more slots than workers. The publishes
+// are made one at a time, in frame order. A frame that fails stops the run: no frame is
+// started after it, those under way are still published, and the first error is rethrown.
+void runInTurn(const std::vector<std::size_t>& todo, std::size_t workers, const Work& work,
+               OutputTarget& target, const DeformOptions& o,
+               const std::function<void(const FrameSlot&)>& on_written) {
+  std::vector<FrameSlot> slots(workers);
+  std::mutex m;
+  std::condition_variable turn_passed;
+  std::size_t next = 0;  // the next place in |todo| to be taken
+  std::size_t turn = 0;  // the place whose frame is published next
+  bool stop = false;     // a frame failed, or a publish: no more frames are started
+  bool publish_failed = false;
+  std::exception_ptr first_error;  // errors are met in turn, so this is the earliest frame's
+
+  auto run = [&](FrameSlot& s) {
+    std::unique_lock lock(m);
+    while (!stop && next < todo.size()) {
+      const std::size_t place = next++;
+      lock.unlock();
+      std::exception_ptr error;
+      try {
+        throwIfCancelled(o.cancel);
+        work(s, todo[place]);
+      } catch (...) {
+        error = std::current_exception();
+      }
+      lock.lock();
+      turn_passed.wait(lock, [&] { return turn == place; });
+      if (!error && !publish_failed) {
+        lock.unlock();  // the turn is this thread's until it passes it on
+        try {
+          target.publish({&s});
+          on_written(s);
+        } catch (...) {
+          error = std::current_exception();
+          publish_failed = true;  // set on the turn, read only by the turns after it
+        }
+        lock.lock();
+      }
+      if (error) {
+        stop = true;
+        if (!first_error) first_error = error;
+      }
+      ++turn;
+      turn_passed.notify_all();
+    }
+  };
+
+  std::vector<std::thread> threads;
+  try {
+    for (std::size_t k = 1; k < workers; ++k) threads.emplace_back(run, std::ref(slots[k]));
+  } catch (...) {
+    // No thread more: the frames are made by those there are.
+  }
+  run(slots[0]);
+  for (std::thread& t : threads) t.join();
+  if (first_error) std::rethrow_exception(first_error);
+}
+
 }  // namespace
 
 void runFrameLoop(const JobPlan& plan, const DeformOptions& o, const std::vector<std::size_t>& todo,
@@ -45,7 +113,6 @@ void runFrameLoop(const JobPlan& plan, const DeformOptions& o, const std::vector
                            .table_threads = static_cast<int>(cores),
                            .kernel = o.kernel},
                           diag);
-  std::vector<FrameSlot> slots(workers);
   auto work = [&](FrameSlot& s, std::size_t index) {
     const auto t0 = std::chrono::steady_clock::now();
     if (s.positions.size() != plan.rest.positions.size()) {
@@ -61,34 +128,7 @@ void runFrameLoop(const JobPlan& plan, const DeformOptions& o, const std::vector
     s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
 
-  for (std::size_t base = 0; base < todo.size(); base += workers) {
-    throwIfCancelled(o.cancel);
-    const std::size_t n = std::min(workers, todo.size() - base);
-    std::vector<std::exception_ptr> errors(n);
-    std::vector<std::thread> threads;
-    for (std::size_t k = 1; k < n; ++k)
-      threads.emplace_back([&, k] {
-        try {
-          work(slots[k], todo[base + k]);
-        } catch (...) {
-          errors[k] = std::current_exception();
-        }
-      });
-    try {
-      work(slots[0], todo[base]);
-    } catch (...) {
-      errors[0] = std::current_exception();
-    }
-    for (std::thread& t : threads) t.join();
-    // The frames that made it are kept, whatever happened to the others.
-    std::vector<FrameSlot*> ready;
-    for (std::size_t k = 0; k < n; ++k)
-      if (!errors[k]) ready.push_back(&slots[k]);
-    if (!ready.empty()) target.publish(ready);
-    for (const FrameSlot* s : ready) on_written(*s);
-    for (const std::exception_ptr& e : errors)
-      if (e) std::rethrow_exception(e);
-  }
+  runInTurn(todo, workers, work, target, o, on_written);
 }
 
 }  // namespace fcd
