@@ -20,6 +20,7 @@ add_executable(fcdeform_tests
   cli/motion_cli_test.cpp
   compare/compare_test.cpp
   core/file_read_test.cpp
+  core/memory_pages_test.cpp
   core/nearest_test.cpp
   core/trig_test.cpp
   deform/bend_test.cpp

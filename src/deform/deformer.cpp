@@ -230,16 +230,6 @@ Deformer::Deformer(const Animation& anim, std::span<const Vec3> rest,
       impl_(std::make_unique<Impl>()) {
   for (const DeformerSpec& spec : anim.deformers) stages_.push_back(makeStage(spec, rest, &diag));
   const Stage& first = stages_.front();
-  local_rest_ = rest;
-  if (!first.spec->space.identity) {
-    local_rest_storage_.resize(rest.size());
-    for (size_t i = 0; i < rest.size(); ++i)
-      local_rest_storage_[i] = first.spec->space.toLocal(rest[i]);
-    local_rest_ = local_rest_storage_;
-  }
-  coords_.resize(rest.size());
-  for (size_t i = 0; i < rest.size(); ++i) coords_[i] = first.map.normalise(local_rest_[i]);
-
   std::size_t keys = 0, need = 0, want = 0;
   for (int s = 0; s < kTargetCount; ++s) {
     if (!first.active[s]) continue;
@@ -262,6 +252,21 @@ Deformer::Deformer(const Animation& anim, std::span<const Vec3> rest,
       std::clamp(options.table_threads > 0 ? options.table_threads : threads, 1, allowed);
   if (threads > 1) impl_->frame_arena = std::make_unique<tbb::task_arena>(threads);
   if (table_threads > 1) impl_->table_arena = std::make_unique<tbb::task_arena>(table_threads);
+  // Each vertex's own doubles, split over the table threads, into memory on huge pages (a
+  // 4 KB fault per page of these arrays cost more than computing them).
+  local_rest_ = rest;
+  if (!first.spec->space.identity) {
+    sizeOnHugePages(local_rest_storage_, rest.size());
+    Impl::forRange(impl_->table_arena.get(), rest.size(), [&](std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i)
+        local_rest_storage_[i] = first.spec->space.toLocal(rest[i]);
+    });
+    local_rest_ = local_rest_storage_;
+  }
+  sizeOnHugePages(coords_, rest.size());
+  Impl::forRange(impl_->table_arena.get(), rest.size(), [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) coords_[i] = first.map.normalise(local_rest_[i]);
+  });
 
   if (first.spec->lattice) {
     // Its curves act on the control points only; the vertices need just their weights, when

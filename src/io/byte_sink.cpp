@@ -3,10 +3,16 @@
 #include <algorithm>
 #include <cstring>
 
+#include "core/memory_pages.h"
+
 namespace fcd {
 
 ByteSink::ByteSink(Drain drain, std::size_t chunk)
     : drain_(std::move(drain)), chunk_(chunk), buffer_(&own_) {
+  // Mapped in one call rather than a page fault per 4 KB (a fresh frame's sink is part of the
+  // time before the first frame).
+  own_.reserve(chunk_);
+  populateForWriting(own_.data(), chunk_);
   own_.resize(chunk_);
 }
 

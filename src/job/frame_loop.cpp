@@ -50,9 +50,9 @@ void runFrameLoop(const JobPlan& plan, const DeformOptions& o, const std::vector
     const auto t0 = std::chrono::steady_clock::now();
     if (s.positions.size() != plan.rest.positions.size()) {
       // Each slot is sized by the thread that fills it, the frames' buffers side by side.
-      sizeOnHugePages(s.positions, plan.rest.positions.size());
-      sizeOnHugePages(s.normals, plan.rest.normals.size());
-      sizeOnHugePages(s.jacobians, plan.analytic ? plan.rest.positions.size() : 0);
+      s.positions.assignZeroed(plan.rest.positions.size());
+      s.normals.assignZeroed(plan.rest.normals.size());
+      s.jacobians.assignZeroed(plan.analytic ? plan.rest.positions.size() : 0);
     }
     s.index = index;
     s.frame = plan.frames[index];

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "core/memory_pages.h"
 #include "core/vec.h"
 #include "fsys/atomic_file.h"
 #include "io/format.h"
@@ -31,8 +32,10 @@ struct JobPlan;
 struct FrameSlot {
   std::size_t index = 0;  // into JobPlan::frames
   double frame = 0;
-  std::vector<Vec3> positions, normals;
-  std::vector<Mat3> jacobians;
+  // On huge pages from their first byte to their last: a 4 KB fault per page of a fresh
+  // frame's arrays is part of the time before the first frame.
+  PageArray<Vec3> positions, normals;
+  PageArray<Mat3> jacobians;
   std::string bytes;                 // the frame's bytes when they are held (stdout, caches)
   std::unique_ptr<AtomicFile> file;  // a frame file written and closed, not yet published
   std::uint64_t size = 0;

@@ -231,6 +231,41 @@ TEST(Obj, ManyBlocksWriteWhatOnePassWrites) {
   EXPECT_TRUE(frame2.compare(first_line, std::string::npos, onePassObj(m)) == 0);
 }
 
+// The fixed text's blocks sit side by side, each with room for its longest text: a corner is
+// given as many digits as the largest index of each array it names, and no separator it cannot
+// have. Every corner here takes all of that room (its indices are the largest, 10^k exactly)
+// over several blocks, for each corner form alone: one byte too few would run a block into the
+// next one's text.
+TEST(Obj, CornersAsLongAsTheyCanBeFillTheirBlocks) {
+  for (const int form : {0, 1, 2, 3}) {  // v, v/vt, v//vn, v/vt/vn
+    for (const size_t n : {size_t{1}, size_t{10}, size_t{100000}}) {
+      Mesh m;
+      for (size_t i = 0; i < n; ++i) m.positions.push_back({0.5, 0.25, static_cast<double>(i)});
+      if (form == 2 || form == 3)
+        for (size_t i = 0; i < n; ++i) m.normals.push_back({0, 0, 1});
+      if (form == 1 || form == 3)
+        for (size_t i = 0; i < n; ++i) m.texcoords.push_back({0.5, 0.5});
+      const auto last = static_cast<int32_t>(n - 1);
+      m.face_offsets = {0};
+      const size_t faces = n == 1 ? 10 : 300000;  // three blocks of faces for the largest
+      for (size_t f = 0; f < faces; ++f) {
+        for (int k = 0; k < 3; ++k)
+          m.corners.push_back(
+              {last, form == 1 || form == 3 ? last : -1, form == 2 || form == 3 ? last : -1});
+        m.face_offsets.push_back(static_cast<uint32_t>(m.corners.size()));
+      }
+      const auto encoder = objFormat().frame_encoder(m, objFormat().resolve({{"precision", 6}}));
+      const std::string frame =
+          encodeFrame(*encoder, FrameView{1, 1 / 24.0, m.positions, m.normals});
+      const size_t first_line = frame.find('\n') + 1;
+      const std::string expected = onePassObj(m);
+      ASSERT_EQ(frame.size() - first_line, expected.size()) << "form " << form << ", n " << n;
+      EXPECT_TRUE(frame.compare(first_line, std::string::npos, expected) == 0)
+          << "form " << form << ", n " << n;
+    }
+  }
+}
+
 TEST(Obj, RoundTripKeepsEveryCornerFormAndGrouping) {
   test::ScratchDir dir("obj-all");
   const std::string in = dir / "all.obj", out = dir / "out.obj";

@@ -115,21 +115,26 @@ class ObjEncoder final : public FrameEncoder {
     return d;
   }
 
-  // Text formatted once, in blocks (one per task), each in a buffer of the longest it can be:
-  // pages past its end are never touched. Every frame appends the blocks in order.
+  // Text formatted once, in blocks (one per task), side by side in one buffer on huge pages,
+  // each at a place with room for the longest it can be: pages past a block's end are never
+  // touched. Every frame appends the blocks in order.
   struct Block {
-    std::unique_ptr<char[]> data;
+    char* data = nullptr;
     size_t size = 0;
   };
 
-  static char* allocate(Block& b, size_t max_bytes) {
-    b.data = std::make_unique_for_overwrite<char[]>(max_bytes);  // never zeroed
-    adviseHugePages(b.data.get(), max_bytes);  // before the first touch: fewer page faults
-    return b.data.get();
+  static void appendBlocks(const std::vector<Block>& blocks, ByteSink& out) {
+    for (const Block& b : blocks) out.append(std::string_view(b.data, b.size));
   }
 
-  static void appendBlocks(const std::vector<Block>& blocks, ByteSink& out) {
-    for (const Block& b : blocks) out.append(std::string_view(b.data.get(), b.size));
+  // The longest a face corner's text can be: " v/t/n" with the longest index of each array;
+  // the parts a mesh without texture coordinates or normals never writes are not counted
+  // (the tighter each block's room, the fewer pages between the blocks are cleared).
+  size_t cornerMax() const {
+    const size_t nv = rest_.positions.size(), nt = rest_.texcoords.size(),
+                 nn = rest_.normals.size();
+    return 1 + digits(std::max<size_t>(nv, 1)) + (nt > 0 || nn > 0 ? 1 : 0) +
+           (nt > 0 ? digits(nt) : 0) + (nn > 0 ? 1 + digits(nn) : 0);
   }
 
   void formatFixedParts() {
@@ -150,38 +155,61 @@ class ObjEncoder final : public FrameEncoder {
                                          });
     faces_.resize(faces == 0 || !in_order ? 1 : (faces + kFacesPerBlock - 1) / kFacesPerBlock);
     const size_t faces_per_block = in_order ? kFacesPerBlock : std::max<size_t>(faces, 1);
-    const size_t corner_max = 3 + digits(rest_.positions.size() + 1) +
-                              digits(rest_.texcoords.size() + 1) + digits(rest_.normals.size() + 1);
-    // The blocks of texture coordinates, then those of faces, formatted on every core.
-    tbb::parallel_for(size_t{0}, texcoords_.size() + faces_.size(), [&](size_t task) {
+    const size_t corner_max = cornerMax();
+    const size_t tasks = texcoords_.size() + faces_.size();
+    // Each task's range: texture coordinates [begin, end), or faces [begin, end) with the
+    // statements [s_begin, s_end) among them: those before its faces (a statement before face
+    // f comes just before it), and, in the last block, those after every face.
+    struct Task {
+      size_t begin = 0, end = 0, s_begin = 0, s_end = 0, offset = 0;
+    };
+    std::vector<Task> plan(tasks);
+    const auto& sts = rest_.statements;
+    const auto after = [](const MeshStatement& st, size_t f) { return st.before_face < f; };
+    size_t bytes = 0;
+    for (size_t task = 0; task < tasks; ++task) {
+      Task& t = plan[task];
+      t.offset = bytes;
       if (task < texcoords_.size()) {
-        const size_t begin = task * kTexcoordsPerBlock;
-        return formatTexcoords(texcoords_[task], begin, std::min(nt, begin + kTexcoordsPerBlock));
+        t.begin = task * kTexcoordsPerBlock;
+        t.end = std::min(nt, t.begin + kTexcoordsPerBlock);
+        bytes += (t.end - t.begin) * static_cast<size_t>(5 + 2 * kShortestMax);
+        continue;
       }
       const size_t block = task - texcoords_.size();
-      const size_t begin = block * faces_per_block, end = std::min(faces, begin + faces_per_block);
-      const bool last = block + 1 == faces_.size();
-      // The statements this block writes: those before its faces (a statement before face f
-      // comes just before it), and, in the last block, those after every face.
-      const auto after = [](const MeshStatement& st, size_t f) { return st.before_face < f; };
-      const auto& sts = rest_.statements;
-      const size_t s_begin =
+      t.begin = block * faces_per_block;
+      t.end = std::min(faces, t.begin + faces_per_block);
+      t.s_begin =
           std::max(first_statement,
-                   static_cast<size_t>(std::lower_bound(sts.begin(), sts.end(), begin, after) -
+                   static_cast<size_t>(std::lower_bound(sts.begin(), sts.end(), t.begin, after) -
                                        sts.begin()));
-      const size_t s_end =
-          last ? sts.size()
-               : std::max(s_begin,
-                          static_cast<size_t>(std::lower_bound(sts.begin(), sts.end(), end, after) -
-                                              sts.begin()));
-      formatFaces(faces_[block], begin, end, s_begin, s_end, corner_max);
+      t.s_end =
+          block + 1 == faces_.size()
+              ? sts.size()
+              : std::max(t.s_begin,
+                         static_cast<size_t>(
+                             std::lower_bound(sts.begin(), sts.end(), t.end, after) - sts.begin()));
+      for (size_t k = t.s_begin; k < t.s_end; ++k) bytes += sts[k].text.size() + 1;
+      bytes += 2 * (t.end - t.begin) +
+               corner_max * (rest_.face_offsets[t.end] - rest_.face_offsets[t.begin]);
+    }
+    fixed_ = allocateOnHugePages(bytes);
+    // The blocks of texture coordinates, then those of faces, formatted on every core.
+    tbb::parallel_for(size_t{0}, tasks, [&](size_t task) {
+      const Task& t = plan[task];
+      char* const base = fixed_.get() + t.offset;
+      if (task < texcoords_.size()) {
+        texcoords_[task] = {base,
+                            static_cast<size_t>(formatTexcoords(base, t.begin, t.end) - base)};
+        return;
+      }
+      Block& b = faces_[task - texcoords_.size()];
+      b = {base, static_cast<size_t>(formatFaces(base, t.begin, t.end, t.s_begin, t.s_end) - base)};
     });
   }
 
   // The "vt" lines of texture coordinates [begin, end).
-  void formatTexcoords(Block& b, size_t begin, size_t end) const {
-    char* const base = allocate(b, (end - begin) * static_cast<size_t>(5 + 2 * kShortestMax));
-    char* p = base;
+  char* formatTexcoords(char* p, size_t begin, size_t end) const {
     for (size_t i = begin; i < end; ++i) {
       const Vec2& t = rest_.texcoords[i];
       *p++ = 'v';
@@ -192,20 +220,13 @@ class ObjEncoder final : public FrameEncoder {
       p = writeShortest(p, t.y);
       *p++ = '\n';
     }
-    b.size = static_cast<size_t>(p - base);
+    return p;
   }
 
   // The "f" lines of faces [begin, end), with the statements [s_begin, s_end) among them, each
-  // just before the face it precedes; a corner takes at most |corner_max| bytes.
-  void formatFaces(Block& b, size_t begin, size_t end, size_t s_begin, size_t s_end,
-                   size_t corner_max) const {
+  // just before the face it precedes, written at |p|; returns their end.
+  char* formatFaces(char* p, size_t begin, size_t end, size_t s_begin, size_t s_end) const {
     const auto& sts = rest_.statements;
-    size_t max_bytes = 0;
-    for (size_t k = s_begin; k < s_end; ++k) max_bytes += sts[k].text.size() + 1;
-    const size_t corners = rest_.face_offsets[end] - rest_.face_offsets[begin];
-    max_bytes += 2 * (end - begin) + corner_max * corners;
-    char* const base = allocate(b, std::max<size_t>(max_bytes, 1));
-    char* p = base;
     size_t k = s_begin;
     const auto statement = [&p](const MeshStatement& st) {
       std::memcpy(p, st.text.data(), st.text.size());
@@ -229,7 +250,7 @@ class ObjEncoder final : public FrameEncoder {
       *p++ = '\n';
     }
     for (; k < s_end; ++k) statement(sts[k]);
-    b.size = static_cast<size_t>(p - base);
+    return p;
   }
 
   void waitForFixedParts() const {
@@ -240,10 +261,11 @@ class ObjEncoder final : public FrameEncoder {
   const Mesh& rest_;
   int precision_;
   mutable std::mutex wait_;
-  std::exception_ptr error_;              // what formatting the fixed text threw
-  std::string head_;                      // the statements before every face
-  std::vector<Block> texcoords_, faces_;  // the lines every frame repeats, in blocks
-  mutable std::thread formatter_;         // last: starts once the rest is constructed
+  std::exception_ptr error_;                   // what formatting the fixed text threw
+  std::string head_;                           // the statements before every face
+  std::unique_ptr<char[], FreeMemory> fixed_;  // the blocks' bytes
+  std::vector<Block> texcoords_, faces_;       // the lines every frame repeats, in blocks
+  mutable std::thread formatter_;              // last: starts once the rest is constructed
 };
 
 }  // namespace
