@@ -63,11 +63,14 @@ class FrameFilesTarget final : public OutputTarget {
     s.file = std::make_unique<AtomicFile>(dir_, plan_.names[s.index]);
     Checksum sum;
     // Streamed to the file and its checksum in pieces that are still in the cache.
-    ByteSink sink([&](std::string_view piece) {
-      throwIfCancelled(o_.cancel);
-      s.file->write(piece);
-      sum.update(piece);
-    });
+    // On a core that would idle otherwise, the writing and summing run beside the encoding.
+    ByteSink sink(
+        [&](std::string_view piece) {
+          throwIfCancelled(o_.cancel);
+          s.file->write(piece);
+          sum.update(piece);
+        },
+        ByteSink::kChunk, s.spare_core ? ByteSink::DrainOn::kHelper : ByteSink::DrainOn::kCaller);
     encoder_->encode(frameView(s, plan_.anim.fps), sink);
     sink.flush();
     s.file->close();

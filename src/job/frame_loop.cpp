@@ -46,7 +46,7 @@ void runFrameLoop(const JobPlan& plan, const DeformOptions& o, const std::vector
                            .kernel = o.kernel},
                           diag);
   std::vector<FrameSlot> slots(workers);
-  auto work = [&](FrameSlot& s, std::size_t index) {
+  auto work = [&](FrameSlot& s, std::size_t index, bool alone) {
     const auto t0 = std::chrono::steady_clock::now();
     if (s.positions.size() != plan.rest.positions.size()) {
       // Each slot is sized by the thread that fills it, the frames' buffers side by side.
@@ -56,6 +56,7 @@ void runFrameLoop(const JobPlan& plan, const DeformOptions& o, const std::vector
     }
     s.index = index;
     s.frame = plan.frames[index];
+    s.spare_core = alone && cores > 1;
     computeFrame(plan, o, deformer, s);
     target.encode(s);
     s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -69,13 +70,13 @@ void runFrameLoop(const JobPlan& plan, const DeformOptions& o, const std::vector
     for (std::size_t k = 1; k < n; ++k)
       threads.emplace_back([&, k] {
         try {
-          work(slots[k], todo[base + k]);
+          work(slots[k], todo[base + k], false);
         } catch (...) {
           errors[k] = std::current_exception();
         }
       });
     try {
-      work(slots[0], todo[base]);
+      work(slots[0], todo[base], n == 1);
     } catch (...) {
       errors[0] = std::current_exception();
     }

@@ -41,6 +41,7 @@ struct FrameSlot {
   std::uint64_t size = 0;
   std::string checksum;
   double seconds = 0;
+  bool spare_core = false;  // a core would idle while this frame is encoded (a lone frame)
 };
 
 class OutputTarget {

@@ -2,8 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cstring>
 #include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
 
 #include "core/checksum.h"
 #include "fsys/atomic_file.h"
@@ -64,6 +69,60 @@ TEST(ByteSink, StreamedChecksumIsTheWholeChecksum) {
   sink.flush();
   EXPECT_EQ(sum.hex(), checksumHex(all));
   EXPECT_EQ(checksumHex(""), "ef46db3751d8e999") << "XXH64 of nothing, as xxhsum -H1 prints it";
+}
+
+// Drained on a helper thread, the drain sees the same pieces in the same order as on the
+// caller's (the reference: a collecting sink), only ever one at a time, and everything before
+// flush() returns.
+TEST(ByteSink, AHelperDrainsTheSamePiecesInOrder) {
+  std::string all;
+  ByteSink collect(all);
+  fill(collect);
+  collect.flush();
+  for (const std::size_t chunk : {std::size_t{4096}, std::size_t{10000}, std::size_t{1} << 16}) {
+    std::vector<std::string> caller, helper;
+    {
+      ByteSink sink([&](std::string_view piece) { caller.emplace_back(piece); }, chunk);
+      fill(sink);
+      sink.flush();
+    }
+    std::atomic<int> inside{0};
+    bool overlapped = false, elsewhere = false;
+    const std::thread::id me = std::this_thread::get_id();
+    std::string joined;
+    ByteSink sink(
+        [&](std::string_view piece) {
+          overlapped = overlapped || inside.fetch_add(1) != 0;
+          elsewhere = elsewhere || std::this_thread::get_id() != me;
+          helper.emplace_back(piece);
+          joined += piece;
+          inside.fetch_sub(1);
+        },
+        chunk, ByteSink::DrainOn::kHelper);
+    fill(sink);
+    sink.flush();
+    EXPECT_EQ(joined, all) << chunk << ": every byte, once, in order, by flush()";
+    EXPECT_EQ(helper, caller) << chunk << ": the same pieces";
+    EXPECT_EQ(sink.size(), all.size());
+    EXPECT_FALSE(overlapped) << "one piece at a time";
+    EXPECT_TRUE(elsewhere) << "drained on the helper";
+  }
+}
+
+TEST(ByteSink, WhatTheHelpersDrainThrowsReachesTheCaller) {
+  int calls = 0;
+  ByteSink sink(
+      [&](std::string_view) {
+        if (++calls == 2) throw std::runtime_error("disk full");
+      },
+      4096, ByteSink::DrainOn::kHelper);
+  EXPECT_THROW(
+      {
+        fill(sink);
+        sink.flush();
+      },
+      std::runtime_error);
+  EXPECT_THROW(sink.flush(), std::runtime_error) << "and stays thrown";
 }
 
 TEST(AtomicFile, NothingAppearsUntilPublishedAndNothingStaysWithout) {
