@@ -68,15 +68,19 @@ void sizeOnHugePages(std::vector<T>& v, std::size_t n) {
   v.resize(n);
 }
 
-// Frees memory from allocateOnHugePages.
+// Frees memory from allocateOnHugePages: a mapping of its own from 2 MB on, else malloc's.
 struct FreeMemory {
-  void operator()(void* p) const noexcept { std::free(p); }
+  std::size_t mapped = 0;  // the mapping's bytes; 0: from malloc
+  void operator()(char* p) const noexcept;
 };
+using PageMemory = std::unique_ptr<char[], FreeMemory>;
 
-// |bytes| of memory, not initialised: from 2 MB on it starts at a 2 MB boundary, is a whole
-// number of 2 MB pages and is advised to huge pages, so that every page it touches is one (an
-// unaligned buffer's ends take a 4 KB fault per page). Throws std::bad_alloc.
-std::unique_ptr<char[], FreeMemory> allocateOnHugePages(std::size_t bytes);
+// |bytes| of memory: from 2 MB on a mapping of its own, zeroed (by the kernel, page by page as
+// it is first touched, so that the touching may be split over threads), starting at a 2 MB
+// boundary, a whole number of 2 MB pages, advised to huge pages: every page it touches is one
+// (an unaligned buffer's ends take a 4 KB fault per page). Below 2 MB from malloc, not
+// initialised. Throws std::bad_alloc.
+PageMemory allocateOnHugePages(std::size_t bytes);
 
 // A fixed-size array of trivially copyable elements on memory from allocateOnHugePages: the
 // large buffers a run fills once and rewrites every frame (a frame's positions). Converts to
@@ -92,7 +96,9 @@ class PageArray {
     size_ = 0;
     if (n == 0) return;
     data_ = allocateOnHugePages(n * sizeof(T));
-    std::uninitialized_value_construct_n(reinterpret_cast<T*>(data_.get()), n);
+    // A mapping of its own is zero already (and untouched: the first writer clears its pages).
+    if (data_.get_deleter().mapped == 0)
+      std::uninitialized_value_construct_n(reinterpret_cast<T*>(data_.get()), n);
     size_ = n;
   }
 
@@ -109,7 +115,7 @@ class PageArray {
 
  private:
   static_assert(std::is_trivially_copyable_v<T> && std::is_trivially_destructible_v<T>);
-  std::unique_ptr<char[], FreeMemory> data_;
+  PageMemory data_;
   std::size_t size_ = 0;
 };
 

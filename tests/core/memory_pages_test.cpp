@@ -23,6 +23,9 @@ TEST(MemoryPages, LargeBuffersStartAtAHugePageAndHoldWhatIsWritten) {
     ASSERT_NE(b.get(), nullptr);
     if (bytes >= kHuge) {
       EXPECT_EQ(reinterpret_cast<std::uintptr_t>(b.get()) % kHuge, 0u) << bytes;
+      std::size_t nonzero = 0;  // a mapping of its own starts zeroed
+      for (std::size_t i = 0; i < bytes; ++i) nonzero += b[i] != 0;
+      EXPECT_EQ(nonzero, 0u) << bytes;
     }
     for (std::size_t i = 0; i < bytes; ++i) b[i] = static_cast<char>(i * 7 + 3);
     std::size_t wrong = 0;

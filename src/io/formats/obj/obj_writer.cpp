@@ -261,11 +261,11 @@ class ObjEncoder final : public FrameEncoder {
   const Mesh& rest_;
   int precision_;
   mutable std::mutex wait_;
-  std::exception_ptr error_;                   // what formatting the fixed text threw
-  std::string head_;                           // the statements before every face
-  std::unique_ptr<char[], FreeMemory> fixed_;  // the blocks' bytes
-  std::vector<Block> texcoords_, faces_;       // the lines every frame repeats, in blocks
-  mutable std::thread formatter_;              // last: starts once the rest is constructed
+  std::exception_ptr error_;              // what formatting the fixed text threw
+  std::string head_;                      // the statements before every face
+  PageMemory fixed_;                      // the blocks' bytes
+  std::vector<Block> texcoords_, faces_;  // the lines every frame repeats, in blocks
+  mutable std::thread formatter_;         // last: starts once the rest is constructed
 };
 
 }  // namespace
