@@ -7,7 +7,9 @@
 //                                              chunks of a job fill together
 //   whole file        whole_file_target.cpp    one file written once every frame is in (glb)
 //
-// Every call but encode() is made on the run's main thread, in frame order.
+// open(), survey(), finish() and abandon() are called on the run's main thread; encode() on
+// worker threads, several at once; publish() on a worker thread too, but one call at a time,
+// in frame order (frame_loop.cpp passes the turn from frame to frame).
 #pragma once
 
 #include <atomic>
@@ -16,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "core/memory_pages.h"
 #include "core/vec.h"
 #include "fsys/atomic_file.h"
 #include "io/format.h"
@@ -31,13 +34,16 @@ struct JobPlan;
 struct FrameSlot {
   std::size_t index = 0;  // into JobPlan::frames
   double frame = 0;
-  std::vector<Vec3> positions, normals;
-  std::vector<Mat3> jacobians;
+  // On huge pages from their first byte to their last: a 4 KB fault per page of a fresh
+  // frame's arrays is part of the time before the first frame.
+  PageArray<Vec3> positions, normals;
+  PageArray<Mat3> jacobians;
   std::string bytes;                 // the frame's bytes when they are held (stdout, caches)
   std::unique_ptr<AtomicFile> file;  // a frame file written and closed, not yet published
   std::uint64_t size = 0;
   std::string checksum;
   double seconds = 0;
+  bool spare_core = false;  // a core would idle while this frame is encoded (a lone frame)
 };
 
 class OutputTarget {
