@@ -60,6 +60,7 @@ add_executable(fcdeform_tests
   nurbs/basis_test.cpp
   nurbs/factor_curve_test.cpp
   nurbs/knots_test.cpp
+  nurbs/solve_lanes_test.cpp
   record/journal_test.cpp
   render/axes_test.cpp
   render/curve_plot_test.cpp

@@ -350,9 +350,10 @@ const double* Deformer::solvedParameters(int g) const {
   std::call_once(solved.once, [&] {
     solved.t = allocateBuffer(coords_.size());
     if (!solved.t) throw std::bad_alloc();
+    const double* s = reinterpret_cast<const double*>(coords_.data()) + solved.coord;
+    const int lanes = kernelLanes(kernel_);
     Impl::forRange(impl_->table_arena.get(), coords_.size(), [&](std::size_t b, std::size_t e) {
-      for (std::size_t i = b; i < e; ++i)
-        solved.t[i] = solved.curve->solveParameter(coords_[i][solved.coord]);
+      solved.curve->solveParameters(s + 3 * b, 3, std::span(solved.t.get() + b, e - b), lanes);
     });
   });
   return solved.t.get();
@@ -417,6 +418,16 @@ void Deformer::planFrame(double frame, bool jacobians, FramePlan& plan) const {
                            for (std::size_t i = b; i < e; ++i)
                              out.slope[i] = curve.evaluateSolved(coords_[i][coord], ts[i]).slope;
                          });
+          return;
+        }
+        if (!jacobians_) {
+          // Values alone: the solve in lanes where the kernel path has them (the same doubles).
+          const double* at = reinterpret_cast<const double*>(coords_.data()) + coord;
+          const int lanes = kernelLanes(kernel_);
+          Impl::forRange(
+              impl_->table_arena.get(), coords_.size(), [&](std::size_t b, std::size_t e) {
+                curve.valuesAt(at + 3 * b, 3, std::span(out.value.get() + b, e - b), lanes);
+              });
           return;
         }
         Impl::forRange(impl_->table_arena.get(), coords_.size(), [&](std::size_t b, std::size_t e) {

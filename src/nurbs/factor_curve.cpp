@@ -114,8 +114,130 @@ FactorCurve FactorCurve::build(const CurveSpec& spec, const std::string& where) 
     c.sample_ds_.push_back(ps.ds);
     c.sample_span_.push_back(c.sample_span_.empty() ? p : c.sample_span_.back());
     c.buildSpanPolynomials();
+    c.buildLaneTables();
   }
   return c;
+}
+
+void FactorCurve::buildLaneTables() {
+  // Each double as solve() forms it, so that the lanes start from the same numbers.
+  const std::size_t count = sample_s_.size();
+  for (std::size_t k = 1; k < count; ++k) {
+    SolveBracket b;
+    b.lo = sample_t_[k - 1];
+    b.hi = sample_t_[k];
+    b.sa = sample_s_[k - 1];
+    b.h = sample_s_[k] - b.sa;
+    b.ma = sample_ds_[k - 1] > 0 ? b.h / sample_ds_[k - 1] : b.hi - b.lo;
+    b.mb = sample_ds_[k] > 0 ? b.h / sample_ds_[k] : b.hi - b.lo;
+    b.span = sample_span_[k - 1];
+    b.a = knots_[b.span];
+    b.len = knots_[b.span + 1] - b.a;
+    brackets_.push_back(b);
+  }
+  // A few cells per sample: the search then walks a step or two from the cell's start (any
+  // start gives the same bracket, the walk only costs more from a poor one).
+  const double extent = sample_s_.back() - sample_s_.front();
+  const int cells = static_cast<int>(4 * count);
+  grid_lo_ = sample_s_.front();
+  grid_scale_ = extent > 0 ? cells / extent : 0.0;
+  if (grid_scale_ > 0 && std::isfinite(grid_scale_)) {
+    grid_.resize(static_cast<std::size_t>(cells));
+    for (int c = 0; c < cells; ++c)
+      grid_[static_cast<std::size_t>(c)] = static_cast<int>(
+          std::upper_bound(sample_s_.begin(), sample_s_.end(), grid_lo_ + c / grid_scale_) -
+          sample_s_.begin());
+  } else {
+    grid_scale_ = 0;
+  }
+  weighted_abscissas_.resize(values_.size());
+  for (std::size_t i = 0; i < values_.size(); ++i)
+    weighted_abscissas_[i] = weights_[i] * abscissas_[i];
+  f_lo_ = atParameter(knots_.front()).f;
+  f_hi_ = atParameter(knots_.back()).f;
+}
+
+SolveView FactorCurve::view() const {
+  SolveView v;
+  v.degree = degree_;
+  v.n = static_cast<int>(values_.size()) - 1;
+  v.knots = knots_.data();
+  v.weights = weights_.data();
+  v.weighted_abscissas = weighted_abscissas_.data();
+  v.weighted_values = weighted_values_.data();
+  v.sample_s = sample_s_.data();
+  v.count = static_cast<int>(sample_s_.size());
+  v.brackets = brackets_.data();
+  v.grid = grid_.data();
+  v.cells = static_cast<int>(grid_.size());
+  v.grid_lo = grid_lo_;
+  v.grid_scale = grid_scale_;
+  v.poly = poly_.data();
+  v.s0 = abscissas_.front();
+  v.sn = abscissas_.back();
+  v.t_lo = knots_.front();
+  v.t_hi = knots_.back();
+  v.f_lo = f_lo_;
+  v.f_hi = f_hi_;
+  return v;
+}
+
+void FactorCurve::solveMany(const double* s, std::size_t stride, std::size_t n, double* t,
+                            double* f, int lanes) const {
+  const SolveLanesFn fn = lanes > 1 && sample_s_.size() >= 2 ? solveLanes(lanes) : nullptr;
+  std::size_t i = 0;
+  if (fn) {
+    // In blocks, so that the fallback flags stay in a small buffer.
+    constexpr std::size_t kBlock = 256;
+    unsigned char fallback[kBlock];
+    const std::size_t whole = n / static_cast<std::size_t>(lanes) * static_cast<std::size_t>(lanes);
+    const SolveView v = view();
+    for (; i < whole; i += kBlock) {
+      const std::size_t m = std::min(kBlock, whole - i);
+      fn(v, s + i * stride, stride, m, t + i, f ? f + i : nullptr, fallback);
+      for (std::size_t j = 0; j < m; ++j) {
+        if (!fallback[j]) continue;
+        const double x = s[(i + j) * stride];
+        if (f) {
+          const Solved r = solve(x, true);
+          t[i + j] = r.t;
+          f[i + j] = r.at.f;
+        } else {
+          t[i + j] = solve(x, false).t;
+        }
+      }
+    }
+    i = whole;
+  }
+  for (; i < n; ++i) {
+    const double x = s[i * stride];
+    if (f) {
+      const Solved r = solve(x, true);
+      t[i] = r.t;
+      f[i] = r.at.f;
+    } else {
+      t[i] = solve(x, false).t;
+    }
+  }
+}
+
+void FactorCurve::solveParameters(const double* s, std::size_t stride, std::span<double> out,
+                                  int lanes) const {
+  solveMany(s, stride, out.size(), out.data(), nullptr, lanes);
+}
+
+void FactorCurve::valuesAt(const double* s, std::size_t stride, std::span<double> out,
+                           int lanes) const {
+  if (!isPointsForm()) {
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = evaluate(s[i * stride]).value;
+    return;
+  }
+  constexpr std::size_t kBlock = 256;
+  double t[kBlock];
+  for (std::size_t i = 0; i < out.size(); i += kBlock) {
+    const std::size_t m = std::min(kBlock, out.size() - i);
+    solveMany(s + i * stride, stride, m, t, out.data() + i, lanes);
+  }
 }
 
 void FactorCurve::buildSpanPolynomials() {

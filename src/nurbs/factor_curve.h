@@ -12,9 +12,12 @@
 // Outside the curve's range the end value holds (slope 0).
 #pragma once
 
+#include <cstddef>
 #include <span>
 #include <string>
 #include <vector>
+
+#include "nurbs/solve_lanes.h"
 
 namespace fcd {
 
@@ -63,6 +66,13 @@ class FactorCurve {
   CurveSample evaluateSolved(double s, double t) const;
   void valuesAtParameters(std::span<const double> t, std::span<double> out) const;
 
+  // Many coordinates at once, s_i = s[i * stride] for i < out.size(): solveParameter(s_i)
+  // (points form) and evaluate(s_i).value (either form) into |out|, the same doubles. |lanes|
+  // (1, 2 for SSE2, 4 for AVX2) is how many the solve computes side by side (solve_lanes.h);
+  // one the machine lacks runs as 1.
+  void solveParameters(const double* s, std::size_t stride, std::span<double> out, int lanes) const;
+  void valuesAt(const double* s, std::size_t stride, std::span<double> out, int lanes) const;
+
   // Samples per non-empty knot span in the table that brackets the parameter solve.
   static constexpr int kSolveSamples = 64;
 
@@ -97,6 +107,18 @@ class FactorCurve {
   // sum w_i N_i in the span's local parameter, p + 1 each.
   std::vector<double> poly_;
   void buildSpanPolynomials();
+  // For the lane solve: the brackets between samples, a grid of starts for the bracket search,
+  // w_i s_i, and the values at the range's ends.
+  std::vector<SolveBracket> brackets_;
+  std::vector<int> grid_;
+  double grid_lo_ = 0, grid_scale_ = 0;
+  std::vector<double> weighted_abscissas_;
+  double f_lo_ = 0, f_hi_ = 0;
+  void buildLaneTables();
+  SolveView view() const;
+  // solveParameters and valuesAt: |t| always, |f| when not null.
+  void solveMany(const double* s, std::size_t stride, std::size_t n, double* t, double* f,
+                 int lanes) const;
 
   struct Solved {
     double t;

@@ -431,6 +431,50 @@ TEST(Deformer, SharedParameterSolvesGiveTheReferenceBitForBit) {
   EXPECT_GT(few.tablesBuilt(), 20u);  // it evicted and rebuilt, from the shared solves
 }
 
+// Keys whose abscissas are each their own (no shared solve), as a real rig's: the values-only
+// tables solve in lanes on the vector paths. Every path, with and without evictions, gives
+// deformPoint's doubles.
+std::string ownSolveChannel(const std::string& target, double scale) {
+  std::string keys;
+  for (int k = 0; k < 6; ++k) {
+    std::string pts;
+    for (int i = 0; i < 6; ++i) {
+      const double x = -0.05 + 0.22 * i + 0.013 * ((i * 5 + k * 3) % 7) * (i > 0 && i < 5);
+      const double v = scale * (k * 0.1 + 0.05 * ((i * 7 + k) % 5));
+      pts += std::string(i ? ", " : "") + "[" + std::to_string(x) + ", " + std::to_string(v) + "]";
+    }
+    const std::string weights = k % 3 == 2 ? R"j(, "weights": [1, 1e4, 1, 1e-4, 1, 1])j" : "";
+    keys += std::string(k ? ", " : "") + R"j({"frame": )j" + std::to_string(1 + 9 * k) +
+            R"j(, "curve": {"degree": )j" + std::to_string(1 + k % 5) + R"j(, "points": [)j" + pts +
+            "]" + weights + "}}";
+  }
+  return R"j({"target": ")j" + target + R"j(", "keys": [)j" + keys + "]}";
+}
+
+TEST(Deformer, LaneSolvedTablesGiveTheReferenceBitForBitOnEveryPath) {
+  const Mesh mesh = loadTestMesh("fuze.obj");
+  const Animation a =
+      anim("[" + ownSolveChannel("Sx(w)", 1) + ", " + ownSolveChannel("Rz(w)", 40) + ", " +
+           sharedSolveChannel("Ty(w)", 2, 0.1) + ", " + ownSolveChannel("Tz(u)", 0.1) + "]");
+  Diagnostics diag;
+  const size_t n = mesh.positions.size();
+  for (KernelPath path : {KernelPath::scalar, KernelPath::sse2, KernelPath::avx2}) {
+    if (!kernelAvailable(path)) continue;
+    for (size_t budget : {size_t{256} << 20, 9 * n * sizeof(double)}) {
+      const Deformer d(a, mesh.positions, {.table_budget = budget, .threads = 2, .kernel = path},
+                       diag);
+      ASSERT_TRUE(d.usesTables());
+      std::vector<Vec3> p(n);
+      for (double frame : {1.0, 5.5, 10.0, 23.25, 46.0, 12.0}) {
+        d.evaluate(frame, p, {});
+        for (size_t i = 0; i < n; ++i)
+          ASSERT_TRUE(sameBits(p[i], d.deformPoint(frame, mesh.positions[i], nullptr)))
+              << "vertex " << i << " frame " << frame << " path " << kernelName(path);
+      }
+    }
+  }
+}
+
 TEST(Normals, PureScaleGivesInverseScaledNormal) {
   const Mesh mesh = loadTestMesh("test_sphere.obj");
   ASSERT_TRUE(mesh.hasNormals());
