@@ -40,11 +40,17 @@ namespace fcd::solve_detail {
 SolveLanesFn avx2Lanes() {
   return &avx2::lanes;
 }
+ValuesLanesFn avx2Values() {
+  return &avx2::values;
+}
 }  // namespace fcd::solve_detail
 
 #else
 namespace fcd::solve_detail {
 SolveLanesFn avx2Lanes() {
+  return nullptr;
+}
+ValuesLanesFn avx2Values() {
   return nullptr;
 }
 }  // namespace fcd::solve_detail

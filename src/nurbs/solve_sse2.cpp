@@ -41,11 +41,17 @@ namespace fcd::solve_detail {
 SolveLanesFn sse2Lanes() {
   return &sse2::lanes;
 }
+ValuesLanesFn sse2Values() {
+  return &sse2::values;
+}
 }  // namespace fcd::solve_detail
 
 #else
 namespace fcd::solve_detail {
 SolveLanesFn sse2Lanes() {
+  return nullptr;
+}
+ValuesLanesFn sse2Values() {
   return nullptr;
 }
 }  // namespace fcd::solve_detail
