@@ -413,8 +413,7 @@ void Deformer::planFrame(double frame, bool jacobians, FramePlan& plan) const {
           Impl::forRange(impl_->table_arena.get(), coords_.size(),
                          [&](std::size_t b, std::size_t e) {
                            curve.valuesAtParameters(std::span(ts + b, e - b),
-                                                    std::span(out.value.get() + b, e - b),
-                                                    kernelLanes(kernel_));
+                                                    std::span(out.value.get() + b, e - b));
                            if (!jacobians_) return;
                            for (std::size_t i = b; i < e; ++i)
                              out.slope[i] = curve.evaluateSolved(coords_[i][coord], ts[i]).slope;

@@ -487,21 +487,7 @@ bool FactorCurve::sharesParameter(const FactorCurve& other) const {
          sameBits(weights_, other.weights_) && sameBits(abscissas_, other.abscissas_);
 }
 
-void FactorCurve::valuesAtParameters(std::span<const double> t, std::span<double> out,
-                                     int lanes) const {
-  if (const ValuesLanesFn fn = valuesLanes(lanes)) {
-    const std::size_t whole =
-        t.size() / static_cast<std::size_t>(lanes) * static_cast<std::size_t>(lanes);
-    SolveView v;
-    v.degree = degree_;
-    v.n = static_cast<int>(values_.size()) - 1;
-    v.knots = knots_.data();
-    v.weights = weights_.data();
-    v.weighted_values = weighted_values_.data();
-    fn(v, t.data(), whole, out.data());
-    t = t.subspan(whole);
-    out = out.subspan(whole);
-  }
+void FactorCurve::valuesAtParameters(std::span<const double> t, std::span<double> out) const {
   const int n = static_cast<int>(values_.size()) - 1;
   const double* w = weights_.data();
   const double* wv = weighted_values_.data();

@@ -64,8 +64,7 @@ class FactorCurve {
   // For the points form, from t = solveParameter(s): evaluate(s) (the same doubles), and its
   // value alone for |t.size()| parameters at once (|out| as large), without the solve.
   CurveSample evaluateSolved(double s, double t) const;
-  // (|lanes| as for valuesAt; 1 computes two at a time with SSE2 all the same: the same doubles.)
-  void valuesAtParameters(std::span<const double> t, std::span<double> out, int lanes = 2) const;
+  void valuesAtParameters(std::span<const double> t, std::span<double> out) const;
 
   // Many coordinates at once, s_i = s[i * stride] for i < out.size(): solveParameter(s_i)
   // (points form) and evaluate(s_i).value (either form) into |out|, the same doubles. |lanes|

@@ -45,8 +45,8 @@ std::vector<double> clampedKnots(const std::vector<double>& given, int count, in
   } else {
     failKnots(where, "expected " + std::to_string(full) + " knots (or " +
                          std::to_string(shortForm) + " in the short form) for " +
-                         std::to_string(count) + " control points of degree " + std::to_string(p) +
-                         ", got " + std::to_string(given.size()));
+                         std::to_string(count) + " control points of degree " +
+                         std::to_string(p) + ", got " + std::to_string(given.size()));
   }
   for (size_t i = 0; i < given.size(); ++i)
     if (!std::isfinite(given[i]))

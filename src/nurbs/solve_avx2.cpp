@@ -13,6 +13,9 @@ struct V {
   static constexpr int N = 4;
   static D set1(double x) { return _mm256_set1_pd(x); }
   static D load(const double* p) { return _mm256_loadu_pd(p); }
+  // From lanes just written one by one: built in registers (a wide load of narrow stores would
+  // wait for them to retire).
+  static D gather(const double* p) { return _mm256_set_pd(p[3], p[2], p[1], p[0]); }
   static void store(double* p, D v) { _mm256_storeu_pd(p, v); }
   static D add(D a, D b) { return _mm256_add_pd(a, b); }
   static D sub(D a, D b) { return _mm256_sub_pd(a, b); }
@@ -40,17 +43,11 @@ namespace fcd::solve_detail {
 SolveLanesFn avx2Lanes() {
   return &avx2::lanes;
 }
-ValuesLanesFn avx2Values() {
-  return &avx2::values;
-}
 }  // namespace fcd::solve_detail
 
 #else
 namespace fcd::solve_detail {
 SolveLanesFn avx2Lanes() {
-  return nullptr;
-}
-ValuesLanesFn avx2Values() {
   return nullptr;
 }
 }  // namespace fcd::solve_detail

@@ -12,14 +12,4 @@ SolveLanesFn solveLanes(int lanes) {
   return nullptr;
 }
 
-ValuesLanesFn valuesLanes(int lanes) {
-#if FCD_SOLVE_LANES
-  if (lanes == 2) return solve_detail::sse2Values();
-  if (lanes == 4 && __builtin_cpu_supports("avx2")) return solve_detail::avx2Values();
-#else
-  (void)lanes;
-#endif
-  return nullptr;
-}
-
 }  // namespace fcd

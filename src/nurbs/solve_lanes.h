@@ -49,20 +49,13 @@ struct SolveView {
 using SolveLanesFn = void (*)(const SolveView& view, const double* s, std::size_t stride,
                               std::size_t n, double* t, double* f, unsigned char* fallback);
 
-// For i < n: out[i] = valuesAtParameters' value at t[i]; |n| a multiple of the lanes. (The view
-// needs degree, n, knots, weights and weighted_values only.)
-using ValuesLanesFn = void (*)(const SolveView& view, const double* t, std::size_t n, double* out);
-
 // The lane function for 2 (SSE2) or 4 (AVX2) lanes, or null when not built in or the CPU lacks
 // it (and for any other count).
 SolveLanesFn solveLanes(int lanes);
-ValuesLanesFn valuesLanes(int lanes);
 
 namespace solve_detail {
 SolveLanesFn sse2Lanes();
 SolveLanesFn avx2Lanes();
-ValuesLanesFn sse2Values();
-ValuesLanesFn avx2Values();
 }  // namespace solve_detail
 
 }  // namespace fcd

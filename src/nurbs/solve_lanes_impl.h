@@ -115,21 +115,21 @@ void lanesOf(const SolveView& v, const double* s, std::size_t stride, std::size_
           cw_[j][l] = cx[P + 1 + j];
         }
       }
-      const D S = V::load(sl), lo = V::load(lo_), hi = V::load(hi_), a = V::load(a_),
-              len = V::load(len_);
+      const D S = V::gather(sl), lo = V::gather(lo_), hi = V::gather(hi_), a = V::gather(a_),
+              len = V::gather(len_);
       // The cubic Hermite start.
-      const D x = V::div(V::sub(S, V::load(sa_)), V::load(h_)), y = V::sub(one, x);
+      const D x = V::div(V::sub(S, V::gather(sa_)), V::gather(h_)), y = V::sub(one, x);
       D t = V::add(V::mul(lo, V::mul(V::mul(y, y), V::add(one, V::mul(two, x)))),
                    V::mul(hi, V::mul(V::mul(x, x), V::add(one, V::mul(two, y)))));
-      t = V::add(t, V::mul(V::load(ma_), V::mul(V::mul(x, y), y)));
-      t = V::sub(t, V::mul(V::load(mb_), V::mul(V::mul(x, x), y)));
+      t = V::add(t, V::mul(V::gather(ma_), V::mul(V::mul(x, y), y)));
+      t = V::sub(t, V::mul(V::gather(mb_), V::mul(V::mul(x, x), y)));
       t = V::select(V::andm(V::gt(t, lo), V::lt(t, hi)), t, V::add(lo, V::mul(V::sub(hi, lo), x)));
       t = V::select(V::andm(V::ge(t, lo), V::le(t, hi)), t, V::mul(half, V::add(lo, hi)));
       // Newton steps on the power form; a lane stops where the scalar loop breaks.
       D cx[P + 1], cw[P + 1];
       for (int j = 0; j <= P; ++j) {
-        cx[j] = V::load(cx_[j]);
-        cw[j] = V::load(cw_[j]);
+        cx[j] = V::gather(cx_[j]);
+        cw[j] = V::gather(cw_[j]);
       }
       D u = V::div(V::sub(t, a), len);
       D active = V::eq(S, S);  // all lanes
@@ -174,8 +174,8 @@ void lanesOf(const SolveView& v, const double* s, std::size_t stride, std::size_
       D ndu[P + 1][P + 1], left[P + 1], right[P + 1];
       ndu[0][0] = one;
       for (int j = 1; j <= P; ++j) {
-        left[j] = V::sub(t, V::load(kl_[j]));
-        right[j] = V::sub(V::load(kr_[j]), t);
+        left[j] = V::sub(t, V::gather(kl_[j]));
+        right[j] = V::sub(V::gather(kr_[j]), t);
         D saved = zero;
         for (int r = 0; r < j; ++r) {
           ndu[j][r] = V::add(right[r + 1], left[j - r]);
@@ -187,9 +187,9 @@ void lanesOf(const SolveView& v, const double* s, std::size_t stride, std::size_
       }
       D w = zero, ws = zero, wf = zero;
       for (int j = 0; j <= P; ++j) {
-        w = V::add(w, V::mul(V::load(w_[j]), ndu[j][P]));
-        ws = V::add(ws, V::mul(V::load(wa_[j]), ndu[j][P]));
-        if (f_out) wf = V::add(wf, V::mul(V::load(wv_[j]), ndu[j][P]));
+        w = V::add(w, V::mul(V::gather(w_[j]), ndu[j][P]));
+        ws = V::add(ws, V::mul(V::gather(wa_[j]), ndu[j][P]));
+        if (f_out) wf = V::add(wf, V::mul(V::gather(wv_[j]), ndu[j][P]));
       }
       const D err = V::sub(V::div(ws, w), S), as = V::abs(S);
       const D tol = V::mul(V::set1(1e-13), V::select(V::lt(one, as), as, one));
@@ -222,72 +222,6 @@ void lanesOf(const SolveView& v, const double* s, std::size_t stride, std::size_
           fallback[g + l] = 1;
       }
     }
-  }
-}
-
-// valuesAtParameters' value at each t, |n| a multiple of N: the basis at t and
-// f = Σ w_i f_i N_i / Σ w_i N_i, atParameter's operations in its order.
-template <int P>
-void valuesOf(const SolveView& v, const double* ts, std::size_t n, double* out) {
-  const D zero = V::set1(0.0), one = V::set1(1.0);
-  const double lo_knot = v.knots[P], hi_knot = v.knots[v.n + 1];
-  for (std::size_t g = 0; g < n; g += N) {
-    double kl_[P + 1][N], kr_[P + 1][N], w_[P + 1][N], wv_[P + 1][N];
-    for (int l = 0; l < N; ++l) {
-      const double tl = ts[g + l];
-      int span;
-      if (tl > lo_knot && tl < hi_knot && v.n - P <= 16) {
-        // The last knot at or below t, counted without branches (findSpan's answer there).
-        span = P;
-        for (int i = P + 1; i <= v.n; ++i) span += v.knots[i] <= tl;
-      } else {
-        span = spanOf(v.n, P, tl, v.knots);
-      }
-      for (int j = 1; j <= P; ++j) {
-        kl_[j][l] = v.knots[span + 1 - j];
-        kr_[j][l] = v.knots[span + j];
-      }
-      for (int j = 0; j <= P; ++j) {
-        w_[j][l] = v.weights[span - P + j];
-        wv_[j][l] = v.weighted_values[span - P + j];
-      }
-    }
-    const D t = V::load(ts + g);
-    D ndu[P + 1][P + 1], left[P + 1], right[P + 1];
-    ndu[0][0] = one;
-    for (int j = 1; j <= P; ++j) {
-      left[j] = V::sub(t, V::load(kl_[j]));
-      right[j] = V::sub(V::load(kr_[j]), t);
-      D saved = zero;
-      for (int r = 0; r < j; ++r) {
-        ndu[j][r] = V::add(right[r + 1], left[j - r]);
-        const D temp = V::div(ndu[r][j - 1], ndu[j][r]);
-        ndu[r][j] = V::add(saved, V::mul(right[r + 1], temp));
-        saved = V::mul(left[j - r], temp);
-      }
-      ndu[j][j] = saved;
-    }
-    D w = zero, wf = zero;
-    for (int j = 0; j <= P; ++j) {
-      w = V::add(w, V::mul(V::load(w_[j]), ndu[j][P]));
-      wf = V::add(wf, V::mul(V::load(wv_[j]), ndu[j][P]));
-    }
-    V::store(out + g, V::div(wf, w));
-  }
-}
-
-void values(const SolveView& v, const double* t, std::size_t n, double* out) {
-  switch (v.degree) {
-    case 1:
-      return valuesOf<1>(v, t, n, out);
-    case 2:
-      return valuesOf<2>(v, t, n, out);
-    case 3:
-      return valuesOf<3>(v, t, n, out);
-    case 4:
-      return valuesOf<4>(v, t, n, out);
-    default:
-      return valuesOf<5>(v, t, n, out);
   }
 }
 

@@ -12,6 +12,9 @@ struct V {
   static constexpr int N = 2;
   static D set1(double x) { return _mm_set1_pd(x); }
   static D load(const double* p) { return _mm_loadu_pd(p); }
+  // From lanes just written one by one: built in registers (a wide load of narrow stores would
+  // wait for them to retire).
+  static D gather(const double* p) { return _mm_set_pd(p[1], p[0]); }
   static void store(double* p, D v) { _mm_storeu_pd(p, v); }
   static D add(D a, D b) { return _mm_add_pd(a, b); }
   static D sub(D a, D b) { return _mm_sub_pd(a, b); }
@@ -41,17 +44,11 @@ namespace fcd::solve_detail {
 SolveLanesFn sse2Lanes() {
   return &sse2::lanes;
 }
-ValuesLanesFn sse2Values() {
-  return &sse2::values;
-}
 }  // namespace fcd::solve_detail
 
 #else
 namespace fcd::solve_detail {
 SolveLanesFn sse2Lanes() {
-  return nullptr;
-}
-ValuesLanesFn sse2Values() {
   return nullptr;
 }
 }  // namespace fcd::solve_detail

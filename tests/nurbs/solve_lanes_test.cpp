@@ -9,7 +9,6 @@
 #include <cstring>
 #include <limits>
 #include <random>
-#include <span>
 #include <vector>
 
 #include "nurbs/factor_curve.h"
@@ -153,14 +152,6 @@ TEST(SolveLanes, EqualTheScalarSolveBitForBit) {
         for (std::size_t off = 0; off < 4; ++off)
           for (std::size_t len = 0; len <= 9; ++len) runs.push_back({off, len});
         for (auto [off, len] : runs) {
-          if (stride == 1) {
-            // From the solved parameters, as the shared solves' tables are made.
-            std::vector<double> g(len, -7.0);
-            c.valuesAtParameters(std::span(t_ref).subspan(off, len), g, lanes);
-            for (std::size_t i = 0; i < len; ++i)
-              ASSERT_TRUE(sameBits(g[i], f_ref[off + i]))
-                  << "curve " << curve_index << " lanes " << lanes << " t=" << t_ref[off + i];
-          }
           std::vector<double> t(len, -7.0), f(len, -7.0);
           c.solveParameters(strided.data() + off * stride, stride, t, lanes);
           c.valuesAt(strided.data() + off * stride, stride, f, lanes);
