@@ -8,7 +8,10 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
-#include <numeric>
+#include <iterator>
+#include <optional>
+#include <type_traits>
+#include <utility>
 
 #include "core/memory_pages.h"
 #include "io/byte_order.h"
@@ -75,6 +78,52 @@ bool colorByte(const char* p, const ScalarType& t, bool big, unsigned char& out)
 // reached (8 pairs per corner at most), so the guard's FaceCornerPairs check always passes.
 constexpr std::int64_t kMaxCorners = 17;
 
+// The values f(0), f(1), ... f(n - 1) as a range, so that a vector is built from them in place,
+// each element written once.
+template <typename F>
+class Generated {
+ public:
+  using iterator_category = std::random_access_iterator_tag;
+  using value_type = std::invoke_result_t<const F&, std::size_t>;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const value_type*;
+  using reference = value_type;
+
+  Generated(const F& f, std::size_t i) : f_(&f), i_(i) {}
+  value_type operator*() const { return (*f_)(i_); }
+  Generated& operator++() {
+    ++i_;
+    return *this;
+  }
+  Generated operator++(int) {
+    Generated old = *this;
+    ++i_;
+    return old;
+  }
+  Generated& operator--() {
+    --i_;
+    return *this;
+  }
+  Generated& operator+=(difference_type d) {
+    i_ = static_cast<std::size_t>(static_cast<difference_type>(i_) + d);
+    return *this;
+  }
+  difference_type operator-(const Generated& o) const {
+    return static_cast<difference_type>(i_) - static_cast<difference_type>(o.i_);
+  }
+  bool operator==(const Generated& o) const { return i_ == o.i_; }
+
+ private:
+  const F* f_;
+  std::size_t i_;
+};
+
+// |v| (empty, its room reserved) becomes f(0) ... f(n - 1).
+template <typename T, typename F>
+void assignGenerated(std::vector<T>& v, std::size_t n, const F& f) {
+  v.assign(Generated<F>(f, 0), Generated<F>(f, n));
+}
+
 class DirectReader {
  public:
   DirectReader(std::string_view bytes, const PlyHeader& h, const OpenMeshInput& input)
@@ -106,7 +155,7 @@ class DirectReader {
   }
 
   bool facesJoin(const Mesh& mesh) const {
-    return facesJoinAsGiven(mesh.face_offsets, indices_, vertices_);
+    return joined_ ? *joined_ : facesJoinAsGiven(mesh.face_offsets, indices_, vertices_);
   }
 
   // Waits for the vertex records; false where a float colour had no 8-bit value.
@@ -117,51 +166,75 @@ class DirectReader {
 
   ~DirectReader() { group_.wait(); }
 
+  // Each array is written once, element by element as it is built (a vector resized first
+  // would be cleared first), while the faces are read on the other threads.
   void fill(const std::vector<Field>& fields, std::size_t record, bool normals, bool texcoords,
             bool colors, std::size_t n, const char* base, Mesh& mesh) {
+    // The fields of slots [lo, hi) in file order (a later one of a slot overwrites).
+    const auto of = [&](int lo, int hi) {
+      std::vector<Field> out;
+      for (const Field& f : fields)
+        if (f.slot >= lo && f.slot < hi) out.push_back(f);
+      return out;
+    };
+    const auto floats = [&](const std::vector<Field>& some, std::size_t i, float* s) {
+      const char* rec = base + i * record;
+      for (const Field& f : some) s[f.slot] = floatAt(rec + f.offset, f.type, big_);
+    };
+    const std::vector<Field> xyz = of(kX, kNx), nxyz = of(kNx, kU), uv = of(kU, kRed),
+                             rgba = of(kRed, kNone);
     reserveOnHugePages(mesh.positions, n);
-    mesh.positions.resize(n);
+    assignGenerated(mesh.positions, n, [&](std::size_t i) {
+      float s[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+      floats(xyz, i, s);
+      return Vec3{s[kX], s[kY], s[kZ]};
+    });
     if (normals) {
       reserveOnHugePages(mesh.normals, n);
-      mesh.normals.resize(n);
+      assignGenerated(mesh.normals, n, [&](std::size_t i) {
+        float s[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+        floats(nxyz, i, s);
+        return Vec3{s[kNx], s[kNy], s[kNz]};
+      });
       reserveOnHugePages(mesh.normal_vertex, n);
-      mesh.normal_vertex.resize(n);
-      std::iota(mesh.normal_vertex.begin(), mesh.normal_vertex.end(), 0);
+      assignGenerated(mesh.normal_vertex, n,
+                      [](std::size_t i) { return static_cast<std::int32_t>(i); });
     }
     if (texcoords) {
       reserveOnHugePages(mesh.texcoords, n);
-      mesh.texcoords.resize(n);
+      assignGenerated(mesh.texcoords, n, [&](std::size_t i) {
+        float s[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+        floats(uv, i, s);
+        return Vec2{s[kU], s[kV]};
+      });
     }
     if (colors) {
+      const float scale = 1.0f / 255.0f;  // as OpenMesh's color_cast from 8-bit colours
+      bool ok = true;
       reserveOnHugePages(mesh.colors, n);
-      mesh.colors.resize(n);
+      assignGenerated(mesh.colors, n, [&](std::size_t i) {
+        const char* rec = base + i * record;
+        unsigned char c[4] = {0, 0, 0, 255};
+        for (const Field& f : rgba)
+          ok = colorByte(rec + f.offset, f.type, big_, c[f.slot - kRed]) && ok;
+        return Vec3{static_cast<float>(c[0] * scale), static_cast<float>(c[1] * scale),
+                    static_cast<float>(c[2] * scale)};
+      });
+      if (!ok) ok_ = false;
     }
-    const float scale = 1.0f / 255.0f;  // as OpenMesh's color_cast from 8-bit colours
-    tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, n, 8192), [&](const tbb::blocked_range<std::size_t>& r) {
-          for (std::size_t i = r.begin(); i < r.end(); ++i) {
-            const char* rec = base + i * record;
-            float s[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-            unsigned char c[4] = {0, 0, 0, 255};
-            for (const Field& f : fields) {
-              if (f.slot < kRed) {
-                s[f.slot] = floatAt(rec + f.offset, f.type, big_);
-              } else if (!colorByte(rec + f.offset, f.type, big_, c[f.slot - kRed])) {
-                ok_ = false;
-                return;
-              }
-            }
-            mesh.positions[i] = {s[kX], s[kY], s[kZ]};
-            if (normals) mesh.normals[i] = {s[kNx], s[kNy], s[kNz]};
-            if (texcoords) mesh.texcoords[i] = {s[kU], s[kV]};
-            if (colors)
-              mesh.colors[i] = {static_cast<float>(c[0] * scale), static_cast<float>(c[1] * scale),
-                                static_cast<float>(c[2] * scale)};
-          }
-        });
   }
 
   bool faces(const PlyElement& e, std::size_t& p, Mesh& mesh) {
+    const PlyProperty& only = e.properties.front();
+    // The usual face: a uchar count and 32-bit indices, nothing else; often only triangles.
+    const bool usual = e.properties.size() == 1 && only.role == Role::kIndices &&
+                       only.count_type.size == 1 && only.type.size == 4;
+    const bool is_signed = only.type.is_signed;
+    if (usual && (big_ ? (is_signed ? triangles<true, true>(e.count, p, mesh)
+                                    : triangles<true, false>(e.count, p, mesh))
+                       : (is_signed ? triangles<false, true>(e.count, p, mesh)
+                                    : triangles<false, false>(e.count, p, mesh))))
+      return true;
     reserveOnHugePages(mesh.face_offsets, e.count + 1);
     reserveOnHugePages(mesh.corners, e.count * 3);
     reserveOnHugePages(indices_, e.count * 3);
@@ -171,11 +244,7 @@ class DirectReader {
       mesh.corners.push_back({i, vt ? i : -1, vn ? i : -1});
       indices_.push_back(static_cast<std::uint32_t>(v));
     };
-    const PlyProperty& only = e.properties.front();
-    // The usual face: a uchar count and 32-bit indices, nothing else.
-    if (e.properties.size() == 1 && only.role == Role::kIndices && only.count_type.size == 1 &&
-        only.type.size == 4) {
-      const bool is_signed = only.type.is_signed;
+    if (usual) {
       return big_ ? (is_signed ? usualFaces<true, true>(e.count, p, mesh)
                                : usualFaces<true, false>(e.count, p, mesh))
                   : (is_signed ? usualFaces<false, true>(e.count, p, mesh)
@@ -195,6 +264,85 @@ class DirectReader {
         return false;
       mesh.face_offsets.push_back(static_cast<std::uint32_t>(mesh.corners.size()));
     }
+    return true;
+  }
+
+  // Only triangles, each a 13-byte record (a count of 3, three 32-bit indices): face i is at
+  // p + 13 i, so that parts of the faces are read side by side, and the fan check's wedges come
+  // straight from the file rather than from a copy of the indices. False (nothing read) where
+  // a record is anything else, for usualFaces to read them one by one.
+  template <bool kBig, bool kSigned>
+  bool triangles(std::uint64_t count, std::size_t& p, Mesh& mesh) {
+    constexpr std::size_t kRecord = 13;
+    if (count == 0 || (bytes_.size() - p) / kRecord < count) return false;
+    const char* const base = bytes_.data() + p;
+    const std::uint64_t vertices = vertices_;
+    const auto index = [](const char* q) {
+      std::uint32_t u;
+      std::memcpy(&u, q, 4);
+      if (kBig != (std::endian::native == std::endian::big)) u = __builtin_bswap32(u);
+      return u;
+    };
+    // Parts of consecutive faces, a fan-check count table each: a fixed number, whatever the
+    // threads, and the same wedges in the same order as facesJoinAsGiven's.
+    constexpr std::size_t kParts = 2;
+    const auto range = [&](std::size_t part) {
+      return std::pair<std::size_t, std::size_t>(count * part / kParts,
+                                                 count * (part + 1) / kParts);
+    };
+    // The corners and offsets are built from the records (each written once) while the
+    // records are checked; they are dropped where a check fails.
+    tbb::task_group sizing;
+    const bool vt = texcoords_, vn = normals_;
+    sizing.run([&] {
+      reserveOnHugePages(mesh.face_offsets, count + 1);
+      assignGenerated(mesh.face_offsets, count + 1,
+                      [](std::size_t i) { return static_cast<std::uint32_t>(3 * i); });
+      reserveOnHugePages(mesh.corners, count * 3);
+      assignGenerated(mesh.corners, count * 3, [&](std::size_t k) {
+        const auto c = static_cast<std::int32_t>(index(base + k / 3 * kRecord + 1 + k % 3 * 4));
+        return Corner{c, vt ? c : -1, vn ? c : -1};
+      });
+    });
+    WedgeTable table(vertices, kParts);
+    std::atomic<bool> fine{true};
+    tbb::parallel_for(std::size_t{0}, kParts, [&](std::size_t part) {
+      const auto [first, last] = range(part);
+      std::uint32_t* counts = table.counts(part);
+      bool ok = true;
+      for (std::size_t i = first; i < last; ++i) {
+        const char* q = base + i * kRecord;
+        const std::uint32_t a = index(q + 1), b = index(q + 5), c = index(q + 9);
+        // An unsigned index past 2^31 - 1 is past any vertex count. A repeated corner goes the
+        // slow way (the fan check would refuse it).
+        const auto bad = [&](std::uint32_t u) {
+          return kSigned ? static_cast<std::int32_t>(u) < 0 || u >= vertices : u >= vertices;
+        };
+        ok &= q[0] == 3 && !bad(a) && !bad(b) && !bad(c) && a != b && b != c && a != c;
+        if (!ok) break;
+        ++counts[a], ++counts[b], ++counts[c];
+      }
+      if (!ok) fine = false;
+    });
+    sizing.wait();
+    if (!fine) {
+      mesh.face_offsets.assign(1, 0);
+      mesh.corners.clear();
+      return false;
+    }
+    table.place();
+    tbb::parallel_for(std::size_t{0}, kParts, [&](std::size_t part) {
+      const auto [first, last] = range(part);
+      for (std::size_t i = first; i < last; ++i) {
+        const char* q = base + i * kRecord;
+        const std::uint32_t v[3] = {index(q + 1), index(q + 5), index(q + 9)};
+        table.add(part, v[0], v[2], v[1]);
+        table.add(part, v[1], v[0], v[2]);
+        table.add(part, v[2], v[1], v[0]);
+      }
+    });
+    joined_ = table.fans();
+    p += count * kRecord;
     return true;
   }
 
@@ -260,6 +408,7 @@ class DirectReader {
   std::uint64_t vertices_;
   bool normals_ = false, texcoords_ = false;
   std::vector<std::uint32_t> indices_;  // the corners' vertices, for the fan check
+  std::optional<bool> joined_;          // the fan check's answer, where faces() made it
   std::atomic<bool> ok_{true};
   tbb::task_group group_;
 };

@@ -6,24 +6,77 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdlib>
+#include <cstring>
 #include <memory>
+#include <new>
 #include <utility>
 
 #include "core/memory_pages.h"
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace fcd {
 
 namespace {
 
 // A corner seen from its vertex: the previous corner's vertex (a) and the next one's (b).
-struct Wedge {
-  std::uint32_t a, b;
-};
+using Wedge = WedgeTable::Wedge;
 
 // The wedges around one vertex make one chain: every b distinct (each outgoing edge used
 // once), and following b to the wedge whose a it is visits them all.
+#if defined(__SSE2__)
+// The pairwise pass below, four wedges a compare (SSE2 is part of x86-64): for each wedge,
+// the bit masks of the wedges whose a, and whose b, equal its b. The same answer.
+bool smallFan(const Wedge* in, std::size_t k) {
+  alignas(16) Wedge w[16] = {};  // the lanes past k are masked off
+  std::memcpy(w, in, k * sizeof(Wedge));
+  const std::size_t groups = (k + 3) / 4;
+  __m128i as[4], bs[4];
+  for (std::size_t g = 0; g < groups; ++g) {
+    const __m128 lo = _mm_castsi128_ps(_mm_load_si128(reinterpret_cast<const __m128i*>(w + 4 * g)));
+    const __m128 hi =
+        _mm_castsi128_ps(_mm_load_si128(reinterpret_cast<const __m128i*>(w + 4 * g + 2)));
+    as[g] = _mm_castps_si128(_mm_shuffle_ps(lo, hi, _MM_SHUFFLE(2, 0, 2, 0)));
+    bs[g] = _mm_castps_si128(_mm_shuffle_ps(lo, hi, _MM_SHUFFLE(3, 1, 3, 1)));
+  }
+  const unsigned all = (1u << k) - 1;
+  unsigned follows = 0;  // wedges whose a is some wedge's b
+  std::uint8_t next[16];
+  for (std::size_t i = 0; i < k; ++i) {
+    const __m128i b = _mm_set1_epi32(static_cast<int>(w[i].b));
+    unsigned ma = 0, mb = 0;
+    for (std::size_t g = 0; g < groups; ++g) {
+      ma |= static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(as[g], b))))
+            << (4 * g);
+      mb |= static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(bs[g], b))))
+            << (4 * g);
+    }
+    ma &= all;
+    if ((mb & all) != 1u << i) return false;  // an outgoing edge used twice
+    next[i] = static_cast<std::uint8_t>(ma ? 31 - __builtin_clz(ma) : k);  // the last such
+    follows |= ma;
+  }
+  const unsigned unfollowed = ~follows & all;
+  if (unfollowed & (unfollowed - 1)) return false;  // more than one start
+  const std::size_t first =
+      unfollowed ? 31 - static_cast<std::size_t>(__builtin_clz(unfollowed)) : 0;
+  std::size_t at = first, seen = 1;
+  while (next[at] != k && next[at] != first) {
+    at = next[at];
+    if (++seen > k) return false;
+  }
+  return seen == k;
+}
+#endif
+
 bool oneFan(Wedge* w, std::size_t k) {
   if (k <= 1) return true;
+#if defined(__SSE2__)
+  if (k <= 16) return smallFan(w, k);
+#endif
   if (k <= 16) {  // the usual vertex: pairwise, no allocation, each wedge's successor found once
     std::uint8_t next[16] = {};
     bool follows[16] = {};  // some wedge's b is its a
@@ -76,61 +129,86 @@ bool oneFan(Wedge* w, std::size_t k) {
 
 }  // namespace
 
-bool facesJoinAsGiven(const std::vector<std::uint32_t>& offsets,
-                      const std::vector<std::uint32_t>& corners, std::size_t vertices) {
-  const std::size_t faces = offsets.size() - 1;
-  // The wedges grouped by vertex (a counting sort), in two ranges of vertices side by side:
-  // each pass reads every corner and writes only its range's wedges. The answer is the same
-  // for any number of ranges.
-  constexpr std::size_t kParts = 2;
-  const auto range = [&](std::size_t part) {
-    return std::pair<std::uint32_t, std::uint32_t>(
-        static_cast<std::uint32_t>(vertices * part / kParts),
-        static_cast<std::uint32_t>(vertices * (part + 1) / kParts));
-  };
-  std::vector<std::uint32_t> start;
-  reserveOnHugePages(start, vertices + 1);
-  start.resize(vertices + 1, 0);
-  tbb::parallel_for(std::size_t{0}, kParts, [&](std::size_t part) {
-    const auto [lo, hi] = range(part);
-    for (const std::uint32_t v : corners)
-      if (v - lo < hi - lo) ++start[v + 1];
-  });
-  for (std::size_t v = 0; v < vertices; ++v) start[v + 1] += start[v];
-  // Every wedge is written before it is read: no need to clear them first.
-  std::unique_ptr<Wedge[]> wedges(new Wedge[corners.size()]);
-  prepareForWriting(wedges.get(), corners.size() * sizeof(Wedge));
-  std::atomic<bool> simple{true};  // every face of 3 or more distinct corners
-  tbb::parallel_for(std::size_t{0}, kParts, [&](std::size_t part) {
-    const auto [lo, hi] = range(part);
-    for (std::size_t f = 0; f < faces; ++f) {
-      const std::uint32_t b = offsets[f], e = offsets[f + 1];
-      if (part == 0) {
-        bool distinct = e - b >= 3;
-        for (std::uint32_t i = b; i < e && distinct; ++i)
-          for (std::uint32_t j = i + 1; j < e; ++j) distinct = distinct && corners[i] != corners[j];
-        if (!distinct) simple = false;
-      }
-      for (std::uint32_t i = b; i < e; ++i) {
-        const std::uint32_t v = corners[i];
-        if (v - lo >= hi - lo) continue;
-        const std::uint32_t prev = i == b ? e - 1 : i - 1, next = i + 1 == e ? b : i + 1;
-        wedges[start[v]++] = {corners[prev], corners[next]};
-      }
+void WedgeTable::Free::operator()(void* p) const {
+  std::free(p);
+}
+
+// calloc: fresh pages from the kernel are zero already, so a large table is not cleared twice.
+WedgeTable::WedgeTable(std::size_t vertices, std::size_t parts)
+    : vertices_(vertices),
+      parts_(parts),
+      counts_(static_cast<std::uint32_t*>(std::calloc(vertices * parts + 1, 4))) {
+  if (!counts_) throw std::bad_alloc();
+  prepareForWriting(counts_.get(), vertices * parts * sizeof(std::uint32_t));
+}
+
+void WedgeTable::place() {
+  start_.reset(new std::uint32_t[vertices_ + 1]);
+  prepareForWriting(start_.get(), (vertices_ + 1) * sizeof(std::uint32_t));
+  std::uint32_t at = 0;
+  for (std::size_t v = 0; v < vertices_; ++v) {
+    start_[v] = at;
+    for (std::size_t part = 0; part < parts_; ++part) {
+      std::uint32_t& c = counts_[part * vertices_ + v];
+      const std::uint32_t n = c;
+      c = at;
+      at += n;
     }
-  });
-  if (!simple) return false;
-  // start[v] is now the end of v's wedges, the start of v + 1's.
+  }
+  start_[vertices_] = at;
+  // Every wedge is written before it is read: no need to clear them first.
+  wedges_.reset(new Wedge[at]);
+  prepareForWriting(wedges_.get(), std::size_t{at} * sizeof(Wedge));
+}
+
+bool WedgeTable::fans() {
   return tbb::parallel_reduce(
-      tbb::blocked_range<std::size_t>(0, vertices, 4096), true,
+      tbb::blocked_range<std::size_t>(0, vertices_, 4096), true,
       [&](const tbb::blocked_range<std::size_t>& r, bool ok) {
-        for (std::size_t v = r.begin(); ok && v < r.end(); ++v) {
-          const std::uint32_t b = v == 0 ? 0 : start[v - 1];
-          ok = oneFan(wedges.get() + b, start[v] - b);
-        }
+        for (std::size_t v = r.begin(); ok && v < r.end(); ++v)
+          ok = oneFan(wedges_.get() + start_[v], start_[v + 1] - start_[v]);
         return ok;
       },
       [](bool x, bool y) { return x && y; });
+}
+
+bool facesJoinAsGiven(const std::vector<std::uint32_t>& offsets,
+                      const std::vector<std::uint32_t>& corners, std::size_t vertices) {
+  const std::size_t faces = offsets.size() - 1;
+  // Two parts of consecutive faces side by side; the answer is the same for any number.
+  constexpr std::size_t kParts = 2;
+  const auto range = [&](std::size_t part) {
+    return std::pair<std::size_t, std::size_t>(faces * part / kParts, faces * (part + 1) / kParts);
+  };
+  WedgeTable table(vertices, kParts);
+  std::atomic<bool> simple{true};  // every face of 3 or more distinct corners
+  tbb::parallel_for(std::size_t{0}, kParts, [&](std::size_t part) {
+    const auto [first, last] = range(part);
+    std::uint32_t* counts = table.counts(part);
+    bool distinct = true;
+    for (std::size_t f = first; f < last; ++f) {
+      const std::uint32_t b = offsets[f], e = offsets[f + 1];
+      distinct = distinct && e - b >= 3;
+      for (std::uint32_t i = b; i < e; ++i) {
+        ++counts[corners[i]];
+        for (std::uint32_t j = i + 1; j < e; ++j) distinct = distinct && corners[i] != corners[j];
+      }
+    }
+    if (!distinct) simple = false;
+  });
+  if (!simple) return false;
+  table.place();
+  tbb::parallel_for(std::size_t{0}, kParts, [&](std::size_t part) {
+    const auto [first, last] = range(part);
+    for (std::size_t f = first; f < last; ++f) {
+      const std::uint32_t b = offsets[f], e = offsets[f + 1];
+      for (std::uint32_t i = b; i < e; ++i) {
+        const std::uint32_t prev = i == b ? e - 1 : i - 1, next = i + 1 == e ? b : i + 1;
+        table.add(part, corners[i], corners[prev], corners[next]);
+      }
+    }
+  });
+  return table.fans();
 }
 
 }  // namespace fcd

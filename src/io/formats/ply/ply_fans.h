@@ -12,9 +12,45 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace fcd {
+
+// The corners of a mesh seen from their vertices (each with its previous and next corner's
+// vertex), grouped by vertex with a counting sort in parts side by side: each part counts the
+// corners of its faces in a table of its own, place() turns the counts into places, and each
+// part adds its wedges. Parts of consecutive faces, in order, keep every vertex's wedges in
+// face order whatever the number of parts; the answer does not depend on it anyway.
+class WedgeTable {
+ public:
+  WedgeTable(std::size_t vertices, std::size_t parts);
+
+  // Part |part|'s counts, one a vertex, zero: the caller adds 1 for every corner of the part.
+  std::uint32_t* counts(std::size_t part) { return counts_.get() + part * vertices_; }
+  // After every part's counts: where each part's wedges go.
+  void place();
+  // A corner of vertex |v| after a corner of |a| and before one of |b|, added by the part that
+  // counted it, in face order.
+  void add(std::size_t part, std::uint32_t v, std::uint32_t a, std::uint32_t b) {
+    wedges_[counts_[part * vertices_ + v]++] = {a, b};
+  }
+  // After every part's wedges: whether the faces around every vertex form one fan.
+  bool fans();
+
+  struct Wedge {
+    std::uint32_t a, b;
+  };
+
+ private:
+  std::size_t vertices_, parts_;
+  struct Free {
+    void operator()(void* p) const;
+  };
+  std::unique_ptr<std::uint32_t[], Free> counts_;  // parts_ tables, then the places they become
+  std::unique_ptr<std::uint32_t[]> start_;         // vertex v's wedges: [start_[v], start_[v + 1])
+  std::unique_ptr<Wedge[]> wedges_;
+};
 
 // |offsets| as in Mesh, |corners| the corners' vertex indices (Corner::v, 4 bytes a corner
 // rather than 12: the check reads them four times), each below |vertices|. True when no face
