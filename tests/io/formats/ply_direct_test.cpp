@@ -282,6 +282,50 @@ TEST(PlyDirect, WhatOpenMeshDropsOrSplitsGoesTheOldWay) {
   }
 }
 
+// Triangles are read in parts side by side, face i at 13 i bytes; anything else in the usual
+// face element (a quad anywhere, unsigned indices, big-endian, a bad index late in the file)
+// reads as through OpenMesh all the same.
+TEST(PlyDirect, TrianglesAndWhatBreaksTheirFixedRecords) {
+  const Mesh mesh = loadTestMesh("spot.obj");
+  const std::size_t faces = mesh.faceCount();
+  for (const bool big : {false, true}) {
+    for (const char* type : {"int", "uint"}) {
+      for (int change = 0; change < 4; ++change) {
+        // change 1: the last face gets a fourth corner; 2: a face in the middle does (the
+        // records after it move by 4 bytes); 3: an index past the vertices near the end.
+        std::vector<std::vector<int>> f;
+        for (std::size_t i = 0; i < faces; ++i) {
+          std::vector<int> face;
+          for (std::uint32_t k = mesh.face_offsets[i]; k < mesh.face_offsets[i + 1]; ++k)
+            face.push_back(mesh.corners[k].v);
+          f.push_back(face);
+        }
+        if (change == 1) f.back().push_back(static_cast<int>(mesh.positions.size()) - 1);
+        if (change == 2) f[faces / 2].push_back(f[faces / 2 + 1][0]);
+        if (change == 3) f[faces - 2][1] = static_cast<int>(mesh.positions.size());
+        PlyBytes p(big, "element vertex " + std::to_string(mesh.positions.size()) +
+                            "\nproperty float x\nproperty float y\nproperty float z\n"
+                            "element face " +
+                            std::to_string(f.size()) + "\nproperty list uchar " + type +
+                            " vertex_indices\n");
+        for (const Vec3& v : mesh.positions)
+          p.f32(static_cast<float>(v.x)).f32(static_cast<float>(v.y)).f32(static_cast<float>(v.z));
+        for (const auto& face : f) {
+          p.u8(static_cast<int>(face.size()));
+          for (int v : face) p.i32(v);
+        }
+        const std::string what =
+            std::string(big ? "big " : "little ") + type + " change " + std::to_string(change);
+        if (change == 0) {
+          EXPECT_TRUE(directTakes(p.str())) << what;
+        }
+        expectSameOutcome(p.str(), what);
+        expectSameOutcome(p.str() + "tail", what + " with a tail");
+      }
+    }
+  }
+}
+
 TEST(PlyDirect, DamagedBodiesGetTheGuardsMessages) {
   const std::string header =
       "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <random>
+#include <utility>
 
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
@@ -91,6 +92,101 @@ TEST(PlyFans, AHighValenceVertexTakesTheSortedPath) {
   Faces twice = closed;
   twice.push_back({0, 5, 6});
   EXPECT_FALSE(joins(twice, 41));
+}
+
+// The condition itself, spelled out slowly: around every vertex, every wedge's previous
+// vertex (a) and next vertex (b) distinct from the other wedges', and one chain following b to
+// the wedge whose a it is, from the one wedge whose a is no b (an open fan) or round (closed).
+bool oneFanEverywhere(const Faces& faces, std::size_t vertices) {
+  std::vector<std::vector<std::pair<int, int>>> around(vertices);
+  for (const auto& f : faces) {
+    const std::size_t n = f.size();
+    if (n < 3) return false;
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = i + 1; j < n; ++j)
+        if (f[i] == f[j]) return false;
+      around[static_cast<std::size_t>(f[i])].push_back({f[(i + n - 1) % n], f[(i + 1) % n]});
+    }
+  }
+  for (const auto& w : around) {
+    const std::size_t k = w.size();
+    if (k == 0) continue;
+    std::size_t start = 0, starts = 0;
+    for (std::size_t i = 0; i < k; ++i) {
+      bool a_is_some_b = false;
+      for (std::size_t j = 0; j < k; ++j) {
+        if (j != i && (w[i].first == w[j].first || w[i].second == w[j].second)) return false;
+        a_is_some_b = a_is_some_b || w[i].first == w[j].second;
+      }
+      if (!a_is_some_b) start = i, ++starts;
+    }
+    if (starts > 1) return false;
+    std::size_t at = start, seen = 1;
+    for (;;) {
+      std::size_t next = k;
+      for (std::size_t j = 0; j < k; ++j)
+        if (w[j].first == w[at].second) next = j;
+      if (next == k || next == start) break;
+      at = next;
+      ++seen;
+    }
+    if (seen != k) return false;
+  }
+  return true;
+}
+
+// The check decides exactly that condition (the fast per-vertex test of up to 16 wedges and
+// the sorted one of more), however the faces are split into parts.
+TEST(PlyFans, DecidesExactlyTheOneFanCondition) {
+  std::mt19937 rng(29);
+  int yes = 0, no = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    // A fan of |k| triangles round vertex 0 (closed or open), then damage: faces dropped,
+    // duplicated, flipped or rewired, and now and then a quad.
+    const int k = 3 + trial % 30;
+    const bool closed = trial % 2 == 0;
+    Faces f;
+    for (int i = 1; i <= k; ++i) f.push_back({0, i, closed ? i % k + 1 : i + 1});
+    const std::size_t vertices = static_cast<std::size_t>(k) + 3;
+    std::uniform_int_distribution<int> any(0, static_cast<int>(vertices) - 1);
+    switch (trial % 5) {
+      case 0:
+        break;
+      case 1:
+        f.erase(f.begin() + trial % k);
+        break;
+      case 2:
+        f.push_back(f[static_cast<std::size_t>(trial % k)]);
+        break;
+      case 3:
+        std::swap(f[static_cast<std::size_t>(trial % k)][1],
+                  f[static_cast<std::size_t>(trial % k)][2]);
+        break;
+      case 4:
+        f[static_cast<std::size_t>(trial % k)][2] = any(rng);
+        break;
+    }
+    if (trial % 7 == 0) f.push_back({k + 1, k + 2, 1, 2});
+    std::shuffle(f.begin(), f.end(), rng);
+    const bool want = oneFanEverywhere(f, vertices);
+    (want ? yes : no)++;
+    EXPECT_EQ(joins(f, vertices), want) << "trial " << trial;
+  }
+  for (int trial = 0; trial < 3000; ++trial) {  // random soups
+    const int n = 4 + trial % 5;
+    Faces f(1 + trial % 6);
+    for (auto& face : f) {
+      std::vector<int> v(static_cast<std::size_t>(n));
+      for (int i = 0; i < n; ++i) v[static_cast<std::size_t>(i)] = i;
+      std::shuffle(v.begin(), v.end(), rng);
+      face.assign(v.begin(), v.begin() + 3 + (trial % 7 == 0));
+    }
+    const bool want = oneFanEverywhere(f, static_cast<std::size_t>(n));
+    (want ? yes : no)++;
+    EXPECT_EQ(joins(f, static_cast<std::size_t>(n)), want) << "soup " << trial;
+  }
+  EXPECT_GT(yes, 500);
+  EXPECT_GT(no, 500);
 }
 
 // Soundness, against OpenMesh itself: whenever the check says yes, OpenMesh adds every face,

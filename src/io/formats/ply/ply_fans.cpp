@@ -25,20 +25,22 @@ namespace {
 // A corner seen from its vertex: the previous corner's vertex (a) and the next one's (b).
 using Wedge = WedgeTable::Wedge;
 
+constexpr std::size_t kSlack = 16;
+
 // The wedges around one vertex make one chain: every b distinct (each outgoing edge used
 // once), and following b to the wedge whose a it is visits them all.
 #if defined(__SSE2__)
 // The pairwise pass below, four wedges a compare (SSE2 is part of x86-64): for each wedge,
 // the bit masks of the wedges whose a, and whose b, equal its b. The same answer.
-bool smallFan(const Wedge* in, std::size_t k) {
-  alignas(16) Wedge w[16] = {};  // the lanes past k are masked off
-  std::memcpy(w, in, k * sizeof(Wedge));
+// |w| is followed by at least 16 readable wedges (the table's slack): loads may run past k.
+bool smallFan(const Wedge* w, std::size_t k) {
   const std::size_t groups = (k + 3) / 4;
   __m128i as[4], bs[4];
   for (std::size_t g = 0; g < groups; ++g) {
-    const __m128 lo = _mm_castsi128_ps(_mm_load_si128(reinterpret_cast<const __m128i*>(w + 4 * g)));
+    const __m128 lo =
+        _mm_castsi128_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(w + 4 * g)));
     const __m128 hi =
-        _mm_castsi128_ps(_mm_load_si128(reinterpret_cast<const __m128i*>(w + 4 * g + 2)));
+        _mm_castsi128_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(w + 4 * g + 2)));
     as[g] = _mm_castps_si128(_mm_shuffle_ps(lo, hi, _MM_SHUFFLE(2, 0, 2, 0)));
     bs[g] = _mm_castps_si128(_mm_shuffle_ps(lo, hi, _MM_SHUFFLE(3, 1, 3, 1)));
   }
@@ -156,9 +158,11 @@ void WedgeTable::place() {
     }
   }
   start_[vertices_] = at;
-  // Every wedge is written before it is read: no need to clear them first.
-  wedges_.reset(new Wedge[at]);
-  prepareForWriting(wedges_.get(), std::size_t{at} * sizeof(Wedge));
+  // Every wedge is written before it is read: no need to clear them first. The slack after
+  // them, for smallFan's loads, is set.
+  wedges_.reset(new Wedge[std::size_t{at} + kSlack]);
+  prepareForWriting(wedges_.get(), (std::size_t{at} + kSlack) * sizeof(Wedge));
+  std::fill_n(wedges_.get() + at, kSlack, Wedge{0, 0});
 }
 
 bool WedgeTable::fans() {
