@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_group.h>
 
+#include <array>
 #include <atomic>
 #include <bit>
 #include <cmath>
@@ -147,9 +148,7 @@ class DirectReader {
     normals_ = normals;
     texcoords_ = texcoords;
     // The records fill the arrays while the faces are read.
-    group_.run([this, fields, record, normals, texcoords, colors, n = std::size_t{e.count},
-                base = bytes_.data() + p,
-                &mesh] { fill(fields, record, normals, texcoords, colors, n, base, mesh); });
+    fill(fields, record, normals, texcoords, colors, e.count, bytes_.data() + p, mesh);
     p += e.count * record;
     return true;
   }
@@ -167,7 +166,7 @@ class DirectReader {
   ~DirectReader() { group_.wait(); }
 
   // Each array is written once, element by element as it is built (a vector resized first
-  // would be cleared first), while the faces are read on the other threads.
+  // would be cleared first), an array a task, while the faces are read on the other threads.
   void fill(const std::vector<Field>& fields, std::size_t record, bool normals, bool texcoords,
             bool colors, std::size_t n, const char* base, Mesh& mesh) {
     // The fields of slots [lo, hi) in file order (a later one of a slot overwrites).
@@ -177,50 +176,58 @@ class DirectReader {
         if (f.slot >= lo && f.slot < hi) out.push_back(f);
       return out;
     };
-    const auto floats = [&](const std::vector<Field>& some, std::size_t i, float* s) {
+    const bool big = big_;
+    // The float slots of |some| in record |i|, 0 where a component is missing.
+    const auto floats = [base, record, big](const std::vector<Field>& some, std::size_t i) {
+      std::array<float, 8> s{};
       const char* rec = base + i * record;
-      for (const Field& f : some) s[f.slot] = floatAt(rec + f.offset, f.type, big_);
+      for (const Field& f : some)
+        s[static_cast<std::size_t>(f.slot)] = floatAt(rec + f.offset, f.type, big);
+      return s;
     };
-    const std::vector<Field> xyz = of(kX, kNx), nxyz = of(kNx, kU), uv = of(kU, kRed),
-                             rgba = of(kRed, kNone);
-    reserveOnHugePages(mesh.positions, n);
-    assignGenerated(mesh.positions, n, [&](std::size_t i) {
-      float s[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-      floats(xyz, i, s);
-      return Vec3{s[kX], s[kY], s[kZ]};
+    group_.run([xyz = of(kX, kNx), floats, n, &mesh] {
+      reserveOnHugePages(mesh.positions, n);
+      assignGenerated(mesh.positions, n, [&](std::size_t i) {
+        const std::array<float, 8> s = floats(xyz, i);
+        return Vec3{s[kX], s[kY], s[kZ]};
+      });
     });
     if (normals) {
-      reserveOnHugePages(mesh.normals, n);
-      assignGenerated(mesh.normals, n, [&](std::size_t i) {
-        float s[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-        floats(nxyz, i, s);
-        return Vec3{s[kNx], s[kNy], s[kNz]};
+      group_.run([nxyz = of(kNx, kU), floats, n, &mesh] {
+        reserveOnHugePages(mesh.normals, n);
+        assignGenerated(mesh.normals, n, [&](std::size_t i) {
+          const std::array<float, 8> s = floats(nxyz, i);
+          return Vec3{s[kNx], s[kNy], s[kNz]};
+        });
+        reserveOnHugePages(mesh.normal_vertex, n);
+        assignGenerated(mesh.normal_vertex, n,
+                        [](std::size_t i) { return static_cast<std::int32_t>(i); });
       });
-      reserveOnHugePages(mesh.normal_vertex, n);
-      assignGenerated(mesh.normal_vertex, n,
-                      [](std::size_t i) { return static_cast<std::int32_t>(i); });
     }
     if (texcoords) {
-      reserveOnHugePages(mesh.texcoords, n);
-      assignGenerated(mesh.texcoords, n, [&](std::size_t i) {
-        float s[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-        floats(uv, i, s);
-        return Vec2{s[kU], s[kV]};
+      group_.run([uv = of(kU, kRed), floats, n, &mesh] {
+        reserveOnHugePages(mesh.texcoords, n);
+        assignGenerated(mesh.texcoords, n, [&](std::size_t i) {
+          const std::array<float, 8> s = floats(uv, i);
+          return Vec2{s[kU], s[kV]};
+        });
       });
     }
     if (colors) {
-      const float scale = 1.0f / 255.0f;  // as OpenMesh's color_cast from 8-bit colours
-      bool ok = true;
-      reserveOnHugePages(mesh.colors, n);
-      assignGenerated(mesh.colors, n, [&](std::size_t i) {
-        const char* rec = base + i * record;
-        unsigned char c[4] = {0, 0, 0, 255};
-        for (const Field& f : rgba)
-          ok = colorByte(rec + f.offset, f.type, big_, c[f.slot - kRed]) && ok;
-        return Vec3{static_cast<float>(c[0] * scale), static_cast<float>(c[1] * scale),
-                    static_cast<float>(c[2] * scale)};
+      group_.run([this, rgba = of(kRed, kNone), base, record, big, n, &mesh] {
+        const float scale = 1.0f / 255.0f;  // as OpenMesh's color_cast from 8-bit colours
+        bool ok = true;
+        reserveOnHugePages(mesh.colors, n);
+        assignGenerated(mesh.colors, n, [&](std::size_t i) {
+          const char* rec = base + i * record;
+          unsigned char c[4] = {0, 0, 0, 255};
+          for (const Field& f : rgba)
+            ok = colorByte(rec + f.offset, f.type, big, c[f.slot - kRed]) && ok;
+          return Vec3{static_cast<float>(c[0] * scale), static_cast<float>(c[1] * scale),
+                      static_cast<float>(c[2] * scale)};
+        });
+        if (!ok) ok_ = false;
       });
-      if (!ok) ok_ = false;
     }
   }
 

@@ -33,9 +33,11 @@ constexpr std::size_t kSlack = 16;
 // The pairwise pass below, four wedges a compare (SSE2 is part of x86-64): for each wedge,
 // the bit masks of the wedges whose a, and whose b, equal its b. The same answer.
 // |w| is followed by at least 16 readable wedges (the table's slack): loads may run past k.
+// kGroups fours of wedges (a fixed number, so that the loops unroll) hold the k.
+template <std::size_t kGroups>
 bool smallFan(const Wedge* w, std::size_t k) {
-  const std::size_t groups = (k + 3) / 4;
-  __m128i as[4], bs[4];
+  constexpr std::size_t groups = kGroups;
+  __m128i as[kGroups], bs[kGroups];
   for (std::size_t g = 0; g < groups; ++g) {
     const __m128 lo =
         _mm_castsi128_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(w + 4 * g)));
@@ -77,7 +79,8 @@ bool smallFan(const Wedge* w, std::size_t k) {
 bool oneFan(Wedge* w, std::size_t k) {
   if (k <= 1) return true;
 #if defined(__SSE2__)
-  if (k <= 16) return smallFan(w, k);
+  if (k <= 8) return smallFan<2>(w, k);
+  if (k <= 16) return smallFan<4>(w, k);
 #endif
   if (k <= 16) {  // the usual vertex: pairwise, no allocation, each wedge's successor found once
     std::uint8_t next[16] = {};
@@ -147,16 +150,36 @@ WedgeTable::WedgeTable(std::size_t vertices, std::size_t parts)
 void WedgeTable::place() {
   start_.reset(new std::uint32_t[vertices_ + 1]);
   prepareForWriting(start_.get(), (vertices_ + 1) * sizeof(std::uint32_t));
-  std::uint32_t at = 0;
-  for (std::size_t v = 0; v < vertices_; ++v) {
-    start_[v] = at;
-    for (std::size_t part = 0; part < parts_; ++part) {
-      std::uint32_t& c = counts_[part * vertices_ + v];
-      const std::uint32_t n = c;
-      c = at;
-      at += n;
+  // A prefix sum in blocks of vertices side by side: each block's total, the blocks' starts,
+  // then each block's places from its start.
+  constexpr std::size_t kBlock = 1 << 14;
+  const std::size_t blocks = (vertices_ + kBlock - 1) / kBlock;
+  std::vector<std::uint32_t> from(blocks + 1, 0);
+  const auto each = [&](const auto& body) {
+    tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t block) {
+      body(block, block * kBlock, std::min(vertices_, (block + 1) * kBlock));
+    });
+  };
+  each([&](std::size_t block, std::size_t lo, std::size_t hi) {
+    std::uint32_t sum = 0;
+    for (std::size_t part = 0; part < parts_; ++part)
+      for (std::size_t v = lo; v < hi; ++v) sum += counts_[part * vertices_ + v];
+    from[block + 1] = sum;
+  });
+  for (std::size_t block = 0; block < blocks; ++block) from[block + 1] += from[block];
+  each([&](std::size_t block, std::size_t lo, std::size_t hi) {
+    std::uint32_t at = from[block];
+    for (std::size_t v = lo; v < hi; ++v) {
+      start_[v] = at;
+      for (std::size_t part = 0; part < parts_; ++part) {
+        std::uint32_t& c = counts_[part * vertices_ + v];
+        const std::uint32_t n = c;
+        c = at;
+        at += n;
+      }
     }
-  }
+  });
+  const std::uint32_t at = from[blocks];
   start_[vertices_] = at;
   // Every wedge is written before it is read: no need to clear them first. The slack after
   // them, for smallFan's loads, is set.
