@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdlib>
-#include <cstring>
 #include <memory>
 #include <new>
 #include <utility>
@@ -27,13 +26,11 @@ using Wedge = WedgeTable::Wedge;
 
 constexpr std::size_t kSlack = 16;
 
-// The wedges around one vertex make one chain: every b distinct (each outgoing edge used
-// once), and following b to the wedge whose a it is visits them all.
 #if defined(__SSE2__)
-// The pairwise pass below, four wedges a compare (SSE2 is part of x86-64): for each wedge,
-// the bit masks of the wedges whose a, and whose b, equal its b. The same answer.
-// |w| is followed by at least 16 readable wedges (the table's slack): loads may run past k.
-// kGroups fours of wedges (a fixed number, so that the loops unroll) hold the k.
+// oneFan's pairwise pass for up to 16 wedges, four wedges a compare (SSE2 is part of x86-64):
+// for each wedge, the bit masks of the wedges whose a, and whose b, equal its b; the same
+// answer. |w| is followed by at least 16 readable wedges (the table's slack), so loads may run
+// past k; kGroups fours of wedges (a fixed number, so that the loops unroll) hold the k.
 template <std::size_t kGroups>
 bool smallFan(const Wedge* w, std::size_t k) {
   constexpr std::size_t groups = kGroups;
@@ -76,6 +73,8 @@ bool smallFan(const Wedge* w, std::size_t k) {
 }
 #endif
 
+// The wedges around one vertex make one chain: every b distinct (each outgoing edge used
+// once), and following b to the wedge whose a it is visits them all.
 bool oneFan(Wedge* w, std::size_t k) {
   if (k <= 1) return true;
 #if defined(__SSE2__)

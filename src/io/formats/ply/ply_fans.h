@@ -53,7 +53,7 @@ class WedgeTable {
 };
 
 // |offsets| as in Mesh, |corners| the corners' vertex indices (Corner::v, 4 bytes a corner
-// rather than 12: the check reads them four times), each below |vertices|. True when no face
+// rather than 12: the check reads them three times), each below |vertices|. True when no face
 // repeats a corner, has fewer than 3 corners, or breaks the condition above.
 bool facesJoinAsGiven(const std::vector<std::uint32_t>& offsets,
                       const std::vector<std::uint32_t>& corners, std::size_t vertices);
