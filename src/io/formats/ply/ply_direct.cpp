@@ -312,6 +312,7 @@ class DirectReader {
       });
     });
     WedgeTable table(vertices, kParts);
+    sizing.run([&] { table.reserve(3 * count); });  // the room mapped beside the counting
     std::atomic<bool> fine{true};
     tbb::parallel_for(std::size_t{0}, kParts, [&](std::size_t part) {
       const auto [first, last] = range(part);

@@ -146,9 +146,21 @@ WedgeTable::WedgeTable(std::size_t vertices, std::size_t parts)
   prepareForWriting(counts_.get(), vertices * parts * sizeof(std::uint32_t));
 }
 
+void WedgeTable::reserve(std::size_t wedges) {
+  if (!start_) {
+    start_.reset(new std::uint32_t[vertices_ + 1]);
+    prepareForWriting(start_.get(), (vertices_ + 1) * sizeof(std::uint32_t));
+  }
+  // Every wedge is written before it is read: no need to clear them first. The slack after
+  // them, for smallFan's loads, is set.
+  wedges_.reset(new Wedge[wedges + kSlack]);
+  prepareForWriting(wedges_.get(), (wedges + kSlack) * sizeof(Wedge));
+  std::fill_n(wedges_.get() + wedges, kSlack, Wedge{0, 0});
+  room_ = wedges;
+}
+
 void WedgeTable::place() {
-  start_.reset(new std::uint32_t[vertices_ + 1]);
-  prepareForWriting(start_.get(), (vertices_ + 1) * sizeof(std::uint32_t));
+  if (!start_) reserve(0);  // start_, and no room yet
   // A prefix sum in blocks of vertices side by side: each block's total, the blocks' starts,
   // then each block's places from its start.
   constexpr std::size_t kBlock = 1 << 14;
@@ -180,11 +192,7 @@ void WedgeTable::place() {
   });
   const std::uint32_t at = from[blocks];
   start_[vertices_] = at;
-  // Every wedge is written before it is read: no need to clear them first. The slack after
-  // them, for smallFan's loads, is set.
-  wedges_.reset(new Wedge[std::size_t{at} + kSlack]);
-  prepareForWriting(wedges_.get(), (std::size_t{at} + kSlack) * sizeof(Wedge));
-  std::fill_n(wedges_.get() + at, kSlack, Wedge{0, 0});
+  if (room_ != at) reserve(at);
 }
 
 bool WedgeTable::fans() {

@@ -28,6 +28,10 @@ class WedgeTable {
 
   // Part |part|'s counts, one a vertex, zero: the caller adds 1 for every corner of the part.
   std::uint32_t* counts(std::size_t part) { return counts_.get() + part * vertices_; }
+  // Room for |wedges| wedges (the corners to come, where the caller knows them), mapped while
+  // the counts are made; may run beside them, on another thread. place() makes the room where
+  // it is missing or of another size.
+  void reserve(std::size_t wedges);
   // After every part's counts: where each part's wedges go.
   void place();
   // A corner of vertex |v| after a corner of |a| and before one of |b|, added by the part that
@@ -50,6 +54,7 @@ class WedgeTable {
   std::unique_ptr<std::uint32_t[], Free> counts_;  // parts_ tables, then the places they become
   std::unique_ptr<std::uint32_t[]> start_;         // vertex v's wedges: [start_[v], start_[v + 1])
   std::unique_ptr<Wedge[]> wedges_;
+  std::size_t room_ = 0;  // wedges_'s size, but for the slack
 };
 
 // |offsets| as in Mesh, |corners| the corners' vertex indices (Corner::v, 4 bytes a corner
