@@ -236,11 +236,13 @@ Deformer::Deformer(const Animation& anim, std::span<const Vec3> rest,
     const Channel& ch = first.spec->channels[first.slot_channel[s]];
     if (ch.travels()) continue;  // read from the curves at each frame, no tables
     const std::size_t k = ch.keys.size();
-    // A frame blends two keys (four for smooth ones); the next one is wanted too.
+    // A frame blends two keys (four for smooth ones); the next one is wanted too. Frames in
+    // order, n at a time, cross at most n - 1 keys between them.
     const std::size_t terms = ch.interpolation == Interpolation::Smooth ? 4 : 2;
+    const std::size_t more = options.in_order_frames > 0 ? options.in_order_frames - 1 : 1;
     keys += k;
     need += std::min(k, terms);
-    want += std::min(k, terms + 1);
+    want += std::min(k, terms + more);
   }
   combine_ = makeCombinePlan(first.map, first.active);
 
@@ -297,7 +299,7 @@ Deformer::Deformer(const Animation& anim, std::span<const Vec3> rest,
     }
   }
   const std::size_t fit = budget / per_key;
-  if (keys <= fit)
+  if (keys <= fit && (options.in_order_frames == 0 || keys <= want))
     impl_->cache = std::make_unique<TableCache>(keys, rest.size());
   else if (need <= fit)
     impl_->cache = std::make_unique<TableCache>(std::max(need, std::min(want, fit)), rest.size());

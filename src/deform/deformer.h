@@ -34,6 +34,11 @@ struct DeformerOptions {
   // The vector kernel for the frames it covers (kernel_simd.h); every path gives the same
   // doubles. Asking for one the machine lacks throws fcd::Error.
   KernelPath kernel = KernelPath::automatic;
+  // When not 0: frames are asked for in order (each once, this many at a time at most, as the
+  // frame loop runs them). Then only the key tables those frames blend are held, even where
+  // every table would fit, so that a passed key's buffer serves the next key rather than fresh
+  // memory, which the kernel must clear first. Any order still gives the same doubles.
+  std::size_t in_order_frames = 0;
 };
 
 class Deformer {

@@ -111,7 +111,8 @@ void runFrameLoop(const JobPlan& plan, const DeformOptions& o, const std::vector
                            .table_budget = table_budget,
                            .threads = static_cast<int>(workers > 1 ? 1 : cores),
                            .table_threads = static_cast<int>(cores),
-                           .kernel = o.kernel},
+                           .kernel = o.kernel,
+                           .in_order_frames = workers},
                           diag);
   auto work = [&](FrameSlot& s, std::size_t index) {
     const auto t0 = std::chrono::steady_clock::now();

@@ -431,6 +431,36 @@ TEST(Deformer, SharedParameterSolvesGiveTheReferenceBitForBit) {
   EXPECT_GT(few.tablesBuilt(), 20u);  // it evicted and rebuilt, from the shared solves
 }
 
+TEST(Deformer, FramesInOrderHoldOnlyTheTablesTheyBlend) {
+  // Room for every table, but frames promised in order: each key's table is built once, the
+  // passed ones are let go (a frame asked for again out of order rebuilds), and every frame
+  // is deformPoint's doubles, one frame at a time or two.
+  const Mesh mesh = loadTestMesh("fuze.obj");
+  const Animation a = anim("[" + sharedSolveChannel("Sx(w)", 0, 1) + ", " +
+                           sharedSolveChannel("Rz(w)", 1, 40) + "]");
+  Diagnostics diag;
+  const size_t n = mesh.positions.size();
+  for (const std::size_t at_once : {std::size_t{1}, std::size_t{2}}) {
+    SCOPED_TRACE(at_once);
+    const Deformer d(a, mesh.positions, {.threads = 2, .in_order_frames = at_once}, diag);
+    ASSERT_TRUE(d.usesTables());
+    std::vector<Vec3> p(n);
+    for (int f = 1; f <= 41; f += 2) {
+      d.evaluate(f, p, {});
+      for (size_t i = 0; i < n; ++i)
+        ASSERT_TRUE(sameBits(p[i], d.deformPoint(f, mesh.positions[i], nullptr)))
+            << "vertex " << i << " frame " << f;
+    }
+    EXPECT_EQ(d.tablesBuilt(), 10u);  // 2 channels x 5 keys, each once
+    d.evaluate(1, p, {});
+    EXPECT_EQ(d.tablesBuilt(), 12u);  // the first key of both was let go
+  }
+  const Deformer any(a, mesh.positions, {.threads = 2}, diag);  // any order: all are held
+  std::vector<Vec3> p(n);
+  for (double f : {1.0, 41.0, 1.0}) any.evaluate(f, p, {});
+  EXPECT_EQ(any.tablesBuilt(), 4u);
+}
+
 // Keys whose abscissas are each their own (no shared solve), as a real rig's: the values-only
 // tables solve in lanes on the vector paths. Every path, with and without evictions, gives
 // deformPoint's doubles.
