@@ -46,9 +46,19 @@ echo "16 truncations while reading: no death by signal (SIGBUS caught at least o
 mkdir "$T/stdin"
 (sleep 30 | "$FCD" -q deform "$ANIM" - --input-format obj -o "$T/stdin" 2>"$T/err") &
 sub=$!
-sleep 0.5
-pid=$(pgrep -f -- "-o $T/stdin" | head -1)
-[ -n "$pid" ] || fail "the run reading stdin did not start"
+# Signalled once it catches SIGBUS (bit 6 of SigCgt): on a loaded machine 0.5 s was not
+# always enough for the process to start and install its handler.
+pid=""
+for _ in $(seq 200); do
+  pid=$(pgrep -f -- "-o $T/stdin" | head -1)
+  if [ -n "$pid" ]; then
+    cgt=$(awk '/^SigCgt:/ {print $2}' "/proc/$pid/status" 2>/dev/null || true)
+    [ -n "$cgt" ] && [ $(( 0x$cgt & 0x40 )) -ne 0 ] && break
+  fi
+  pid=""
+  sleep 0.05
+done
+[ -n "$pid" ] || fail "the run reading stdin did not start, or never caught SIGBUS"
 kill -BUS "$pid"
 set +e; wait $sub; RC=$?; set -e
 pkill -f "sleep 30" 2>/dev/null || true
