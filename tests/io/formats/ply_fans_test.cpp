@@ -51,6 +51,19 @@ bool openMeshAddsAll(const Faces& faces, std::size_t vertices) {
   return true;
 }
 
+// Soup |trial|: 1 to 6 faces of distinct corners among |n| vertices, triangles and now and
+// then a quad.
+Faces soup(int trial, int n, std::mt19937& rng) {
+  Faces f(static_cast<std::size_t>(1 + trial % 6));
+  for (auto& face : f) {
+    std::vector<int> v(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) v[static_cast<std::size_t>(i)] = i;
+    std::shuffle(v.begin(), v.end(), rng);
+    face.assign(v.begin(), v.begin() + 3 + (trial % 7 == 0));
+  }
+  return f;
+}
+
 Faces facesOf(const Mesh& m) {
   Faces out;
   for (std::size_t f = 0; f < m.faceCount(); ++f) {
@@ -174,13 +187,7 @@ TEST(PlyFans, DecidesExactlyTheOneFanCondition) {
   }
   for (int trial = 0; trial < 3000; ++trial) {  // random soups
     const int n = 4 + trial % 5;
-    Faces f(1 + trial % 6);
-    for (auto& face : f) {
-      std::vector<int> v(static_cast<std::size_t>(n));
-      for (int i = 0; i < n; ++i) v[static_cast<std::size_t>(i)] = i;
-      std::shuffle(v.begin(), v.end(), rng);
-      face.assign(v.begin(), v.begin() + 3 + (trial % 7 == 0));
-    }
+    const Faces f = soup(trial, n, rng);
     const bool want = oneFanEverywhere(f, static_cast<std::size_t>(n));
     (want ? yes : no)++;
     EXPECT_EQ(joins(f, static_cast<std::size_t>(n)), want) << "soup " << trial;
@@ -211,13 +218,7 @@ TEST(PlyFans, WheneverItSaysYesOpenMeshAddsEveryFaceInAnyOrder) {
   }
   for (int trial = 0; trial < 3000; ++trial) {
     const int n = 4 + trial % 5;
-    Faces f(1 + trial % 6);
-    for (auto& face : f) {
-      std::vector<int> v(static_cast<std::size_t>(n));
-      for (int i = 0; i < n; ++i) v[static_cast<std::size_t>(i)] = i;
-      std::shuffle(v.begin(), v.end(), rng);
-      face.assign(v.begin(), v.begin() + 3 + (trial % 7 == 0));
-    }
+    const Faces f = soup(trial, n, rng);
     const bool says = joins(f, static_cast<std::size_t>(n));
     (says ? yes : no)++;
     if (says) {
