@@ -46,19 +46,23 @@ echo "16 truncations while reading: no death by signal (SIGBUS caught at least o
 mkdir "$T/stdin"
 (sleep 30 | "$FCD" -q deform "$ANIM" - --input-format obj -o "$T/stdin" 2>"$T/err") &
 sub=$!
-# Signalled once it catches SIGBUS (bit 6 of SigCgt): on a loaded machine 0.5 s was not
-# always enough for the process to start and install its handler.
+# Signalled once it waits in read(0, ...) (/proc/PID/syscall: "0 0x0 ..."), which it does only
+# after installing its handler: a fixed half second was not always enough on a loaded machine,
+# and the SigCgt mask is no sign either (AddressSanitizer catches SIGBUS from its start-up on).
 pid=""
-for _ in $(seq 200); do
+for _ in $(seq 400); do
   pid=$(pgrep -f -- "-o $T/stdin" | head -1)
   if [ -n "$pid" ]; then
-    cgt=$(awk '/^SigCgt:/ {print $2}' "/proc/$pid/status" 2>/dev/null || true)
-    [ -n "$cgt" ] && [ $(( 0x$cgt & 0x40 )) -ne 0 ] && break
+    if ! sc=$(cat "/proc/$pid/syscall" 2>/dev/null); then
+      sleep 1  # no syscall file here (a restricted /proc): wait as before, longer
+      break
+    fi
+    case "$sc" in "0 0x0 "*) break ;; esac
   fi
   pid=""
   sleep 0.05
 done
-[ -n "$pid" ] || fail "the run reading stdin did not start, or never caught SIGBUS"
+[ -n "$pid" ] || fail "the run reading stdin did not start reading it"
 kill -BUS "$pid"
 set +e; wait $sub; RC=$?; set -e
 pkill -f "sleep 30" 2>/dev/null || true
