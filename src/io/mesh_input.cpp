@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <thread>
 
 #include "core/checksum.h"
 #include "core/error.h"
@@ -70,9 +71,16 @@ Mesh loadMesh(const std::string& path, const std::string& format, const FormatRe
               Diagnostics& diag, std::string* checksum_hex) {
   const FormatDescriptor& f = inputFormatFor(path, format, registry);
   const MappedFile file(path, meshFileLimitBytes());
-  if (checksum_hex) *checksum_hex = checksumHex(file.bytes());
-  return readMeshBytes(file.bytes(), f, path, registry, diag,
-                       [&file](std::string_view part) { file.release(part); });
+  // The checksum on a thread of its own while the reader parses: summing the mapped bytes first
+  // cost a job about a steady frame before reading began. A part the reader gives back before
+  // the sum got there reads back from the file. Joined before |file| is unmapped, whatever the
+  // reader throws.
+  std::jthread summer;
+  if (checksum_hex) summer = std::jthread([&] { *checksum_hex = checksumHex(file.bytes()); });
+  Mesh mesh = readMeshBytes(file.bytes(), f, path, registry, diag,
+                            [&file](std::string_view part) { file.release(part); });
+  if (summer.joinable()) summer.join();
+  return mesh;
 }
 
 }  // namespace fcd

@@ -15,7 +15,7 @@ namespace fcd {
 // result. Throws fcd::Error: Usage for an unknown or unreadable format, InputMissing for a
 // missing or unreadable file, DataInvalid for a bad mesh. The file is mapped (MappedFile in
 // core/file_read.h) and an OBJ's pages are given back as the reader is done with them. With
-// |checksum_hex|, also the XXH64 of the file's bytes (a job's identity), summed before reading.
+// |checksum_hex|, also the XXH64 of the file's bytes (a job's identity), summed while reading.
 Mesh loadMesh(const std::string& path, const std::string& format, const FormatRegistry& registry,
               Diagnostics& diag, std::string* checksum_hex = nullptr);
 

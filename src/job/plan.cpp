@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <optional>
-#include <thread>
 
 #include "anim/frame_spec.h"
 #include "anim/motion_warnings.h"
@@ -96,22 +95,6 @@ std::string normalsName(NormalsMode m) {
                                        : "none";
 }
 
-// The mesh file read as loadMesh reads it, its checksum (the job's identity) computed on a
-// thread of its own meanwhile: summing the mapped bytes first cost the job about a steady
-// frame before the reading began. A part the reader gives back before the checksum got there
-// reads back from the file.
-Mesh loadAndSum(const DeformOptions& o, const FormatRegistry& registry, Diagnostics& diag,
-                std::string& checksum) {
-  const FormatDescriptor& f = inputFormatFor(o.mesh_path, o.input_format, registry);
-  const MappedFile file(o.mesh_path, meshFileLimitBytes());
-  // Joined before |file| is unmapped, whatever the reader throws.
-  std::jthread summer([&] { checksum = checksumHex(file.bytes()); });
-  Mesh mesh = readMeshBytes(file.bytes(), f, o.mesh_path, registry, diag,
-                            [&file](std::string_view part) { file.release(part); });
-  summer.join();
-  return mesh;
-}
-
 void readRestMesh(const DeformOptions& o, const FormatRegistry& registry, Diagnostics& diag,
                   JobPlan& p, std::string& mesh_checksum) {
   // A file is mapped and summed for the job's identity, and the text of an OBJ is never
@@ -123,7 +106,7 @@ void readRestMesh(const DeformOptions& o, const FormatRegistry& registry, Diagno
                           label, registry, diag, {});
     mesh_checksum = checksumHex(*o.mesh_bytes);
   } else {
-    input = loadAndSum(o, registry, diag, mesh_checksum);
+    input = loadMesh(o.mesh_path, o.input_format, registry, diag, &mesh_checksum);
   }
   p.rest = o.normals == NormalsMode::Recompute ? withVertexNormalSlots(std::move(input))
            : o.normals == NormalsMode::None    ? withoutNormals(std::move(input))
