@@ -72,7 +72,7 @@ OptionSpec describeOption(const CLI::Option& opt, const FormatRegistry& formats)
     for (const FormatDescriptor& f : formats.all()) {
       const bool writes = f.canWrite();
       // --input-format names a mesh reader (point caches are told by their extension).
-      if (reading ? static_cast<bool>(f.read) : writes)
+      if (reading ? f.canRead() : writes)
         spec.choices.push_back(f.name);
     }
   } else if (auto choices = validatorChoices(opt.get_type_name()); !choices.empty()) {

@@ -1,6 +1,7 @@
 // Mesh formats as descriptors in one explicit registry (see builtin_formats.cpp).
 //
-// Readers take the file's bytes, so stdin, tests and fuzzers need no disk. Writers come in two
+// Readers take the file's bytes wherever they are (a mapped file, a string), so stdin, tests and
+// fuzzers need no disk. Writers come in two
 // kinds behind one interface: per-frame formats encode one frame into a ByteSink, which the job
 // streams to its own file; whole-sequence formats (point caches, glTF) receive every frame of
 // the sequence and write one file. Whole frames cross the interface, never single vertices.
@@ -112,6 +113,10 @@ struct FrameSequence {
   std::vector<std::vector<Vec3>> frames;
 };
 
+// Called by a reader with each piece of the bytes it is done with (a mapped file gives its pages
+// back), so that a whole text need not stay resident next to the whole mesh. May be empty.
+using ReleaseText = std::function<void(std::string_view)>;
+
 struct FormatDescriptor {
   std::string name;                     // "obj", "ply", ...
   std::vector<std::string> extensions;  // lower case, without the dot
@@ -124,8 +129,11 @@ struct FormatDescriptor {
   // sets |looks_like_is_a_guess|: its test is tried after every other format's.
   std::function<bool(std::string_view bytes)> looks_like;
   bool looks_like_is_a_guess = false;
-  // Reader: |label| names the source in errors. Null when the format cannot be read.
-  std::function<Mesh(const std::string& bytes, const std::string& label, Diagnostics&)> read;
+  // Reader: |label| names the source in errors; |release| may be handed the parts of |bytes| the
+  // reader is done with. Null when the format cannot be read.
+  std::function<Mesh(std::string_view bytes, const std::string& label, Diagnostics&,
+                     const ReleaseText& release)>
+      reader;
   // Reader of a sequence file's frames (throws DataInvalid naming |label|). Null for
   // per-frame formats.
   std::function<FrameSequence(const std::string& bytes, const std::string& label)> read_sequence;
@@ -144,7 +152,11 @@ struct FormatDescriptor {
   FormatOptions resolve(const FormatOptions& given = {}) const {
     return resolveOptions(options, given);
   }
-  bool canRead() const { return static_cast<bool>(read); }
+  Mesh read(std::string_view bytes, const std::string& label, Diagnostics& diag,
+            const ReleaseText& release = {}) const {
+    return reader(bytes, label, diag, release);
+  }
+  bool canRead() const { return static_cast<bool>(reader); }
   bool canWrite() const { return frame_encoder || sequence_writer || fixed_frame_encoder; }
   bool isSequence() const { return sequence_writer || fixed_frame_encoder; }
   bool isChunkable() const { return static_cast<bool>(fixed_frame_encoder); }

@@ -8,8 +8,6 @@
 #include "core/error.h"
 #include "core/file_read.h"
 #include "fsys/path.h"
-#include "io/formats/obj/obj.h"
-#include "io/formats/ply/ply.h"
 #include "io/mesh_limits.h"
 
 namespace fcd {
@@ -25,19 +23,6 @@ const FormatDescriptor& inputFormatFor(const std::string& path, const std::strin
   if (!f->canRead()) fail(ErrorKind::Usage, path, "fcdeform cannot read " + f->name + " files");
   return *f;
 }
-
-namespace {
-
-using Reader = Mesh (*)(const std::string&, const std::string&, Diagnostics&);
-
-// Whether |f| reads through |reader| (readObj, readPly), which also reads bytes that are not a
-// std::string.
-bool readsWith(const FormatDescriptor& f, Reader reader) {
-  const Reader* r = f.read.target<Reader>();
-  return r && *r == reader;
-}
-
-}  // namespace
 
 Mesh readMeshBytes(std::string_view bytes, const FormatDescriptor& f, const std::string& label,
                    const FormatRegistry& registry, Diagnostics& diag, const ReleaseText& release) {
@@ -58,11 +43,7 @@ Mesh readMeshBytes(std::string_view bytes, const FormatDescriptor& f, const std:
          what + "; name it ." + other->extensions.front() + " or pass --input-format " +
              other->name);
   }
-  // FormatDescriptor::read takes a std::string: OBJ and PLY, the formats read most, read the
-  // bytes where they are.
-  Mesh mesh = readsWith(f, &readObj)   ? readObjText(bytes, label, diag, release)
-              : readsWith(f, &readPly) ? readPlyBytes(bytes, label, diag)
-                                       : f.read(std::string(bytes), label, diag);
+  Mesh mesh = f.read(bytes, label, diag, release);
   checkMesh(mesh, label);
   return mesh;
 }

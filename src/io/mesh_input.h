@@ -21,11 +21,10 @@ Mesh loadMesh(const std::string& path, const std::string& format, const FormatRe
 
 // Reads |bytes| (the file |label| names) with |f| and checks the result. Throws fcd::Error
 // (DataInvalid) for a bad mesh, or for a file whose signature is another readable format's,
-// with a message that names that format. OBJ reads the bytes in place and hands |release| (may
-// be empty) each part it is done with; other formats copy them.
+// with a message that names that format. |release| (may be empty) is handed the parts of |bytes|
+// the reader is done with (FormatDescriptor::read).
 Mesh readMeshBytes(std::string_view bytes, const FormatDescriptor& f, const std::string& label,
-                   const FormatRegistry& registry, Diagnostics& diag,
-                   const std::function<void(std::string_view)>& release);
+                   const FormatRegistry& registry, Diagnostics& diag, const ReleaseText& release);
 
 // The format a reader would use for |path| and |format|, or a Usage error.
 const FormatDescriptor& inputFormatFor(const std::string& path, const std::string& format,

@@ -29,6 +29,11 @@ struct Outcome {
   std::vector<std::string> warnings;
 };
 
+// The format's reader, which takes the direct path where it can.
+Mesh readDirect(std::string_view bytes, const std::string& label, Diagnostics& diag) {
+  return readPly(bytes, label, diag);
+}
+
 template <typename Read>
 Outcome outcomeOf(const std::string& bytes, Read read) {
   Outcome o;
@@ -51,7 +56,7 @@ bool sameBytes(const std::vector<T>& a, const std::vector<T>& b) {
 }
 
 void expectSameOutcome(const std::string& bytes, const std::string& what) {
-  const Outcome fast = outcomeOf(bytes, readPlyBytes);
+  const Outcome fast = outcomeOf(bytes, readDirect);
   const Outcome ref = outcomeOf(bytes, readPlyThroughOpenMesh);
   ASSERT_EQ(fast.threw, ref.threw) << what << ": " << fast.error << " / " << ref.error;
   EXPECT_EQ(fast.error, ref.error) << what;
@@ -246,7 +251,7 @@ TEST(PlyDirect, PropertyTypesAndNamesMapAsInOpenMesh) {
       EXPECT_TRUE(directTakes(p.str())) << tag;
       expectSameOutcome(p.str(), "extras" + tag);
       expectSameOutcome(with_tail, "trailing" + tag);
-      Outcome o = outcomeOf(with_tail, readPlyBytes);
+      Outcome o = outcomeOf(with_tail, readDirect);
       ASSERT_EQ(o.warnings.size(), 1u) << tag;
     }
   }
@@ -339,7 +344,7 @@ TEST(PlyDirect, DamagedBodiesGetTheGuardsMessages) {
   vertices(negative).get().tri(0, -1, 2);
   vertices(past_end).get().u8(200).i32(0).i32(1).i32(2);
   for (const PlyBytes* p : {&out_of_range, &negative, &past_end}) {
-    const Outcome o = outcomeOf(p->str(), readPlyBytes);
+    const Outcome o = outcomeOf(p->str(), readDirect);
     EXPECT_TRUE(o.threw);
     expectSameOutcome(p->str(), o.error);
     expectSameOutcome(p->str().substr(0, p->str().size() - 3), "cut " + o.error);
@@ -350,11 +355,11 @@ TEST(PlyDirect, TheSameMeshOnOneThreadAsOnMany) {
   const Mesh mesh = loadTestMesh("spot.obj");
   const std::string bytes = encodeFrame("ply", {}, mesh, {1, 0, movedPositions(mesh), {}});
   Diagnostics d1, d2;
-  const Mesh many = readPlyBytes(bytes, "t.ply", d1);
+  const Mesh many = readPly(bytes, "t.ply", d1);
   Mesh one;
   {
     tbb::global_control only(tbb::global_control::max_allowed_parallelism, 1);
-    one = readPlyBytes(bytes, "t.ply", d2);
+    one = readPly(bytes, "t.ply", d2);
   }
   EXPECT_TRUE(sameBytes(one.positions, many.positions));
   EXPECT_EQ(one.face_offsets, many.face_offsets);

@@ -77,7 +77,8 @@ class AttributeBoundedDecoder final : public Base {
   std::uint64_t allowance_;
 };
 
-Mesh readDraco(const std::string& bytes, const std::string& label, Diagnostics&) {
+Mesh readDraco(std::string_view bytes, const std::string& label, Diagnostics&,
+               const ReleaseText&) {
   // The counts before Draco sizes its tables from them, the attributes before it allocates them.
   const DracoCounts counts = guardDracoFile(bytes, label);
   const std::uint64_t allowance =
@@ -215,7 +216,7 @@ FormatDescriptor dracoFormat() {
                .shared_vertices = true,
                .groups = false,
                .colors = false};
-  f.read = readDraco;
+  f.reader = readDraco;
   f.frame_encoder = encoderFor<DracoEncoder>;
   return f;
 }

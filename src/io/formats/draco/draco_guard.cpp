@@ -17,7 +17,7 @@ constexpr int version(int major, int minor) {
 // Reads fields as Draco's DecoderBuffer does (little-endian), failing with the byte offset.
 class DracoReader {
  public:
-  DracoReader(const std::string& bytes, const std::string& label) : b_(bytes), label_(label) {}
+  DracoReader(std::string_view bytes, const std::string& label) : b_(bytes), label_(label) {}
 
   std::size_t pos() const { return p_; }
   std::size_t left() const { return b_.size() - p_; }
@@ -56,7 +56,7 @@ class DracoReader {
   }
 
  private:
-  const std::string& b_;
+  std::string_view b_;
   const std::string& label_;
   std::size_t p_ = 0;
 };
@@ -98,7 +98,7 @@ void skipMetadata(DracoReader& in) {
 
 }  // namespace
 
-DracoCounts guardDracoFile(const std::string& bytes, const std::string& label) {
+DracoCounts guardDracoFile(std::string_view bytes, const std::string& label) {
   if (bytes.size() < 5 || std::memcmp(bytes.data(), "DRACO", 5) != 0)
     fail(ErrorKind::DataInvalid, label, "not a Draco file (it does not start with DRACO)");
   DracoReader in(bytes, label);

@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 namespace fcd {
 
@@ -38,6 +39,6 @@ struct DracoCounts {
 };
 
 // Throws fcd::Error (DataInvalid) naming |label| and the byte offset of the field at fault.
-DracoCounts guardDracoFile(const std::string& bytes, const std::string& label);
+DracoCounts guardDracoFile(std::string_view bytes, const std::string& label);
 
 }  // namespace fcd

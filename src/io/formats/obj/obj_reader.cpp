@@ -418,14 +418,10 @@ bool looksLikeObj(std::string_view bytes) {
   return false;
 }
 
-Mesh readObjText(std::string_view bytes, const std::string& label, Diagnostics& diag,
-                 const ReleaseText& release) {
+Mesh readObj(std::string_view bytes, const std::string& label, Diagnostics& diag,
+             const ReleaseText& release) {
   if (bytes.substr(0, 3) == "\xEF\xBB\xBF") bytes.remove_prefix(3);  // a UTF-8 byte-order mark
   return parseObj(bytes, label, diag, kObjChunkBytes, release);
-}
-
-Mesh readObj(const std::string& bytes, const std::string& label, Diagnostics& diag) {
-  return readObjText(bytes, label, diag, {});
 }
 
 }  // namespace fcd

@@ -286,7 +286,7 @@ FormatDescriptor objFormat() {
                .shared_vertices = true,
                .groups = true,
                .colors = true};
-  f.read = readObj;
+  f.reader = readObj;
   f.frame_encoder = encoderFor<ObjEncoder>;
   return f;
 }

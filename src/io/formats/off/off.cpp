@@ -11,7 +11,9 @@ namespace fcd {
 
 namespace {
 
-Mesh readOff(const std::string& bytes, const std::string& label, Diagnostics& diag) {
+Mesh readOff(std::string_view view, const std::string& label, Diagnostics& diag,
+             const ReleaseText&) {
+  const std::string bytes(view);  // the guard and OpenMesh's stream read a string
   const GuardedOff guarded = guardOffFile(bytes, label);
   return readWithOpenMesh(guarded.bytes.empty() ? bytes : guarded.bytes, guarded.input, label,
                           diag);
@@ -90,7 +92,7 @@ FormatDescriptor offFormat() {
                .shared_vertices = true,
                .groups = false,
                .colors = false};
-  f.read = readOff;
+  f.reader = readOff;
   f.frame_encoder = encoderFor<OffEncoder>;
   return f;
 }

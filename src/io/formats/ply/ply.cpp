@@ -18,10 +18,6 @@
 
 namespace fcd {
 
-Mesh readPly(const std::string& bytes, const std::string& label, Diagnostics& diag) {
-  return readPlyBytes(bytes, label, diag);
-}
-
 namespace {
 
 std::uint8_t colorByte(double c) {
@@ -112,7 +108,8 @@ bool looksLikePly(std::string_view bytes) {
 
 }  // namespace
 
-Mesh readPlyBytes(std::string_view bytes, const std::string& label, Diagnostics& diag) {
+Mesh readPly(std::string_view bytes, const std::string& label, Diagnostics& diag,
+             const ReleaseText&) {
   PlyHeader h = parseHeader(bytes, label);
   OpenMeshInput input{".ply", h.format != "ascii", true, std::nullopt, std::nullopt};
   checkElements(h, label, input);
@@ -151,7 +148,7 @@ FormatDescriptor plyFormat() {
                .shared_vertices = true,
                .groups = false,
                .colors = true};
-  f.read = readPly;
+  f.reader = readPly;
   f.frame_encoder = encoderFor<PlyEncoder>;
   return f;
 }

@@ -16,15 +16,12 @@ namespace fcd {
 
 FormatDescriptor plyFormat();
 
-// The format's reader (FormatDescriptor::read).
-Mesh readPly(const std::string& bytes, const std::string& label, Diagnostics& diag);
-
-// The PLY reader, on bytes wherever they are (a mapped file). Throws fcd::Error (DataInvalid)
-// naming |label|.
-Mesh readPlyBytes(std::string_view bytes, const std::string& label, Diagnostics& diag);
+// The format's reader (FormatDescriptor::read). Throws fcd::Error (DataInvalid) naming |label|.
+Mesh readPly(std::string_view bytes, const std::string& label, Diagnostics& diag,
+             const ReleaseText& release = {});
 
 // The old path alone, the guard and then OpenMesh's reader: the reference the tests compare
-// readPlyBytes with.
+// readPly with.
 Mesh readPlyThroughOpenMesh(std::string_view bytes, const std::string& label, Diagnostics& diag);
 
 }  // namespace fcd

@@ -30,7 +30,9 @@ OpenMeshInput checkStlHeader(const std::string& bytes, const std::string& label)
 
 namespace {
 
-Mesh readStl(const std::string& bytes, const std::string& label, Diagnostics& diag) {
+Mesh readStl(std::string_view view, const std::string& label, Diagnostics& diag,
+             const ReleaseText&) {
+  const std::string bytes(view);  // the header check and OpenMesh's stream read a string
   Mesh mesh = readWithOpenMesh(bytes, checkStlHeader(bytes, label), label, diag);
   diag.warn(label + ": STL shares no vertices; OpenMesh welded equal corners into " +
             std::to_string(mesh.positions.size()) + " vertices in order of first appearance");
@@ -98,7 +100,7 @@ FormatDescriptor stlFormat() {
                .shared_vertices = false,
                .groups = false,
                .colors = false};
-  f.read = readStl;
+  f.reader = readStl;
   f.frame_encoder = encoderFor<StlEncoder>;
   return f;
 }
