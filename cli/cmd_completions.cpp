@@ -72,8 +72,7 @@ OptionSpec describeOption(const CLI::Option& opt, const FormatRegistry& formats)
     for (const FormatDescriptor& f : formats.all()) {
       const bool writes = f.canWrite();
       // --input-format names a mesh reader (point caches are told by their extension).
-      if (reading ? f.canRead() : writes)
-        spec.choices.push_back(f.name);
+      if (reading ? f.canRead() : writes) spec.choices.push_back(f.name);
     }
   } else if (auto choices = validatorChoices(opt.get_type_name()); !choices.empty()) {
     spec.kind = ValueKind::Choices;
@@ -245,8 +244,7 @@ void printZsh(std::ostream& out, const CommandSpec& top, const std::vector<Comma
          "    command)\n"
          "      local -a commands\n"
          "      commands=(\n";
-  for (const CommandSpec& s : subs)
-    out << "        '" << s.name << ":" << zshText(s.help) << "'\n";
+  for (const CommandSpec& s : subs) out << "        '" << s.name << ":" << zshText(s.help) << "'\n";
   out << "      )\n"
          "      _describe -t commands 'fcdeform subcommand' commands && ret=0 ;;\n"
          "    arguments)\n"
