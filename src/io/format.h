@@ -104,6 +104,8 @@ struct FormatCarries {
   bool shared_vertices = true;
   bool groups = false;  // OBJ groups, objects, materials
   bool colors = false;
+  // Each file keeps the mesh's `mtllib` lines, so the libraries they name go beside it.
+  bool material_libraries = false;
 };
 
 // A sequence file read back: every frame's positions (point caches, for `compare`).

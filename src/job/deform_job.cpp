@@ -103,9 +103,8 @@ DeformResult runDeform(const DeformOptions& o, const FormatRegistry& registry, D
   const std::unique_ptr<OutputTarget> target = makeOutputTarget(plan, o, plan.dir.get(), diag);
   try {
     const std::vector<std::size_t> todo = framesToWrite(plan, target->open(), result, on_frame);
-    // Frames that keep the `mtllib` lines get the libraries they name beside them (point
-    // caches play on the rest mesh, which has its own).
-    if (plan.out->frame_encoder && plan.out->carries.groups) copyMaterialLibraries(plan, o, diag);
+    // Point caches play on the rest mesh, which has its libraries beside it already.
+    if (plan.out->carries.material_libraries) copyMaterialLibraries(plan, o, diag);
     runFrameLoop(plan, o, todo, *target, diag,
                  [&](const FrameSlot& s) { noteWritten(plan, s, result, on_frame); });
     const std::vector<std::string> completed = target->finish();

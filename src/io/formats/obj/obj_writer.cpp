@@ -285,7 +285,8 @@ FormatDescriptor objFormat() {
                .vertex_normals = true,
                .shared_vertices = true,
                .groups = true,
-               .colors = true};
+               .colors = true,
+               .material_libraries = true};
   f.reader = readObj;
   f.frame_encoder = encoderFor<ObjEncoder>;
   return f;
