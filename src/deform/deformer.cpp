@@ -649,22 +649,17 @@ void Deformer::evaluateRange(double frame, std::size_t begin, std::size_t end,
                              std::span<Vec3> positions, std::span<Mat3> jacobians) const {
   assert(begin <= end && end <= rest_.size() && positions.size() == end - begin);
   assert(jacobians.empty() || (jacobians_ && jacobians.size() == end - begin));
-  if (stages_.size() > 1) {
-    // A later deformer may measure its whole input ("domain": "input"): run the whole frame.
-    std::vector<Vec3> all(rest_.size());
-    std::vector<Mat3> all_jacobians(jacobians.empty() ? 0 : rest_.size());
-    evaluate(frame, all, all_jacobians);
-    std::copy(all.begin() + begin, all.begin() + end, positions.begin());
-    if (!jacobians.empty())
-      std::copy(all_jacobians.begin() + begin, all_jacobians.begin() + end, jacobians.begin());
-    return;
-  }
   FramePlan plan;
   planFrame(frame, !jacobians.empty(), plan);
   if (jacobians.empty())
     run<false>(plan, begin, end, positions.data(), nullptr);
   else
     run<true>(plan, begin, end, positions.data(), jacobians.data());
+  if (stages_.size() == 1) return;
+  // A later deformer that measures its input ("domain": "input") measures the whole frame's.
+  const std::vector<Box> boxes = inputBoxes(frame);
+  for (std::size_t k = 1; k < stages_.size(); ++k)
+    stageRange(stages_[k], stageFrame(k, frame, boxes), positions, jacobians);
 }
 
 std::vector<Box> Deformer::inputBoxes(double frame) const {

@@ -82,8 +82,8 @@ void expectBitIdentical(const Animation& anim, const Mesh& mesh, DeformerOptions
     if (options.jacobians) {
       EXPECT_TRUE(sameBits(part_jac.data(), jac.data() + n / 3, part_jac.size() * sizeof(Mat3)));
     }
-    if (frame > 2) {
-      EXPECT_GT(moved, n / 2) << "frame " << frame << ": the test deforms too little";
+    if (frame > 2) {  // a third: a mask holds part of the mesh still
+      EXPECT_GT(moved, n / 3) << "frame " << frame << ": the test deforms too little";
     }
   }
 }
@@ -92,8 +92,12 @@ const std::vector<double> kFrames = {1, 2.5, 7, 9, 13.25, 20, 30};
 
 TEST(Deformer, FastPathEqualsDeformPointOnEveryBundledDescription) {
   const Mesh mesh = spot();
-  for (const char* name : {"taper.json", "twist.json", "taper_twist.json", "wave.json",
-                           "hopping_spoon.json", "weighted_knots.json"}) {
+  // Version 2 too: a stack whose second deformer measures its input (evaluateRange runs the
+  // first deformer on the range alone), a bend, a mask, a tilted space, smooth keys, a lattice.
+  for (const char* name :
+       {"taper.json", "twist.json", "taper_twist.json", "wave.json", "hopping_spoon.json",
+        "weighted_knots.json", "v2_stack.json", "v2_bend.json", "v2_masked_taper.json",
+        "v2_oriented_twist.json", "v2_smooth_keys.json", "hopping_spoon_lattice.json"}) {
     SCOPED_TRACE(name);
     const Animation anim = loadAnimation(test::testdata(std::string("anim/") + name));
     expectBitIdentical(anim, mesh, {.jacobians = false}, kFrames);
