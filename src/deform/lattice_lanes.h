@@ -72,62 +72,108 @@ inline void bernsteinAny(int n, V u, V* b) {
 
 // kGroups groups of lanes from coords[0, kGroups · lanes) into out: each offset, broadcast
 // once, serves every group (half the loads with two), and the groups' sums are independent.
-template <class V, int kGroups>
+// kL is points[0] when it is known here (0: read at run time), so that the innermost sum
+// unrolls with its weights in registers.
+//
+// Every sum starts from its first product where the scalar sum starts from +0 and adds that
+// product: the two agree in value at every step, so in bits except for the sign of a zero.
+// A sum started from +0 is never −0 (in rounding to nearest, x + y is −0 only when both are
+// −0), so adding +0 to the totals, at the very end, gives the scalar doubles, with a third of
+// the additions.
+template <class V, int kGroups, int kL>
 void bernsteinGroups(const int points[3], const Vec3* delta, const Vec3* coords, Vec3* out) {
   constexpr int kLanes = sizeof(V) / sizeof(double);
-  const int l = points[0], m = points[1], depth = points[2];
+  constexpr int kU = kL > 0 ? kL : kMaxPoints;
+  const int l = kL > 0 ? kL : points[0], m = points[1], depth = points[2];
   const V zero{}, one = zero + 1.0;
-  V basis[kGroups][3][kMaxPoints];
-  for (int g = 0; g < kGroups; ++g)
-    for (int a = 0; a < 3; ++a) {
-      V u;
-      for (int lane = 0; lane < kLanes; ++lane) {
-        const Vec3& c = coords[g * kLanes + lane];
-        u[lane] = a == 0 ? c.x : (a == 1 ? c.y : c.z);
-      }
-      // std::clamp(u, 0, 1): below 0 is 0, above 1 is 1, else u itself (−0 stays −0).
-      u = u < zero ? zero : (one < u ? one : u);
-      bernsteinAny(points[a] - 1, u, basis[g][a]);
+  // One direction's coordinates of the group's lanes, clamped as std::clamp(u, 0, 1) clamps:
+  // below 0 is 0, above 1 is 1, else u itself (−0 stays −0).
+  const auto clamped = [&](int g, int a) {
+    V u;
+    for (int lane = 0; lane < kLanes; ++lane) {
+      const Vec3& c = coords[g * kLanes + lane];
+      u[lane] = a == 0 ? c.x : (a == 1 ? c.y : c.z);
     }
-  V dx[kGroups], dy[kGroups], dz[kGroups];
-  for (int g = 0; g < kGroups; ++g) dx[g] = dy[g] = dz[g] = zero;
-  for (int k = 0; k < depth; ++k) {
-    V vx[kGroups], vy[kGroups], vz[kGroups];
-    for (int g = 0; g < kGroups; ++g) vx[g] = vy[g] = vz[g] = zero;
-    for (int j = 0; j < m; ++j) {
-      const Vec3* row = delta + (static_cast<std::size_t>(k) * m + j) * l;
-      V ux[kGroups], uy[kGroups], uz[kGroups];
-      for (int g = 0; g < kGroups; ++g) ux[g] = uy[g] = uz[g] = zero;
-      for (int i = 0; i < l; ++i) {
-        const double x = row[i].x, y = row[i].y, z = row[i].z;
-        for (int g = 0; g < kGroups; ++g) {
-          const V w = basis[g][0][i];
-          ux[g] = ux[g] + w * x;
-          uy[g] = uy[g] + w * y;
-          uz[g] = uz[g] + w * z;
-        }
-      }
-      for (int g = 0; g < kGroups; ++g) {
-        const V w = basis[g][1][j];
-        vx[g] = vx[g] + w * ux[g];
-        vy[g] = vy[g] + w * uy[g];
-        vz[g] = vz[g] + w * uz[g];
-      }
-    }
-    for (int g = 0; g < kGroups; ++g) {
-      const V w = basis[g][2][k];
-      dx[g] = dx[g] + w * vx[g];
-      dy[g] = dy[g] + w * vy[g];
-      dz[g] = dz[g] + w * vz[g];
-    }
+    return u < zero ? zero : (one < u ? one : u);
+  };
+  V wu[kGroups][kU], wv[kGroups][kMaxPoints], ww[kGroups][kMaxPoints];
+  for (int g = 0; g < kGroups; ++g) {
+    if constexpr (kL > 0)
+      bernsteinOf<kL - 1>(clamped(g, 0), wu[g]);
+    else
+      bernsteinAny(l - 1, clamped(g, 0), wu[g]);
+    bernsteinAny(m - 1, clamped(g, 1), wv[g]);
+    bernsteinAny(depth - 1, clamped(g, 2), ww[g]);
   }
+  // x, y and z of every group.
+  struct Sum {
+    V x[kGroups], y[kGroups], z[kGroups];
+  };
+  // Σ_i u_i δ_ijk for the row (j, k).
+  const auto rowSum = [&](int j, int k) {
+    const Vec3* p = delta + (static_cast<std::size_t>(k) * m + j) * l;
+    Sum s;
+    for (int g = 0; g < kGroups; ++g) {
+      const V w = wu[g][0];
+      s.x[g] = w * p[0].x;
+      s.y[g] = w * p[0].y;
+      s.z[g] = w * p[0].z;
+    }
+    for (int i = 1; i < l; ++i) {
+      const double x = p[i].x, y = p[i].y, z = p[i].z;
+      for (int g = 0; g < kGroups; ++g) {
+        const V w = wu[g][i];
+        s.x[g] = s.x[g] + w * x;
+        s.y[g] = s.y[g] + w * y;
+        s.z[g] = s.z[g] + w * z;
+      }
+    }
+    return s;
+  };
+  // w[at] · s, the first term of a sum, and to + w[at] · s, the next ones.
+  const auto first = [](const V(*w)[kMaxPoints], int at, const Sum& s) {
+    Sum to;
+    for (int g = 0; g < kGroups; ++g) {
+      to.x[g] = w[g][at] * s.x[g];
+      to.y[g] = w[g][at] * s.y[g];
+      to.z[g] = w[g][at] * s.z[g];
+    }
+    return to;
+  };
+  const auto add = [](Sum& to, const V(*w)[kMaxPoints], int at, const Sum& s) {
+    for (int g = 0; g < kGroups; ++g) {
+      to.x[g] = to.x[g] + w[g][at] * s.x[g];
+      to.y[g] = to.y[g] + w[g][at] * s.y[g];
+      to.z[g] = to.z[g] + w[g][at] * s.z[g];
+    }
+  };
+  // Σ_j v_j Σ_i u_i δ_ijk for the plane k.
+  const auto planeSum = [&](int k) {
+    Sum v = first(wv, 0, rowSum(0, k));
+    for (int j = 1; j < m; ++j) add(v, wv, j, rowSum(j, k));
+    return v;
+  };
+  Sum d = first(ww, 0, planeSum(0));
+  for (int k = 1; k < depth; ++k) add(d, ww, k, planeSum(k));
   for (int g = 0; g < kGroups; ++g)
     for (int lane = 0; lane < kLanes; ++lane) {
       Vec3& o = out[g * kLanes + lane];
-      o.x = dx[g][lane];
-      o.y = dy[g][lane];
-      o.z = dz[g][lane];
+      o.x = (d.x[g] + zero)[lane];
+      o.y = (d.y[g] + zero)[lane];
+      o.z = (d.z[g] + zero)[lane];
     }
+}
+
+template <class V, int kL>
+std::size_t bernsteinRuns(const int points[3], const Vec3* delta, const Vec3* coords, std::size_t n,
+                          Vec3* out) {
+  constexpr std::size_t kLanes = sizeof(V) / sizeof(double);
+  std::size_t done = 0;
+  for (; kL == 0 && done + 2 * kLanes <= n; done += 2 * kLanes)
+    bernsteinGroups<V, 2, kL>(points, delta, coords + done, out + done);
+  for (; done + kLanes <= n; done += kLanes)
+    bernsteinGroups<V, 1, kL>(points, delta, coords + done, out + done);
+  return done;
 }
 
 // Displacements of the vertices at normalised coordinates coords[0, n) into out; returns how
@@ -137,13 +183,16 @@ void bernsteinGroups(const int points[3], const Vec3* delta, const Vec3* coords,
 template <class V>
 std::size_t bernsteinDisplacements(const int points[3], const Vec3* delta, const Vec3* coords,
                                    std::size_t n, Vec3* out) {
-  constexpr std::size_t kLanes = sizeof(V) / sizeof(double);
-  std::size_t done = 0;
-  for (; done + 2 * kLanes <= n; done += 2 * kLanes)
-    bernsteinGroups<V, 2>(points, delta, coords + done, out + done);
-  for (; done + kLanes <= n; done += kLanes)
-    bernsteinGroups<V, 1>(points, delta, coords + done, out + done);
-  return done;
+  switch (points[0]) {
+    case 2:
+      return bernsteinRuns<V, 2>(points, delta, coords, n, out);
+    case 3:
+      return bernsteinRuns<V, 3>(points, delta, coords, n, out);
+    case 4:
+      return bernsteinRuns<V, 4>(points, delta, coords, n, out);
+    default:
+      return bernsteinRuns<V, 0>(points, delta, coords, n, out);
+  }
 }
 
 // The 4-lane instance, in lattice_avx2.cpp.

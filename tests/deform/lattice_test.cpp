@@ -456,32 +456,44 @@ TEST(Lattice, EvaluateEqualsPerPointBitForBitWithOneAndTwoThreads) {
 }
 
 TEST(Lattice, BernsteinLanesGiveThePerPointDoublesOnEveryPath) {
-  // Coordinates in, on and outside the box, signed zeros among them, for lattices from the
-  // smallest to the largest support, and counts that leave every possible tail.
+  // Coordinates in, on and outside the box, signed zeros among them at every lane position,
+  // for lattices from the smallest to the largest support (every size along u the lanes
+  // specialise, 2 to 4, and others), counts that leave every possible tail, and offsets that
+  // are random, all +0, all −0 or mixed with signed zeros (the lanes' sums start from their
+  // first product, and must still give +0 where the scalar sums do).
   std::mt19937 rng(31);
   std::uniform_real_distribution<double> d(-0.3, 1.3);
-  const std::vector<std::array<int, 3>> sizes = {
-      {2, 2, 2}, {3, 3, 7}, {5, 2, 4}, {6, 8, 9}, {64, 2, 3}};
+  const std::vector<std::array<int, 3>> sizes = {{2, 2, 2}, {3, 3, 7}, {4, 3, 2}, {3, 2, 5},
+                                                 {2, 5, 3}, {5, 2, 4}, {6, 8, 9}, {64, 2, 3}};
+  const double edges[] = {-0.0, 0.0, 1.0, -1e-300, 1.0 + 1e-16};
   for (const auto& pts : sizes) {
     LatticeSpec spec;
     spec.points = pts;
     spec.interpolation = LatticeInterpolation::Bernstein;
-    std::vector<Vec3> delta(spec.count());
-    for (Vec3& v : delta) v = {d(rng), d(rng), d(rng)};
-    for (std::size_t n : {0, 1, 2, 3, 5, 8, 9, 103}) {
-      std::vector<Vec3> coords(n);
-      for (Vec3& c : coords) c = {d(rng), d(rng), d(rng)};
-      const double edges[] = {-0.0, 0.0, 1.0, -1e-300, 1.0 + 1e-16};
-      for (std::size_t i = 0; i < n && i < 5; ++i) coords[i] = {edges[i], edges[(i + 1) % 5], 0.5};
-      for (KernelPath path : {KernelPath::scalar, KernelPath::sse2, KernelPath::avx2}) {
-        if (!kernelAvailable(path)) continue;
-        std::vector<Vec3> out(n, Vec3{7, 7, 7});
-        bernsteinDisplacements(spec, delta, coords, out, path);
+    for (int offsets = 0; offsets < 4; ++offsets) {
+      std::vector<Vec3> delta(spec.count());
+      for (std::size_t c = 0; c < delta.size(); ++c) {
+        const double zero = offsets == 2 || (offsets == 3 && c % 2 == 0) ? -0.0 : 0.0;
+        delta[c] = offsets == 0 || (offsets == 3 && c % 3 == 0) ? Vec3{d(rng), d(rng), d(rng)}
+                                                                : Vec3{zero, zero, zero};
+      }
+      for (std::size_t n : {0, 1, 2, 3, 5, 8, 9, 103}) {
+        std::vector<Vec3> coords(n);
         for (std::size_t i = 0; i < n; ++i) {
-          const Vec3 want = latticeDisplacementAt(spec, delta, coords[i], Vec3{1, 1, 1}, nullptr);
-          ASSERT_EQ(std::memcmp(&out[i], &want, sizeof(Vec3)), 0)
-              << kernelName(path) << " lattice " << pts[0] << "x" << pts[1] << "x" << pts[2]
-              << " point " << i << " of " << n;
+          coords[i] = {d(rng), d(rng), d(rng)};
+          if (i % 2 == 0) coords[i] = {edges[i % 5], edges[(i / 2 + 1) % 5], coords[i].z};
+          if (i % 3 == 0) coords[i].z = edges[(i / 3) % 5];
+        }
+        for (KernelPath path : {KernelPath::scalar, KernelPath::sse2, KernelPath::avx2}) {
+          if (!kernelAvailable(path)) continue;
+          std::vector<Vec3> out(n, Vec3{7, 7, 7});
+          bernsteinDisplacements(spec, delta, coords, out, path);
+          for (std::size_t i = 0; i < n; ++i) {
+            const Vec3 want = latticeDisplacementAt(spec, delta, coords[i], Vec3{1, 1, 1}, nullptr);
+            ASSERT_EQ(std::memcmp(&out[i], &want, sizeof(Vec3)), 0)
+                << kernelName(path) << " lattice " << pts[0] << "x" << pts[1] << "x" << pts[2]
+                << " offsets " << offsets << " point " << i << " of " << n;
+          }
         }
       }
     }
