@@ -39,11 +39,16 @@ inline void bernsteinOf(V u, V* b) {
   const V t = 1.0 - u;
   V c[N + 1];
   c[0] = V{} + 1.0;
+  // Unrolled whole, so that c stays in registers (GCC otherwise keeps it on the stack for the
+  // larger degrees and copies it out through general registers).
+#pragma GCC unroll 8
   for (int r = 1; r <= N; ++r) {
     c[r] = u * c[r - 1];
+#pragma GCC unroll 8
     for (int i = r - 1; i >= 1; --i) c[i] = t * c[i] + u * c[i - 1];
     c[0] = t * c[0];
   }
+#pragma GCC unroll 8
   for (int i = 0; i <= N; ++i) b[i] = c[i];
 }
 
