@@ -2,10 +2,11 @@
 //
 // A Bernstein lattice's support is the whole grid at every point, so every lane reads the same
 // control point at the same step: the offsets are broadcast and only the weights differ. Each
-// lane performs exactly the operations of latticeDisplacementAt (lattice.cpp), in the same
-// order (clamp, de Casteljau's triangle, the sums over u, then v, then w, each started from
-// +0), so the doubles are the same; the build has no contraction (-ffp-contract=off) and the
-// AVX2 copy is compiled without FMA. Included by lattice.cpp (2 lanes, SSE2) and
+// lane performs the operations of latticeDisplacementAt (lattice.cpp), in the same order
+// (clamp, de Casteljau's triangle, the sums over u, then v, then w), less the additions of
+// the products to +0 that start its sums (bernsteinGroups says why the doubles are still the
+// same); the build has no contraction (-ffp-contract=off) and the AVX2 copy is compiled
+// without FMA. Included by lattice.cpp (2 lanes, SSE2) and
 // lattice_avx2.cpp (4 lanes).
 #pragma once
 
@@ -169,6 +170,8 @@ void bernsteinGroups(const int points[3], const Vec3* delta, const Vec3* coords,
     }
 }
 
+// Two groups at a time share the broadcasts of the general sum; with its u weights in
+// registers (kL known) one group fits the 16 vector registers, where two would spill.
 template <class V, int kL>
 std::size_t bernsteinRuns(const int points[3], const Vec3* delta, const Vec3* coords, std::size_t n,
                           Vec3* out) {
