@@ -5,9 +5,12 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <mutex>
+#include <vector>
 
 #include "core/error.h"
 #include "core/memory_pages.h"
@@ -59,9 +62,17 @@ int openChecked(const std::string& path, std::uint64_t max_bytes, std::size_t& s
 
 }  // namespace
 
+namespace {
+
+// The MappedFiles alive, for copyMappedBytes.
+std::mutex live_mutex;
+std::vector<const MappedFile*> live_files;
+
+}  // namespace
+
 MappedFile::MappedFile(const std::string& path, std::uint64_t max_bytes) {
   std::size_t size = 0;
-  const FileCloser closer{openChecked(path, max_bytes, size)};
+  FileCloser closer{openChecked(path, max_bytes, size)};
   if (size == 0) return;  // mmap cannot map nothing
   void* p = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, closer.fd, 0);
   if (p == MAP_FAILED)
@@ -69,10 +80,50 @@ MappedFile::MappedFile(const std::string& path, std::uint64_t max_bytes) {
   ::madvise(p, size, MADV_WILLNEED);
   data_ = static_cast<const char*>(p);
   size_ = size;
+  fd_ = closer.fd;
+  closer.fd = -1;
+  const std::lock_guard<std::mutex> lock(live_mutex);
+  live_files.push_back(this);
 }
 
 MappedFile::~MappedFile() {
-  if (data_) ::munmap(const_cast<char*>(data_), size_);
+  if (!data_) return;
+  {
+    const std::lock_guard<std::mutex> lock(live_mutex);
+    live_files.erase(std::find(live_files.begin(), live_files.end(), this));
+  }
+  ::munmap(const_cast<char*>(data_), size_);
+  ::close(fd_);
+}
+
+bool MappedFile::copy(std::string_view part, char* out) const {
+  const auto base = reinterpret_cast<std::uintptr_t>(data_);
+  const auto at = reinterpret_cast<std::uintptr_t>(part.data());
+  if (!data_ || at < base || at + part.size() > base + size_) return false;
+  auto offset = static_cast<off_t>(at - base);
+  for (std::size_t got = 0; got < part.size();) {
+    const ssize_t n = ::pread(fd_, out + got, part.size() - got, offset);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;  // an error, or the file shrank
+    got += static_cast<std::size_t>(n);
+    offset += n;
+  }
+  return true;
+}
+
+bool copyMappedBytes(std::string_view part, char* out) {
+  if (part.empty()) return true;
+  const MappedFile* file = nullptr;
+  {
+    const std::lock_guard<std::mutex> lock(live_mutex);
+    for (const MappedFile* f : live_files) {
+      const auto b = reinterpret_cast<std::uintptr_t>(f->bytes().data());
+      const auto a = reinterpret_cast<std::uintptr_t>(part.data());
+      if (a >= b && a + part.size() <= b + f->bytes().size()) file = f;
+    }
+  }
+  // The caller holds |part|, so its file outlives the copy.
+  return file && file->copy(part, out);
 }
 
 void MappedFile::release(std::string_view part) const {

@@ -29,6 +29,12 @@ class MappedFile {
   MappedFile& operator=(const MappedFile&) = delete;
 
   std::string_view bytes() const { return {data_, size_}; }
+  // Copies |part| (a piece of bytes()) from the file to |out| with pread; false when the file
+  // no longer holds those bytes (the caller reads the mapping, which raises SIGBUS as above).
+  // Reading a page of the mapping for the first time is dear on this kind of virtual machine
+  // (about 3 us a 4 KB page, three times the rest of a reader's pass): the kernel's copy into
+  // a buffer that stays mapped costs a fraction of that.
+  bool copy(std::string_view part, char* out) const;
   // Drops the resident pages wholly inside |part| (a piece of bytes()); they read back from the
   // file if touched again.
   void release(std::string_view part) const;
@@ -36,7 +42,13 @@ class MappedFile {
  private:
   const char* data_ = nullptr;
   std::size_t size_ = 0;
+  int fd_ = -1;  // kept open for copy()
 };
+
+// Copies |part| to |out| (room for part.size() bytes) from the file when it lies inside the
+// bytes() of a MappedFile that is alive (MappedFile::copy); false otherwise, and when the copy
+// falls short: the caller then reads |part| itself.
+bool copyMappedBytes(std::string_view part, char* out);
 
 // All of |in| (standard input), held to |max_bytes|: throws fcd::Error (DataInvalid) naming
 // |label| and the limit past it, (InputMissing) on a read error.

@@ -125,6 +125,32 @@ Counts countChunk(std::string_view text, std::size_t begin, std::size_t end) {
 
 double tinyobjValue(std::string_view t);
 
+// Whether |t| is "-"? digits, "." and digits (at least one digit), at most 64 characters: a
+// token std::from_chars reads whole as a finite number (no exponent, fewer than 64 integer
+// digits), so the common coordinate needs no call to it. Others go to std::from_chars.
+bool plainDecimal(std::string_view t) {
+  if (t.empty() || t.size() > 64) return false;
+  std::size_t i = t[0] == '-' ? 1 : 0, digits = 0;
+  for (; i < t.size() && t[i] >= '0' && t[i] <= '9'; ++i) ++digits;
+  if (i < t.size() && t[i] == '.')
+    for (++i; i < t.size() && t[i] >= '0' && t[i] <= '9'; ++i) ++digits;
+  return i == t.size() && digits > 0;
+}
+
+// |t| as "-"? and 1 to 18 digits, the value std::from_chars gives it; false for anything else
+// (std::from_chars decides those).
+bool shortInteger(std::string_view t, long long& v) {
+  const std::size_t sign = !t.empty() && t[0] == '-' ? 1 : 0;
+  if (t.size() <= sign || t.size() - sign > 18) return false;
+  long long m = 0;
+  for (std::size_t i = sign; i < t.size(); ++i) {
+    if (t[i] < '0' || t[i] > '9') return false;
+    m = m * 10 + (t[i] - '0');
+  }
+  v = sign ? -m : m;
+  return true;
+}
+
 struct ChunkResult {
   std::vector<std::pair<std::uint32_t, Vec3>> colors;  // (position, colour) of coloured vertices
   std::vector<MeshStatement> statements;
@@ -216,11 +242,13 @@ class ChunkParser {
   // A coordinate: std::from_chars decides whether the token is one finite number; the value is
   // tinyobjloader's (see tinyobjValue).
   double number(size_t i) const {
-    double v = 0;
     const auto t = tok_[i];
-    const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
-    if (r.ec != std::errc() || r.ptr != t.data() + t.size() || !std::isfinite(v))
-      error("'" + std::string(t) + "' is not a finite number");
+    if (!plainDecimal(t)) {
+      double v = 0;
+      const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+      if (r.ec != std::errc() || r.ptr != t.data() + t.size() || !std::isfinite(v))
+        error("'" + std::string(t) + "' is not a finite number");
+    }
     return tinyobjValue(t);
   }
 
@@ -240,9 +268,11 @@ class ChunkParser {
 
   std::int32_t index(std::string_view t, std::size_t count, const char* what) const {
     long long v = 0;
-    const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
-    if (r.ec != std::errc() || r.ptr != t.data() + t.size())
-      error(std::string("bad ") + what + " index '" + std::string(t) + "'");
+    if (!shortInteger(t, v)) {
+      const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+      if (r.ec != std::errc() || r.ptr != t.data() + t.size())
+        error(std::string("bad ") + what + " index '" + std::string(t) + "'");
+    }
     // Relative indices count back from the last element read so far.
     const long long resolved = v < 0 ? static_cast<long long>(count) + v : v - 1;
     if (v == 0 || resolved < 0 || resolved >= static_cast<long long>(count))
@@ -333,6 +363,50 @@ std::vector<std::size_t> chunkStarts(std::string_view text, std::size_t chunk_by
   return starts;
 }
 
+// |chunk| itself, or, when it is a piece of a mapped file, a copy in this thread's buffer (valid
+// until the thread's next call): the buffer's pages stay mapped from chunk to chunk, while
+// each page of the mapping would cost a fault of the virtual machine's the first time it is
+// read (MappedFile::copy). Every pass gets the same bytes.
+std::string_view copied(std::string_view chunk) {
+  thread_local std::string buffer;
+  if (buffer.size() < chunk.size()) buffer.resize(std::max(chunk.size(), kObjChunkBytes * 2));
+  if (!copyMappedBytes(chunk, buffer.data())) return chunk;
+  return {buffer.data(), chunk.size()};
+}
+
+// Room for |n| elements in |v| (untouched), advised to huge pages; its bytes in |pieces|.
+template <typename T>
+void reserveArray(std::vector<T>& v, std::size_t n,
+                  std::vector<std::pair<char*, std::size_t>>& pieces) {
+  v.clear();
+  v.reserve(n);
+  adviseHugePages(v.data(), n * sizeof(T));
+  constexpr std::size_t kPiece = std::size_t{1} << 21;
+  char* const data = reinterpret_cast<char*>(v.data());
+  for (std::size_t at = 0; at < n * sizeof(T); at += kPiece)
+    pieces.emplace_back(data + at, std::min(kPiece, n * sizeof(T) - at));
+}
+
+// The mesh's arrays at their final sizes. Fresh memory is the dearest part of reading on this
+// kind of virtual machine (the kernel clears every page as it is first touched, at about
+// 0.5 GB/s here): its pages are mapped on every core first, so that the vectors' own
+// initialisation, on one thread, writes memory that is already there.
+void sizeArrays(Mesh& mesh, const Counts& total) {
+  std::vector<std::pair<char*, std::size_t>> pieces;
+  reserveArray(mesh.positions, total.positions, pieces);
+  reserveArray(mesh.normals, total.normals, pieces);
+  reserveArray(mesh.texcoords, total.texcoords, pieces);
+  reserveArray(mesh.corners, total.corners, pieces);
+  reserveArray(mesh.face_offsets, total.faces + 1, pieces);
+  tbb::parallel_for(std::size_t{0}, pieces.size(),
+                    [&](std::size_t i) { populateForWriting(pieces[i].first, pieces[i].second); });
+  mesh.positions.resize(total.positions);
+  mesh.normals.resize(total.normals);
+  mesh.texcoords.resize(total.texcoords);
+  mesh.corners.resize(total.corners);
+  mesh.face_offsets.resize(total.faces + 1);
+}
+
 }  // namespace
 
 Mesh parseObj(std::string_view text, const std::string& label, Diagnostics& diag,
@@ -341,27 +415,27 @@ Mesh parseObj(std::string_view text, const std::string& label, Diagnostics& diag
   const std::size_t chunks = starts.size() - 1;
   std::vector<Counts> before(chunks + 1);
   tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t i) {
-    before[i + 1] = countChunk(text, starts[i], starts[i + 1]);
-    if (release) release(text.substr(starts[i], starts[i + 1] - starts[i]));
+    const std::string_view chunk = text.substr(starts[i], starts[i + 1] - starts[i]);
+    const std::string_view bytes = copied(chunk);
+    before[i + 1] = countChunk(bytes, 0, bytes.size());
+    if (release) release(chunk);
   });
   for (std::size_t i = 0; i < chunks; ++i) before[i + 1] += before[i];
   const Counts& total = before[chunks];
   checkObjSize(total, label);
 
   Mesh mesh;
-  sizeOnHugePages(mesh.positions, total.positions);
-  sizeOnHugePages(mesh.normals, total.normals);
-  sizeOnHugePages(mesh.texcoords, total.texcoords);
-  sizeOnHugePages(mesh.corners, total.corners);
-  sizeOnHugePages(mesh.face_offsets, total.faces + 1);
+  sizeArrays(mesh, total);
   std::vector<ChunkResult> results(chunks);
   tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t i) {
+    const std::string_view chunk = text.substr(starts[i], starts[i + 1] - starts[i]);
     try {
-      ChunkParser(text, label, mesh, before[i]).run(starts[i], starts[i + 1], results[i]);
+      const std::string_view bytes = copied(chunk);
+      ChunkParser(bytes, label, mesh, before[i]).run(0, bytes.size(), results[i]);
     } catch (...) {
       results[i].error = std::current_exception();
     }
-    if (release) release(text.substr(starts[i], starts[i + 1] - starts[i]));
+    if (release) release(chunk);
   });
   for (const ChunkResult& r : results)
     if (r.error) std::rethrow_exception(r.error);
