@@ -1,12 +1,15 @@
-// A mapped file holds the file's bytes, refuses what readFile refuses, and reads the same
-// bytes again after release has given pages back.
+// A mapped file holds the file's bytes, refuses what readFile refuses, reads the same bytes
+// again after release has given pages back, and copies its pieces from the file.
 #include "core/file_read.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <string_view>
+#include <utility>
 
 #include "core/error.h"
 
@@ -37,6 +40,41 @@ TEST(MappedFile, HoldsTheBytesAndReadsThemBackAfterRelease) {
     file.release("elsewhere");  // not its bytes: nothing happens
     EXPECT_EQ(file.bytes(), bytes);
   }
+  std::filesystem::remove(path);
+}
+
+TEST(MappedFile, CopiesItsPiecesFromTheFile) {
+  std::string bytes;
+  for (int i = 0; i < 300000; ++i) bytes += static_cast<char>('a' + (i * 11) % 26);
+  const std::string path = written("copy", bytes);
+  const std::string elsewhere = bytes.substr(0, 100);
+  std::string out(bytes.size(), '\0');
+  std::string_view inside;
+  {
+    const MappedFile file(path, 1 << 20);
+    for (const auto& [at, n] : {std::pair<std::size_t, std::size_t>{0, bytes.size()},
+                                {1, 4095},
+                                {4096, 8192},
+                                {299999, 1},
+                                {12345, 0}}) {
+      std::fill(out.begin(), out.end(), '\0');
+      ASSERT_TRUE(file.copy(file.bytes().substr(at, n), out.data())) << at;
+      EXPECT_EQ(out.substr(0, n), bytes.substr(at, n)) << at;
+      std::fill(out.begin(), out.end(), '\0');
+      ASSERT_TRUE(copyMappedBytes(file.bytes().substr(at, n), out.data())) << at;
+      EXPECT_EQ(out.substr(0, n), bytes.substr(at, n)) << at;
+    }
+    EXPECT_FALSE(file.copy(elsewhere, out.data()));  // not its bytes
+    EXPECT_FALSE(copyMappedBytes(elsewhere, out.data()));
+    inside = file.bytes().substr(10, 10);
+    // The file cut short after mapping: the copy says so instead of returning what is not
+    // there (the caller then reads the mapping, which raises SIGBUS past the end).
+    std::filesystem::resize_file(path, 1000);
+    EXPECT_TRUE(file.copy(file.bytes().substr(0, 1000), out.data()));
+    EXPECT_FALSE(file.copy(file.bytes().substr(500, 1000), out.data()));
+    EXPECT_FALSE(copyMappedBytes(file.bytes().substr(2000, 10), out.data()));
+  }
+  EXPECT_FALSE(copyMappedBytes(inside, out.data()));  // no mapping alive holds it any more
   std::filesystem::remove(path);
 }
 

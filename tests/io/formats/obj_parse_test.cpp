@@ -7,6 +7,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -190,6 +192,80 @@ TEST(ObjParse, AMappedFileReadsLikeItsText) {
     EXPECT_EQ(e.where(), path + ":" + std::to_string(lines));
   }
   std::filesystem::remove(path);
+}
+
+// Whether a coordinate or an index is accepted is what std::from_chars says of the whole token
+// (the parser decides plain decimals and short integers itself, the rest with from_chars).
+TEST(ObjParse, NumbersAndIndicesAreAcceptedAsFromCharsReadsThem) {
+  const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  std::vector<std::string> numbers = {"0",
+                                      "-0",
+                                      "1.",
+                                      ".5",
+                                      "-.5",
+                                      ".",
+                                      "-",
+                                      "-.",
+                                      "+1",
+                                      "--1",
+                                      "1.2.3",
+                                      "1e5",
+                                      "1e400",
+                                      "-1e-400",
+                                      "1.5e",
+                                      "0x10",
+                                      "inf",
+                                      "nan",
+                                      "1,5",
+                                      "12a",
+                                      "00012.500",
+                                      "5.-",
+                                      std::string(64, '9'),
+                                      std::string(65, '9'),
+                                      std::string(309, '9'),
+                                      std::string(308, '9') + ".5",
+                                      "1" + std::string(70, '0') + ".",
+                                      "-" + std::string(63, '1') + "." + std::string(1, '2')};
+  for (const std::string& t : numbers) {
+    double v = 0;
+    const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+    const bool expected = r.ec == std::errc() && r.ptr == t.data() + t.size() && std::isfinite(v);
+    for (const std::string& text :
+         {tri + "vt " + t + " 0\nf 1 2 3\n", tri + "vn 0 " + t + " 1\nf 1 2 3\n"})
+      EXPECT_EQ(errorAt(text, 1 << 20) == "accepted", expected) << t;
+  }
+  const std::vector<std::string> indices = {"1",
+                                            "3",
+                                            "4",
+                                            "0",
+                                            "-0",
+                                            "-1",
+                                            "-3",
+                                            "-4",
+                                            "+1",
+                                            "01",
+                                            "003",
+                                            "1a",
+                                            "",
+                                            "-",
+                                            "1.0",
+                                            "999999999999999999",
+                                            "9999999999999999999",
+                                            "-999999999999999999",
+                                            "99999999999999999999999",
+                                            "0000000000000000000000003",
+                                            "4294967297",
+                                            "-4294967295"};
+  for (const std::string& t : indices) {
+    long long v = 0;
+    const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+    const bool read = r.ec == std::errc() && r.ptr == t.data() + t.size();
+    const bool expected = read && ((v >= 1 && v <= 3) || (v >= -3 && v <= -1));
+    EXPECT_EQ(errorAt(tri + "f 1 2 " + t + "\n", 1 << 20) == "accepted", expected) << t;
+    EXPECT_EQ(errorAt(tri + "vt 0 0\nf 1/1 2/1 3/" + t + "\n", 1 << 20) == "accepted",
+              t.empty() || (read && (v == 1 || v == -1)))  // "3/" has no texture coordinate
+        << t;
+  }
 }
 
 // The coordinates are the ones tinyobjloader reads, to the bit, so that outputs keep their
