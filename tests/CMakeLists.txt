@@ -19,6 +19,7 @@ add_executable(fcdeform_tests
   cli/messages_test.cpp
   cli/motion_cli_test.cpp
   compare/compare_test.cpp
+  core/checksum_test.cpp
   core/file_read_test.cpp
   core/memory_pages_test.cpp
   core/nearest_test.cpp
