@@ -3,24 +3,30 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 
 #include "core/error.h"
+#include "core/memory_pages.h"
 
 namespace fcd {
 
 void tieNormalsToVertices(Mesh& mesh) {
   if (mesh.normals.empty()) return;
   // Most vertices use one normal: the first is kept per vertex, only others go to the map.
-  std::vector<std::int32_t> first_vn(mesh.positions.size(), -1), first_slot(mesh.positions.size());
+  // Fresh memory, on huge pages: 4 KB pages cost a fault each, dear on a virtual machine.
+  std::vector<std::int32_t> first_vn, first_slot;
+  sizeOnHugePages(first_vn, mesh.positions.size());
+  std::fill(first_vn.begin(), first_vn.end(), -1);
+  sizeOnHugePages(first_slot, mesh.positions.size());
   std::unordered_map<std::uint64_t, std::int32_t> other_slot;
   // Each slot's normal index (4 bytes, not a copy of the normal: less memory while reading).
   std::vector<std::int32_t> slot_normal;
   std::vector<std::int32_t> slot_vertex;
   // Usually one slot per normal: reserved so that the arrays are not moved as they grow.
-  slot_normal.reserve(mesh.normals.size());
-  slot_vertex.reserve(mesh.normals.size());
+  reserveOnHugePages(slot_normal, mesh.normals.size());
+  reserveOnHugePages(slot_vertex, mesh.normals.size());
   for (Corner& c : mesh.corners) {
     if (c.vn < 0) continue;
     const auto fresh = [&] {
