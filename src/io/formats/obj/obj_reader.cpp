@@ -18,6 +18,7 @@
 // one is the file's first error, so the result (mesh or message) does not depend on the chunks
 // or on the number of threads.
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <array>
@@ -400,11 +401,14 @@ void sizeArrays(Mesh& mesh, const Counts& total) {
   reserveArray(mesh.face_offsets, total.faces + 1, pieces);
   tbb::parallel_for(std::size_t{0}, pieces.size(),
                     [&](std::size_t i) { populateForWriting(pieces[i].first, pieces[i].second); });
-  mesh.positions.resize(total.positions);
-  mesh.normals.resize(total.normals);
-  mesh.texcoords.resize(total.texcoords);
-  mesh.corners.resize(total.corners);
-  mesh.face_offsets.resize(total.faces + 1);
+  // The corners (the largest array) are initialised beside the rest.
+  tbb::parallel_invoke([&] { mesh.corners.resize(total.corners); },
+                       [&] {
+                         mesh.positions.resize(total.positions);
+                         mesh.normals.resize(total.normals);
+                         mesh.texcoords.resize(total.texcoords);
+                         mesh.face_offsets.resize(total.faces + 1);
+                       });
 }
 
 }  // namespace
