@@ -16,7 +16,9 @@
 // parallel pass parses every chunk straight into it with the same checks a single pass from
 // the top would make. Each chunk keeps its first error; the error of the first chunk that has
 // one is the file's first error, so the result (mesh or message) does not depend on the chunks
-// or on the number of threads.
+// or on the number of threads. A chunk of a mapped file is read from a copy in the thread's
+// buffer (MappedFile::copy): on this kind of virtual machine each page of the mapping costs a
+// fault of its own the first time it is read, in both passes (the first gives its pages back).
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 
