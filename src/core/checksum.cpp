@@ -20,16 +20,19 @@ std::string hex(unsigned long long h) {
 }  // namespace
 
 std::string checksumHex(std::string_view data) {
+  return hex(XXH64(data.data(), data.size(), 0));
+}
+
+std::string checksumHex(const MappedFile& file) {
+  // The pieces go through one buffer, whose pages stay mapped.
   constexpr std::size_t kPiece = std::size_t{1} << 20;
-  if (data.size() <= kPiece) return hex(XXH64(data.data(), data.size(), 0));
-  // A mapped file's bytes are summed from copies into one buffer, whose pages stay mapped: the
-  // mapping's pages cost a fault of the virtual machine each when first read (MappedFile::copy).
+  const std::string_view data = file.bytes();
   XXH64_state_t state;
   XXH64_reset(&state, 0);
   std::string buffer(kPiece, '\0');
   for (std::size_t at = 0; at < data.size(); at += kPiece) {
     const std::string_view piece = data.substr(at, kPiece);
-    if (copyMappedBytes(piece, buffer.data()))
+    if (file.copy(piece, buffer.data()))
       XXH64_update(&state, buffer.data(), piece.size());
     else
       XXH64_update(&state, piece.data(), piece.size());

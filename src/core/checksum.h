@@ -7,7 +7,12 @@
 
 namespace fcd {
 
+class MappedFile;
+
 std::string checksumHex(std::string_view data);
+// The same of a mapped file's bytes, summed from copies of its pieces (MappedFile::copy): on
+// this kind of virtual machine each page of a mapping costs a fault the first time it is read.
+std::string checksumHex(const MappedFile& file);
 
 // The same checksum over bytes that arrive in pieces.
 class Checksum {

@@ -5,12 +5,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <mutex>
-#include <vector>
 
 #include "core/error.h"
 #include "core/memory_pages.h"
@@ -62,14 +59,6 @@ int openChecked(const std::string& path, std::uint64_t max_bytes, std::size_t& s
 
 }  // namespace
 
-namespace {
-
-// The MappedFiles alive, for copyMappedBytes.
-std::mutex live_mutex;
-std::vector<const MappedFile*> live_files;
-
-}  // namespace
-
 MappedFile::MappedFile(const std::string& path, std::uint64_t max_bytes) {
   std::size_t size = 0;
   FileCloser closer{openChecked(path, max_bytes, size)};
@@ -82,16 +71,10 @@ MappedFile::MappedFile(const std::string& path, std::uint64_t max_bytes) {
   size_ = size;
   fd_ = closer.fd;
   closer.fd = -1;
-  const std::lock_guard<std::mutex> lock(live_mutex);
-  live_files.push_back(this);
 }
 
 MappedFile::~MappedFile() {
   if (!data_) return;
-  {
-    const std::lock_guard<std::mutex> lock(live_mutex);
-    live_files.erase(std::find(live_files.begin(), live_files.end(), this));
-  }
   ::munmap(const_cast<char*>(data_), size_);
   ::close(fd_);
 }
@@ -109,21 +92,6 @@ bool MappedFile::copy(std::string_view part, char* out) const {
     offset += n;
   }
   return true;
-}
-
-bool copyMappedBytes(std::string_view part, char* out) {
-  if (part.empty()) return true;
-  const MappedFile* file = nullptr;
-  {
-    const std::lock_guard<std::mutex> lock(live_mutex);
-    for (const MappedFile* f : live_files) {
-      const auto b = reinterpret_cast<std::uintptr_t>(f->bytes().data());
-      const auto a = reinterpret_cast<std::uintptr_t>(part.data());
-      if (a >= b && a + part.size() <= b + f->bytes().size()) file = f;
-    }
-  }
-  // The caller holds |part|, so its file outlives the copy.
-  return file && file->copy(part, out);
 }
 
 void MappedFile::release(std::string_view part) const {

@@ -45,11 +45,6 @@ class MappedFile {
   int fd_ = -1;  // kept open for copy()
 };
 
-// Copies |part| to |out| (room for part.size() bytes) from the file when it lies inside the
-// bytes() of a MappedFile that is alive (MappedFile::copy); false otherwise, and when the copy
-// falls short: the caller then reads |part| itself.
-bool copyMappedBytes(std::string_view part, char* out);
-
 // All of |in| (standard input), held to |max_bytes|: throws fcd::Error (DataInvalid) naming
 // |label| and the limit past it, (InputMissing) on a read error.
 std::string readStream(std::istream& in, const std::string& label, std::uint64_t max_bytes);

@@ -115,9 +115,15 @@ struct FrameSequence {
   std::vector<std::vector<Vec3>> frames;
 };
 
-// Called by a reader with each piece of the bytes it is done with (a mapped file gives its pages
-// back), so that a whole text need not stay resident next to the whole mesh. May be empty.
-using ReleaseText = std::function<void(std::string_view)>;
+// What a reader may do with bytes that are a mapped file's (MappedFile in core/file_read.h);
+// both empty for bytes in memory. |copy| puts a piece into a buffer of the reader's (pread),
+// false when it cannot: on this kind of virtual machine each page of a mapping costs a fault
+// the first time it is read, and the copy a fraction of that. |release| gives back the pages of
+// a piece the reader is done with, so that a whole text need not stay resident beside the mesh.
+struct MappedBytes {
+  std::function<bool(std::string_view part, char* out)> copy;
+  std::function<void(std::string_view part)> release;
+};
 
 struct FormatDescriptor {
   std::string name;                     // "obj", "ply", ...
@@ -131,10 +137,10 @@ struct FormatDescriptor {
   // sets |looks_like_is_a_guess|: its test is tried after every other format's.
   std::function<bool(std::string_view bytes)> looks_like;
   bool looks_like_is_a_guess = false;
-  // Reader: |label| names the source in errors; |release| may be handed the parts of |bytes| the
-  // reader is done with. Null when the format cannot be read.
+  // Reader: |label| names the source in errors; |mapped| is set when |bytes| are a mapped
+  // file's. Null when the format cannot be read.
   std::function<Mesh(std::string_view bytes, const std::string& label, Diagnostics&,
-                     const ReleaseText& release)>
+                     const MappedBytes& mapped)>
       reader;
   // Reader of a sequence file's frames (throws DataInvalid naming |label|). Null for
   // per-frame formats.
@@ -155,8 +161,8 @@ struct FormatDescriptor {
     return resolveOptions(options, given);
   }
   Mesh read(std::string_view bytes, const std::string& label, Diagnostics& diag,
-            const ReleaseText& release = {}) const {
-    return reader(bytes, label, diag, release);
+            const MappedBytes& mapped = {}) const {
+    return reader(bytes, label, diag, mapped);
   }
   bool canRead() const { return static_cast<bool>(reader); }
   bool canWrite() const { return frame_encoder || sequence_writer || fixed_frame_encoder; }

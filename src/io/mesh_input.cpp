@@ -25,7 +25,7 @@ const FormatDescriptor& inputFormatFor(const std::string& path, const std::strin
 }
 
 Mesh readMeshBytes(std::string_view bytes, const FormatDescriptor& f, const std::string& label,
-                   const FormatRegistry& registry, Diagnostics& diag, const ReleaseText& release) {
+                   const FormatRegistry& registry, Diagnostics& diag, const MappedBytes& mapped) {
   // A file of another format would get the named reader's complaint about its first bytes,
   // which says nothing of what went wrong.
   const FormatDescriptor* other = registry.recognise(bytes);
@@ -43,7 +43,7 @@ Mesh readMeshBytes(std::string_view bytes, const FormatDescriptor& f, const std:
          what + "; name it ." + other->extensions.front() + " or pass --input-format " +
              other->name);
   }
-  Mesh mesh = f.read(bytes, label, diag, release);
+  Mesh mesh = f.read(bytes, label, diag, mapped);
   checkMesh(mesh, label);
   return mesh;
 }
@@ -57,9 +57,11 @@ Mesh loadMesh(const std::string& path, const std::string& format, const FormatRe
   // the sum got there reads back from the file. Joined before |file| is unmapped, whatever the
   // reader throws.
   std::jthread summer;
-  if (checksum_hex) summer = std::jthread([&] { *checksum_hex = checksumHex(file.bytes()); });
-  Mesh mesh = readMeshBytes(file.bytes(), f, path, registry, diag,
-                            [&file](std::string_view part) { file.release(part); });
+  if (checksum_hex) summer = std::jthread([&] { *checksum_hex = checksumHex(file); });
+  const MappedBytes mapped{
+      .copy = [&file](std::string_view part, char* out) { return file.copy(part, out); },
+      .release = [&file](std::string_view part) { file.release(part); }};
+  Mesh mesh = readMeshBytes(file.bytes(), f, path, registry, diag, mapped);
   if (summer.joinable()) summer.join();
   return mesh;
 }

@@ -21,10 +21,10 @@ Mesh loadMesh(const std::string& path, const std::string& format, const FormatRe
 
 // Reads |bytes| (the file |label| names) with |f| and checks the result. Throws fcd::Error
 // (DataInvalid) for a bad mesh, or for a file whose signature is another readable format's,
-// with a message that names that format. |release| (may be empty) is handed the parts of |bytes|
-// the reader is done with (FormatDescriptor::read).
+// with a message that names that format. |mapped| is set when |bytes| are a mapped file's
+// (FormatDescriptor::read).
 Mesh readMeshBytes(std::string_view bytes, const FormatDescriptor& f, const std::string& label,
-                   const FormatRegistry& registry, Diagnostics& diag, const ReleaseText& release);
+                   const FormatRegistry& registry, Diagnostics& diag, const MappedBytes& mapped);
 
 // The format a reader would use for |path| and |format|, or a Usage error.
 const FormatDescriptor& inputFormatFor(const std::string& path, const std::string& format,

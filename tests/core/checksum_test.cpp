@@ -37,12 +37,15 @@ TEST(Checksum, IsXxhsumsInMemoryAndFromAMappedFile) {
   const std::string path = (std::filesystem::temp_directory_path() /
                             ("fcd_checksum_" + std::to_string(::getpid()) + ".bin"))
                                .string();
-  std::ofstream(path, std::ios::binary) << all;
-  {
-    const MappedFile file(path, 1 << 24);
-    for (const auto& c : cases) {
-      EXPECT_EQ(checksumHex(std::string_view(all).substr(c.at, c.n)), c.expected) << c.n;
-      EXPECT_EQ(checksumHex(file.bytes().substr(c.at, c.n)), c.expected) << c.n;
+  for (const auto& c : cases) {
+    const std::string_view bytes = std::string_view(all).substr(c.at, c.n);
+    EXPECT_EQ(checksumHex(bytes), c.expected) << c.n;
+    {
+      std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+      const MappedFile file(path, 1 << 24);
+      EXPECT_EQ(checksumHex(file), c.expected) << c.n;
+    }
+    {
       Checksum pieces;
       for (std::size_t k = 0; k < c.n; k += 777777)
         pieces.update(

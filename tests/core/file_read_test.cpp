@@ -49,7 +49,6 @@ TEST(MappedFile, CopiesItsPiecesFromTheFile) {
   const std::string path = written("copy", bytes);
   const std::string elsewhere = bytes.substr(0, 100);
   std::string out(bytes.size(), '\0');
-  std::string_view inside;
   {
     const MappedFile file(path, 1 << 20);
     for (const auto& [at, n] : {std::pair<std::size_t, std::size_t>{0, bytes.size()},
@@ -60,21 +59,15 @@ TEST(MappedFile, CopiesItsPiecesFromTheFile) {
       std::fill(out.begin(), out.end(), '\0');
       ASSERT_TRUE(file.copy(file.bytes().substr(at, n), out.data())) << at;
       EXPECT_EQ(out.substr(0, n), bytes.substr(at, n)) << at;
-      std::fill(out.begin(), out.end(), '\0');
-      ASSERT_TRUE(copyMappedBytes(file.bytes().substr(at, n), out.data())) << at;
-      EXPECT_EQ(out.substr(0, n), bytes.substr(at, n)) << at;
     }
     EXPECT_FALSE(file.copy(elsewhere, out.data()));  // not its bytes
-    EXPECT_FALSE(copyMappedBytes(elsewhere, out.data()));
-    inside = file.bytes().substr(10, 10);
     // The file cut short after mapping: the copy says so instead of returning what is not
     // there (the caller then reads the mapping, which raises SIGBUS past the end).
     std::filesystem::resize_file(path, 1000);
     EXPECT_TRUE(file.copy(file.bytes().substr(0, 1000), out.data()));
     EXPECT_FALSE(file.copy(file.bytes().substr(500, 1000), out.data()));
-    EXPECT_FALSE(copyMappedBytes(file.bytes().substr(2000, 10), out.data()));
+    EXPECT_FALSE(file.copy(file.bytes().substr(2000, 10), out.data()));
   }
-  EXPECT_FALSE(copyMappedBytes(inside, out.data()));  // no mapping alive holds it any more
   std::filesystem::remove(path);
 }
 

@@ -7,10 +7,13 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <string>
 
 #include "core/error.h"
@@ -192,6 +195,39 @@ TEST(ObjParse, AMappedFileReadsLikeItsText) {
     EXPECT_EQ(e.where(), path + ":" + std::to_string(lines));
   }
   std::filesystem::remove(path);
+}
+
+// The reader copies each chunk through MappedBytes::copy where it can and reads the bytes
+// themselves where the copy fails; each pass gives every chunk back once.
+TEST(ObjParse, ChunksComeFromCopiesOrTheBytesAndAreGivenBack) {
+  const Strip s = strip(40000);
+  std::atomic<int> copies = 0;
+  std::mutex m;
+  std::vector<std::pair<std::size_t, std::size_t>> released;
+  const MappedBytes mapped{.copy =
+                               [&](std::string_view part, char* out) {
+                                 if (copies++ % 2)
+                                   return false;  // every other chunk reads the bytes themselves
+                                 std::memcpy(out, part.data(), part.size());
+                                 return true;
+                               },
+                           .release =
+                               [&](std::string_view part) {
+                                 const std::lock_guard<std::mutex> lock(m);
+                                 released.emplace_back(part.data() - s.text.data(), part.size());
+                               }};
+  Diagnostics diag;
+  expectSame(parseObj(s.text, "s.obj", diag, 4096, mapped), s.expected, "copied");
+  EXPECT_GT(copies.load(), 8);
+  std::sort(released.begin(), released.end());
+  ASSERT_EQ(released.size() % 2, 0u);
+  std::size_t at = 0;
+  for (std::size_t i = 0; i < released.size(); i += 2) {
+    EXPECT_EQ(released[i], released[i + 1]) << "a chunk given back once in each pass";
+    EXPECT_EQ(released[i].first, at);
+    at += released[i].second;
+  }
+  EXPECT_EQ(at, s.text.size());
 }
 
 // Whether a coordinate or an index is accepted is what std::from_chars says of the whole token

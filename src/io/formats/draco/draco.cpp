@@ -77,8 +77,7 @@ class AttributeBoundedDecoder final : public Base {
   std::uint64_t allowance_;
 };
 
-Mesh readDraco(std::string_view bytes, const std::string& label, Diagnostics&,
-               const ReleaseText&) {
+Mesh readDraco(std::string_view bytes, const std::string& label, Diagnostics&, const MappedBytes&) {
   // The counts before Draco sizes its tables from them, the attributes before it allocates them.
   const DracoCounts counts = guardDracoFile(bytes, label);
   const std::uint64_t allowance =

@@ -10,9 +10,10 @@ namespace fcd {
 
 FormatDescriptor objFormat();
 
-// Reads the OBJ text |bytes|, handing |release| the parts it is done with.
+// Reads the OBJ text |bytes|, chunk by chunk from copies and giving each back when |mapped| is
+// set.
 Mesh readObj(std::string_view bytes, const std::string& label, Diagnostics& diag,
-             const ReleaseText& release = {});
+             const MappedBytes& mapped = {});
 
 // OBJ has no signature: a text whose first statement, past blank and '#' lines, is an OBJ
 // keyword counts as OBJ.

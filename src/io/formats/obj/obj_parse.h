@@ -19,6 +19,6 @@ inline constexpr std::size_t kObjChunkBytes = std::size_t{1} << 20;
 // |chunk_bytes|. Throws fcd::Error (DataInvalid) with |label|:line for the first bad line.
 // |release|, when set, is given each chunk once a pass is done with it.
 Mesh parseObj(std::string_view text, const std::string& label, Diagnostics& diag,
-              std::size_t chunk_bytes, const ReleaseText& release = {});
+              std::size_t chunk_bytes, const MappedBytes& mapped = {});
 
 }  // namespace fcd

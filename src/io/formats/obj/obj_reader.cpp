@@ -369,11 +369,12 @@ std::vector<std::size_t> chunkStarts(std::string_view text, std::size_t chunk_by
 // |chunk| itself, or, when it is a piece of a mapped file, a copy in this thread's buffer (valid
 // until the thread's next call): the buffer's pages stay mapped from chunk to chunk, while
 // each page of the mapping would cost a fault of the virtual machine's the first time it is
-// read (MappedFile::copy). Every pass gets the same bytes.
-std::string_view copied(std::string_view chunk) {
+// read (MappedBytes). Every pass gets the same bytes.
+std::string_view copied(std::string_view chunk, const MappedBytes& mapped) {
+  if (!mapped.copy) return chunk;
   thread_local std::string buffer;
   if (buffer.size() < chunk.size()) buffer.resize(std::max(chunk.size(), kObjChunkBytes * 2));
-  if (!copyMappedBytes(chunk, buffer.data())) return chunk;
+  if (!mapped.copy(chunk, buffer.data())) return chunk;
   return {buffer.data(), chunk.size()};
 }
 
@@ -416,15 +417,15 @@ void sizeArrays(Mesh& mesh, const Counts& total) {
 }  // namespace
 
 Mesh parseObj(std::string_view text, const std::string& label, Diagnostics& diag,
-              std::size_t chunk_bytes, const ReleaseText& release) {
+              std::size_t chunk_bytes, const MappedBytes& mapped) {
   const std::vector<std::size_t> starts = chunkStarts(text, chunk_bytes);
   const std::size_t chunks = starts.size() - 1;
   std::vector<Counts> before(chunks + 1);
   tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t i) {
     const std::string_view chunk = text.substr(starts[i], starts[i + 1] - starts[i]);
-    const std::string_view bytes = copied(chunk);
+    const std::string_view bytes = copied(chunk, mapped);
     before[i + 1] = countChunk(bytes, 0, bytes.size());
-    if (release) release(chunk);
+    if (mapped.release) mapped.release(chunk);
   });
   for (std::size_t i = 0; i < chunks; ++i) before[i + 1] += before[i];
   const Counts& total = before[chunks];
@@ -436,12 +437,12 @@ Mesh parseObj(std::string_view text, const std::string& label, Diagnostics& diag
   tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t i) {
     const std::string_view chunk = text.substr(starts[i], starts[i + 1] - starts[i]);
     try {
-      const std::string_view bytes = copied(chunk);
+      const std::string_view bytes = copied(chunk, mapped);
       ChunkParser(bytes, label, mesh, before[i]).run(0, bytes.size(), results[i]);
     } catch (...) {
       results[i].error = std::current_exception();
     }
-    if (release) release(chunk);
+    if (mapped.release) mapped.release(chunk);
   });
   for (const ChunkResult& r : results)
     if (r.error) std::rethrow_exception(r.error);
@@ -499,9 +500,9 @@ bool looksLikeObj(std::string_view bytes) {
 }
 
 Mesh readObj(std::string_view bytes, const std::string& label, Diagnostics& diag,
-             const ReleaseText& release) {
+             const MappedBytes& mapped) {
   if (bytes.substr(0, 3) == "\xEF\xBB\xBF") bytes.remove_prefix(3);  // a UTF-8 byte-order mark
-  return parseObj(bytes, label, diag, kObjChunkBytes, release);
+  return parseObj(bytes, label, diag, kObjChunkBytes, mapped);
 }
 
 }  // namespace fcd

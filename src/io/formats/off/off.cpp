@@ -12,7 +12,7 @@ namespace fcd {
 namespace {
 
 Mesh readOff(std::string_view view, const std::string& label, Diagnostics& diag,
-             const ReleaseText&) {
+             const MappedBytes&) {
   const std::string bytes(view);  // the guard and OpenMesh's stream read a string
   const GuardedOff guarded = guardOffFile(bytes, label);
   return readWithOpenMesh(guarded.bytes.empty() ? bytes : guarded.bytes, guarded.input, label,

@@ -109,7 +109,7 @@ bool looksLikePly(std::string_view bytes) {
 }  // namespace
 
 Mesh readPly(std::string_view bytes, const std::string& label, Diagnostics& diag,
-             const ReleaseText&) {
+             const MappedBytes&) {
   PlyHeader h = parseHeader(bytes, label);
   OpenMeshInput input{".ply", h.format != "ascii", true, std::nullopt, std::nullopt};
   checkElements(h, label, input);

@@ -18,7 +18,7 @@ FormatDescriptor plyFormat();
 
 // The format's reader (FormatDescriptor::read). Throws fcd::Error (DataInvalid) naming |label|.
 Mesh readPly(std::string_view bytes, const std::string& label, Diagnostics& diag,
-             const ReleaseText& release = {});
+             const MappedBytes& mapped = {});
 
 // The old path alone, the guard and then OpenMesh's reader: the reference the tests compare
 // readPly with.

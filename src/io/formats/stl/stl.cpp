@@ -31,7 +31,7 @@ OpenMeshInput checkStlHeader(const std::string& bytes, const std::string& label)
 namespace {
 
 Mesh readStl(std::string_view view, const std::string& label, Diagnostics& diag,
-             const ReleaseText&) {
+             const MappedBytes&) {
   const std::string bytes(view);  // the header check and OpenMesh's stream read a string
   Mesh mesh = readWithOpenMesh(bytes, checkStlHeader(bytes, label), label, diag);
   diag.warn(label + ": STL shares no vertices; OpenMesh welded equal corners into " +
