@@ -52,6 +52,7 @@ add_executable(fcdeform_tests
   job/dry_run_test.cpp
   job/format_identity_test.cpp
   job/frame_loop_test.cpp
+  job/frame_runs_test.cpp
   job/golden_test.cpp
   job/material_libraries_test.cpp
   job/normals_end_to_end_test.cpp

@@ -20,11 +20,15 @@ class PointCacheEncoder final : public FixedFrameEncoder {
 
   void encode(const FrameView& frame, std::string& out) const override {
     out.resize(frame.positions.size() * 12);
-    // The byte order is chosen once for the frame, so that the loop is a convert and a store.
+    encodeRun(frame.positions, out.data());
+  }
+
+  void encodeRun(std::span<const Vec3> positions, char* out) const {
+    // The byte order is chosen once for the run, so that the loop is a convert and a store.
     if (big_endian_)
-      encodeAs<true>(frame.positions, out.data());
+      encodeAs<true>(positions, out);
     else
-      encodeAs<false>(frame.positions, out.data());
+      encodeAs<false>(positions, out);
   }
 
  private:
@@ -48,6 +52,14 @@ class PointCacheEncoder final : public FixedFrameEncoder {
 std::unique_ptr<FixedFrameEncoder> makePointCacheEncoder(const Mesh& rest, PointCacheHeader header,
                                                          bool big_endian) {
   return std::make_unique<PointCacheEncoder>(rest.positions.size(), std::move(header), big_endian);
+}
+
+bool encodePointCacheRun(const FixedFrameEncoder& encoder, std::span<const Vec3> positions,
+                         char* out) {
+  const auto* points = dynamic_cast<const PointCacheEncoder*>(&encoder);
+  if (!points) return false;
+  points->encodeRun(positions, out);
+  return true;
 }
 
 std::vector<std::vector<Vec3>> readPointCacheFrames(const std::string& bytes, std::size_t at,

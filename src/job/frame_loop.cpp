@@ -6,7 +6,9 @@
 #include <exception>
 #include <functional>
 #include <mutex>
+#include <span>
 #include <thread>
+#include <vector>
 
 #include "core/cancel.h"
 #include "core/memory_pages.h"
@@ -26,6 +28,33 @@ void computeFrame(const JobPlan& plan, const DeformOptions& o, const Deformer& d
   else if (o.normals == NormalsMode::Recompute)
     recomputeNormals(plan.rest, s.positions, s.normals);
   checkFrameFinite(s.frame, s.positions, s.normals);
+}
+
+// Vertices computed, checked and encoded at a time when the target takes runs: 384 KB of
+// positions and 192 KB of point-cache bytes, which stay in a core's L2 cache between the three.
+constexpr std::size_t kRunVertices = std::size_t{1} << 14;
+
+// The frame a run of vertices at a time: only where no step needs the frame whole (normals,
+// later deformers that see the whole frame) and the frames are several, one worker each (a
+// lone frame splits its vertices over the cores with evaluate()).
+bool inRuns(const JobPlan& plan, const DeformOptions& o, const Deformer& deformer,
+            const OutputTarget& target, std::size_t workers) {
+  return target.encodesRuns() && workers > 1 && !plan.analytic &&
+         o.normals != NormalsMode::Recompute && deformer.stages().size() == 1;
+}
+
+void computeInRuns(const Deformer& deformer, std::size_t vertices, FrameSlot& s,
+                   OutputTarget& target) {
+  std::vector<Vec3>& run = s.run;
+  run.resize(std::min(vertices, kRunVertices));
+  target.beginRuns(s);
+  for (std::size_t b = 0; b < vertices; b += kRunVertices) {
+    const std::span<Vec3> part(run.data(), std::min(kRunVertices, vertices - b));
+    deformer.evaluateRange(s.frame, b, b + part.size(), part, {});
+    checkFrameFinite(s.frame, part, {}, b);
+    target.encodeRun(s, b, part);
+  }
+  target.endRuns(s);
 }
 
 using Work = std::function<void(FrameSlot&, std::size_t)>;
@@ -114,8 +143,17 @@ void runFrameLoop(const JobPlan& plan, const DeformOptions& o, const std::vector
                            .kernel = o.kernel,
                            .in_order_frames = workers},
                           diag);
+  const bool runs = inRuns(plan, o, deformer, target, workers);
   auto work = [&](FrameSlot& s, std::size_t index) {
     const auto t0 = std::chrono::steady_clock::now();
+    if (runs) {
+      s.index = index;
+      s.frame = plan.frames[index];
+      s.spare_core = false;
+      computeInRuns(deformer, plan.rest.positions.size(), s, target);
+      s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      return;
+    }
     if (s.positions.size() != plan.rest.positions.size()) {
       // Each slot is sized by the thread that fills it, the frames' buffers side by side.
       s.positions.assignZeroed(plan.rest.positions.size());

@@ -44,15 +44,15 @@ void checkFrameCount(const FrameRange& range) {
              " per run");
 }
 
-void checkFrameFinite(double frame, std::span<const Vec3> positions,
-                      std::span<const Vec3> normals) {
+void checkFrameFinite(double frame, std::span<const Vec3> positions, std::span<const Vec3> normals,
+                      std::size_t first_vertex) {
   auto finite = [](const Vec3& v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
   };
   for (size_t i = 0; i < positions.size(); ++i)
     if (!finite(positions[i]))
       fail(ErrorKind::DataInvalid, "frame " + frameText(frame),
-           "the deformation of vertex " + std::to_string(i + 1) +
+           "the deformation of vertex " + std::to_string(first_vertex + i + 1) +
                " is not a finite number (the description's values are too extreme)");
   for (size_t i = 0; i < normals.size(); ++i)
     if (!finite(normals[i]))

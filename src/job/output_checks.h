@@ -27,7 +27,9 @@ void checkFrameCount(const FrameRange& range);
 
 // Throws fcd::Error (DataInvalid) naming |frame| and the vertex when a deformed position or
 // normal is not finite. The limits on descriptions and meshes are meant to make this
-// unreachable; it stops a frame from being written should they miss a case.
-void checkFrameFinite(double frame, std::span<const Vec3> positions, std::span<const Vec3> normals);
+// unreachable; it stops a frame from being written should they miss a case. |positions| may be
+// a run of the frame's, from vertex |first_vertex| on (the message numbers vertices from 1).
+void checkFrameFinite(double frame, std::span<const Vec3> positions, std::span<const Vec3> normals,
+                      std::size_t first_vertex = 0);
 
 }  // namespace fcd

@@ -15,9 +15,11 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "core/checksum.h"
 #include "core/memory_pages.h"
 #include "core/vec.h"
 #include "fsys/atomic_file.h"
@@ -38,10 +40,12 @@ struct FrameSlot {
   // frame's arrays is part of the time before the first frame.
   PageArray<Vec3> positions, normals;
   PageArray<Mat3> jacobians;
-  std::string bytes;                 // the frame's bytes when they are held (stdout, caches)
+  std::vector<Vec3> run;  // the positions of a run of vertices, when the target takes runs
+  std::string bytes;      // the frame's bytes when they are held (stdout, caches)
   std::unique_ptr<AtomicFile> file;  // a frame file written and closed, not yet published
   std::uint64_t size = 0;
   std::string checksum;
+  std::unique_ptr<Checksum> sum;  // of the bytes encoded so far, while encoded in runs
   double seconds = 0;
   bool spare_core = false;  // a core would idle while this frame is encoded (a lone frame)
 };
@@ -59,6 +63,16 @@ class OutputTarget {
   // On a worker thread, several at once: encodes |slot|'s frame (into a temporary file or
   // its bytes). May throw; the frame is then not published.
   virtual void encode(FrameSlot& slot) = 0;
+  // Whether the target can take a frame's positions a run of vertices at a time instead
+  // (beginRuns, encodeRun for each run in order from vertex 0 to the last, endRuns, in place
+  // of encode()), never reading the slot's positions or normals: then no frame's positions
+  // need be held whole (236 MB at 10M vertices, fresh memory per worker that the kernel must
+  // clear, written and read back from memory every frame), each run is encoded and summed
+  // while it is in the cache, and the bytes are those encode() gives.
+  virtual bool encodesRuns() const { return false; }
+  virtual void beginRuns(FrameSlot&) {}
+  virtual void encodeRun(FrameSlot&, std::size_t /*first vertex*/, std::span<const Vec3>) {}
+  virtual void endRuns(FrameSlot&) {}
   // Makes the encoded frames part of the output and records them in the journal.
   virtual void publish(const std::vector<FrameSlot*>& slots) = 0;
   // After the last frame: completes the output. Returns the files it completed.

@@ -26,6 +26,7 @@
 #include "fsys/folder_lock.h"
 #include "fsys/shared_file.h"
 #include "fsys/stale_temporaries.h"
+#include "io/point_cache.h"
 #include "job/deform_job.h"
 #include "job/plan.h"
 #include "job/targets.h"
@@ -53,6 +54,7 @@ class PointCacheTarget final : public OutputTarget {
         partial_("." + final_ + ".partial") {
     header_ = encoder_->header(info_);
     frame_bytes_ = encoder_->frameBytes();
+    runs_ = encodePointCacheRun(*encoder_, {}, nullptr);
   }
 
   std::vector<bool> open() override {
@@ -111,16 +113,30 @@ class PointCacheTarget final : public OutputTarget {
   }
 
   void encode(FrameSlot& s) override {
-    if (s.bytes.capacity() < frame_bytes_) {
-      // On 2 MB pages: pwrite copies from them, and a 118 MB frame (10M vertices) on 4 KB
-      // pages copied at a fraction of the speed on this kind of virtual machine.
-      s.bytes = std::string();
-      s.bytes.reserve(frame_bytes_);
-      adviseHugePages(s.bytes.data(), frame_bytes_);
-    }
+    holdFrameBytes(s);
     encoder_->encode(frameView(s, plan_.anim.fps), s.bytes);
     s.size = s.bytes.size();
     s.checksum = checksumHex(s.bytes);
+  }
+
+  bool encodesRuns() const override { return runs_; }
+
+  void beginRuns(FrameSlot& s) override {
+    holdFrameBytes(s);
+    s.bytes.resize(frame_bytes_);  // zeroed once per slot; later frames find it sized
+    s.sum = std::make_unique<Checksum>();
+  }
+
+  void encodeRun(FrameSlot& s, std::size_t first, std::span<const Vec3> positions) override {
+    char* at = s.bytes.data() + first * 12;
+    encodePointCacheRun(*encoder_, positions, at);
+    s.sum->update(std::string_view(at, positions.size() * 12));
+  }
+
+  void endRuns(FrameSlot& s) override {
+    s.size = s.bytes.size();
+    s.checksum = s.sum->hex();
+    s.sum.reset();
   }
 
   void publish(const std::vector<FrameSlot*>& slots) override {
@@ -173,6 +189,16 @@ class PointCacheTarget final : public OutputTarget {
   }
 
  private:
+  // Room for a frame's bytes in |s|, on 2 MB pages: pwrite copies from them, and a 118 MB
+  // frame (10M vertices) on 4 KB pages copied at a fraction of the speed on this kind of
+  // virtual machine.
+  void holdFrameBytes(FrameSlot& s) const {
+    if (s.bytes.capacity() >= frame_bytes_) return;
+    s.bytes = std::string();
+    s.bytes.reserve(frame_bytes_);
+    adviseHugePages(s.bytes.data(), frame_bytes_);
+  }
+
   std::uint64_t fileBytes() const {
     return header_.size() + static_cast<std::uint64_t>(info_.frameCount()) * frame_bytes_;
   }
@@ -313,6 +339,7 @@ class PointCacheTarget final : public OutputTarget {
   SequenceInfo info_;
   std::string final_, partial_, header_;
   std::size_t frame_bytes_ = 0;
+  bool runs_ = false;  // the encoder takes a frame a run of points at a time
   std::unique_ptr<SharedFile> file_;
   bool created_ = false, recorded_ = false;
   // What this run wrote, while it is the whole job from the header on, in order.
