@@ -35,12 +35,17 @@ void computeFrame(const JobPlan& plan, const DeformOptions& o, const Deformer& d
 constexpr std::size_t kRunVertices = std::size_t{1} << 14;
 
 // The frame a run of vertices at a time: only where no step needs the frame whole (normals,
-// later deformers that see the whole frame) and the frames are several, one worker each (a
-// lone frame splits its vertices over the cores with evaluate()).
+// later deformers that see the whole frame), the frames are several, one worker each (a lone
+// frame splits its vertices over the cores with evaluate()), and a run's frame plan is a few
+// table look-ups (a lattice's control points or a bend's samples are worked out again for each
+// run: 1 ms a run for a 16x16x16 lattice).
 bool inRuns(const JobPlan& plan, const DeformOptions& o, const Deformer& deformer,
             const OutputTarget& target, std::size_t workers) {
-  return target.encodesRuns() && workers > 1 && !plan.analytic &&
-         o.normals != NormalsMode::Recompute && deformer.stages().size() == 1;
+  if (!target.encodesRuns() || workers < 2 || plan.analytic ||
+      o.normals == NormalsMode::Recompute || deformer.stages().size() != 1)
+    return false;
+  const Stage& stage = deformer.stages().front();
+  return !stage.spec->lattice && stage.bend < 0;
 }
 
 void computeInRuns(const Deformer& deformer, std::size_t vertices, FrameSlot& s,
