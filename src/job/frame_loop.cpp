@@ -69,7 +69,8 @@ using Work = std::function<void(FrameSlot&, std::size_t)>;
 // while one thread writes its frame out the others compute theirs (publishing a whole batch at
 // once left the other cores idle meanwhile), with no more slots than workers. The publishes
 // are made one at a time, in frame order. A frame that fails stops the run: no frame is
-// started after it, those under way are still published, and the first error is rethrown.
+// started after it, those under way before it in frame order are still published (the later
+// ones are not: frames 1-3 and 5 would leave a gap), and the first error is rethrown.
 void runInTurn(const std::vector<std::size_t>& todo, std::size_t workers, const Work& work,
                OutputTarget& target, const DeformOptions& o,
                const std::function<void(const FrameSlot&)>& on_written) {
@@ -78,8 +79,9 @@ void runInTurn(const std::vector<std::size_t>& todo, std::size_t workers, const 
   std::condition_variable turn_passed;
   std::size_t next = 0;  // the next place in |todo| to be taken
   std::size_t turn = 0;  // the place whose frame is published next
-  bool stop = false;     // a frame failed, or a publish: no more frames are started
-  bool publish_failed = false;
+  // A frame failed, or a publish: no more frames are started, nor published. Set on the
+  // failing frame's turn, so a turn that finds it set comes after the failure.
+  bool stop = false;
   std::exception_ptr first_error;  // errors are met in turn, so this is the earliest frame's
 
   auto run = [&](FrameSlot& s) {
@@ -96,14 +98,13 @@ void runInTurn(const std::vector<std::size_t>& todo, std::size_t workers, const 
       }
       lock.lock();
       turn_passed.wait(lock, [&] { return turn == place; });
-      if (!error && !publish_failed) {
+      if (!error && !stop) {
         lock.unlock();  // the turn is this thread's until it passes it on
         try {
           target.publish({&s});
           on_written(s);
         } catch (...) {
           error = std::current_exception();
-          publish_failed = true;  // set on the turn, read only by the turns after it
         }
         lock.lock();
       }
