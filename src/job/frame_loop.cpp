@@ -6,7 +6,9 @@
 #include <exception>
 #include <functional>
 #include <mutex>
+#include <span>
 #include <thread>
+#include <vector>
 
 #include "core/cancel.h"
 #include "core/memory_pages.h"
@@ -28,6 +30,38 @@ void computeFrame(const JobPlan& plan, const DeformOptions& o, const Deformer& d
   checkFrameFinite(s.frame, s.positions, s.normals);
 }
 
+// Vertices computed, checked and encoded at a time when the target takes runs: 384 KB of
+// positions and 192 KB of point-cache bytes, which stay in a core's L2 cache between the three.
+constexpr std::size_t kRunVertices = std::size_t{1} << 14;
+
+// The frame a run of vertices at a time: only where no step needs the frame whole (normals,
+// later deformers that see the whole frame), the frames are several, one worker each (a lone
+// frame splits its vertices over the cores with evaluate()), and a run's frame plan is a few
+// table look-ups (a lattice's control points or a bend's samples are worked out again for each
+// run: 1 ms a run for a 16x16x16 lattice).
+bool inRuns(const JobPlan& plan, const DeformOptions& o, const Deformer& deformer,
+            const OutputTarget& target, std::size_t workers) {
+  if (!target.encodesRuns() || workers < 2 || plan.analytic ||
+      o.normals == NormalsMode::Recompute || deformer.stages().size() != 1)
+    return false;
+  const Stage& stage = deformer.stages().front();
+  return !stage.spec->lattice && stage.bend < 0;
+}
+
+void computeInRuns(const Deformer& deformer, std::size_t vertices, FrameSlot& s,
+                   OutputTarget& target) {
+  std::vector<Vec3>& run = s.run;
+  run.resize(std::min(vertices, kRunVertices));
+  target.beginRuns(s);
+  for (std::size_t b = 0; b < vertices; b += kRunVertices) {
+    const std::span<Vec3> part(run.data(), std::min(kRunVertices, vertices - b));
+    deformer.evaluateRange(s.frame, b, b + part.size(), part, {});
+    checkFrameFinite(s.frame, part, {}, b);
+    target.encodeRun(s, b, part);
+  }
+  target.endRuns(s);
+}
+
 using Work = std::function<void(FrameSlot&, std::size_t)>;
 
 // |workers| threads, this one among them, take the frames of |todo| in order, each computing
@@ -35,7 +69,8 @@ using Work = std::function<void(FrameSlot&, std::size_t)>;
 // while one thread writes its frame out the others compute theirs (publishing a whole batch at
 // once left the other cores idle meanwhile), with no more slots than workers. The publishes
 // are made one at a time, in frame order. A frame that fails stops the run: no frame is
-// started after it, those under way are still published, and the first error is rethrown.
+// started after it, those under way before it in frame order are still published (the later
+// ones are not: frames 1-3 and 5 would leave a gap), and the first error is rethrown.
 void runInTurn(const std::vector<std::size_t>& todo, std::size_t workers, const Work& work,
                OutputTarget& target, const DeformOptions& o,
                const std::function<void(const FrameSlot&)>& on_written) {
@@ -44,8 +79,9 @@ void runInTurn(const std::vector<std::size_t>& todo, std::size_t workers, const 
   std::condition_variable turn_passed;
   std::size_t next = 0;  // the next place in |todo| to be taken
   std::size_t turn = 0;  // the place whose frame is published next
-  bool stop = false;     // a frame failed, or a publish: no more frames are started
-  bool publish_failed = false;
+  // A frame failed, or a publish: no more frames are started, nor published. Set on the
+  // failing frame's turn, so a turn that finds it set comes after the failure.
+  bool stop = false;
   std::exception_ptr first_error;  // errors are met in turn, so this is the earliest frame's
 
   auto run = [&](FrameSlot& s) {
@@ -62,14 +98,13 @@ void runInTurn(const std::vector<std::size_t>& todo, std::size_t workers, const 
       }
       lock.lock();
       turn_passed.wait(lock, [&] { return turn == place; });
-      if (!error && !publish_failed) {
+      if (!error && !stop) {
         lock.unlock();  // the turn is this thread's until it passes it on
         try {
           target.publish({&s});
           on_written(s);
         } catch (...) {
           error = std::current_exception();
-          publish_failed = true;  // set on the turn, read only by the turns after it
         }
         lock.lock();
       }
@@ -114,8 +149,17 @@ void runFrameLoop(const JobPlan& plan, const DeformOptions& o, const std::vector
                            .kernel = o.kernel,
                            .in_order_frames = workers},
                           diag);
+  const bool runs = inRuns(plan, o, deformer, target, workers);
   auto work = [&](FrameSlot& s, std::size_t index) {
     const auto t0 = std::chrono::steady_clock::now();
+    if (runs) {
+      s.index = index;
+      s.frame = plan.frames[index];
+      s.spare_core = false;
+      computeInRuns(deformer, plan.rest.positions.size(), s, target);
+      s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      return;
+    }
     if (s.positions.size() != plan.rest.positions.size()) {
       // Each slot is sized by the thread that fills it, the frames' buffers side by side.
       s.positions.assignZeroed(plan.rest.positions.size());
