@@ -86,6 +86,11 @@ class FixedFrameEncoder {
   virtual std::size_t frameBytes() const = 0;
   // The bytes of |frame| into |out| (resized). May run on several threads at once.
   virtual void encode(const FrameView& frame, std::string& out) const = 0;
+  // Bytes a point when a frame's bytes are its points' in order, each point's of its position
+  // alone (point caches); 0 otherwise. Then encodeRun writes |positions|, the points of a run
+  // of the frame, at |out|: the bytes encode() puts at the run's place in the frame.
+  virtual std::size_t runBytesPerPoint() const { return 0; }
+  virtual void encodeRun(std::span<const Vec3> /*positions*/, char* /*out*/) const {}
 };
 
 // The factory of an encoder or writer class made from the rest mesh and the options, for a

@@ -23,7 +23,9 @@ class PointCacheEncoder final : public FixedFrameEncoder {
     encodeRun(frame.positions, out.data());
   }
 
-  void encodeRun(std::span<const Vec3> positions, char* out) const {
+  std::size_t runBytesPerPoint() const override { return 12; }
+
+  void encodeRun(std::span<const Vec3> positions, char* out) const override {
     // The byte order is chosen once for the run, so that the loop is a convert and a store.
     if (big_endian_)
       encodeAs<true>(positions, out);
@@ -52,14 +54,6 @@ class PointCacheEncoder final : public FixedFrameEncoder {
 std::unique_ptr<FixedFrameEncoder> makePointCacheEncoder(const Mesh& rest, PointCacheHeader header,
                                                          bool big_endian) {
   return std::make_unique<PointCacheEncoder>(rest.positions.size(), std::move(header), big_endian);
-}
-
-bool encodePointCacheRun(const FixedFrameEncoder& encoder, std::span<const Vec3> positions,
-                         char* out) {
-  const auto* points = dynamic_cast<const PointCacheEncoder*>(&encoder);
-  if (!points) return false;
-  points->encodeRun(positions, out);
-  return true;
 }
 
 std::vector<std::vector<Vec3>> readPointCacheFrames(const std::string& bytes, std::size_t at,

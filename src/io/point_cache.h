@@ -4,7 +4,6 @@
 
 #include <functional>
 #include <memory>
-#include <span>
 #include <string>
 #include <vector>
 
@@ -17,12 +16,6 @@ namespace fcd {
 using PointCacheHeader = std::function<std::string(std::size_t points, const SequenceInfo& info)>;
 std::unique_ptr<FixedFrameEncoder> makePointCacheEncoder(const Mesh& rest, PointCacheHeader header,
                                                          bool big_endian);
-
-// For an encoder made by makePointCacheEncoder: writes |positions|, a run of a frame's points,
-// at |out| (12 bytes a point), the bytes encode() puts at the run's place in the whole frame,
-// and returns true. For any other encoder, false and nothing written (an empty run probes).
-bool encodePointCacheRun(const FixedFrameEncoder& encoder, std::span<const Vec3> positions,
-                         char* out);
 
 // The |frames| x |points| float32 positions from |at| on in |bytes|, which the caller has
 // checked are there.

@@ -26,7 +26,6 @@
 #include "fsys/folder_lock.h"
 #include "fsys/shared_file.h"
 #include "fsys/stale_temporaries.h"
-#include "io/point_cache.h"
 #include "job/deform_job.h"
 #include "job/plan.h"
 #include "job/targets.h"
@@ -54,7 +53,6 @@ class PointCacheTarget final : public OutputTarget {
         partial_("." + final_ + ".partial") {
     header_ = encoder_->header(info_);
     frame_bytes_ = encoder_->frameBytes();
-    runs_ = encodePointCacheRun(*encoder_, {}, nullptr);
   }
 
   std::vector<bool> open() override {
@@ -119,7 +117,7 @@ class PointCacheTarget final : public OutputTarget {
     s.checksum = checksumHex(s.bytes);
   }
 
-  bool encodesRuns() const override { return runs_; }
+  bool encodesRuns() const override { return encoder_->runBytesPerPoint() > 0; }
 
   void beginRuns(FrameSlot& s) override {
     holdFrameBytes(s);
@@ -128,9 +126,10 @@ class PointCacheTarget final : public OutputTarget {
   }
 
   void encodeRun(FrameSlot& s, std::size_t first, std::span<const Vec3> positions) override {
-    char* at = s.bytes.data() + first * 12;
-    encodePointCacheRun(*encoder_, positions, at);
-    s.sum->update(std::string_view(at, positions.size() * 12));
+    const std::size_t per_point = encoder_->runBytesPerPoint();
+    char* at = s.bytes.data() + first * per_point;
+    encoder_->encodeRun(positions, at);
+    s.sum->update(std::string_view(at, positions.size() * per_point));
   }
 
   void endRuns(FrameSlot& s) override {
@@ -339,7 +338,6 @@ class PointCacheTarget final : public OutputTarget {
   SequenceInfo info_;
   std::string final_, partial_, header_;
   std::size_t frame_bytes_ = 0;
-  bool runs_ = false;  // the encoder takes a frame a run of points at a time
   std::unique_ptr<SharedFile> file_;
   bool created_ = false, recorded_ = false;
   // What this run wrote, while it is the whole job from the header on, in order.
