@@ -1,32 +1,17 @@
 // The light kernel on AVX2, four lanes. This file alone is compiled with -mavx2 (never -mfma:
 // no contraction, the operations of the scalar path); it is called only when the CPU has AVX2
 // (kernel_simd.cpp). It includes no other inline code of the library that might then be shared
-// with callers on older CPUs: kernel_lanes.h is in a namespace of its own, and the fallback
-// sinCos is called out of line.
+// with callers on older CPUs: kernel_lanes.h is in a namespace of its own, core/simd_avx2.h in
+// an anonymous one, and the fallback sinCos is called out of line.
 #include "deform/kernel_simd.h"
 
 #if defined(__AVX2__)
-#include <immintrin.h>
+#include "core/simd_avx2.h"
 
 namespace fcd::kernel_detail {
 namespace {
 
-struct V {
-  using D = __m256d;
-  static constexpr int N = 4;
-  static D set1(double x) { return _mm256_set1_pd(x); }
-  static D load(const double* p) { return _mm256_loadu_pd(p); }
-  static void store(double* p, D v) { _mm256_storeu_pd(p, v); }
-  static D add(D a, D b) { return _mm256_add_pd(a, b); }
-  static D sub(D a, D b) { return _mm256_sub_pd(a, b); }
-  static D mul(D a, D b) { return _mm256_mul_pd(a, b); }
-  static D neg(D a) { return _mm256_xor_pd(a, _mm256_set1_pd(-0.0)); }
-  static D abs(D a) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), a); }
-  static D xorSign(D a, D sign) { return _mm256_xor_pd(a, sign); }
-  static D eq(D a, D b) { return _mm256_cmp_pd(a, b, _CMP_EQ_OQ); }
-  static D notLessEqual(D a, D b) { return _mm256_cmp_pd(a, b, _CMP_NLE_UQ); }  // true for NaN
-  static D select(D mask, D a, D b) { return _mm256_blendv_pd(b, a, mask); }
-  static int movemask(D m) { return _mm256_movemask_pd(m); }
+struct V : simd::Avx2 {
   static D quadrantOdd(D t) {
     const __m256i one = _mm256_set1_epi64x(1);
     return _mm256_castsi256_pd(

@@ -2,29 +2,12 @@
 #include "deform/kernel_simd.h"
 
 #if defined(__SSE2__)
-#include <emmintrin.h>
+#include "core/simd_sse2.h"
 
 namespace fcd::kernel_detail {
 namespace {
 
-struct V {
-  using D = __m128d;
-  static constexpr int N = 2;
-  static D set1(double x) { return _mm_set1_pd(x); }
-  static D load(const double* p) { return _mm_loadu_pd(p); }
-  static void store(double* p, D v) { _mm_storeu_pd(p, v); }
-  static D add(D a, D b) { return _mm_add_pd(a, b); }
-  static D sub(D a, D b) { return _mm_sub_pd(a, b); }
-  static D mul(D a, D b) { return _mm_mul_pd(a, b); }
-  static D neg(D a) { return _mm_xor_pd(a, _mm_set1_pd(-0.0)); }
-  static D abs(D a) { return _mm_andnot_pd(_mm_set1_pd(-0.0), a); }
-  static D xorSign(D a, D sign) { return _mm_xor_pd(a, sign); }
-  static D eq(D a, D b) { return _mm_cmpeq_pd(a, b); }
-  static D notLessEqual(D a, D b) { return _mm_cmpnle_pd(a, b); }  // true for NaN
-  static D select(D mask, D a, D b) {
-    return _mm_or_pd(_mm_and_pd(mask, a), _mm_andnot_pd(mask, b));
-  }
-  static int movemask(D m) { return _mm_movemask_pd(m); }
+struct V : simd::Sse2 {
   // All ones in lanes whose quadrant (the low bits of t) is odd.
   static D quadrantOdd(D t) {
     const __m128i one = _mm_set1_epi64x(1);

@@ -2,37 +2,12 @@
 #include "nurbs/solve_lanes.h"
 
 #if defined(__SSE2__)
-#include <emmintrin.h>
+#include "core/simd_sse2.h"
 
 namespace fcd::solve_detail {
 namespace {
 
-struct V {
-  using D = __m128d;
-  static constexpr int N = 2;
-  static D set1(double x) { return _mm_set1_pd(x); }
-  static D load(const double* p) { return _mm_loadu_pd(p); }
-  // From lanes just written one by one: built in registers (a wide load of narrow stores would
-  // wait for them to retire).
-  static D gather(const double* p) { return _mm_set_pd(p[1], p[0]); }
-  static void store(double* p, D v) { _mm_storeu_pd(p, v); }
-  static D add(D a, D b) { return _mm_add_pd(a, b); }
-  static D sub(D a, D b) { return _mm_sub_pd(a, b); }
-  static D mul(D a, D b) { return _mm_mul_pd(a, b); }
-  static D div(D a, D b) { return _mm_div_pd(a, b); }
-  static D abs(D a) { return _mm_andnot_pd(_mm_set1_pd(-0.0), a); }
-  static D eq(D a, D b) { return _mm_cmpeq_pd(a, b); }
-  static D gt(D a, D b) { return _mm_cmpgt_pd(a, b); }
-  static D lt(D a, D b) { return _mm_cmplt_pd(a, b); }
-  static D ge(D a, D b) { return _mm_cmpge_pd(a, b); }
-  static D le(D a, D b) { return _mm_cmple_pd(a, b); }
-  static D andm(D a, D b) { return _mm_and_pd(a, b); }
-  static D andnot(D a, D b) { return _mm_andnot_pd(a, b); }  // ~a & b
-  static D select(D mask, D a, D b) {
-    return _mm_or_pd(_mm_and_pd(mask, a), _mm_andnot_pd(mask, b));
-  }
-  static int movemask(D m) { return _mm_movemask_pd(m); }
-};
+using V = simd::Sse2;
 
 }  // namespace
 }  // namespace fcd::solve_detail
