@@ -156,6 +156,13 @@ def main():
                 lambda g: per_frame(g, "pc2.light") / (g(f"{m}.dd.wall") / n_seq)), "<=", 1.5)
             target(3, f"{m}: MDD per frame / dd of the same bytes", per_round(
                 lambda g: per_frame(g, "mdd.light") / (g(f"{m}.dd.wall") / n_seq)), "<=", 1.5)
+            if has(f"{m}.eval.light.t2.cpu"):
+                # What two cores cannot beat: the kernel's CPU and dd's own copy, shared by both.
+                floor = summary(per_round(lambda g: (g(f"{m}.eval.light.t2.cpu") + g(
+                    f"{m}.dd.cpu") / n_seq) / 2 / (g(f"{m}.dd.wall") / n_seq)))
+                notes.append(f"{m}: a point cache's floor on 2 cores, (the light kernel's CPU a "
+                             f"frame + dd's CPU a frame) / 2, against dd's wall a frame: "
+                             f"{floor[0]:.2f} / {floor[1]:.2f} (min / median; target 3 is 1.5)")
             target(5, f"{m}: heavy / light, PC2 per frame, tables included", per_round(
                 lambda g: per_frame(g, "pc2.heavy") / per_frame(g, "pc2.light")), "<=", 1.5)
             if has(f"{m}.pc2.heavy_unique.{n_seq}.wall"):
