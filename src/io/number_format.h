@@ -34,10 +34,31 @@ inline void writeDigitsBackwards(char* end, std::uint64_t v, int width) {
   if (width) *--end = static_cast<char>('0' + v % 10);
 }
 
+// The decimal digits of |v|: log10 from the bit width (1233 / 4096 ~ log10(2)), corrected by one
+// comparison, instead of a division a digit.
 inline int digitCount(std::uint64_t v) {
-  int n = 1;
-  while (v >= 10) v /= 10, ++n;
-  return n;
+  static constexpr std::uint64_t kPow10[20] = {1,
+                                               10,
+                                               100,
+                                               1000,
+                                               10000,
+                                               100000,
+                                               1000000,
+                                               10000000,
+                                               100000000,
+                                               1000000000,
+                                               10000000000,
+                                               100000000000,
+                                               1000000000000,
+                                               10000000000000,
+                                               100000000000000,
+                                               1000000000000000,
+                                               10000000000000000,
+                                               100000000000000000,
+                                               1000000000000000000,
+                                               10000000000000000000u};
+  const int t = ((64 - __builtin_clzll(v | 1)) * 1233) >> 12;
+  return v == 0 ? 1 : t + (v >= kPow10[t]);
 }
 
 // |v| rounded to |precision| decimals, as an integer count of 10^-precision, rounding half to

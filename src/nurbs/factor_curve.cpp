@@ -228,11 +228,19 @@ void FactorCurve::solveParameters(const double* s, std::size_t stride, std::span
 
 void FactorCurve::valuesAt(const double* s, std::size_t stride, std::span<double> out,
                            int lanes) const {
+  constexpr std::size_t kBlock = 256;
   if (!isPointsForm()) {
-    for (std::size_t i = 0; i < out.size(); ++i) out[i] = evaluate(s[i * stride]).value;
+    // evaluate(s).value is atParameter(clamp(s)).f, which valuesAtParameters computes with the
+    // same operations, without the derivatives.
+    const double lo = knots_.front(), hi = knots_.back();
+    double t[kBlock];
+    for (std::size_t i = 0; i < out.size(); i += kBlock) {
+      const std::size_t m = std::min(kBlock, out.size() - i);
+      for (std::size_t k = 0; k < m; ++k) t[k] = std::clamp(s[(i + k) * stride], lo, hi);
+      valuesAtParameters(std::span<const double>(t, m), out.subspan(i, m));
+    }
     return;
   }
-  constexpr std::size_t kBlock = 256;
   double t[kBlock];
   for (std::size_t i = 0; i < out.size(); i += kBlock) {
     const std::size_t m = std::min(kBlock, out.size() - i);

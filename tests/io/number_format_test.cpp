@@ -9,6 +9,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <vector>
 
 namespace fcd {
 namespace {
@@ -71,6 +72,33 @@ TEST(NumberFormat, FixedEqualsToCharsOnTiesAndEdges) {
   EXPECT_EQ(fast(0.0078125, 6), "0.007812");
   EXPECT_EQ(fast(0.0234375, 6), "0.023438");
   EXPECT_EQ(fast(-2.5, 0), "-2");
+}
+
+}  // namespace
+}  // namespace fcd
+
+namespace fcd {
+namespace {
+
+// writeUint (face indices, counts) writes what std::to_chars writes: every power of ten and of
+// two and their neighbours, the extremes, and random values of every width.
+TEST(NumberFormat, UintEqualsToChars) {
+  std::vector<std::uint64_t> values{0, 1, 9, std::numeric_limits<std::uint64_t>::max()};
+  std::uint64_t p10 = 1;
+  for (int i = 0; i < 20; ++i, p10 *= 10)
+    for (std::uint64_t d : {0, 1, 2}) values.insert(values.end(), {p10 - d, p10 + d});
+  for (int b = 0; b < 64; ++b)
+    for (std::uint64_t d : {0, 1}) {
+      const std::uint64_t x = std::uint64_t{1} << b;
+      values.insert(values.end(), {x - d, x + d});
+    }
+  std::mt19937_64 rng(7);
+  for (int i = 0; i < 100000; ++i) values.push_back(rng() >> (rng() % 64));
+  for (std::uint64_t v : values) {
+    char want[32], got[32];
+    const std::string expected(want, std::to_chars(want, want + sizeof want, v).ptr);
+    ASSERT_EQ(std::string(got, writeUint(got, v)), expected) << v;
+  }
 }
 
 }  // namespace

@@ -170,13 +170,49 @@ TEST(SolveLanes, EqualTheScalarSolveBitForBit) {
   }
 }
 
+// A "values" curve's table is atParameter(clamp(s)).f without the derivatives: the same doubles
+// as evaluate(s).value for every degree, rational weights, repeated knots, s at and next to the
+// knots, ±0 and outside [0, 1], at every start and length.
 TEST(SolveLanes, ValuesFormIsEvaluate) {
-  const FactorCurve c = test::curve({.degree = 2, .values = {1, -2, 0.5, 3}});
-  const std::vector<double> s{-0.5, -0.0, 0.0, 0.1, 0.5, 0.99, 1.0, 1.5};
-  for (int lanes : lanePaths()) {
-    std::vector<double> f(s.size());
-    c.valuesAt(s.data(), 1, f, lanes);
-    for (std::size_t i = 0; i < s.size(); ++i) EXPECT_TRUE(sameBits(f[i], c.evaluate(s[i]).value));
+  const std::vector<FactorCurve> curves = {
+      test::curve({.degree = 1, .values = {0, 180}}),
+      test::curve({.degree = 2, .values = {1, -2, 0.5, 3}}),
+      test::curve({.degree = 3, .values = {1, 1e-9, -3, 7, 2}, .weights = {1, 1e6, 0.5, 1e-6, 3}}),
+      test::curve({.degree = 4,
+                   .values = {0.1, 5, -5, 2, 0, 1},
+                   .weights = {2, 1, 3, 1e-3, 1, 7},
+                   .knots = {0, 0, 0, 0, 0, 0.3, 1, 1, 1, 1, 1}}),
+      test::curve({.degree = 5,
+                   .values = {1, 2, 3, -1, 0.25, 9, 4, -2},
+                   .knots = {0, 0, 0, 0, 0, 0.5, 0.5, 1, 1, 1, 1,
+                             1}}),  // short form, a repeated inner knot
+      test::curve({.degree = 2,
+                   .values = {1, 2, 3, 4},
+                   .knots = {0, 0, 0, 2e-9, 1, 1, 1}}),  // a span barely wide enough
+  };
+  std::vector<double> s{-0.5, -0.0, 0.0, 1e-300, 1e-12, 0.1, 0.3, 0.5, 0.99, 1.0, 1.5, 1e300};
+  for (double k : {2e-9, 0.3, 0.5})
+    s.insert(s.end(), {k, std::nextafter(k, 0.0), std::nextafter(k, 1.0)});
+  for (int i = 0; i < 200; ++i) s.push_back(i / 199.0);
+  for (std::size_t ci = 0; ci < curves.size(); ++ci) {
+    const FactorCurve& c = curves[ci];
+    for (int lanes : lanePaths()) {
+      for (std::size_t stride : {std::size_t{1}, std::size_t{3}}) {
+        std::vector<double> strided(s.size() * stride, std::nan(""));
+        for (std::size_t i = 0; i < s.size(); ++i) strided[i * stride] = s[i];
+        std::vector<std::pair<std::size_t, std::size_t>> runs{{0, s.size()}};
+        for (std::size_t off = 0; off < 4; ++off)
+          for (std::size_t len = 0; len <= 9; ++len) runs.push_back({off, len});
+        for (auto [off, len] : runs) {
+          std::vector<double> f(len, -7.0);
+          c.valuesAt(strided.data() + off * stride, stride, f, lanes);
+          for (std::size_t i = 0; i < len; ++i)
+            ASSERT_TRUE(sameBits(f[i], c.evaluate(s[off + i]).value))
+                << "curve " << ci << " lanes " << lanes << " s=" << s[off + i] << " f=" << f[i]
+                << " evaluate " << c.evaluate(s[off + i]).value;
+        }
+      }
+    }
   }
 }
 
