@@ -122,6 +122,24 @@ std::vector<double> probes(const FactorCurve& c, std::mt19937& rng) {
   return s;
 }
 
+// Calls |check|(first, stride, off, len) on each run the lane paths are tried on: |s| strided by
+// 1 and 3, the whole list and every start 0-3 with every length 0-9 (each lane position, each
+// tail length); stops at the first fatal failure.
+template <class Check>
+void forEachRun(const std::vector<double>& s, const Check& check) {
+  for (std::size_t stride : {std::size_t{1}, std::size_t{3}}) {
+    std::vector<double> strided(s.size() * stride, std::nan(""));
+    for (std::size_t i = 0; i < s.size(); ++i) strided[i * stride] = s[i];
+    std::vector<std::pair<std::size_t, std::size_t>> runs{{0, s.size()}};
+    for (std::size_t off = 0; off < 4; ++off)
+      for (std::size_t len = 0; len <= 9; ++len) runs.push_back({off, len});
+    for (auto [off, len] : runs) {
+      check(strided.data() + off * stride, stride, off, len);
+      if (::testing::Test::HasFatalFailure()) return;
+    }
+  }
+}
+
 TEST(SolveLanes, ThePathsTheMachineHasAreBuiltIn) {
 #if defined(__x86_64__)
   EXPECT_NE(solveLanes(2), nullptr);
@@ -143,28 +161,19 @@ TEST(SolveLanes, EqualTheScalarSolveBitForBit) {
       f_ref.push_back(c.evaluate(x).value);
     }
     for (int lanes : lanePaths()) {
-      for (std::size_t stride : {std::size_t{1}, std::size_t{3}}) {
-        std::vector<double> strided(s.size() * stride, std::nan(""));
-        for (std::size_t i = 0; i < s.size(); ++i) strided[i * stride] = s[i];
-        // The whole list, and every start offset and short length (each lane position, each
-        // tail length).
-        std::vector<std::pair<std::size_t, std::size_t>> runs{{0, s.size()}};
-        for (std::size_t off = 0; off < 4; ++off)
-          for (std::size_t len = 0; len <= 9; ++len) runs.push_back({off, len});
-        for (auto [off, len] : runs) {
-          std::vector<double> t(len, -7.0), f(len, -7.0);
-          c.solveParameters(strided.data() + off * stride, stride, t, lanes);
-          c.valuesAt(strided.data() + off * stride, stride, f, lanes);
-          for (std::size_t i = 0; i < len; ++i) {
-            ASSERT_TRUE(sameBits(t[i], t_ref[off + i]))
-                << "curve " << curve_index << " lanes " << lanes << " s=" << s[off + i]
-                << " t=" << t[i] << " scalar " << t_ref[off + i];
-            ASSERT_TRUE(sameBits(f[i], f_ref[off + i]))
-                << "curve " << curve_index << " lanes " << lanes << " s=" << s[off + i]
-                << " f=" << f[i] << " scalar " << f_ref[off + i];
-          }
+      forEachRun(s, [&](const double* first, std::size_t stride, std::size_t off, std::size_t len) {
+        std::vector<double> t(len, -7.0), f(len, -7.0);
+        c.solveParameters(first, stride, t, lanes);
+        c.valuesAt(first, stride, f, lanes);
+        for (std::size_t i = 0; i < len; ++i) {
+          ASSERT_TRUE(sameBits(t[i], t_ref[off + i]))
+              << "curve " << curve_index << " lanes " << lanes << " s=" << s[off + i]
+              << " t=" << t[i] << " scalar " << t_ref[off + i];
+          ASSERT_TRUE(sameBits(f[i], f_ref[off + i]))
+              << "curve " << curve_index << " lanes " << lanes << " s=" << s[off + i]
+              << " f=" << f[i] << " scalar " << f_ref[off + i];
         }
-      }
+      });
     }
     ++curve_index;
   }
@@ -197,21 +206,14 @@ TEST(SolveLanes, ValuesFormIsEvaluate) {
   for (std::size_t ci = 0; ci < curves.size(); ++ci) {
     const FactorCurve& c = curves[ci];
     for (int lanes : lanePaths()) {
-      for (std::size_t stride : {std::size_t{1}, std::size_t{3}}) {
-        std::vector<double> strided(s.size() * stride, std::nan(""));
-        for (std::size_t i = 0; i < s.size(); ++i) strided[i * stride] = s[i];
-        std::vector<std::pair<std::size_t, std::size_t>> runs{{0, s.size()}};
-        for (std::size_t off = 0; off < 4; ++off)
-          for (std::size_t len = 0; len <= 9; ++len) runs.push_back({off, len});
-        for (auto [off, len] : runs) {
-          std::vector<double> f(len, -7.0);
-          c.valuesAt(strided.data() + off * stride, stride, f, lanes);
-          for (std::size_t i = 0; i < len; ++i)
-            ASSERT_TRUE(sameBits(f[i], c.evaluate(s[off + i]).value))
-                << "curve " << ci << " lanes " << lanes << " s=" << s[off + i] << " f=" << f[i]
-                << " evaluate " << c.evaluate(s[off + i]).value;
-        }
-      }
+      forEachRun(s, [&](const double* first, std::size_t stride, std::size_t off, std::size_t len) {
+        std::vector<double> f(len, -7.0);
+        c.valuesAt(first, stride, f, lanes);
+        for (std::size_t i = 0; i < len; ++i)
+          ASSERT_TRUE(sameBits(f[i], c.evaluate(s[off + i]).value))
+              << "curve " << ci << " lanes " << lanes << " s=" << s[off + i] << " f=" << f[i]
+              << " evaluate " << c.evaluate(s[off + i]).value;
+      });
     }
   }
 }
