@@ -23,23 +23,6 @@ std::string checksumHex(std::string_view data) {
   return hex(XXH64(data.data(), data.size(), 0));
 }
 
-std::string checksumHex(const MappedFile& file) {
-  // The pieces go through one buffer, whose pages stay mapped.
-  constexpr std::size_t kPiece = std::size_t{1} << 20;
-  const std::string_view data = file.bytes();
-  XXH64_state_t state;
-  XXH64_reset(&state, 0);
-  std::string buffer(kPiece, '\0');
-  for (std::size_t at = 0; at < data.size(); at += kPiece) {
-    const std::string_view piece = data.substr(at, kPiece);
-    if (file.copy(piece, buffer.data()))
-      XXH64_update(&state, buffer.data(), piece.size());
-    else
-      XXH64_update(&state, piece.data(), piece.size());
-  }
-  return hex(XXH64_digest(&state));
-}
-
 struct Checksum::State {
   XXH64_state_t xxh;
 };
@@ -56,6 +39,20 @@ void Checksum::update(std::string_view bytes) {
 
 std::string Checksum::hex() const {
   return fcd::hex(XXH64_digest(&state_->xxh));
+}
+
+std::string checksumHex(const MappedFile& file) {
+  // The pieces go through one buffer, whose pages stay mapped.
+  constexpr std::size_t kPiece = std::size_t{1} << 20;
+  const std::string_view data = file.bytes();
+  std::string buffer(kPiece, '\0');
+  Checksum sum;
+  for (std::size_t at = 0; at < data.size(); at += kPiece) {
+    const std::string_view piece = data.substr(at, kPiece);
+    sum.update(file.copy(piece, buffer.data()) ? std::string_view(buffer.data(), piece.size())
+                                               : piece);
+  }
+  return sum.hex();
 }
 
 }  // namespace fcd

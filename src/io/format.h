@@ -1,10 +1,10 @@
 // Mesh formats as descriptors in one explicit registry (see builtin_formats.cpp).
 //
 // Readers take the file's bytes wherever they are (a mapped file, a string), so stdin, tests and
-// fuzzers need no disk. Writers come in two
-// kinds behind one interface: per-frame formats encode one frame into a ByteSink, which the job
-// streams to its own file; whole-sequence formats (point caches, glTF) receive every frame of
-// the sequence and write one file. Whole frames cross the interface, never single vertices.
+// fuzzers need no disk. Writers come in two kinds behind one interface: per-frame formats
+// encode one frame into a ByteSink, which the job streams to its own file; whole-sequence formats
+// (point caches, glTF) receive every frame of the sequence and write one file. Whole frames cross
+// the interface, never single vertices.
 #pragma once
 
 #include <cmath>

@@ -53,9 +53,9 @@ Mesh loadMesh(const std::string& path, const std::string& format, const FormatRe
   const FormatDescriptor& f = inputFormatFor(path, format, registry);
   const MappedFile file(path, meshFileLimitBytes());
   // The checksum on a thread of its own while the reader parses: summing the mapped bytes first
-  // cost a job about a steady frame before reading began. A part the reader gives back before
-  // the sum got there reads back from the file. Joined before |file| is unmapped, whatever the
-  // reader throws.
+  // cost a job about a steady frame before reading began. It sums copies of the file's pieces,
+  // so the parts the reader gives back cost it nothing. Joined before |file| is unmapped,
+  // whatever the reader throws.
   std::jthread summer;
   if (checksum_hex) summer = std::jthread([&] { *checksum_hex = checksumHex(file); });
   const MappedBytes mapped{

@@ -152,25 +152,21 @@ void runFrameLoop(const JobPlan& plan, const DeformOptions& o, const std::vector
   const bool runs = inRuns(plan, o, deformer, target, workers);
   auto work = [&](FrameSlot& s, std::size_t index) {
     const auto t0 = std::chrono::steady_clock::now();
-    if (runs) {
-      s.index = index;
-      s.frame = plan.frames[index];
-      s.spare_core = false;
-      computeInRuns(deformer, plan.rest.positions.size(), s, target);
-      s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      return;
-    }
-    if (s.positions.size() != plan.rest.positions.size()) {
-      // Each slot is sized by the thread that fills it, the frames' buffers side by side.
-      s.positions.assignZeroed(plan.rest.positions.size());
-      s.normals.assignZeroed(plan.rest.normals.size());
-      s.jacobians.assignZeroed(plan.analytic ? plan.rest.positions.size() : 0);
-    }
     s.index = index;
     s.frame = plan.frames[index];
     s.spare_core = workers == 1 && cores > 1;  // a lone frame: one worker, more cores
-    computeFrame(plan, o, deformer, s);
-    target.encode(s);
+    if (runs) {
+      computeInRuns(deformer, plan.rest.positions.size(), s, target);
+    } else {
+      if (s.positions.size() != plan.rest.positions.size()) {
+        // Each slot is sized by the thread that fills it, the frames' buffers side by side.
+        s.positions.assignZeroed(plan.rest.positions.size());
+        s.normals.assignZeroed(plan.rest.normals.size());
+        s.jacobians.assignZeroed(plan.analytic ? plan.rest.positions.size() : 0);
+      }
+      computeFrame(plan, o, deformer, s);
+      target.encode(s);
+    }
     s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
 

@@ -93,10 +93,10 @@ struct Counts {
 
 // A chunk's counts, as the parse will find them where every line is well formed (a chunk that
 // is not fails, and its error is the file's first).
-Counts countChunk(std::string_view text, std::size_t begin, std::size_t end) {
+Counts countChunk(std::string_view text) {
   Counts c;
-  std::size_t pos = begin;
-  while (pos < end) {
+  std::size_t pos = 0;
+  while (pos < text.size()) {
     ++c.lines;
     std::size_t after = 0;
     const std::string_view line = lineAt(text, pos, pos);
@@ -163,16 +163,16 @@ struct ChunkResult {
   std::exception_ptr error;  // the chunk's first error
 };
 
-// Parses lines [begin, end) into |mesh|, whose arrays have their final sizes, as a single pass
-// would after |before| (the counts of the lines above).
+// Parses the lines of its text (a chunk) into |mesh|, whose arrays have their final sizes, as a
+// single pass would after |before| (the counts of the lines above).
 class ChunkParser {
  public:
   ChunkParser(std::string_view text, const std::string& label, Mesh& mesh, const Counts& before)
       : text_(text), label_(label), mesh_(mesh), n_(before) {}
 
-  void run(std::size_t begin, std::size_t end, ChunkResult& r) {
-    std::size_t pos = begin;
-    while (pos < end) {
+  void run(ChunkResult& r) {
+    std::size_t pos = 0;
+    while (pos < text_.size()) {
       ++n_.lines;
       const std::string_view line = lineAt(text_, pos, pos);
       std::size_t after = 0;
@@ -424,7 +424,7 @@ Mesh parseObj(std::string_view text, const std::string& label, Diagnostics& diag
   tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t i) {
     const std::string_view chunk = text.substr(starts[i], starts[i + 1] - starts[i]);
     const std::string_view bytes = copied(chunk, mapped);
-    before[i + 1] = countChunk(bytes, 0, bytes.size());
+    before[i + 1] = countChunk(bytes);
     if (mapped.release) mapped.release(chunk);
   });
   for (std::size_t i = 0; i < chunks; ++i) before[i + 1] += before[i];
@@ -438,7 +438,7 @@ Mesh parseObj(std::string_view text, const std::string& label, Diagnostics& diag
     const std::string_view chunk = text.substr(starts[i], starts[i + 1] - starts[i]);
     try {
       const std::string_view bytes = copied(chunk, mapped);
-      ChunkParser(bytes, label, mesh, before[i]).run(0, bytes.size(), results[i]);
+      ChunkParser(bytes, label, mesh, before[i]).run(results[i]);
     } catch (...) {
       results[i].error = std::current_exception();
     }
